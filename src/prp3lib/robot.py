@@ -1,0 +1,189 @@
+r"""The robot's data: lengths, masses, inertias, gravity and derived geometry.
+
+Model and conventions (used by the whole library and by the book)
+------------------------------------------------------------------
+* The robot is planar. The base frame :math:`Ox_0y_0z_0` has its origin at the
+  centre O of the base triangle, :math:`x_0` along :math:`C_0B_0`, :math:`y_0`
+  pointing up, so gravity is :math:`-g\,y_0`.
+* Base vertices: :math:`A_0 = (0, -l_0)`,
+  :math:`B_0 = (l_0\sqrt3/2,\ l_0/2)`, :math:`C_0 = (-l_0\sqrt3/2,\ l_0/2)`;
+  the rail of leg *i* is the base edge leaving :math:`i_0` with direction angle
+  :math:`\alpha_A = \pi/3`, :math:`\alpha_B = \pi`, :math:`\alpha_C = -\pi/3`
+  (eq. 1) and unit vector :math:`e_i = (\cos\alpha_i, \sin\alpha_i)`.
+* Body 1 of a leg, the slider, sits at
+  :math:`A_1 = A_0 + (l_0/\sqrt3 + \lambda_{10}) e_i`; body 2, the collar, turns
+  on the revolute joint at :math:`A_2 = A_1` by :math:`\varphi_{21} = \phi`
+  (eq. 7); body 3, the platform (an equilateral plate of edge
+  :math:`l = l_0\sqrt3`), has its edge *i* through :math:`A_2` with direction
+  angle :math:`\alpha_i + \phi - \pi/3` and the point :math:`A_3` of that edge at
+  :math:`A_3 = A_1 + \lambda_{32} d_i` (eq. 8-10).
+* Mass centres: the slider's at :math:`A_1`, the collar's at :math:`A_2`, the
+  platform's at G. ``J2`` is the collar's moment of inertia about
+  :math:`A_2`, ``J3`` the platform's about G. (The paper's :math:`\hat J_3` is
+  taken about :math:`A_3`; the library converts with the parallel-axis theorem,
+  :math:`J_{3,A_3} = J_3 + m_3 l_0^2/3`, since :math:`|GA_3| = l_0/\sqrt3`.)
+* Defaults are the paper's data (after Fig. 4-5): :math:`l_0 = 0.3` m,
+  :math:`m_1 = 1` kg, :math:`m_2 = 0.75` kg, :math:`m_3 = 3` kg, g = 9.81 m/s^2.
+  The paper gives no inertias. Assumed here: :math:`J_3 = m_3 l^2/12 =
+  0.0675` kg m^2 (a uniform equilateral plate of edge :math:`l`) and
+  :math:`J_2 = 6.25\times10^{-4}` kg m^2 (the collar as a uniform bar of
+  0.1 m and 0.75 kg, :math:`m_2 (0.1)^2/12`).
+* Stroke limits: a slider stays on its base edge,
+  :math:`0 \le l_0/\sqrt3 + \lambda_{10} \le l`, and a collar on its platform
+  edge; both give :math:`-l_0/\sqrt3 \le \lambda \le 2 l_0/\sqrt3`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Robot", "LEGS"]
+
+#: Leg names, in the column order of every (N, 3) result array.
+LEGS = ("A", "B", "C")
+
+SQRT3 = math.sqrt(3.0)
+
+
+def _check_positive(name, value, allow_zero=False):
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"Robot: {name} must be a real number, got {type(value).__name__}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"Robot: {name} must be finite, got {value}")
+    if allow_zero:
+        if value < 0.0:
+            raise ValueError(f"Robot: {name} must be >= 0, got {value}")
+    elif value <= 0.0:
+        raise ValueError(f"Robot: {name} must be > 0, got {value}")
+    return value
+
+
+@dataclass(frozen=True)
+class Robot:
+    """Lengths, masses, inertias and gravity of a 3-PRP robot.
+
+    Parameters
+    ----------
+    l0 : float
+        Circumradius of the base triangle, OA0 = OB0 = OC0 (m). The platform
+        edge is ``l = l0 * sqrt(3)``.
+    m1, m2, m3 : float
+        Masses of a slider, a collar and the platform (kg).
+    J2 : float
+        Moment of inertia of a collar about its joint A2 (kg m^2), >= 0.
+    J3 : float or None
+        Moment of inertia of the platform about its centre G (kg m^2), >= 0.
+        ``None`` (the default) means the uniform plate, ``m3 * l**2 / 12``.
+    g : float
+        Gravitational acceleration (m/s^2), >= 0, acting along ``-y0``.
+
+    Notes
+    -----
+    The data follow the application after Fig. 4-5 of the paper; the
+    angles are those of eq. (1). All arguments are keyword-only.
+
+    Examples
+    --------
+    >>> r = Robot()
+    >>> r.l0, r.m3, round(r.J3, 6)
+    (0.3, 3.0, 0.0675)
+    >>> round(r.lam_max, 4), round(r.lam_min, 4)
+    (0.3464, -0.1732)
+    >>> Robot(m1=-1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: Robot: m1 must be > 0, got -1.0
+    """
+
+    l0: float = 0.3
+    m1: float = 1.0
+    m2: float = 0.75
+    m3: float = 3.0
+    J2: float = 6.25e-4
+    J3: float | None = None
+    g: float = 9.81
+
+    def __init__(self, *, l0=0.3, m1=1.0, m2=0.75, m3=3.0, J2=6.25e-4, J3=None, g=9.81):
+        l0 = _check_positive("l0", l0)
+        m1 = _check_positive("m1", m1)
+        m2 = _check_positive("m2", m2)
+        m3 = _check_positive("m3", m3)
+        J2 = _check_positive("J2", J2, allow_zero=True)
+        J3 = m3 * 3.0 * l0 * l0 / 12.0 if J3 is None else _check_positive("J3", J3, allow_zero=True)
+        g = _check_positive("g", g, allow_zero=True)
+        for name, value in dict(l0=l0, m1=m1, m2=m2, m3=m3, J2=J2, J3=J3, g=g).items():
+            object.__setattr__(self, name, value)
+
+    # --- derived geometry -------------------------------------------------
+    @property
+    def l(self):
+        """Edge of the base and of the platform triangle, ``l0 * sqrt(3)`` (m)."""
+        return self.l0 * SQRT3
+
+    @property
+    def alpha(self):
+        """Rail direction angles (alpha_A, alpha_B, alpha_C) of eq. (1), rad."""
+        return np.array([math.pi / 3.0, math.pi, -math.pi / 3.0])
+
+    @property
+    def r00(self):
+        """Base vertices A0, B0, C0 as rows of a (3, 2) array (m), eq. (9)."""
+        l0 = self.l0
+        return np.array([[0.0, -l0], [0.5 * SQRT3 * l0, 0.5 * l0], [-0.5 * SQRT3 * l0, 0.5 * l0]])
+
+    @property
+    def e(self):
+        """Unit rail directions e_i = (cos alpha_i, sin alpha_i), a (3, 2) array."""
+        a = self.alpha
+        e = np.stack([np.cos(a), np.sin(a)], axis=1)
+        e[np.abs(e) < 1e-15] = 0.0
+        return e
+
+    @property
+    def rG3(self):
+        """Vectors G -> A3, B3, C3 in the platform at phi = 0, a (3, 2) array (m).
+
+        Their length is ``l0 / sqrt(3)`` and their angles ``alpha_i - 2 pi / 3``;
+        this is ``-a30^T r3^G`` of eq. (9) at the central configuration.
+        """
+        ang = self.alpha - 2.0 * math.pi / 3.0
+        return (self.l0 / SQRT3) * np.stack([np.cos(ang), np.sin(ang)], axis=1)
+
+    @property
+    def lam_min(self):
+        """Lower stroke limit of lam10 and lam32, ``-l0 / sqrt(3)`` (m)."""
+        return -self.l0 / SQRT3
+
+    @property
+    def lam_max(self):
+        """Upper stroke limit of lam10 and lam32, ``2 l0 / sqrt(3)`` (m)."""
+        return 2.0 * self.l0 / SQRT3
+
+    @property
+    def J3_A3(self):
+        """Platform inertia about A3, the paper's J3: ``J3 + m3 l0^2 / 3`` (kg m^2)."""
+        return self.J3 + self.m3 * self.l0 * self.l0 / 3.0
+
+    @property
+    def mass(self):
+        """Total moving mass, 3 m1 + 3 m2 + m3 (kg)."""
+        return 3.0 * (self.m1 + self.m2) + self.m3
+
+    def replace(self, **changes):
+        """A copy with some parameters changed.
+
+        Examples
+        --------
+        >>> Robot().replace(m3=5.0).m3
+        5.0
+        """
+        kw = dict(l0=self.l0, m1=self.m1, m2=self.m2, m3=self.m3, J2=self.J2, J3=self.J3, g=self.g)
+        if "m3" in changes or "l0" in changes:
+            if "J3" not in changes and math.isclose(self.J3, self.m3 * self.l * self.l / 12.0):
+                kw["J3"] = None
+        kw.update(changes)
+        return Robot(**kw)

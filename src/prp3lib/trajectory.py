@@ -1,0 +1,221 @@
+r"""Platform motions: the paper's cosine law, eq. (4), and a quintic rest-to-rest law.
+
+The trajectory protocol
+-----------------------
+Any object with a method ``evaluate(t)`` can drive the robot. It receives a
+1-D float array ``t`` of times (s) and returns three arrays ``q, qd, qdd``,
+each of shape ``(3, len(t))``: rows are the platform pose
+:math:`(x_0^G, y_0^G, \phi)` in m, m, rad; its first time derivative
+(m/s, m/s, rad/s); and its second (m/s^2, m/s^2, rad/s^2). The library checks
+the shapes and that every value is finite. An optional ``duration`` attribute
+is used only for plots.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["CosineTrajectory", "QuinticTrajectory", "PoseTrajectory", "evaluate_motion", "as_time"]
+
+
+def as_time(t):
+    """Check a time array: 1-D, finite, real; returns a float64 array.
+
+    Examples
+    --------
+    >>> as_time([0.0, 1.0]).dtype
+    dtype('float64')
+    >>> as_time([[0.0]])
+    Traceback (most recent call last):
+    ...
+    ValueError: t must be a 1-D array of times, got shape (1, 1)
+    """
+    if isinstance(t, (int, float, np.integer, np.floating)) and not isinstance(t, bool):
+        t = [t]
+    try:
+        arr = np.asarray(t, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"t must be an array of real numbers: {exc}") from None
+    if arr.ndim != 1:
+        raise ValueError(f"t must be a 1-D array of times, got shape {arr.shape}")
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ValueError(f"t must be finite: t[{i}] = {arr[i]}")
+    return arr
+
+
+def _check_amplitude(name, value):
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value}")
+    return value
+
+
+class _RestToRest:
+    """Shared machinery: q(t) = q_amp * shape(t / duration), held after the end."""
+
+    def __init__(self, *, x_amp=0.0, y_amp=0.0, phi_amp=0.0, duration=3.0):
+        self.x_amp = _check_amplitude("x_amp", x_amp)
+        self.y_amp = _check_amplitude("y_amp", y_amp)
+        self.phi_amp = _check_amplitude("phi_amp", phi_amp)
+        duration = _check_amplitude("duration", duration)
+        if duration <= 0.0:
+            raise ValueError(f"duration must be > 0 s, got {duration}")
+        self.duration = duration
+
+    @property
+    def amplitudes(self):
+        """(x_amp, y_amp, phi_amp) as a (3, 1) array."""
+        return np.array([[self.x_amp], [self.y_amp], [self.phi_amp]])
+
+    def evaluate(self, t):
+        """Pose, velocity and acceleration of the platform at times ``t``.
+
+        Returns
+        -------
+        q, qd, qdd : ndarray, shape (3, len(t))
+            Rows (xG, yG, phi) and their first and second derivatives.
+        """
+        t = as_time(t)
+        s, sd, sdd = self._shape(t)
+        a = self.amplitudes
+        return a * s, a * sd, a * sdd
+
+    def __repr__(self):
+        return (f"{type(self).__name__}(x_amp={self.x_amp!r}, y_amp={self.y_amp!r}, "
+                f"phi_amp={self.phi_amp!r}, duration={self.duration!r})")
+
+
+class CosineTrajectory(_RestToRest):
+    r"""The paper's motion law, eq. (4): :math:`q = q^* (1 - \cos(\pi t / \Delta t))`.
+
+    Each of :math:`x_0^G, y_0^G, \phi` follows the same law with its own
+    amplitude :math:`q^*`; the platform starts at rest in the central
+    configuration and ends at rest at :math:`2 q^*` after ``duration`` s.
+    The printed eq. (4) has :math:`\cos(\pi t/3)`, that is
+    :math:`\Delta t = 3` s.
+
+    Parameters
+    ----------
+    x_amp, y_amp : float
+        Amplitudes :math:`x^*, y^*` (m).
+    phi_amp : float
+        Amplitude :math:`\phi^*` (rad).
+    duration : float
+        :math:`\Delta t` (s), > 0.
+
+    Notes
+    -----
+    Eq. (4). Outside ``[0, duration]`` the law is continued as written (it is
+    periodic), so sample inside the interval.
+
+    Examples
+    --------
+    >>> traj = CosineTrajectory(y_amp=0.025)
+    >>> q, qd, qdd = traj.evaluate([0.0, 1.5, 3.0])
+    >>> q[1].round(4).tolist()
+    [0.0, 0.025, 0.05]
+    >>> float(qdd[1, 0].round(6))  # y* (pi/3)^2
+    0.027416
+    """
+
+    def _shape(self, t):
+        w = math.pi / self.duration
+        c = np.cos(w * t)
+        return 1.0 - c, w * np.sin(w * t), (w * w) * c
+
+
+class QuinticTrajectory(_RestToRest):
+    r"""A quintic rest-to-rest law: :math:`q = 2 q^* (10\tau^3 - 15\tau^4 + 6\tau^5)`.
+
+    With :math:`\tau = t/\Delta t` clipped to [0, 1]. It reaches the same end
+    pose :math:`2q^*` as :class:`CosineTrajectory` but starts and stops with
+    zero acceleration, so the actuator forces have no jump at the ends.
+
+    Examples
+    --------
+    >>> q, qd, qdd = QuinticTrajectory(x_amp=0.01).evaluate([0.0, 1.5, 3.0])
+    >>> q[0].round(6).tolist(), qd[0, 0].item(), abs(qdd[0, 2]).item()
+    ([0.0, 0.01, 0.02], 0.0, 0.0)
+    """
+
+    def _shape(self, t):
+        T = self.duration
+        tau = np.clip(t / T, 0.0, 1.0)
+        t2 = tau * tau
+        s = 2.0 * t2 * tau * (10.0 - 15.0 * tau + 6.0 * t2)
+        sd = 2.0 * 30.0 * t2 * (1.0 - tau) ** 2 / T
+        sdd = 2.0 * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (T * T)
+        return s, sd, sdd
+
+
+class PoseTrajectory:
+    """A fixed pose with given velocity and acceleration, the same at every time.
+
+    Useful for a single configuration (statics, a random state in a test).
+
+    Parameters
+    ----------
+    q, qd, qdd : sequence of 3 floats
+        (xG, yG, phi), its rate and its acceleration. ``qd`` and ``qdd``
+        default to zero (rest).
+
+    Examples
+    --------
+    >>> q, qd, qdd = PoseTrajectory([0.01, 0.0, 0.1]).evaluate([0.0, 1.0])
+    >>> q.shape, float(qd.sum())
+    ((3, 2), 0.0)
+    """
+
+    def __init__(self, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0)):
+        self.q, self.qd, self.qdd = (np.asarray(v, dtype=float).reshape(3, 1) for v in (q, qd, qdd))
+        for name, v in (("q", self.q), ("qd", self.qd), ("qdd", self.qdd)):
+            if not np.isfinite(v).all():
+                raise ValueError(f"PoseTrajectory: {name} must be finite, got {v.ravel().tolist()}")
+
+    def evaluate(self, t):
+        """Broadcast the fixed state over ``t``; returns (q, qd, qdd), each (3, len(t))."""
+        n = as_time(t).shape[0]
+        return tuple(np.repeat(v, n, axis=1) for v in (self.q, self.qd, self.qdd))
+
+
+def evaluate_motion(traj, t):
+    """Evaluate a trajectory and check what it returns against the protocol.
+
+    Returns
+    -------
+    t : ndarray
+        The checked time array.
+    q, qd, qdd : ndarray, shape (3, len(t))
+
+    Examples
+    --------
+    >>> t, q, qd, qdd = evaluate_motion(CosineTrajectory(), [0.0, 1.0])
+    >>> q.shape
+    (3, 2)
+    """
+    t = as_time(t)
+    if not callable(getattr(traj, "evaluate", None)):
+        raise TypeError(f"trajectory {traj!r} has no evaluate(t) method (see prp3lib.trajectory)")
+    out = traj.evaluate(t)
+    try:
+        q, qd, qdd = out
+    except (TypeError, ValueError):
+        raise TypeError("trajectory.evaluate(t) must return three arrays (q, qd, qdd)") from None
+    res = []
+    for name, v in (("pose", q), ("velocity", qd), ("acceleration", qdd)):
+        v = np.asarray(v, dtype=float)
+        if v.shape != (3, t.shape[0]):
+            raise ValueError(f"trajectory {name} must have shape (3, {t.shape[0]}), got {v.shape}")
+        bad = ~np.isfinite(v)
+        if bad.any():
+            r, c = np.argwhere(bad)[0]
+            comp = ("xG", "yG", "phi")[r]
+            raise ValueError(f"trajectory {name} is not finite: {comp} = {v[r, c]} at t = {t[c]} s")
+        res.append(v)
+    return (t, *res)
