@@ -47,6 +47,11 @@ LEGS = ("A", "B", "C")
 
 SQRT3 = math.sqrt(3.0)
 
+#: Rail direction angles of eq. (1), the same for every robot.
+ALPHA = np.array([math.pi / 3.0, math.pi, -math.pi / 3.0])
+#: Unit rail directions e_i = (cos alpha_i, sin alpha_i), a (3, 2) array.
+E_RAIL = np.array([[0.5, 0.5 * SQRT3], [-1.0, 0.0], [0.5, -0.5 * SQRT3]])
+
 
 def _check_positive(name, value, allow_zero=False):
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
@@ -127,7 +132,7 @@ class Robot:
     @property
     def alpha(self):
         """Rail direction angles (alpha_A, alpha_B, alpha_C) of eq. (1), rad."""
-        return np.array([math.pi / 3.0, math.pi, -math.pi / 3.0])
+        return ALPHA.copy()
 
     @property
     def r00(self):
@@ -138,10 +143,7 @@ class Robot:
     @property
     def e(self):
         """Unit rail directions e_i = (cos alpha_i, sin alpha_i), a (3, 2) array."""
-        a = self.alpha
-        e = np.stack([np.cos(a), np.sin(a)], axis=1)
-        e[np.abs(e) < 1e-15] = 0.0
-        return e
+        return E_RAIL.copy()
 
     @property
     def rG3(self):

@@ -1,0 +1,27 @@
+"""prp3lib: kinematics and virtual-work inverse dynamics of the 3-PRP planar parallel robot.
+
+After S. Staicu and D. Chablat, "Internal joint forces in dynamics of a 3-PRP
+planar parallel robot", Proc. Romanian Academy A 13(3), 235-242, 2012.
+
+Examples
+--------
+>>> import numpy as np
+>>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
+>>> kin = inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 7))
+>>> kin.lam10.shape
+(7, 3)
+"""
+
+from .errors import PRP3Error, SingularityError, WorkspaceError
+from .robot import LEGS, Robot
+from .trajectory import CosineTrajectory, PoseTrajectory, QuinticTrajectory
+
+__all__ = ["PRP3Error", "SingularityError", "WorkspaceError", "LEGS", "Robot",
+           "CosineTrajectory", "QuinticTrajectory", "PoseTrajectory"]
+
+try:  # the kinematics and dynamics layers
+    from .kinematics import Kinematics, inverse_kinematics
+    from .virtual_work import Dynamics, inverse_dynamics
+    __all__ += ["Kinematics", "inverse_kinematics", "Dynamics", "inverse_dynamics"]
+except ImportError:  # pragma: no cover - during bootstrap only
+    pass

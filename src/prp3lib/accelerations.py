@@ -1,0 +1,174 @@
+r"""Accelerations, eq. (17)-(18).
+
+Differentiating the connectivity conditions (14) once more gives, leg by leg,
+
+.. math::
+
+   \gamma_{10}\, e_i + \gamma_{32}\, d_i = \ddot{\vec r}^G_0
+   + \ddot\phi\,\vec k\times(A_1 - G) - \dot\phi^2 (A_1 - G)
+   - 2 v_{32}\dot\phi\,\vec k\times d_i,
+   \qquad \varepsilon_{21} = \ddot\phi,
+
+with the same 2x2 matrix as eq. (10) and (14). The last term is the Coriolis
+acceleration of the collar sliding along the turning platform edge.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .frames import a10, a21, a32, u3, u3_tilde
+from .geometry import leg_geometry, r32 as _r32
+from .velocities import angular_velocities, solve_leg, velocity_rhs
+
+__all__ = ["acceleration_rhs", "gamma10", "gamma32", "eps21",
+           "angular_accelerations", "joint_accelerations"]
+
+
+def acceleration_rhs(geom, qd, qdd, v32_):
+    r"""Right side of eq. (17) as two (N, 3) component arrays (m/s^2).
+
+    Examples
+    --------
+    >>> from prp3lib.robot import Robot
+    >>> g = leg_geometry(Robot(), np.zeros((3, 1)))
+    >>> bx, by = acceleration_rhs(g, np.zeros((3, 1)), np.array([[1.0], [0.0], [0.0]]), np.zeros((1, 3)))
+    >>> bx.tolist(), by.tolist()
+    ([[1.0, 1.0, 1.0]], [[0.0, 0.0, 0.0]])
+    """
+    ax, ay, eps = np.asarray(qdd, dtype=float)
+    w = np.asarray(qd, dtype=float)[2][:, None]
+    eps = eps[:, None]
+    w2 = w * w
+    cor = 2.0 * w * v32_
+    bx = ax[:, None] - eps * geom.ry - w2 * geom.rx + cor * geom.dy
+    by = ay[:, None] + eps * geom.rx - w2 * geom.ry - cor * geom.dx
+    return bx, by
+
+
+def _accels(robot, q, qd, qdd):
+    g = leg_geometry(robot, q)
+    v32_ = solve_leg(g, *velocity_rhs(g, qd))[1]
+    return solve_leg(g, *acceleration_rhs(g, qd, qdd, v32_))
+
+
+def gamma10(robot, q, qd, qdd):
+    r"""Slider accelerations :math:`\gamma_{10}^i = \ddot\lambda_{10}^i` (m/s^2), eq. (17); (N, 3).
+
+    Notes
+    -----
+    Eq. (17)-(18).
+
+    Examples
+    --------
+    >>> from prp3lib.robot import Robot
+    >>> z = np.zeros((3, 1))
+    >>> gamma10(Robot(), z, z, np.array([[0.0], [1.0], [0.0]])).round(5).tolist()
+    [[1.1547, -0.57735, -0.57735]]
+    """
+    return _accels(robot, q, qd, qdd)[0]
+
+
+def gamma32(robot, q, qd, qdd):
+    r"""Collar sliding accelerations :math:`\gamma_{32}^i = \ddot\lambda_{32}^i` (m/s^2), eq. (17); (N, 3).
+
+    Examples
+    --------
+    >>> from prp3lib.robot import Robot
+    >>> z = np.zeros((3, 1))
+    >>> gamma32(Robot(), z, z, np.array([[0.0], [1.0], [0.0]])).round(5).tolist()
+    [[-0.57735, 1.1547, -0.57735]]
+    """
+    return _accels(robot, q, qd, qdd)[1]
+
+
+def eps21(qdd):
+    r"""Collar angular accelerations :math:`\varepsilon_{21}^i = \ddot\phi`, eq. (18); (N, 3).
+
+    Examples
+    --------
+    >>> eps21(np.array([[0.0], [0.0], [2.0]])).tolist()
+    [[2.0, 2.0, 2.0]]
+    """
+    e = np.asarray(qdd, dtype=float)[2]
+    return np.broadcast_to(e[:, None], (e.shape[0], 3))
+
+
+def angular_accelerations(robot, kin, leg):
+    r"""Angular accelerations :math:`\vec\varepsilon_{k0}` of a leg's bodies, recursion (18).
+
+    :math:`\vec\varepsilon_{k0} = a_{k,k-1}\vec\varepsilon_{k-1,0} + \varepsilon_{k,k-1}\vec u_3
+    + \omega_{k,k-1}\, a_{k,k-1}\tilde\omega_{k-1,0}a_{k,k-1}^T\vec u_3`.
+
+    Returns
+    -------
+    list of three (N, 3) vectors, each in its body's frame.
+
+    Notes
+    -----
+    Eq. (18), with :math:`\varepsilon_{21} = \ddot\phi` (see the errata).
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.2), [1.0])
+    >>> E = angular_accelerations(Robot(), kin, "B")
+    >>> bool(np.isclose(E[1][0, 2], kin.qdd[2, 0]))   # about z2 = z0
+    True
+    """
+    j = "ABC".index(leg) if isinstance(leg, str) else leg
+    phi = kin.q[2]
+    n = phi.shape[0]
+    A = [np.broadcast_to(a10(robot.alpha[j]), (n, 3, 3)), a21(phi), np.broadcast_to(a32(), (n, 3, 3))]
+    wrel = [np.zeros(n), kin.qd[2], np.zeros(n)]
+    erel = [np.zeros(n), kin.qdd[2], np.zeros(n)]
+    W = angular_velocities(robot, kin, j)
+    out, eps, Wprev = [], np.zeros((n, 3)), np.zeros((n, 3, 3))
+    for k in range(3):
+        a = A[k]
+        aWa = a @ Wprev @ np.swapaxes(a, -1, -2)
+        eps = np.einsum("nij,nj->ni", a, eps) + erel[k][:, None] * u3 + wrel[k][:, None] * (aWa @ u3)
+        out.append(eps)
+        Wprev = W[k]
+    return out
+
+
+def joint_accelerations(robot, kin, leg):
+    r"""Accelerations :math:`\vec\gamma_{k0}` of the joints :math:`A_1, A_2, A_3`, recursion (18).
+
+    :math:`\vec\gamma_{k0} = a_{k,k-1}\vec\gamma_{k-1,0} + a_{k,k-1}(\tilde\omega_{k-1,0}^2
+    + \tilde\varepsilon_{k-1,0})\vec r_{k,k-1} + 2 v_{k,k-1} a_{k,k-1}\tilde\omega_{k-1,0}a^T_{k,k-1}\vec u_3
+    + \gamma_{k,k-1}\vec u_3`, each in its body's frame.
+
+    Notes
+    -----
+    Eq. (18).
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), [1.0])
+    >>> G = joint_accelerations(Robot(), kin, "C")
+    >>> bool(np.isclose(G[0][0, 2], kin.gamma10[0, 2]))
+    True
+    """
+    from .frames import skew
+    j = "ABC".index(leg) if isinstance(leg, str) else leg
+    phi = kin.q[2]
+    n = phi.shape[0]
+    A = [np.broadcast_to(a10(robot.alpha[j]), (n, 3, 3)), a21(phi), np.broadcast_to(a32(), (n, 3, 3))]
+    rvec = [np.zeros((n, 3)), np.zeros((n, 3)), _r32(kin.lam32[:, j])]
+    vrel = [kin.v10[:, j], np.zeros(n), kin.v32[:, j]]
+    grel = [kin.gamma10[:, j], np.zeros(n), kin.gamma32[:, j]]
+    W = angular_velocities(robot, kin, j)
+    E = angular_accelerations(robot, kin, j)
+    out, gam = [], np.zeros((n, 3))
+    Wprev, Eprev = np.zeros((n, 3, 3)), np.zeros((n, 3, 3))
+    for k in range(3):
+        a = A[k]
+        aT = np.swapaxes(a, -1, -2)
+        gam = (np.einsum("nij,nj->ni", a, gam + np.einsum("nij,nj->ni", Wprev @ Wprev + Eprev, rvec[k]))
+               + 2.0 * vrel[k][:, None] * ((a @ Wprev @ aT) @ u3) + grel[k][:, None] * u3)
+        out.append(gam)
+        Wprev, Eprev = W[k], skew(E[k])
+    return out
