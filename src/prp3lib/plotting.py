@@ -1,0 +1,457 @@
+r"""Figures for the book and the widgets.
+
+Every function takes an optional ``ax`` (a new figure is made when it is
+``None``), returns the artists it drew, and never calls ``plt.show()``.
+Colours are fixed per leg (A, B, C) across the whole book.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .geometry import leg_geometry
+from .robot import E_RAIL, LEGS, SQRT3, Robot
+
+__all__ = ["LEG_COLORS", "robot_points", "draw_robot", "update_robot", "plot_legs",
+           "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
+           "plot_condition_map",
+           "animate_motion", "show_message", "plot_residual"]
+
+#: One colour per leg, A, B, C (colour-blind safe).
+LEG_COLORS = ("#0072B2", "#D55E00", "#009E73")
+
+
+def _axes(ax, figsize=(6.0, 4.0)):
+    if ax is None:
+        import matplotlib.pyplot as plt
+        _, ax = plt.subplots(figsize=figsize, layout="constrained")
+    return ax
+
+
+def robot_points(robot: Robot, q):
+    """Key points of the robot at one pose, for drawing.
+
+    Parameters
+    ----------
+    q : sequence of 3 floats
+        (xG, yG, phi).
+
+    Returns
+    -------
+    dict
+        ``base`` (3, 2) vertices A0, B0, C0; ``joints`` (3, 2) points A1 = A2;
+        ``A3`` (3, 2); ``platform`` (3, 2) platform vertices; ``G`` (2,);
+        ``lam10``, ``lam32`` (3,).
+
+    Examples
+    --------
+    >>> p = robot_points(Robot(), (0.0, 0.0, 0.0))
+    >>> p["platform"].round(4).tolist()
+    [[0.2598, -0.15], [0.0, 0.3], [-0.2598, -0.15]]
+    """
+    q = np.asarray(q, dtype=float).reshape(3, 1)
+    g = leg_geometry(robot, q, check=False)
+    G = q[:2, 0]
+    A1 = G + np.stack([g.rx[0], g.ry[0]], axis=1)
+    c, s = math.cos(q[2, 0]), math.sin(q[2, 0])
+    R = np.array([[c, -s], [s, c]])
+    A3 = G + robot.rG3 @ R.T
+    # platform vertex i ends edge i (direction d_i) and starts the next edge
+    ang = robot.alpha - math.pi / 3.0 + q[2, 0]
+    d = np.stack([np.cos(ang), np.sin(ang)], axis=1)
+    half = 0.5 * robot.l
+    mids = G + (robot.l0 / 2.0) * np.stack([np.sin(ang), -np.cos(ang)], axis=1)
+    verts = mids + half * d
+    return dict(base=robot.r00.copy(), joints=A1, A3=A3, platform=verts, G=G,
+                lam10=g.lam10[0], lam32=g.lam32[0], d=d)
+
+
+def draw_robot(robot: Robot, q=(0.0, 0.0, 0.0), ax=None, *, labels=True, frames=True, path=None):
+    r"""Draw the 3-PRP robot at a pose: base, rails, sliders, collars, platform.
+
+    Parameters
+    ----------
+    robot : Robot
+    q : sequence of 3 floats
+        Platform pose (xG, yG, phi) in m, m, rad.
+    ax : matplotlib Axes, optional
+    labels : bool
+        Label A0, B0, C0, A1, B1, C1, G and O.
+    frames : bool
+        Draw the base frame x0, y0 at O and the platform frame at G.
+    path : (2, M) array, optional
+        A path of G to draw as a thin line.
+
+    Returns
+    -------
+    dict of artists, which :func:`update_robot` moves to another pose.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> art = draw_robot(Robot(), (0.0, 0.02, 0.1))
+    >>> sorted(art)[:4]
+    ['G', 'base', 'collars', 'frames']
+    """
+    import matplotlib.patches as mpatches
+    ax = _axes(ax, (5.5, 5.5))
+    P = robot_points(robot, q)
+    base = P["base"]
+    art = {}
+    art["base"] = mpatches.Polygon(base, closed=True, fill=False, lw=2.5, ec="0.35")
+    ax.add_patch(art["base"])
+    art["platform"] = mpatches.Polygon(P["platform"], closed=True, fc="#F0E442", ec="k", lw=1.5, alpha=0.55)
+    ax.add_patch(art["platform"])
+    art["sliders"] = []
+    art["collars"] = []
+    size = 0.06 * robot.l0
+    for i in range(3):
+        col = LEG_COLORS[i]
+        J = P["joints"][i]
+        e = E_RAIL[i]
+        n = np.array([-e[1], e[0]])
+        corners = np.array([J + size * (a * e + b * n) for a, b in ((-1, -0.6), (1, -0.6), (1, 0.6), (-1, 0.6))])
+        sl = mpatches.Polygon(corners, closed=True, fc=col, ec="k", lw=0.8, zorder=4)
+        ax.add_patch(sl)
+        art["sliders"].append(sl)
+        (cl,) = ax.plot([J[0]], [J[1]], "o", ms=7, mfc="white", mec=col, mew=2, zorder=5)
+        art["collars"].append(cl)
+    (art["G"],) = ax.plot([P["G"][0]], [P["G"][1]], "k+", ms=10, mew=2, zorder=6)
+    art["path"] = None
+    if path is not None:
+        (art["path"],) = ax.plot(path[0], path[1], "-", color="0.3", lw=1.0, zorder=3)
+    art["frames"] = []
+    if frames:
+        L = 0.25 * robot.l0
+        art["frames"].append(ax.annotate("", xy=(L, 0), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="0.4")))
+        art["frames"].append(ax.annotate("", xy=(0, L), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="0.4")))
+        art["frames"].append(ax.text(L, -0.03 * robot.l0, r"$x_0$", color="0.4", ha="left", va="top"))
+        art["frames"].append(ax.text(-0.02 * robot.l0, L, r"$y_0$", color="0.4", ha="right", va="bottom"))
+    art["labels"] = []
+    if labels:
+        off = 0.07 * robot.l0
+        for i, name in enumerate(LEGS):
+            b = base[i]
+            u = b / np.linalg.norm(b)
+            art["labels"].append(ax.text(*(b + off * u), f"${name}_0$", ha="center", va="center"))
+            J = P["joints"][i]
+            n = np.array([-E_RAIL[i][1], E_RAIL[i][0]])
+            art["labels"].append(ax.text(*(J - 1.8 * off * n), f"${name}_1$", color=LEG_COLORS[i],
+                                         ha="center", va="center", fontweight="bold"))
+        art["labels"].append(ax.text(P["G"][0] + 0.5 * off, P["G"][1] + 0.5 * off, "$G$", ha="left"))
+        art["labels"].append(ax.text(-0.6 * off, -0.6 * off, "$O$", ha="right", va="top", color="0.4"))
+    lim = 1.2 * robot.l0
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-1.25 * robot.l0, 1.15 * robot.l0)
+    ax.set_aspect("equal")
+    ax.set_xlabel("$x_0$ (m)")
+    ax.set_ylabel("$y_0$ (m)")
+    art["robot"] = robot
+    return art
+
+
+def update_robot(art, q):
+    """Move the artists made by :func:`draw_robot` to another pose (no new artists).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> art = draw_robot(Robot(), (0, 0, 0), labels=False, frames=False)
+    >>> update_robot(art, (0.0, 0.03, 0.0)) is art
+    True
+    """
+    robot = art["robot"]
+    P = robot_points(robot, q)
+    art["platform"].set_xy(P["platform"])
+    size = 0.06 * robot.l0
+    for i in range(3):
+        J = P["joints"][i]
+        e = E_RAIL[i]
+        n = np.array([-e[1], e[0]])
+        corners = np.array([J + size * (a * e + b * n) for a, b in ((-1, -0.6), (1, -0.6), (1, 0.6), (-1, 0.6))])
+        art["sliders"][i].set_xy(corners)
+        art["collars"][i].set_data([J[0]], [J[1]])
+    art["G"].set_data([P["G"][0]], [P["G"][1]])
+    return art
+
+
+def plot_legs(t, values, ax=None, *, ylabel="", title=None, symbol=None, unit=None):
+    r"""Time histories of a per-leg quantity, one line per leg with a legend.
+
+    Parameters
+    ----------
+    t : (N,) array
+    values : (N, 3) array
+    symbol : str, optional
+        LaTeX symbol without the leg superscript, e.g. ``r"p_{10}"``; the
+        legend reads :math:`p_{10}^A` etc.
+    unit : str, optional
+        Appended to the y label.
+
+    Returns
+    -------
+    list of three Line2D
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> lines = plot_legs(np.linspace(0, 1, 5), np.zeros((5, 3)), symbol="f_{10}", unit="N")
+    >>> [l.get_label() for l in lines]
+    ['$f_{10}^A$', '$f_{10}^B$', '$f_{10}^C$']
+    """
+    ax = _axes(ax)
+    values = np.asarray(values)
+    lines = []
+    styles = ("-", "--", "-.")
+    for i, name in enumerate(LEGS):
+        lab = f"${symbol}^{name}$" if symbol else f"leg {name}"
+        (ln,) = ax.plot(t, values[:, i], styles[i], color=LEG_COLORS[i], lw=2, label=lab)
+        lines.append(ln)
+    yl = ylabel or (f"${symbol}$" if symbol else "")
+    if unit:
+        yl = f"{yl} ({unit})"
+    ax.set_ylabel(yl)
+    ax.set_xlabel("$t$ (s)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best")
+    if title:
+        ax.set_title(title)
+    return lines
+
+
+def plot_powers(dyn, ax=None, title="Actuator powers"):
+    r"""Powers :math:`p_{10}^i` of the three actuators (W) against time (the paper's Fig. 3, 6).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from prp3lib import CosineTrajectory, inverse_dynamics
+    >>> dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 31))
+    >>> len(plot_powers(dyn))
+    3
+    """
+    return plot_legs(dyn.kin.t, dyn.p10, ax, symbol="p_{10}", unit="W", title=title)
+
+
+def plot_f21y(dyn, ax=None, title="Joint forces across the rails"):
+    r"""Joint forces :math:`f_{21y}^i` (N) against time (the paper's Fig. 4, 7).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from prp3lib import CosineTrajectory, inverse_dynamics
+    >>> dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 31))
+    >>> len(plot_f21y(dyn))
+    3
+    """
+    return plot_legs(dyn.kin.t, dyn.f21y, ax, symbol="f_{21y}", unit="N", title=title)
+
+
+def plot_f21z(dyn, ax=None, title="Joint forces along the rails"):
+    r"""Joint forces :math:`f_{21z}^i` (N) against time (the paper's Fig. 5, 8).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from prp3lib import CosineTrajectory, inverse_dynamics
+    >>> dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 31))
+    >>> len(plot_f21z(dyn))
+    3
+    """
+    return plot_legs(dyn.kin.t, dyn.f21z, ax, symbol="f_{21z}", unit="N", title=title)
+
+
+def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True):
+    r"""Constant-orientation workspace: the positions of G reachable within the strokes.
+
+    Returns
+    -------
+    dict with the filled contour ``region`` and, if ``outline``, the robot drawing ``robot``.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> sorted(plot_workspace(Robot(), 0.0, n=41))
+    ['boundary', 'region', 'robot']
+    """
+    from .singularities import workspace_map
+    ax = _axes(ax, (5.5, 5.5))
+    m = workspace_map(robot, phi, n=n)
+    art = {}
+    art["robot"] = draw_robot(robot, (0.0, 0.0, phi), ax, labels=False, frames=False) if outline else None
+    art["region"] = ax.contourf(m.x, m.y, m.inside.astype(float), levels=[0.5, 1.5], colors=["#56B4E9"], alpha=0.45)
+    art["boundary"] = ax.contour(m.x, m.y, m.margin, levels=[0.0], colors=["#0072B2"], linewidths=1.5)
+    ax.set_title(rf"Workspace of $G$ at $\phi$ = {math.degrees(phi):.0f}$^\circ$")
+    return art
+
+
+def plot_singularity_measures(robot: Robot, ax=None, *, phi_range=(-math.pi, math.pi), n=720):
+    r"""Type I and type II measures against the orientation :math:`\phi`.
+
+    For this robot both depend on :math:`\phi` alone (the tests check it): a
+    translation changes every :math:`\lambda_{32}^i` by :math:`e_i\times\Delta/\sin(\phi-\pi/3)`,
+    and these add up to zero because :math:`\sum_i e_i = 0`.
+
+    Returns
+    -------
+    dict with the two lines ``type_i``, ``type_ii`` and the marker lines ``marks``.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> sorted(plot_singularity_measures(Robot(), n=61))
+    ['marks', 'type_i', 'type_ii']
+    """
+    from .singularities import type_i_measure
+    from .velocities import type_ii_measure
+    ax = _axes(ax, (7.0, 4.0))
+    phi = np.linspace(phi_range[0], phi_range[1], n)
+    q = np.zeros((3, n))
+    q[2] = phi
+    m1 = type_i_measure(phi)
+    near = np.abs(m1) < 0.02          # break the line at the type I orientations
+    m2 = np.ma.masked_where(near, type_ii_measure(robot, q))
+    deg = np.degrees(phi)
+    art = {}
+    (art["type_i"],) = ax.plot(deg, m1, color="#0072B2", lw=2, label=r"type I: $\sin(\phi-\pi/3)$")
+    clipped = np.ma.clip(m2, -3.0, 3.0)
+    (art["type_ii"],) = ax.plot(deg, clipped, "--", color="#D55E00", lw=2,
+                                label=r"type II: $\det K/\det K_{\rm central}$ (clipped at $\pm 3$)")
+    art["marks"] = [ax.axvline(v, color="0.5", lw=0.8, ls=":") for v in (-120.0, 60.0)]
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_xlabel(r"$\phi$ (deg)")
+    ax.set_ylabel("measure")
+    ax.set_xlim(deg[0], deg[-1])
+    ax.set_ylim(-3.2, 3.2)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="lower left")
+    return art
+
+
+def plot_condition_map(robot: Robot, phi=0.0, ax=None, *, n=81):
+    r"""Condition number of the Jacobian over the workspace at a fixed orientation.
+
+    The rotation column of :math:`J^{-1}` is scaled by :math:`l_0` so that its
+    entries share units; the map shows :math:`\log_{10}\kappa` inside the
+    strokes. Large values warn of poor force transmission.
+
+    Returns
+    -------
+    dict with ``field``, ``colorbar`` and ``boundary``.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> sorted(plot_condition_map(Robot(), 0.0, n=21))
+    ['boundary', 'colorbar', 'field']
+    """
+    from .singularities import workspace_map
+    from .velocities import inverse_jacobian
+    ax = _axes(ax, (6.0, 5.0))
+    m = workspace_map(robot, phi, n=n)
+    inside = m.inside.ravel()
+    q = np.stack([m.x.ravel()[inside], m.y.ravel()[inside], np.full(int(inside.sum()), m.phi)])
+    Jinv = inverse_jacobian(robot, q)
+    Jinv[:, :, 2] *= 1.0 / robot.l0
+    logk = np.zeros(m.x.size)
+    logk[inside] = np.log10(np.linalg.cond(Jinv))
+    field = np.ma.masked_where(~m.inside, logk.reshape(m.x.shape))
+    art = {}
+    art["field"] = ax.contourf(m.x, m.y, field, levels=15, cmap="viridis")
+    art["colorbar"] = ax.figure.colorbar(art["field"], ax=ax, label=r"$\log_{10}\kappa(J^{-1})$")
+    art["boundary"] = ax.contour(m.x, m.y, m.margin, levels=[0.0], colors=["k"], linewidths=1.0)
+    ax.set_aspect("equal")
+    ax.set_xlabel("$x_0^G$ (m)")
+    ax.set_ylabel("$y_0^G$ (m)")
+    ax.set_title(rf"Conditioning at $\phi$ = {math.degrees(m.phi):.0f}$^\circ$")
+    return art
+
+
+def animate_motion(robot: Robot, kin, *, frames=40, interval=80, ax=None):
+    r"""An animation of the robot along a computed motion (matplotlib ``FuncAnimation``).
+
+    Call ``.to_jshtml()`` on the result to embed it in a static page.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from prp3lib import CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.2), np.linspace(0, 3, 31))
+    >>> anim = animate_motion(Robot(), kin, frames=5)
+    >>> type(anim).__name__
+    'FuncAnimation'
+    """
+    from matplotlib.animation import FuncAnimation
+    ax = _axes(ax, (5.0, 5.0))
+    idx = np.linspace(0, kin.t.shape[0] - 1, frames).round().astype(int)
+    art = draw_robot(robot, kin.q[:, 0], ax, labels=False, frames=True, path=kin.q[:2])
+    stamp = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top")
+
+    def step(k):
+        i = idx[k]
+        update_robot(art, kin.q[:, i])
+        stamp.set_text(f"t = {kin.t[i]:.2f} s")
+        return [art["platform"], art["G"], stamp, *art["sliders"], *art["collars"]]
+
+    anim = FuncAnimation(ax.figure, step, frames=len(idx), interval=interval, blit=False)
+    return anim
+
+
+def show_message(ax, text):
+    """Write a short message across an axes (used by widgets instead of a traceback).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> show_message(ax, "out of the workspace").get_text()
+    'out of the workspace'
+    """
+    import textwrap
+    wrapped = "\n".join(textwrap.wrap(text, 60))
+    return ax.text(0.5, 0.5, wrapped, transform=ax.transAxes, ha="center", va="center",
+                   fontsize=10, color="#B00020", wrap=True,
+                   bbox=dict(boxstyle="round", fc="#FFF4F4", ec="#B00020"))
+
+
+def plot_residual(t, residual, ax=None, *, label="", ylabel="residual"):
+    """Plot the absolute value of a residual on a log axis (validation chapter).
+
+    Zeros are drawn at the smallest positive float so that the log axis stays defined.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> plot_residual(np.arange(3.0), np.zeros((3, 3)))[0].get_label()
+    'leg A'
+    """
+    ax = _axes(ax)
+    r = np.abs(np.asarray(residual, dtype=float))
+    r = np.maximum(r, np.finfo(float).tiny)
+    if r.ndim == 1:
+        r = r[:, None]
+    lines = []
+    for i in range(r.shape[1]):
+        name = f"leg {LEGS[i]}" if r.shape[1] == 3 else label
+        (ln,) = ax.semilogy(t, r[:, i], color=LEG_COLORS[i % 3], lw=1.5, label=name)
+        lines.append(ln)
+    ax.set_xlabel("$t$ (s)")
+    ax.set_ylabel(ylabel)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="best")
+    return lines
