@@ -1,0 +1,363 @@
+"""Open every page of the built book in headless Chromium, fully offline.
+
+Run after the book is built (``make book``)::
+
+    pytest -m browser tests/test_browser.py
+
+The built site ``_build/html`` is served on 127.0.0.1 (free port). Chromium
+(Debian's, ``/usr/bin/chromium``, or ``$CHROMIUM``) is driven by Playwright;
+every request that does not go to 127.0.0.1 is aborted and recorded. Each
+page (all ``*.html`` except under ``_static/`` and ``_sources/``) must:
+
+* load no script, stylesheet, font or image from outside 127.0.0.1, and name
+  no absolute (CDN: cdn, unpkg, jsdelivr ...) URL in a ``<script src>`` or ``<link href>``;
+* get every local resource it asks for (no 4xx/5xx), and raise no JS error;
+* if it has math: be typeset by the vendored MathJax (``mjx-container``
+  elements, and no raw ``\\(`` / ``\\[`` / ``$$`` left in visible text);
+* show every ``<img>`` (naturalWidth > 0);
+* show no Python traceback or error output from a notebook cell;
+* have every internal ``<a href>`` point at a file that exists.
+
+A page whose name contains "simulation" must carry a matplotlib ``to_jshtml``
+animation (``div.animation`` with an ``img#_anim_img...``) that displays.
+
+Outside CI, a missing Chromium or build skips the tests; with ``CI=true``
+they fail instead.
+"""
+from __future__ import annotations
+
+import functools
+import http.server
+import os
+import re
+import threading
+from pathlib import Path
+from urllib.parse import unquote, urljoin, urlsplit
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+ROOT = Path(__file__).resolve().parent.parent
+HTML = Path(os.environ.get("PRP3_BOOK_HTML", ROOT / "_build" / "html")).resolve()
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+IN_CI = os.environ.get("CI", "").lower() == "true"
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+LOCAL_HOST = "127.0.0.1"
+SCHEME_RE = re.compile(r"^[a-zA-Z][a-zA-Z0-9+.-]*:")
+RAW_TEX_RE = re.compile(r"\\\(|\\\[|\$\$")
+NO_BOOK = "<no built book in _build/html>"
+
+
+def _unavailable(message: str) -> None:
+    """Skip outside CI; fail in CI (where the build and Chromium must exist)."""
+    if IN_CI:
+        pytest.fail(f"{message} (CI=true: this is a failure, not a skip)", pytrace=False)
+    pytest.skip(message)
+
+
+def _html_pages() -> list[str]:
+    if not (HTML / "index.html").is_file():
+        return []
+    pages = []
+    for path in HTML.rglob("*.html"):
+        rel = path.relative_to(HTML)
+        if rel.parts[0] in ("_static", "_sources"):
+            continue
+        pages.append(rel.as_posix())
+    return sorted(pages)
+
+
+PAGES = _html_pages()
+
+
+# ----------------------------------------------------------------- fixtures
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, format, *args):  # noqa: A002 - signature of the base class
+        pass
+
+
+@pytest.fixture(scope="session")
+def site():
+    """Serve _build/html on 127.0.0.1 on a free port; yield the base URL."""
+    if not (HTML / "index.html").is_file():
+        _unavailable(f"no built book at {HTML}/index.html: run `make book` first")
+    handler = functools.partial(_QuietHandler, directory=str(HTML))
+    server = http.server.ThreadingHTTPServer((LOCAL_HOST, 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://{LOCAL_HOST}:{server.server_address[1]}/"
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """Headless Debian Chromium driven by Playwright (no `playwright install`)."""
+    if not (os.path.isfile(CHROMIUM) and os.access(CHROMIUM, os.X_OK)):
+        _unavailable(
+            f"Chromium not found at {CHROMIUM} (apt-get install chromium, "
+            "or set $CHROMIUM)"
+        )
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError as exc:  # pragma: no cover - depends on the venv
+        _unavailable(f"playwright for Python is not installed: {exc}")
+    playwright = sync_playwright().start()
+    try:
+        browser = playwright.chromium.launch(
+            executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS
+        )
+    except Exception as exc:
+        playwright.stop()
+        _unavailable(f"could not launch Chromium at {CHROMIUM}: {exc}")
+    try:
+        yield browser
+    finally:
+        browser.close()
+        playwright.stop()
+
+
+# ----------------------------------------------------------------- helpers
+def _soup(rel: str):
+    from bs4 import BeautifulSoup
+
+    return BeautifulSoup((HTML / rel).read_text(encoding="utf-8"), "html.parser")
+
+
+def _static_text(soup) -> str:
+    """Text of the page outside code, scripts and styles."""
+    from bs4 import BeautifulSoup
+
+    copy = BeautifulSoup(str(soup), "html.parser")
+    for tag in copy(["pre", "code", "script", "style", "textarea", "noscript", "template"]):
+        tag.decompose()
+    return copy.get_text(" ")
+
+
+def _has_math(soup) -> bool:
+    return bool(soup.select(".math")) or bool(RAW_TEX_RE.search(_static_text(soup)))
+
+
+def _redirect_target(soup) -> str | None:
+    meta = soup.find("meta", attrs={"http-equiv": re.compile("^refresh$", re.I)})
+    if not meta:
+        return None
+    match = re.search(r"url\s*=\s*['\"]?([^'\";]+)", meta.get("content", ""), re.I)
+    return match.group(1).strip() if match else None
+
+
+def _external_asset_tags(soup) -> list[str]:
+    found = []
+    for tag in soup.find_all("script", src=True):
+        src = tag["src"]
+        if SCHEME_RE.match(src) or src.startswith("//"):
+            found.append(f"<script src={src!r}>")
+    for tag in soup.find_all("link", href=True):
+        rel = " ".join(tag.get("rel") or [])
+        if not re.search(r"stylesheet|preload|modulepreload|prefetch|icon", rel):
+            continue
+        href = tag["href"]
+        if SCHEME_RE.match(href) or href.startswith("//"):
+            found.append(f"<link rel={rel!r} href={href!r}>")
+    for tag in soup.find_all(["img", "iframe", "source", "video", "audio"], src=True):
+        src = tag["src"]
+        if not src.startswith("data:") and (SCHEME_RE.match(src) or src.startswith("//")):
+            found.append(f"<{tag.name} src={src!r}>")
+    return found
+
+
+def _broken_internal_links(rel: str, soup) -> list[str]:
+    base = (HTML / rel).parent
+    broken = []
+    for tag in soup.find_all("a", href=True):
+        href = tag["href"].strip()
+        if not href or href.startswith(("#", "//")) or SCHEME_RE.match(href):
+            continue
+        path = unquote(urlsplit(href).path)
+        if not path:
+            continue
+        target = (HTML / path.lstrip("/")) if path.startswith("/") else (base / path)
+        target = target.resolve()
+        if target.is_dir():
+            target = target / "index.html"
+        if not target.is_file():
+            broken.append(href)
+    return broken
+
+
+def _cell_errors(soup) -> list[str]:
+    errors = []
+    for tag in soup.select(".traceback, .output.error, .output.traceback"):
+        errors.append(tag.get_text(" ", strip=True)[:300])
+    for tag in soup.select(".stderr, .output.stderr"):
+        text = tag.get_text(" ", strip=True)
+        if "Traceback (most recent call last)" in text or re.search(r"\b\w+Error\b:", text):
+            errors.append(text[:300])
+    return errors
+
+
+_JS_RAW_TEX = r"""
+() => {
+  const skip = new Set(['PRE', 'CODE', 'SCRIPT', 'STYLE', 'TEXTAREA', 'NOSCRIPT',
+                        'TEMPLATE', 'MJX-CONTAINER']);
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT, {
+    acceptNode(node) {
+      for (let el = node.parentElement; el; el = el.parentElement) {
+        if (skip.has(el.tagName)) return NodeFilter.FILTER_REJECT;
+      }
+      return /\\\(|\\\[|\$\$/.test(node.nodeValue)
+        ? NodeFilter.FILTER_ACCEPT : NodeFilter.FILTER_REJECT;
+    }
+  });
+  const raw = [];
+  while (walker.nextNode()) raw.push(walker.currentNode.nodeValue.trim().slice(0, 80));
+  const untypeset = Array.from(document.querySelectorAll('.math'))
+    .filter(el => !el.querySelector('mjx-container'))
+    .map(el => el.textContent.trim().slice(0, 80));
+  return {
+    containers: document.querySelectorAll('mjx-container').length,
+    raw, untypeset,
+  };
+}
+"""
+
+_JS_IMAGES = r"""
+async () => {
+  const imgs = Array.from(document.images);
+  imgs.forEach(img => { img.loading = 'eager'; });
+  await Promise.all(imgs.map(img => img.complete ? null : new Promise(done => {
+    img.addEventListener('load', done);
+    img.addEventListener('error', done);
+    setTimeout(done, 15000);
+  })));
+  return imgs.filter(img => !(img.naturalWidth > 0))
+    .map(img => img.id ? '#' + img.id : (img.getAttribute('src') || img.outerHTML).slice(0, 120));
+}
+"""
+
+
+class _Visit:
+    """One page opened in a fresh browser context, with its network log."""
+
+    def __init__(self, browser, url: str):
+        self.external: list[str] = []
+        self.failed_local: list[str] = []
+        self.js_errors: list[str] = []
+        self.context = browser.new_context(
+            viewport={"width": 1280, "height": 900}, service_workers="block"
+        )
+        self.context.set_default_timeout(30_000)
+        self.context.route("**/*", self._route)
+        self.page = self.context.new_page()
+        self.page.on("pageerror", lambda exc: self.js_errors.append(str(exc)))
+        self.page.on("response", self._response)
+        self.page.on("requestfailed", self._request_failed)
+        self.page.goto(url, wait_until="load")
+
+    def _route(self, route):
+        request = route.request
+        if urlsplit(request.url).hostname == LOCAL_HOST:
+            route.continue_()
+        else:
+            self.external.append(f"{request.resource_type}: {request.url}")
+            route.abort()
+
+    def _is_local(self, url: str) -> bool:
+        return urlsplit(url).hostname == LOCAL_HOST
+
+    def _response(self, response):
+        if (
+            self._is_local(response.url)
+            and response.status >= 400
+            and not response.url.endswith("/favicon.ico")
+        ):
+            self.failed_local.append(f"{response.status} {response.url}")
+
+    def _request_failed(self, request):
+        if self._is_local(request.url):
+            self.failed_local.append(f"failed ({request.failure}) {request.url}")
+
+    def close(self):
+        self.context.close()
+
+
+# ----------------------------------------------------------------- tests
+@pytest.mark.parametrize("rel", PAGES or [NO_BOOK])
+def test_page(rel, site, browser):
+    if rel == NO_BOOK:
+        _unavailable(f"no pages found under {HTML}: run `make book` first")
+    soup = _soup(rel)
+    problems: list[str] = []
+
+    problems += [f"external asset tag: {t}" for t in _external_asset_tags(soup)]
+    problems += [f"broken internal link: {h}" for h in _broken_internal_links(rel, soup)]
+    problems += [f"error in cell output: {e}" for e in _cell_errors(soup)]
+
+    url = urljoin(site, rel)
+    target = _redirect_target(soup)
+    visit = _Visit(browser, url)
+    try:
+        page = visit.page
+        if target:
+            # jupyter-book's index.html is a meta-refresh redirect to the root page
+            expected = urljoin(url, target)
+            page.wait_for_url(expected)
+            page.wait_for_load_state("load")
+            rel_final = urlsplit(expected).path.lstrip("/")
+            soup = _soup(rel_final)
+        if _has_math(soup):
+            try:
+                page.wait_for_function(
+                    "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+                    timeout=20_000,
+                )
+                page.evaluate("() => MathJax.startup.promise.then(() => true)")
+            except Exception as exc:  # playwright TimeoutError / JS error
+                problems.append(f"page has math but MathJax did not start: {exc}".split("\n")[0])
+            math = page.evaluate(_JS_RAW_TEX)
+            if math["containers"] == 0:
+                problems.append("page has math but MathJax rendered no mjx-container")
+            problems += [f"math not typeset: {t!r}" for t in math["untypeset"]]
+            problems += [f"raw TeX left in visible text: {t!r}" for t in math["raw"]]
+        problems += [f"image not displayed: {i}" for i in page.evaluate(_JS_IMAGES)]
+    finally:
+        visit.close()
+
+    problems += [f"request outside {LOCAL_HOST} (blocked): {r}" for r in visit.external]
+    problems += [f"local resource failed: {r}" for r in visit.failed_local]
+    problems += [f"JavaScript error: {e}" for e in visit.js_errors]
+    assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
+
+
+def test_simulation_page_has_animation(site, browser):
+    pages = [p for p in PAGES if "simulation" in Path(p).name]
+    if not pages:
+        pytest.skip("no page named *simulation* in the book yet")
+    problems = []
+    for rel in pages:
+        soup = _soup(rel)
+        if not soup.select("div.animation") or not soup.select('img[id^="_anim_img"]'):
+            problems.append(f"{rel}: no matplotlib to_jshtml animation (div.animation + img#_anim_img...)")
+            continue
+        visit = _Visit(browser, urljoin(site, rel))
+        try:
+            shown = visit.page.evaluate(
+                """() => Array.from(document.querySelectorAll('img[id^="_anim_img"]'))
+                          .map(img => img.naturalWidth)"""
+            )
+        finally:
+            visit.close()
+        if not shown or not all(w > 0 for w in shown):
+            problems.append(f"{rel}: animation frame not displayed (naturalWidth {shown})")
+    assert not problems, "\n".join(problems)
