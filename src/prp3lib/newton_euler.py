@@ -1,0 +1,394 @@
+r"""Newton-Euler inverse dynamics: an independent check of the virtual-work model.
+
+The library's inverse dynamics (:mod:`prp3lib.virtual_work`) follows the
+paper: recursive matrix relations and the principle of virtual work, eq.
+(19)-(25). Those relations are compact but easy to get subtly wrong (a
+transposed rotation, a sign of a virtual velocity, the reference point of an
+inertia). This module solves the *same* mechanical problem by a different
+route, so that agreement of the two to round-off is strong evidence that both
+are right:
+
+* the leg coordinates :math:`\lambda_{10}, \lambda_{32}`, their rates and
+  accelerations are computed here from the pose alone, by solving and
+  differentiating the 2x2 loop closure of each leg by hand (no use of
+  :mod:`prp3lib.velocities` or :mod:`prp3lib.accelerations`);
+* the force and moment balance of all seven bodies (21 scalar equations) is
+  written with *all* 21 joint reactions as unknowns and the linear system is
+  solved at every time sample.
+
+Nothing from :mod:`prp3lib.virtual_work` is imported.
+
+Model
+-----
+Leg *i* (columns A, B, C) has the rail direction
+:math:`e_i = (\cos\alpha_i, \sin\alpha_i)` and its normal
+:math:`y_{1,i} = (-\sin\alpha_i, \cos\alpha_i)` (:math:`e_i` turned by +90
+degrees; the paper's :math:`z_1` and :math:`y_1`). The platform edge *i* has
+the direction :math:`d_i = (\cos(\alpha_i+\phi-\pi/3), \sin(\alpha_i+\phi-\pi/3))`
+and the normal :math:`n_i = k \times d_i`.
+
+Joint reactions of leg *i* (seven unknowns), all *on* the second-named body:
+
+========  ==============================================================
+``f10``   actuator force of the base on the slider, along :math:`e_i`
+``n10``   rail normal force of the base on the slider, along
+          :math:`y_{1,i}`, referred to :math:`A_1`
+``m10``   rail moment of the base on the slider about :math:`A_1`
+``f21y``  revolute force of the slider on the collar at :math:`A_2`,
+          component along :math:`y_{1,i}`
+``f21z``  same force, component along :math:`z_{1,i} = e_i`
+``f32``   prismatic normal force of the collar on the platform, along
+          :math:`n_i`, referred to :math:`A_2`
+``m32``   prismatic moment of the collar on the platform about
+          :math:`A_2`
+========  ==============================================================
+
+Balance equations (per leg, then the platform; :math:`\hat y_0` is up):
+
+.. math::
+
+    \text{slider:}\quad & f_{10} e + n_{10} y_1 - (f_{21y} y_1 + f_{21z} e)
+        - m_1 g \hat y_0 = m_1 \gamma_{10} e, \qquad m_{10} = 0 \\
+    \text{collar:}\quad & f_{21y} y_1 + f_{21z} e - f_{32} n - m_2 g \hat y_0
+        = m_2 \gamma_{10} e, \qquad -m_{32} = J_2 \ddot\phi \\
+    \text{platform:}\quad & \textstyle\sum_i f_{32,i} n_i - m_3 g \hat y_0
+        = m_3 \ddot r_G, \qquad
+        \sum_i \big[(A_{2,i} - G)\times f_{32,i} n_i + m_{32,i}\big]
+        = J_3 \ddot\phi
+
+(the collar's moments are taken about :math:`A_2`, its mass centre; the
+revolute joint carries no moment).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import SingularityError
+from .robot import LEGS
+from .trajectory import evaluate_motion
+
+__all__ = ["newton_euler", "leg_kinematics", "NewtonEulerResult", "LegKinematics"]
+
+#: Order of the seven unknowns of a leg in the 21-vector of reactions.
+UNKNOWNS = ("f10", "n10", "m10", "f21y", "f21z", "f32", "m32")
+
+_TYPE_I_TOL = 1e-9
+_TYPE_II_TOL = 1e-9
+
+
+def _cross(a, b):
+    """z-component of the cross product of planar vectors (..., 2)."""
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def _perp(a):
+    """k x a for planar vectors (..., 2)."""
+    return np.stack([-a[..., 1], a[..., 0]], axis=-1)
+
+
+@dataclass(frozen=True)
+class LegKinematics:
+    """Joint coordinates of the three legs, each (N, 3) (columns A, B, C).
+
+    Attributes
+    ----------
+    lam10, v10, gamma10 : ndarray
+        Slider displacement from the mid-rail point (m), its rate (m/s) and
+        acceleration (m/s^2).
+    lam32, v32, gamma32 : ndarray
+        Position of A3 along the platform edge measured from A2 (m), its rate
+        and acceleration.
+    A1 : ndarray, shape (N, 3, 2)
+        Position of A1 = A2 in the base frame (m).
+    d : ndarray, shape (N, 3, 2)
+        Unit directions of the platform edges.
+    """
+
+    lam10: np.ndarray
+    v10: np.ndarray
+    gamma10: np.ndarray
+    lam32: np.ndarray
+    v32: np.ndarray
+    gamma32: np.ndarray
+    A1: np.ndarray
+    d: np.ndarray
+
+
+def leg_kinematics(robot, q, qd, qdd, t=None):
+    r"""Leg coordinates, rates and accelerations from the platform motion.
+
+    Solves, for each leg and sample, the loop closure
+    :math:`s e_i + \lambda_{32} d_i = A_{3,i} - A_{0,i}` with
+    :math:`s = l_0/\sqrt3 + \lambda_{10}`, and its first and second time
+    derivatives (see Notes).
+
+    Parameters
+    ----------
+    robot : Robot
+    q, qd, qdd : ndarray, shape (3, N)
+        Platform pose (xG, yG, phi) and its derivatives.
+    t : ndarray, optional
+        Times, used only in error messages.
+
+    Returns
+    -------
+    LegKinematics
+
+    Raises
+    ------
+    SingularityError
+        At a type I singularity (a rail parallel to its platform edge,
+        :math:`\sin(\phi - \pi/3) = 0`).
+
+    Notes
+    -----
+    With :math:`r = A_1 - G`, the platform point at :math:`A_1` has the
+    velocity :math:`v_G + \omega k\times r`, hence
+
+    .. math::
+
+        v_{10} e + v_{32} d = v_G + \omega\,k\times r, \qquad
+        \gamma_{10} e + \gamma_{32} d = a_G + \varepsilon\,k\times r
+            - \omega^2 r - 2 v_{32}\,\omega\,k\times d .
+
+    Each 2x2 system :math:`[e\ d]\,x = b` is solved by Cramer's rule,
+    :math:`x_1 = (b\times d)/(e\times d)`, :math:`x_2 = (e\times b)/(e\times d)`,
+    with :math:`e\times d = \sin(\phi - \pi/3)` for every leg.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib.robot import Robot
+    >>> z = np.zeros((3, 1))
+    >>> kin = leg_kinematics(Robot(), z, z, z)
+    >>> bool(np.abs(kin.lam10).max() < 1e-15), bool(np.abs(kin.lam32).max() < 1e-15)
+    (True, True)
+    """
+    q = np.asarray(q, dtype=float)
+    qd = np.asarray(qd, dtype=float)
+    qdd = np.asarray(qdd, dtype=float)
+    n = q.shape[1]
+    if t is None:
+        t = np.arange(n, dtype=float)
+    phi, om, eps = q[2][:, None], qd[2][:, None], qdd[2][:, None]          # (N, 1)
+    G = q[:2].T[:, None, :]                                                 # (N, 1, 2)
+    vG = qd[:2].T[:, None, :]
+    aG = qdd[:2].T[:, None, :]
+    alpha = robot.alpha[None, :]                                            # (1, 3)
+    e = np.broadcast_to(np.stack([np.cos(alpha), np.sin(alpha)], axis=-1), (n, 3, 2))
+    ang_d = alpha + phi - math.pi / 3.0                                     # (N, 3)
+    d = np.stack([np.cos(ang_d), np.sin(ang_d)], axis=-1)                   # (N, 3, 2)
+    c, s_ = np.cos(phi)[..., None], np.sin(phi)[..., None]                  # (N, 1, 1)
+    rG3 = robot.rG3[None, :, :]                                             # (1, 3, 2)
+    rot_rG3 = np.concatenate([c * rG3[..., :1] - s_ * rG3[..., 1:],
+                              s_ * rG3[..., :1] + c * rG3[..., 1:]], axis=-1)
+    A3 = G + rot_rG3
+    A0 = robot.r00[None, :, :]
+
+    det = _cross(e, d)                                                      # (N, 3)
+    bad = np.abs(det) < _TYPE_I_TOL
+    if bad.any():
+        k, i = np.argwhere(bad)[0]
+        raise SingularityError(
+            f"type I singularity: rail of leg {LEGS[i]} parallel to its platform edge "
+            f"(phi = {float(phi[k, 0])!r} rad, sin(phi - pi/3) = {float(det[k, i]):.3g}) "
+            f"at t = {float(t[k])} s",
+            kind="type I", leg=LEGS[i], time=float(t[k]), index=int(k),
+            value=float(phi[k, 0]), limit=_TYPE_I_TOL)
+
+    def solve2(b):
+        return _cross(b, d) / det, _cross(e, b) / det
+
+    s, lam32 = solve2(A3 - A0)
+    lam10 = s - robot.l0 / math.sqrt(3.0)
+    A1 = A0 + s[..., None] * e
+    r = A1 - G
+    v10, v32 = solve2(vG + om[..., None] * _perp(r))
+    b2 = (aG + eps[..., None] * _perp(r) - (om * om)[..., None] * r
+          - 2.0 * (v32 * om)[..., None] * _perp(d))
+    gamma10, gamma32 = solve2(b2)
+    return LegKinematics(lam10=lam10, v10=v10, gamma10=gamma10, lam32=lam32, v32=v32,
+                         gamma32=gamma32, A1=A1, d=d)
+
+
+@dataclass(frozen=True)
+class NewtonEulerResult:
+    """Joint reactions from the Newton-Euler solution; every array is (N, 3).
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+    f10 : ndarray
+        Actuator force on the slider along :math:`e_i` (N).
+    p10 : ndarray
+        Actuator power ``f10 * v10`` (W).
+    f21y, f21z : ndarray
+        Force of the slider on the collar at A2 along :math:`y_1` and
+        :math:`z_1 = e_i` (N).
+    n10, m10 : ndarray
+        Rail normal force (along :math:`y_1`, N) and rail moment about A1
+        (N m) of the base on the slider.
+    f32, m32 : ndarray
+        Normal force (along :math:`k\\times d_i`, N) and moment about A2 (N m)
+        of the collar on the platform in the prismatic joint.
+    kin : LegKinematics
+        The leg kinematics used.
+    residual : ndarray, shape (N,)
+        Largest absolute residual of the 21 balance equations per sample.
+    """
+
+    t: np.ndarray
+    f10: np.ndarray
+    p10: np.ndarray
+    f21y: np.ndarray
+    f21z: np.ndarray
+    n10: np.ndarray
+    m10: np.ndarray
+    f32: np.ndarray
+    m32: np.ndarray
+    kin: LegKinematics
+    residual: np.ndarray
+
+
+def newton_euler(robot, traj, t, kin=None):
+    r"""Inverse dynamics of the 3-PRP robot by the Newton-Euler equations.
+
+    Parameters
+    ----------
+    robot : Robot
+        Geometry, masses, inertias and gravity.
+    traj : trajectory
+        Any object of the trajectory protocol (:mod:`prp3lib.trajectory`).
+    t : array_like, shape (N,)
+        Times (s).
+    kin : object, optional
+        Leg kinematics with attributes ``lam10``, ``v10``, ``gamma10`` of shape
+        (N, 3) to use instead of this module's own (:func:`leg_kinematics`).
+        The geometry (A1, the edge directions) is always computed here.
+
+    Returns
+    -------
+    NewtonEulerResult
+        ``f10, p10, f21y, f21z, n10, m10, f32, m32``, each (N, 3), columns
+        legs A, B, C.
+
+    Raises
+    ------
+    SingularityError
+        At a type I singularity (from :func:`leg_kinematics`) or a type II
+        singularity (the platform's 3x3 force system degenerate).
+
+    Notes
+    -----
+    Unknowns, per leg, in the order of ``UNKNOWNS``:
+    :math:`(f_{10}, n_{10}, m_{10}, f_{21y}, f_{21z}, f_{32}, m_{32})`;
+    equations: force x, force y and moment of the slider (about :math:`A_1`),
+    of the collar (about :math:`A_2`) for each leg, then of the platform
+    (about G): 21 equations in 21 unknowns, solved for all samples at once
+    with a batched :func:`numpy.linalg.solve`. The bodies' accelerations:
+    slider and collar :math:`\gamma_{10} e_i` (both translate with
+    :math:`A_1`; the collar also turns with :math:`\ddot\phi`), platform
+    :math:`a_G` and :math:`\ddot\phi`. The joints are frictionless. The
+    stroke limits are not checked here (the forces of the model are defined
+    beyond them).
+
+    Examples
+    --------
+    At rest in the central configuration the platform's weight is carried by
+    the three collars with the normal forces :math:`2m_3g/3` (leg A, whose
+    edge is horizontal) and :math:`-m_3g/3` (legs B, C), so, by hand,
+    :math:`f_{10}^A = \tfrac{\sqrt3}{2} g (m_1 + m_2 + 2m_3/3)`,
+    :math:`f_{10}^B = -\tfrac{\sqrt3}{6} m_3 g` and
+    :math:`f_{10}^C = -\tfrac{\sqrt3}{2} g (m_1 + m_2 + m_3/3)`:
+
+    >>> import numpy as np
+    >>> from prp3lib.robot import Robot
+    >>> from prp3lib.trajectory import PoseTrajectory
+    >>> res = newton_euler(Robot(), PoseTrajectory([0.0, 0.0, 0.0]), [0.0])
+    >>> res.f10.round(4).tolist()
+    [[31.8589, -8.4957, -23.3632]]
+    >>> g, s3 = 9.81, 3 ** 0.5
+    >>> [round(s3 / 2 * g * 3.75, 4), round(-s3 / 6 * 3 * g, 4), round(-s3 / 2 * g * 2.75, 4)]
+    [31.8589, -8.4957, -23.3632]
+    >>> float(np.abs(res.p10).max())   # at rest no power
+    0.0
+    """
+    t, q, qd, qdd = evaluate_motion(traj, t)
+    n = t.shape[0]
+    own = leg_kinematics(robot, q, qd, qdd, t)
+    if kin is None:
+        kin = own
+        gamma10 = own.gamma10
+        v10 = own.v10
+    else:
+        gamma10 = np.asarray(kin.gamma10, dtype=float)
+        v10 = np.asarray(kin.v10, dtype=float)
+        for name, v in (("v10", v10), ("gamma10", gamma10)):
+            if v.shape != (n, 3):
+                raise ValueError(f"kin.{name} must have shape ({n}, 3), got {v.shape}")
+
+    m1, m2, m3, J2, J3, g = robot.m1, robot.m2, robot.m3, robot.J2, robot.J3, robot.g
+    alpha = robot.alpha
+    e = np.stack([np.cos(alpha), np.sin(alpha)], axis=-1)                   # (3, 2)
+    y1 = _perp(e)                                                           # (3, 2)
+    nd = _perp(own.d)                                                       # (N, 3, 2)
+    G = q[:2].T                                                             # (N, 2)
+    rA = own.A1 - G[:, None, :]                                             # (N, 3, 2)
+    eps = qdd[2]                                                            # (N,)
+
+    # Type II: the platform's 3x3 system [n_i; r_i x n_i] (columns i).
+    P = np.empty((n, 3, 3))
+    P[:, 0, :] = nd[..., 0]
+    P[:, 1, :] = nd[..., 1]
+    P[:, 2, :] = _cross(rA, nd)
+    detP = np.linalg.det(P) / robot.l0
+    bad = np.abs(detP) < _TYPE_II_TOL
+    if bad.any():
+        k = int(np.argmax(bad))
+        raise SingularityError(
+            f"type II singularity: the normals to the platform edges through the collars "
+            f"are concurrent or parallel (det = {float(detP[k]):.3g}) at t = {float(t[k])} s",
+            kind="type II", time=float(t[k]), index=k, value=float(detP[k]), limit=_TYPE_II_TOL)
+
+    A = np.zeros((n, 21, 21))
+    b = np.zeros((n, 21))
+    for i in range(3):
+        c = 7 * i          # first unknown of the leg
+        rs = 6 * i         # slider rows (x, y, moment); collar rows rs+3..rs+5
+        rc = rs + 3
+        # slider: f10 e + n10 y1 - (f21y y1 + f21z e) - m1 g y0 = m1 gamma10 e
+        for j in range(2):
+            A[:, rs + j, c + 0] = e[i, j]
+            A[:, rs + j, c + 1] = y1[i, j]
+            A[:, rs + j, c + 3] = -y1[i, j]
+            A[:, rs + j, c + 4] = -e[i, j]
+            b[:, rs + j] = m1 * gamma10[:, i] * e[i, j]
+        b[:, rs + 1] += m1 * g
+        A[:, rs + 2, c + 2] = 1.0          # slider moment about A1: m10 = 0
+        # collar: f21y y1 + f21z e - f32 n - m2 g y0 = m2 gamma10 e
+        for j in range(2):
+            A[:, rc + j, c + 3] = y1[i, j]
+            A[:, rc + j, c + 4] = e[i, j]
+            A[:, rc + j, c + 5] = -nd[:, i, j]
+            b[:, rc + j] = m2 * gamma10[:, i] * e[i, j]
+        b[:, rc + 1] += m2 * g
+        A[:, rc + 2, c + 6] = -1.0         # collar moment about A2: -m32 = J2 eps
+        b[:, rc + 2] = J2 * eps
+        # platform: sum f32 n - m3 g y0 = m3 aG ; sum (rA x f32 n + m32) = J3 eps
+        A[:, 18, c + 5] = nd[:, i, 0]
+        A[:, 19, c + 5] = nd[:, i, 1]
+        A[:, 20, c + 5] = _cross(rA[:, i], nd[:, i])
+        A[:, 20, c + 6] = 1.0
+    b[:, 18] = m3 * qdd[0]
+    b[:, 19] = m3 * qdd[1] + m3 * g
+    b[:, 20] = J3 * eps
+
+    x = np.linalg.solve(A, b[..., None])[..., 0]                            # (N, 21)
+    residual = np.abs(np.einsum("nij,nj->ni", A, x) - b).max(axis=1)
+    X = x.reshape(n, 3, 7)
+    f = {name: np.ascontiguousarray(X[:, :, k]) for k, name in enumerate(UNKNOWNS)}
+    return NewtonEulerResult(t=t, p10=f["f10"] * v10, kin=kin, residual=residual, **f)
