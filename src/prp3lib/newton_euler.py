@@ -289,7 +289,7 @@ def newton_euler(robot, traj, t, kin=None):
     equations: force x, force y and moment of the slider (about :math:`A_1`),
     of the collar (about :math:`A_2`) for each leg, then of the platform
     (about G): 21 equations in 21 unknowns, solved for all samples at once
-    with a batched :func:`numpy.linalg.solve`. The bodies' accelerations:
+    with a batched ``numpy.linalg.solve``. The bodies' accelerations:
     slider and collar :math:`\gamma_{10} e_i` (both translate with
     :math:`A_1`; the collar also turns with :math:`\ddot\phi`), platform
     :math:`a_G` and :math:`\ddot\phi`. The joints are frictionless. The

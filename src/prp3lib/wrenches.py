@@ -183,13 +183,20 @@ def wrench_tree(robot: Robot, kin, leg, *, with_platform=None):
 class PlanarWrenches:
     r"""The accumulated wrenches of eq. (21) that eq. (23)-(25) need, as base-frame components.
 
-    Attributes (each (N, 3) one column a leg, unless noted)
+    Arrays are (N, 3), one column a leg, unless noted.
+
+    Attributes
     ----------
-    F10z : slider's required force along its rail, :math:`u_3^T \vec F_{10}`.
-    F2y, F2z : :math:`u_2^T a_{21}^T\vec F_2` and :math:`u_3^T a_{21}^T\vec F_2`, the
+    F10z : ndarray
+        The slider's own required force along its rail, :math:`u_3^T \vec F_{10}`
+        (the accumulated :math:`u_3^T\vec F_1` is ``F10z + F2z``).
+    F2y, F2z : ndarray
+        :math:`u_2^T a_{21}^T\vec F_2` and :math:`u_3^T a_{21}^T\vec F_2`, the
         tree's force at :math:`A_2` across and along the rail.
-    M2sum : (N,) :math:`\sum_i u_3^T\vec M_2^i`, moments about the joints :math:`A_2`.
-    F3z : (N,) :math:`u_3^T \vec F^A_3`, the platform's required force along edge A.
+    M2sum : ndarray, shape (N,)
+        :math:`\sum_i u_3^T\vec M_2^i`, moments about the joints :math:`A_2`.
+    F3z : ndarray, shape (N,)
+        :math:`u_3^T \vec F^A_3`, the platform's required force along edge A.
     """
 
     __slots__ = ("F10z", "F2y", "F2z", "M2sum", "F3z")
