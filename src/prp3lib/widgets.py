@@ -1,8 +1,371 @@
-"""Interact-ready callbacks for the book's sliders, and the explorer.
+r"""Interact-ready callbacks for the book's sliders, and the explorer.
 
 The callbacks never raise: a :class:`~prp3lib.errors.PRP3Error` (a
-singularity, a pose outside the strokes) becomes a short message drawn in the
-figure, so a reader moving a slider sees what went wrong, not a traceback.
+singularity, a pose outside the strokes) or an invalid argument becomes a
+short message drawn in the figure, so a reader moving a slider sees what went
+wrong (which leg, at what time, why), not a traceback.
+
+* :func:`simulation_figure` draws the actuator powers and the joint forces of
+  the three legs along a motion of the paper's law, eq. (4) (chapter 9);
+* :func:`simulation_interact` wires it to ipywidgets sliders;
+* :func:`describe_error` turns a library error into that short message;
+* :func:`html_table` shows a small table of results in a notebook and in the
+  static book.
+
+ipywidgets is imported only by :func:`simulation_interact`, so that this
+module (and the book's API page) needs only matplotlib.
 """
 
 from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .errors import PRP3Error, SingularityError, WorkspaceError
+from .geometry import sin_type_i
+from .robot import LEGS, Robot
+from .trajectory import CosineTrajectory
+from .virtual_work import inverse_dynamics
+
+# The explorer (chapter 11) is added from its own module:
+# from .explorer import explorer      (and add "explorer" to __all__)
+
+__all__ = ["simulation_figure", "simulation_interact", "describe_error", "crossing_message",
+           "html_table", "SLIDER_RANGES"]
+
+#: Slider ranges of :func:`simulation_interact`: name -> (min, max, step).
+#: The orientation step is pi/120, so that phi* = pi/6 (which brings phi to the
+#: type I singularity pi/3 at the end of the motion) lies on the slider; phi* below
+#: about -0.53 rad, or x* = y* = 0.06 m, take a slider off its rail.
+SLIDER_RANGES = {
+    "x_amp": (-0.06, 0.06, 0.001),
+    "y_amp": (-0.06, 0.06, 0.001),
+    "phi_amp": (-23 * math.pi / 120, 23 * math.pi / 120, math.pi / 120),
+    "duration": (0.5, 6.0, 0.1),
+}
+
+#: Figure sizes (inches) of :func:`simulation_figure`: three panels in a column or in a row.
+_FIGSIZE = {"column": (7.5, 8.4), "row": (12.0, 3.7)}
+_MESSAGE_HEIGHT = 2.4
+
+
+def _when(err):
+    if err.time is not None:
+        return f"t = {err.time:.3g} s"
+    if err.index is not None:
+        return f"sample {err.index}"
+    return "some time"
+
+
+def describe_error(err):
+    """A short, readable account of a library error: what, which leg, when, why.
+
+    Parameters
+    ----------
+    err : Exception
+        A :class:`~prp3lib.errors.PRP3Error`, or a ``ValueError`` /
+        ``TypeError`` for a malformed argument.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from prp3lib.errors import WorkspaceError, SingularityError
+    >>> describe_error(WorkspaceError("leg B: slider leaves its base edge at t = 2.29 s (sample 229): "
+    ...                               "lam10 = -0.1736 m, stroke [-0.1732, 0.3464] m",
+    ...                               leg="B", time=2.29, value=-0.1736, limit=(-0.1732, 0.3464)))
+    'Outside the workspace: leg B at t = 2.29 s. The slider leaves its base edge (lam10 = -0.1736 m, stroke [-0.173, 0.346] m).'
+    >>> describe_error(SingularityError("...", kind="type I", time=2.95))[:60]
+    'Type I singularity: all three legs (A, B, C) at t = 2.95 s. '
+    >>> describe_error(ValueError("duration must be > 0 s, got 0.0"))
+    'Invalid input: duration must be > 0 s, got 0.0.'
+    """
+    if isinstance(err, WorkspaceError):
+        text = str(err)
+        if "slider" in text:
+            what, name = "The slider leaves its base edge", "lam10"
+        elif "collar" in text:
+            what, name = "The collar leaves its platform edge", "lam32"
+        else:
+            what, name = text, None
+        detail = ""
+        if name and err.value is not None and isinstance(err.limit, tuple):
+            lo, hi = err.limit
+            detail = f" ({name} = {err.value:.4g} m, stroke [{lo:.3f}, {hi:.3f}] m)"
+        leg = f"leg {err.leg}" if err.leg else "a leg"
+        return f"Outside the workspace: {leg} at {_when(err)}. {what}{detail}."
+    if isinstance(err, SingularityError):
+        if err.kind == "type I":
+            legs = f"leg {err.leg}" if err.leg else "all three legs (A, B, C)"
+            return (f"Type I singularity: {legs} at {_when(err)}. Every slider rail is parallel to "
+                    "its platform edge, so the joint rates are not determined by the platform's motion.")
+        if err.kind == "type II":
+            legs = f"leg {err.leg}" if err.leg else "the three legs together"
+            return (f"Type II singularity: {legs} at {_when(err)}. The normals to the platform edges "
+                    "through the collars meet in one point: the actuators cannot hold the platform.")
+        return f"Singularity at {_when(err)}: {err}"
+    if isinstance(err, PRP3Error):
+        leg = f" (leg {err.leg})" if err.leg else ""
+        return f"Not possible{leg} at {_when(err)}: {err}"
+    return f"Invalid input: {str(err).rstrip('.')}."
+
+
+def crossing_message(kin):
+    r"""A message if the motion crosses a singularity *between* two samples, else ``None``.
+
+    The library refuses a pose within a tolerance of a singular one, but a
+    coarse sampling can step over it. A change of sign of the type I measure
+    :math:`\sin(\phi - \pi/3)` or of the type II measure between consecutive
+    samples reveals the crossing.
+
+    Parameters
+    ----------
+    kin : Kinematics
+
+    Returns
+    -------
+    str or None
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.6), np.linspace(0, 3, 301))
+    >>> crossing_message(kin)[:62]
+    'Type I singularity: all three legs (A, B, C) cross it between '
+    >>> crossing_message(inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), [0.0, 3.0])) is None
+    True
+    """
+    t = kin.t
+    for name, measure, why in (
+            ("Type I", sin_type_i(kin.q[2]),
+             "every slider rail becomes parallel to its platform edge"),
+            ("Type II", np.asarray(kin.type_ii),
+             "the normals to the platform edges through the collars meet in one point")):
+        flips = np.nonzero(measure[:-1] * measure[1:] < 0.0)[0]
+        if flips.size:
+            k = int(flips[0])
+            return (f"{name} singularity: all three legs (A, B, C) cross it between "
+                    f"t = {t[k]:.3g} s and t = {t[k + 1]:.3g} s; {why}.")
+    return None
+
+
+def _new_figure(fig, layout):
+    """(figure, created): the given figure cleared, or a new one."""
+    import matplotlib.figure
+    import matplotlib.pyplot as plt
+    if isinstance(fig, matplotlib.figure.Figure):
+        fig.clear()
+        fig.set_layout_engine("constrained")
+        return fig, False
+    return plt.figure(figsize=_FIGSIZE.get(layout, _FIGSIZE["column"]), layout="constrained"), True
+
+
+def _motion_title(x_amp, y_amp, phi_amp, duration):
+    try:
+        return (rf"$x^* = {float(x_amp):.3g}$ m, $y^* = {float(y_amp):.3g}$ m, "
+                rf"$\phi^* = {float(phi_amp):.3g}$ rad, $\Delta t = {float(duration):.3g}$ s")
+    except (TypeError, ValueError):
+        return "motion of eq. (4)"
+
+
+def _draw_message(fig, axes, text):
+    from .plotting import show_message
+    for ax in axes:
+        ax.set_visible(False)
+    over = fig.add_axes((0.0, 0.0, 1.0, 1.0))
+    over.set_axis_off()
+    return show_message(over, text)
+
+
+def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=None, n=301, fig=None,
+                      *, layout="column"):
+    r"""Powers :math:`p_{10}` and joint forces :math:`f_{21y}, f_{21z}` of the three legs along a motion.
+
+    The platform follows the paper's law, eq. (4): each of
+    :math:`x_0^G, y_0^G, \phi` goes from 0 to twice its amplitude in
+    ``duration`` s, starting and ending at rest. Never raises: a singularity,
+    a pose outside the strokes or an invalid argument is drawn as a message.
+
+    Parameters
+    ----------
+    x_amp, y_amp : float
+        Amplitudes :math:`x^*, y^*` (m).
+    phi_amp : float
+        Amplitude :math:`\phi^*` (rad).
+    duration : float
+        :math:`\Delta t` (s).
+    robot : Robot, optional
+        Default ``Robot()`` (the paper's data).
+    n : int
+        Number of time samples, >= 2.
+    fig : matplotlib Figure, optional
+        Cleared and reused; a new figure otherwise.
+    layout : {"column", "row"}
+        Three panels stacked in a column (3 x 1, the default, readable at the
+        width of a book page) or side by side (1 x 3).
+
+    Returns
+    -------
+    fig : matplotlib Figure
+    art : dict
+        ``"axes"`` (three Axes), ``"p10"``, ``"f21y"``, ``"f21z"`` (lists of
+        three Line2D, empty after an error), ``"message"`` (the Text drawn
+        instead of the curves, or None), ``"dyn"`` (the
+        :class:`~prp3lib.virtual_work.Dynamics`, or None).
+
+    Notes
+    -----
+    Forces of eq. (23)-(25), powers :math:`p_{10} = f_{10} v_{10}`; the plots
+    regenerate the paper's Fig. 3-8 for other motions.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig, art = simulation_figure()
+    >>> [len(art[k]) for k in ("p10", "f21y", "f21z")], art["message"] is None
+    ([3, 3, 3], True)
+    >>> fig, art = simulation_figure(phi_amp=-0.6)      # (and y* = 0.025 m)
+    >>> print(art["message"].get_text())
+    Outside the workspace: leg C at t = 2 s. The slider leaves
+    its base edge (lam10 = -0.1739 m, stroke [-0.173, 0.346] m).
+    """
+    fig, created = _new_figure(fig, layout)
+    axes = fig.subplots(1, 3) if layout == "row" else fig.subplots(3, 1)
+    art = {"axes": list(axes), "p10": [], "f21y": [], "f21z": [], "message": None, "dyn": None}
+    message = None
+    try:
+        with np.errstate(all="ignore"):
+            robot = Robot() if robot is None else robot
+            if not isinstance(robot, Robot):
+                raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+            if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+                raise TypeError(f"n must be an integer, got {type(n).__name__}")
+            if n < 2:
+                raise ValueError(f"n must be >= 2 samples, got {n}")
+            if layout not in _FIGSIZE:
+                raise ValueError(f"layout must be 'column' or 'row', got {layout!r}")
+            traj = CosineTrajectory(x_amp=x_amp, y_amp=y_amp, phi_amp=phi_amp, duration=duration)
+            t = np.linspace(0.0, traj.duration, int(n))
+            dyn = inverse_dynamics(robot, traj, t)
+            message = crossing_message(dyn.kin)
+            if message is None:
+                for name in ("p10", "f21y", "f21z"):
+                    bad = ~np.isfinite(getattr(dyn, name))
+                    if bad.any():
+                        k, i = np.argwhere(bad)[0]
+                        message = (f"No finite result: {name} of leg {LEGS[i]} at t = {t[k]:.3g} s "
+                                   "is not a number (too close to a singularity).")
+                        break
+    except (PRP3Error, ValueError, TypeError, ArithmeticError) as err:
+        message = describe_error(err)
+    if message is not None:
+        if created:      # a message needs no room for three plots
+            fig.set_size_inches(fig.get_size_inches()[0], _MESSAGE_HEIGHT)
+        art["message"] = _draw_message(fig, axes, message)
+        fig.suptitle(_motion_title(x_amp, y_amp, phi_amp, duration), fontsize=11)
+        return fig, art
+    from .plotting import plot_f21y, plot_f21z, plot_powers
+    art["dyn"] = dyn
+    art["p10"] = plot_powers(dyn, axes[0])
+    art["f21y"] = plot_f21y(dyn, axes[1])
+    art["f21z"] = plot_f21z(dyn, axes[2])
+    fig.suptitle(_motion_title(x_amp, y_amp, phi_amp, duration), fontsize=11)
+    return fig, art
+
+
+def simulation_interact(robot=None, n=301, *, layout="column"):
+    r"""Sliders for :math:`x^*, y^*, \phi^*` and :math:`\Delta t`, wired to :func:`simulation_figure`.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+    n : int
+        Time samples per motion.
+    layout : {"column", "row"}
+        Arrangement of the three panels (see :func:`simulation_figure`).
+
+    Returns
+    -------
+    ipywidgets.interactive
+        The sliders (ranges in :data:`SLIDER_RANGES`, updated on release) and
+        the output area with the figure.
+
+    Notes
+    -----
+    The motion law is eq. (4); the ranges reach the workspace border and the
+    type I singularity (:math:`\phi^* = \pi/6`), where the figure shows a
+    message instead of the curves.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import contextlib, io
+    >>> with contextlib.redirect_stdout(io.StringIO()):   # no kernel here: silence the output area
+    ...     w = simulation_interact()
+    >>> [c.description for c in w.children[:4]]
+    ['x* (m)', 'y* (m)', 'φ* (rad)', 'Δt (s)']
+    """
+    import ipywidgets as widgets
+
+    defaults = {"x_amp": 0.0, "y_amp": 0.025, "phi_amp": 0.0, "duration": 3.0}
+    labels = {"x_amp": "x* (m)", "y_amp": "y* (m)", "phi_amp": "φ* (rad)", "duration": "Δt (s)"}
+    formats = {"x_amp": ".3f", "y_amp": ".3f", "phi_amp": ".3f", "duration": ".1f"}
+    sliders = {}
+    for name, (lo, hi, step) in SLIDER_RANGES.items():
+        sliders[name] = widgets.FloatSlider(
+            value=defaults[name], min=lo, max=hi, step=step, description=labels[name],
+            readout_format=formats[name], continuous_update=False,
+            style={"description_width": "initial"}, layout=widgets.Layout(width="360px"))
+
+    def _update(x_amp, y_amp, phi_amp, duration):
+        simulation_figure(x_amp, y_amp, phi_amp, duration, robot=robot, n=n, layout=layout)
+        # return None: the figure is shown by the inline backend, once
+
+    return widgets.interactive(_update, **sliders)
+
+
+def html_table(header, rows, *, align=None):
+    r"""A small HTML table for a notebook cell (it renders in JupyterLab and in the static book).
+
+    Parameters
+    ----------
+    header : sequence of str
+        Column titles.
+    rows : sequence of sequences
+        Cell values; floats are shown as given (format them before).
+    align : sequence of {"left", "center", "right"}, optional
+        One per column; default left for the first column, right for the others.
+
+    Returns
+    -------
+    IPython.display.HTML
+
+    Examples
+    --------
+    >>> t = html_table(["leg", "peak (W)"], [["A", "0.921"]])
+    >>> "<td style=\"text-align: right\">0.921</td>" in t.data
+    True
+    """
+    import html
+
+    from IPython.display import HTML
+
+    header = [str(h) for h in header]
+    if align is None:
+        align = ["left"] + ["right"] * (len(header) - 1)
+    if len(align) != len(header):
+        raise ValueError(f"align needs {len(header)} entries, got {len(align)}")
+
+    def cells(values, tag):
+        return "".join(f'<{tag} style="text-align: {a}">{html.escape(str(v))}</{tag}>'
+                       for v, a in zip(values, align))
+
+    body = "".join(f"<tr>{cells(r, 'td')}</tr>" for r in rows)
+    return HTML(f'<table class="table"><thead><tr>{cells(header, "th")}</tr></thead>'
+                f"<tbody>{body}</tbody></table>")
