@@ -80,7 +80,8 @@ def draw_robot(robot: Robot, q=(0.0, 0.0, 0.0), ax=None, *, labels=True, frames=
     labels : bool
         Label A0, B0, C0, A1, B1, C1, G and O.
     frames : bool
-        Draw the base frame x0, y0 at O and the platform frame at G.
+        Draw the base frame x0, y0 at O (``prp3lib.teaching.draw_platform_frame``
+        adds the platform's frame at G).
     path : (2, M) array, optional
         A path of G to draw as a thin line.
 
@@ -281,7 +282,7 @@ def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True):
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> sorted(plot_workspace(Robot(), 0.0, n=41))
-    ['boundary', 'region', 'robot']
+    ['boundary', 'legend', 'region', 'robot']
     """
     from .singularities import workspace_map
     ax = _axes(ax, (5.5, 5.5))
@@ -290,6 +291,11 @@ def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True):
     art["robot"] = draw_robot(robot, (0.0, 0.0, phi), ax, labels=False, frames=False) if outline else None
     art["region"] = ax.contourf(m.x, m.y, m.inside.astype(float), levels=[0.5, 1.5], colors=["#56B4E9"], alpha=0.45)
     art["boundary"] = ax.contour(m.x, m.y, m.margin, levels=[0.0], colors=["#0072B2"], linewidths=1.5)
+    from matplotlib.patches import Patch
+    handles = [Patch(fc="#56B4E9", alpha=0.45, ec="#0072B2", label="workspace of $G$")]
+    if outline:
+        handles.append(Patch(fc="#F0E442", alpha=0.55, ec="k", label="platform with $G$ at $O$"))
+    art["legend"] = ax.legend(handles=handles, loc="upper right", fontsize="small")
     ax.set_title(rf"Workspace of $G$ at $\phi$ = {math.degrees(phi):.0f}$^\circ$")
     return art
 
@@ -324,9 +330,9 @@ def plot_singularity_measures(robot: Robot, ax=None, *, phi_range=(-math.pi, mat
     deg = np.degrees(phi)
     art = {}
     (art["type_i"],) = ax.plot(deg, m1, color="#0072B2", lw=2, label=r"type I: $\sin(\phi-\pi/3)$")
-    clipped = np.ma.clip(m2, -3.0, 3.0)
+    clipped = np.ma.masked_where(np.abs(m2) > 3.0, m2)   # off the chart, not a plateau
     (art["type_ii"],) = ax.plot(deg, clipped, "--", color="#D55E00", lw=2,
-                                label=r"type II: $\det K/\det K_{\rm central}$ (clipped at $\pm 3$)")
+                                label=r"type II: $\det K/\det K_{\rm central}$ (shown within $\pm 3$)")
     art["marks"] = [ax.axvline(v, color="0.5", lw=0.8, ls=":") for v in (-120.0, 60.0)]
     ax.axhline(0.0, color="k", lw=0.6)
     ax.set_xlabel(r"$\phi$ (deg)")
@@ -338,7 +344,7 @@ def plot_singularity_measures(robot: Robot, ax=None, *, phi_range=(-math.pi, mat
     return art
 
 
-def plot_condition_map(robot: Robot, phi=0.0, ax=None, *, n=81):
+def plot_condition_map(robot: Robot, phi=0.0, ax=None, *, n=81, levels=15):
     r"""Condition number of the Jacobian over the workspace at a fixed orientation.
 
     The rotation column of :math:`J^{-1}` is scaled by :math:`l_0` so that its
@@ -368,7 +374,7 @@ def plot_condition_map(robot: Robot, phi=0.0, ax=None, *, n=81):
     logk[inside] = np.log10(np.linalg.cond(Jinv))
     field = np.ma.masked_where(~m.inside, logk.reshape(m.x.shape))
     art = {}
-    art["field"] = ax.contourf(m.x, m.y, field, levels=15, cmap="viridis")
+    art["field"] = ax.contourf(m.x, m.y, field, levels=levels, cmap="viridis")
     art["colorbar"] = ax.figure.colorbar(art["field"], ax=ax, label=r"$\log_{10}\kappa(J^{-1})$")
     art["boundary"] = ax.contour(m.x, m.y, m.margin, levels=[0.0], colors=["k"], linewidths=1.0)
     ax.set_aspect("equal")
