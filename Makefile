@@ -82,6 +82,8 @@ test: setup
 	$(MAKE) --no-print-directory nbval
 	$(MAKE) --no-print-directory book
 	$(MAKE) --no-print-directory browser
+	$(MAKE) --no-print-directory test-student
+	$(MAKE) --no-print-directory browser-explorer
 
 unit: setup
 	$(PYTEST) -m "not browser" --doctest-modules src/prp3lib tests
@@ -121,9 +123,5 @@ clean:
 distclean: clean
 	rm -rf $(VENV) node_modules
 
-# ---------------------------------------------------------------- later targets
-# `make student` (student edition) and `make explore` go below, each phony and
-# built on `setup`, e.g.
-#   .PHONY: student
-#   student: setup
-#   	$(PY) tools/make_student.py
+# ---------------------------------------------------------------- student edition, explorer
+include make-fragments/issue4.mk

@@ -3,6 +3,30 @@
 # Paths are relative to the repository root, without file extension.
 format: jb-book
 root: book/intro
-# chapters:
-#   - file: book/01_geometry
-#   - file: book/02_inverse_kinematics
+parts:
+  - caption: The mechanism
+    numbered: true
+    chapters:
+      - file: book/01-robot
+      - file: book/02-frames
+      - file: book/03-geometry
+  - caption: Kinematics
+    numbered: true
+    chapters:
+      - file: book/04-velocities
+      - file: book/05-accelerations
+      - file: book/06-virtual-velocities
+  - caption: Dynamics
+    numbered: true
+    chapters:
+      - file: book/07-wrenches
+      - file: book/08-virtual-work
+      - file: book/09-simulations
+      - file: book/10-validation
+      - file: book/11-explorer
+  - caption: Appendices
+    chapters:
+      - file: book/appendix-notation
+      - file: book/errata
+      - file: book/api
+      - file: book/bibliography

@@ -28,8 +28,8 @@ from .robot import LEGS, Robot
 from .trajectory import CosineTrajectory
 from .virtual_work import inverse_dynamics
 
-# The explorer (chapter 11) is added from its own module:
-# from .explorer import explorer      (and add "explorer" to __all__)
+# The explorer (chapter 11) lives in its own module.
+from .explorer import Explorer, explorer  # noqa: E402
 
 __all__ = ["simulation_figure", "simulation_interact", "describe_error", "crossing_message",
            "html_table", "SLIDER_RANGES"]

@@ -1,0 +1,787 @@
+r"""The explorer: one view of the robot, its actuator powers and joint forces, with sliders.
+
+:class:`Explorer` holds a matplotlib figure (Agg canvas, not managed by
+pyplot) with four axes: the robot at time :math:`t` with the path of its
+platform centre G, and the time histories of the actuator powers
+:math:`p_{10}^i`, the joint forces :math:`f_{21y}^i` and :math:`f_{21z}^i`,
+each with a vertical cursor at :math:`t`. Numeric readouts at :math:`t`
+(:math:`\lambda_{10}, v_{10}, f_{10}, p_{10}, f_{21y}, f_{21z}` for each leg)
+come as a dict and as an HTML table.
+
+:meth:`Explorer.update` is plain Python: the tests and the benchmark call it
+without a browser. It works incrementally:
+
+* the motion and the dynamics are solved only when a parameter other than the
+  time cursor changes (the last :class:`~prp3lib.virtual_work.Dynamics` is
+  cached), and the time cursor snaps to the nearest time sample;
+* the artists drawn once at construction get new data (``set_data``,
+  ``set_xy``, :func:`~prp3lib.plotting.update_robot`); the figure is never
+  rebuilt;
+* the figure is then rendered by the Agg canvas into a PNG that an
+  :class:`ipywidgets.Image` shows (:attr:`Explorer.widget`).
+
+A motion that meets a singularity or leaves the workspace does not raise: the
+first failing sample is found, the message names the leg (or all legs, for a
+singularity) and the reason, the valid part of the path and of the curves is
+drawn, and red marks show where the motion fails. Invalid robot or motion
+parameters (a zero mass, say) give a message too.
+
+:func:`explorer` is the notebook entry point (``prp3lib.widgets.explorer``).
+"""
+
+from __future__ import annotations
+
+import html
+import io
+import math
+import textwrap
+import time
+
+import numpy as np
+
+from .errors import PRP3Error, SingularityError, WorkspaceError
+from .geometry import sin_type_i
+from .kinematics import inverse_kinematics
+from .plotting import LEG_COLORS, draw_robot, plot_legs, update_robot
+from .robot import LEGS, Robot
+from .trajectory import CosineTrajectory, QuinticTrajectory
+from .virtual_work import inverse_dynamics
+
+__all__ = ["Explorer", "explorer", "DEFAULTS", "SLIDERS", "LAWS"]
+
+#: Motion laws offered by the explorer.
+LAWS = {"cosine": CosineTrajectory, "quintic": QuinticTrajectory}
+
+#: Default parameters: the paper's first application (y* = 0.025 m, 3 s) and
+#: the default robot. ``phi_amp`` is in rad, ``t`` the time cursor in s.
+DEFAULTS = dict(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0,
+                m1=1.0, m2=0.75, m3=3.0, J2=6.25e-4, J3=0.0675, t=1.5, law="cosine")
+
+#: Slider ranges ``name: (min, max, step, label, unit)``, in SI units except
+#: the orientation slider, which shows degrees (``update`` takes radians).
+#: The masses start at 0 on purpose: a zero mass is refused by :class:`Robot`
+#: and the explorer says so.
+SLIDERS = {
+    "x_amp": (-0.1, 0.1, 0.0025, "x*", "m"),
+    "y_amp": (-0.1, 0.1, 0.0025, "y*", "m"),
+    "phi_amp": (-40.0, 40.0, 1.0, "\u03c6*", "deg"),
+    "duration": (0.5, 10.0, 0.1, "\u0394t", "s"),
+    "m1": (0.0, 5.0, 0.05, "m1", "kg"),
+    "m2": (0.0, 5.0, 0.05, "m2", "kg"),
+    "m3": (0.0, 10.0, 0.1, "m3", "kg"),
+    "J2": (0.0, 0.005, 0.000125, "J2", "kg m\u00b2"),
+    "J3": (0.0, 0.3, 0.0025, "J3", "kg m\u00b2"),
+    "t": (0.0, 3.0, 0.01, "t", "s"),
+}
+
+_FORMATS = {"x_amp": ".4f", "y_amp": ".4f", "phi_amp": ".0f", "duration": ".1f",
+            "J2": ".6f", "J3": ".4f"}
+_ROBOT_KEYS = ("m1", "m2", "m3", "J2", "J3")
+_MOTION_KEYS = ("x_amp", "y_amp", "phi_amp", "duration", "law")
+_QUANTITIES = (("p10", "p_{10}", "W"), ("f21y", "f_{21y}", "N"), ("f21z", "f_{21z}", "N"))
+#: Readout columns: (key, HTML header, unit, format).
+_READOUTS = (("lam10", "\u03bb<sub>10</sub>", "m", "{:+.4f}"),
+             ("v10", "v<sub>10</sub>", "m/s", "{:+.4f}"),
+             ("f10", "f<sub>10</sub>", "N", "{:+.3f}"),
+             ("p10", "p<sub>10</sub>", "W", "{:+.4f}"),
+             ("f21y", "f<sub>21y</sub>", "N", "{:+.3f}"),
+             ("f21z", "f<sub>21z</sub>", "N", "{:+.3f}"))
+_RED = "#B00020"
+
+
+def _describe(err, *, short=False):
+    """A readable sentence for a :class:`~prp3lib.errors.PRP3Error`: which leg, why, and when.
+
+    Parameters
+    ----------
+    err : PRP3Error
+    short : bool
+        One line for the figure (kind, leg, time) instead of the full reason.
+
+    Examples
+    --------
+    >>> from prp3lib.errors import WorkspaceError
+    >>> err = WorkspaceError("leg B: slider leaves its base edge at t = 1.38 s (sample 138): "
+    ...                      "lam10 = -0.1749 m, stroke [-0.1732, 0.3464] m", leg="B", time=1.38, index=138)
+    >>> _describe(err)
+    'Workspace exit, leg B: slider leaves its base edge at t = 1.38 s (sample 138): lam10 = -0.1749 m, stroke [-0.1732, 0.3464] m.'
+    >>> _describe(err, short=True)
+    'Workspace exit, leg B: slider leaves its base edge at t = 1.38 s'
+    """
+    text = str(err).strip().rstrip(".")
+    when = f" at t = {err.time:.2f} s" if getattr(err, "time", None) is not None else ""
+    if isinstance(err, SingularityError):
+        kind = getattr(err, "kind", None) or "singular configuration"
+        who = f"leg {err.leg}" if err.leg else "all legs"
+        head = f"{kind[0].upper()}{kind[1:]} singularity ({who})"
+        if short:
+            return head + when
+        prefix = f"{kind} singularity".lower()
+        if text.lower().startswith(prefix):
+            text = text[len(prefix):].lstrip(" :")
+        return f"{head} {text}."
+    if isinstance(err, WorkspaceError):
+        if short:
+            reason = text.split(" at t =")[0].split(" at sample")[0]
+            if err.leg and not reason.startswith("leg"):
+                reason = f"leg {err.leg}: {reason}"
+            return f"Workspace exit, {reason}{when}"
+        return f"Workspace exit, {text}."
+    who = f"leg {err.leg}: " if getattr(err, "leg", None) else ""
+    if short:
+        return f"{type(err).__name__}, {who}{text[:60]}"
+    return f"{type(err).__name__}, {who}{text}."
+
+
+class _Solution:
+    """What one parameter set gives: the motion, its valid part and its failure, if any."""
+
+    __slots__ = ("robot", "traj", "t", "q", "kin", "dyn", "n_valid", "error", "later", "invalid")
+
+    def __init__(self):
+        self.robot = self.traj = self.t = self.q = self.kin = self.dyn = None
+        self.later = []         # failures further along the motion
+        self.n_valid = 0
+        self.error = None       # the first PRP3Error along the motion
+        self.invalid = None     # message of a ValueError/TypeError from Robot or the trajectory
+
+
+class Explorer:
+    r"""Robot drawing, time histories and readouts that follow a set of parameters.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        The robot whose geometry (``l0``) and gravity are used; the masses and
+        inertias start from it and follow the sliders. Default ``Robot()``.
+    n : int
+        Number of time samples over the motion (default 301).
+    dpi : float
+        Resolution of the PNG shown by the widget.
+    **params
+        Initial values of the parameters of :meth:`update` (default
+        :data:`DEFAULTS`, with the robot's masses and inertias).
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure (a plain figure: display it for a static view).
+    axes : dict
+        ``robot``, ``p10``, ``f21y``, ``f21z`` axes.
+    params : dict
+        The current parameters.
+    dyn : Dynamics or None
+        The cached dynamics of the valid part of the motion.
+    error : PRP3Error or None
+        The first failure along the motion (a singularity, a stroke limit).
+    message : str
+        Empty when all is well, else what went wrong (also drawn in the figure).
+    readouts : dict
+        ``t`` (s), ``index`` and, for each leg, ``lam10`` (m), ``v10`` (m/s),
+        ``f10`` (N), ``p10`` (W), ``f21y``, ``f21z`` (N) as arrays of 3
+        (NaN where undefined).
+    n_solves : int
+        How many times the motion and dynamics were solved (the cache at work).
+    png : bytes
+        The last PNG rendered (empty until the first render).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> ex = Explorer()
+    >>> ex.message
+    ''
+    >>> ex.update(t=0.75).readouts["t"], ex.n_solves         # the cursor alone: no new solve
+    (0.75, 1)
+    >>> ex.update(y_amp=0.0, phi_amp=np.pi / 6).error.kind    # phi reaches pi/3 at the end
+    'type II'
+    >>> ex.message[:60]
+    'Type II singularity (all legs) at t = 2.94 s (sample 294): n'
+    >>> "type I singularity (all legs) at t = 2.95 s" in ex.message
+    True
+    """
+
+    def __init__(self, robot=None, *, n=301, dpi=80, **params):
+        if robot is None:
+            robot = Robot()
+        if not isinstance(robot, Robot):
+            raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+        n = int(n)
+        if n < 2:
+            raise ValueError(f"n must be >= 2, got {n}")
+        self.base_robot = robot
+        self.n = n
+        self.dpi = float(dpi)
+        start = dict(DEFAULTS, m1=robot.m1, m2=robot.m2, m3=robot.m3, J2=robot.J2, J3=robot.J3)
+        self._check_keys(params)
+        start.update(params)
+        self.params = start
+        self.dyn = None
+        self.kin = None
+        self.error = None
+        self.message = ""
+        self.short_message = ""
+        self.readouts = {}
+        self.index = 0
+        self.n_solves = 0
+        self.png = b""
+        self.last_update_ms = {}
+        self._key = None
+        self._sol = None
+        self._widget = None
+        self._controls = {}
+        self._syncing = False
+        self._build_figure()
+        self.update(render=False)
+
+    # ------------------------------------------------------------------ figure
+    def _build_figure(self):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(11.0, 5.6), dpi=self.dpi)
+        FigureCanvasAgg(fig)
+        self.figure = fig
+        ax_r = fig.add_axes((0.07, 0.09, 0.39, 0.84))
+        axes = {"robot": ax_r}
+        h, gap, bottom = 0.255, 0.045, 0.09
+        for j, (key, _, _) in enumerate(_QUANTITIES):
+            y0 = bottom + (2 - j) * (h + gap)
+            axes[key] = fig.add_axes((0.56, y0, 0.42, h), sharex=axes.get("p10"))
+        self.axes = axes
+        robot = self.base_robot
+        # robot, with the planned path (dotted) and its valid part (solid)
+        self.art = draw_robot(robot, (0.0, 0.0, 0.0), ax_r, labels=False, frames=True,
+                              path=np.zeros((2, 1)))
+        off = 0.07 * robot.l0
+        for i, name in enumerate(LEGS):
+            b = robot.r00[i]
+            ax_r.text(*(b + off * b / np.linalg.norm(b)), f"${name}_0$", ha="center", va="center",
+                      color=LEG_COLORS[i])
+        (self._planned,) = ax_r.plot([], [], ":", color="0.55", lw=1.0, zorder=2, label="planned path")
+        self.art["path"].set_label("path of $G$")
+        (self._fail_pose,) = ax_r.plot([], [], "X", color=_RED, ms=11, mec="white", zorder=7,
+                                       label="failure")
+        self._stamp = ax_r.text(0.02, 0.02, "", transform=ax_r.transAxes, va="bottom", ha="left")
+        self._fig_msg = ax_r.text(0.5, 0.985, "", transform=ax_r.transAxes, ha="center", va="top",
+                                  fontsize=9, color=_RED, zorder=10, visible=False,
+                                  bbox=dict(boxstyle="round", fc="#FFF4F4", ec=_RED))
+        ax_r.legend(loc="lower right", fontsize=8, framealpha=0.8)
+        ax_r.text(0.5, 1.01, "Robot at time $t$", transform=ax_r.transAxes, ha="center", va="bottom",
+                  fontsize=10)
+        # time histories
+        self.lines, self.cursors, self.fail_lines, self.dots = {}, {}, {}, {}
+        for key, sym, unit in _QUANTITIES:
+            ax = axes[key]
+            self.lines[key] = plot_legs(np.zeros(0), np.zeros((0, 3)), ax, symbol=sym, unit=unit)
+            ax.get_legend().remove()              # one legend (per leg) for the three axes
+            if key == "p10":
+                ax.legend(loc="upper left", ncols=3, fontsize=8, framealpha=0.8)
+            self.cursors[key] = ax.axvline(0.0, color="k", lw=1.0, alpha=0.7)
+            self.fail_lines[key] = ax.axvline(0.0, color=_RED, lw=1.5, ls="--", visible=False)
+            self.dots[key] = ax.scatter([0.0] * 3, [0.0] * 3, s=22, c=list(LEG_COLORS),
+                                        zorder=5, edgecolors="k", linewidths=0.5)
+            if key != "f21z":
+                ax.tick_params(labelbottom=False)
+                ax.set_xlabel("")
+            ax.yaxis.label.set_size(9)
+        self._time_title = axes["p10"].text(0.5, 1.04, "", transform=axes["p10"].transAxes,
+                                            ha="center", va="bottom", fontsize=10)
+        # the moving artists: skipped by canvas.draw(), drawn on top by render_png
+        art = self.art
+        self._animated = [self._planned, art["path"], art["platform"], *art["sliders"],
+                          *art["collars"], art["G"], self._fail_pose, self._stamp, self._fig_msg]
+        for key, _, _ in _QUANTITIES:
+            self._animated += [self.cursors[key], self.dots[key]]
+        self._animated.sort(key=lambda a: a.get_zorder())   # stable: the drawing order of draw()
+        for artist in self._animated:
+            artist.set_animated(True)
+        self._bg_base = self._bg_full = self._bg_size = None
+
+    # ------------------------------------------------------------------ update
+    @staticmethod
+    def _check_keys(params):
+        unknown = set(params) - set(DEFAULTS)
+        if unknown:
+            raise TypeError(f"unknown explorer parameter(s): {', '.join(sorted(unknown))}; "
+                            f"known: {', '.join(DEFAULTS)}")
+
+    def update(self, *, render=True, **params):
+        """Set some parameters and refresh the view; never raises for a physical problem.
+
+        Parameters
+        ----------
+        render : bool
+            Also render the PNG shown by the widget (default True).
+        **params
+            Any of ``x_amp``, ``y_amp`` (m), ``phi_amp`` (rad), ``duration``
+            (s), ``law`` (``"cosine"`` or ``"quintic"``), ``m1``, ``m2``,
+            ``m3`` (kg), ``J2``, ``J3`` (kg m^2), ``t`` (s, the time cursor).
+
+        Returns
+        -------
+        Explorer
+            ``self``, so that calls chain.
+        """
+        self._check_keys(params)
+        t0 = time.perf_counter()
+        self.params.update(params)
+        d, tc = self.params["duration"], self.params["t"]
+        if _positive(d) and isinstance(tc, (int, float)) and math.isfinite(tc):
+            self.params["t"] = min(max(float(tc), 0.0), float(d))    # the cursor stays on the motion
+        key = tuple(self.params[k] for k in _ROBOT_KEYS + _MOTION_KEYS)
+        solved = key != self._key
+        if solved:
+            self._sol = self._solve()
+            self._key = key
+            self._apply_solution()
+            self._bg_full = None
+        self._apply_cursor()
+        t1 = time.perf_counter()
+        if render:
+            self.png = self.render_png()
+        t2 = time.perf_counter()
+        self.last_update_ms = dict(solve=solved, compute=1e3 * (t1 - t0), render=1e3 * (t2 - t1),
+                                   total=1e3 * (t2 - t0))
+        if self._widget is not None:
+            self._sync_widget()
+        return self
+
+    def _solve(self):
+        """Robot, motion, kinematics and dynamics for the current parameters (errors caught)."""
+        p = self.params
+        sol = _Solution()
+        self.n_solves += 1
+        try:
+            sol.robot = self.base_robot.replace(**{k: p[k] for k in _ROBOT_KEYS})
+        except (ValueError, TypeError) as exc:
+            sol.invalid = f"Invalid robot parameters: {exc}."
+        try:
+            law = LAWS[p["law"]]
+        except KeyError:
+            sol.invalid = f"Unknown motion law {p['law']!r}; choose one of {', '.join(LAWS)}."
+            return sol
+        try:
+            sol.traj = law(x_amp=p["x_amp"], y_amp=p["y_amp"], phi_amp=p["phi_amp"],
+                           duration=p["duration"])
+        except (ValueError, TypeError) as exc:
+            sol.invalid = f"Invalid motion parameters: {exc}."
+            return sol
+        geo = sol.robot if sol.robot is not None else self.base_robot  # the geometry is the same
+        sol.t = np.linspace(0.0, sol.traj.duration, self.n)
+        sol.q = sol.traj.evaluate(sol.t)[0]
+        try:
+            sol.kin = inverse_kinematics(geo, sol.traj, sol.t)
+        except PRP3Error as exc:
+            sol.error, sol.kin, sol.later = self._first_failure(geo, sol.traj, sol.t, exc)
+        crossing = _crossing(sol.kin)
+        if crossing is not None:          # a singularity stepped over between two samples
+            if sol.error is not None:
+                sol.later.append(sol.error)
+            sol.error = crossing
+            sol.kin = inverse_kinematics(geo, sol.traj, sol.t[:crossing.index])
+        sol.n_valid = sol.kin.t.shape[0] if sol.kin is not None else 0
+        if sol.robot is not None and sol.kin is not None:
+            sol.dyn = inverse_dynamics(sol.robot, sol.traj, sol.kin.t, kin=sol.kin)
+        return sol
+
+    @staticmethod
+    def _first_failure(robot, traj, t, err):
+        """The earliest failure over all checks, the kinematics before it, and the later failures.
+
+        The library checks type I, then the strokes, then type II, each over
+        the whole motion, and reports the first sample of the first check
+        that fails; another check may fail earlier in time. So the samples
+        before the reported one are checked again until they pass.
+
+        Returns
+        -------
+        err : PRP3Error
+            The earliest failure.
+        kin : Kinematics or None
+            The kinematics of the samples before it (None if there is none).
+        later : list of PRP3Error
+            The failures met on the way, which happen later along the motion.
+        """
+        later = []
+        kin = None
+        for _ in range(8):
+            k = err.index if err.index is not None else 0
+            if k <= 0:
+                return err, None, later
+            try:
+                kin = inverse_kinematics(robot, traj, t[:k])
+                return err, kin, later
+            except PRP3Error as exc:
+                later.append(err)
+                err = exc
+        return err, kin, later
+
+    def _apply_solution(self):
+        """New data into the existing artists after a solve."""
+        sol = self._sol
+        self.dyn, self.kin, self.error = sol.dyn, sol.kin, sol.error
+        msgs, short = [], []
+        if sol.invalid:
+            msgs.append(sol.invalid)
+            short.append(sol.invalid)
+        if sol.error is not None:
+            msgs.append(_describe(sol.error))
+            short.append(_describe(sol.error, short=True))
+            if sol.later:
+                msgs.append("Further along: " + "; ".join(
+                    _lower_first(_describe(e, short=True)) for e in sorted(sol.later, key=_index)) + ".")
+            msgs.append("The path and the curves stop there (red marks).")
+        self.message = " ".join(msgs)
+        self.short_message = " ".join(short)
+        ax_r = self.axes["robot"]
+        if sol.robot is not None:
+            self.art["robot"] = sol.robot
+        if sol.q is not None:
+            nv = sol.n_valid
+            self._planned.set_data(sol.q[0], sol.q[1])
+            self.art["path"].set_data(sol.q[0, :nv], sol.q[1, :nv])
+        else:
+            self._planned.set_data([], [])
+            self.art["path"].set_data([], [])
+        err = sol.error
+        if err is not None and err.index is not None and sol.q is not None:
+            k = int(err.index)
+            self._fail_pose.set_data([sol.q[0, k]], [sol.q[1, k]])
+            for line in self.fail_lines.values():
+                line.set_xdata([sol.t[k], sol.t[k]])
+                line.set_visible(True)
+        else:
+            self._fail_pose.set_data([], [])
+            for line in self.fail_lines.values():
+                line.set_visible(False)
+        if self.short_message:
+            self._fig_msg.set_text("\n".join(textwrap.wrap(self.short_message, 60)))
+            self._fig_msg.set_visible(True)
+        else:
+            self._fig_msg.set_visible(False)
+        duration = sol.traj.duration if sol.traj is not None else self.params.get("duration", 1.0)
+        if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
+            duration = 1.0
+        for key, _, _ in _QUANTITIES:
+            ax = self.axes[key]
+            if sol.dyn is not None:
+                tt, vals = sol.dyn.kin.t, getattr(sol.dyn, key)
+            else:
+                tt, vals = np.zeros(0), np.zeros((0, 3))
+            for i, line in enumerate(self.lines[key]):
+                line.set_data(tt, vals[:, i])
+            ax.set_xlim(0.0, duration)
+            ax.set_ylim(*_limits(vals))
+        if sol.error is not None:
+            self._time_title.set_text(f"Valid up to t = {sol.t[sol.n_valid - 1]:.2f} s"
+                                      if sol.n_valid else "No valid sample")
+            self._time_title.set_color(_RED)
+        elif sol.dyn is None:
+            self._time_title.set_text("No dynamics for these parameters")
+            self._time_title.set_color(_RED)
+        else:
+            i = int(np.argmax(np.abs(sol.dyn.f10).max(axis=0)))
+            self._time_title.set_text(f"{_law_name(sol.traj)} law; largest actuator force "
+                                      f"$|f_{{10}}|$ = {np.abs(sol.dyn.f10).max():.2f} N (leg {LEGS[i]})")
+            self._time_title.set_color("k")
+        ax_r.figure.stale = True
+
+    def _apply_cursor(self):
+        """Move the robot, the cursors, the dots and the readouts to the time cursor."""
+        sol = self._sol
+        nan3 = np.full(3, np.nan)
+        ro = {"t": float("nan"), "index": None, "requested_t": self.params["t"], "note": ""}
+        for key, *_ in _READOUTS:
+            ro[key] = nan3.copy()
+        if sol.t is None:
+            self.index = None
+            self.readouts = ro
+            self._stamp.set_text("")
+            return
+        try:
+            t_req = float(self.params["t"])
+        except (TypeError, ValueError):
+            t_req = 0.0
+        if not math.isfinite(t_req):
+            t_req = 0.0
+        n = sol.t.shape[0]
+        k = int(round(min(max(t_req, 0.0), sol.t[-1]) / sol.t[-1] * (n - 1)))
+        if sol.n_valid == 0:
+            shown = None
+        else:
+            shown = min(k, sol.n_valid - 1)
+            if shown < k:
+                ro["note"] = (f"The cursor (t = {sol.t[k]:.2f} s) is past the failure; "
+                              f"showing the last valid sample.")
+        self.index = shown
+        if shown is None:
+            self.readouts = ro
+            self._stamp.set_text("no valid pose")
+            return
+        tk = float(sol.t[shown])
+        update_robot(self.art, sol.q[:, shown])
+        self._stamp.set_text(f"$t$ = {tk:.2f} s")
+        ro["t"], ro["index"] = tk, shown
+        ro["lam10"] = sol.kin.lam10[shown].copy()
+        ro["v10"] = sol.kin.v10[shown].copy()
+        for key, _, _ in _QUANTITIES:
+            self.cursors[key].set_xdata([tk, tk])
+        if sol.dyn is not None:
+            for key in ("f10", "p10", "f21y", "f21z"):
+                ro[key] = getattr(sol.dyn, key)[shown].copy()
+            for key, _, _ in _QUANTITIES:
+                self.dots[key].set_offsets(np.column_stack([np.full(3, tk), ro[key]]))
+                self.dots[key].set_visible(True)
+        else:
+            for key, _, _ in _QUANTITIES:
+                self.dots[key].set_visible(False)
+        self.readouts = ro
+
+    # ------------------------------------------------------------------ output
+    def render_png(self):
+        """Draw the figure with the Agg canvas and return it as PNG bytes.
+
+        Blitting keeps it cheap: the robot's fixed parts (base, frames, axes)
+        are drawn once; the time axes are drawn again only after a new solve;
+        the moving artists (the robot, the paths, the cursors, the dots) are
+        drawn on top at every call.
+        """
+        from PIL import Image
+
+        fig = self.figure
+        canvas = fig.canvas
+        size = canvas.get_width_height(physical=True)
+        time_axes = [self.axes[key] for key, _, _ in _QUANTITIES]
+        if self._bg_base is None or self._bg_size != size:
+            for ax in time_axes:
+                ax.set_visible(False)
+            try:
+                canvas.draw()
+            finally:
+                for ax in time_axes:
+                    ax.set_visible(True)
+            self._bg_base = canvas.copy_from_bbox(fig.bbox)
+            self._bg_size = size
+            self._bg_full = None
+        if self._bg_full is None:
+            canvas.restore_region(self._bg_base)
+            for ax in time_axes:
+                fig.draw_artist(ax)
+            self._bg_full = canvas.copy_from_bbox(fig.bbox)
+        else:
+            canvas.restore_region(self._bg_full)
+        for artist in self._animated:
+            if artist.get_visible():
+                fig.draw_artist(artist)
+        w, h = size
+        img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+        buf = io.BytesIO()
+        img.convert("RGB").save(buf, format="PNG", compress_level=1)
+        return buf.getvalue()
+
+    def redraw(self):
+        """Forget the cached backgrounds (after changing the figure by hand); returns a new PNG."""
+        self._bg_base = self._bg_full = None
+        self.png = self.render_png()
+        return self.png
+
+    def readout_html(self):
+        """The readouts at the cursor as an HTML table (units in the header)."""
+        ro = self.readouts
+        head = "".join(f"<th style='padding:2px 8px'>{h} ({u})</th>" for _, h, u, _ in _READOUTS)
+        rows = []
+        for i, name in enumerate(LEGS):
+            cells = []
+            for key, _, _, fmt in _READOUTS:
+                v = ro.get(key, np.full(3, np.nan))[i]
+                cells.append("<td style='padding:2px 8px;text-align:right;font-family:monospace'>"
+                             + ("\u2014" if not np.isfinite(v) else fmt.format(v)) + "</td>")
+            rows.append(f"<tr><th style='color:{LEG_COLORS[i]};padding:2px 8px'>leg {name}</th>"
+                        + "".join(cells) + "</tr>")
+        t = ro.get("t", float("nan"))
+        cap = f"Readouts at t = {t:.2f} s" if np.isfinite(t) else "Readouts: no valid sample"
+        note = f"<div style='color:{_RED}'>{html.escape(ro['note'])}</div>" if ro.get("note") else ""
+        return (f"<div class='prp3-readouts'><b>{cap}</b>{note}<table style='border-collapse:collapse'>"
+                f"<tr><th></th>{head}</tr>{''.join(rows)}</table></div>")
+
+    def message_html(self):
+        """The message as HTML: red when something is wrong, a short green note otherwise."""
+        if self.message:
+            return (f"<div class='prp3-message' style='color:{_RED};border:1px solid {_RED};"
+                    f"padding:4px 8px;background:#FFF4F4'>&#9888; {html.escape(self.message)}</div>")
+        return ("<div class='prp3-message' style='color:#1b7a1b;padding:4px 8px'>"
+                "The whole motion is feasible: no singularity, every stroke respected.</div>")
+
+    # ------------------------------------------------------------------ widget
+    @property
+    def widget(self):
+        """The ipywidgets container (sliders, message, figure, readouts), built on first use."""
+        if self._widget is None:
+            self._build_widget()
+        return self._widget
+
+    def _build_widget(self):
+        import ipywidgets as W
+
+        style = {"description_width": "70px"}
+        layout = W.Layout(width="320px")
+        c = {}
+        for name, (lo, hi, step, label, unit) in SLIDERS.items():
+            value = self._slider_value(name)
+            fmt = _FORMATS.get(name, ".2f")
+            c[name] = W.FloatSlider(value=value, min=lo, max=hi, step=step,
+                                    description=f"{label} ({unit})", readout_format=fmt,
+                                    continuous_update=(name == "t"), style=style, layout=layout)
+        c["t"].max = float(self.params["duration"]) if _positive(self.params["duration"]) else 1.0
+        c["law"] = W.ToggleButtons(options=[("cosine, eq. (4)", "cosine"), ("quintic", "quintic")],
+                                   value=self.params["law"], description="law", style=style)
+        for name, ctl in c.items():
+            ctl.observe(self._on_change, names="value")
+            ctl.add_class(f"prp3-{name}")
+        self._controls = c
+        self._image = W.Image(value=self.png or self.render_png(), format="png")
+        self._image.add_class("prp3-figure")
+        self._message = W.HTML(self.message_html())
+        self._readout = W.HTML(self.readout_html())
+        motion = W.VBox([W.HTML("<b>Motion</b>"), c["law"], c["x_amp"], c["y_amp"], c["phi_amp"],
+                         c["duration"]])
+        masses = W.VBox([W.HTML("<b>Masses and inertias</b>"), c["m1"], c["m2"], c["m3"],
+                         c["J2"], c["J3"]])
+        cursor = W.VBox([W.HTML("<b>Time cursor</b>"), c["t"]])
+        left = W.VBox([motion, masses, cursor], layout=W.Layout(min_width="330px"))
+        right = W.VBox([self._message, self._image, self._readout])
+        self._widget = W.HBox([left, right])
+        self._widget.add_class("prp3-explorer")
+
+    def _slider_value(self, name):
+        v = self.params[name]
+        return math.degrees(v) if name == "phi_amp" else float(v)
+
+    def _on_change(self, change):
+        if self._syncing:
+            return
+        c = self._controls
+        values = {name: c[name].value for name in SLIDERS}
+        values["phi_amp"] = math.radians(values["phi_amp"])
+        values["law"] = c["law"].value
+        self.update(**values)
+
+    def _sync_widget(self):
+        """Copy the parameters into the controls (without callbacks) and show the new PNG."""
+        c = self._controls
+        self._syncing = True
+        try:
+            d = self.params["duration"]
+            if _positive(d):
+                c["t"].max = float(d)
+            for name in SLIDERS:
+                v = self._slider_value(name)
+                if c[name].value != v:
+                    c[name].value = v
+            if c["law"].value != self.params["law"] and self.params["law"] in LAWS:
+                c["law"].value = self.params["law"]
+        finally:
+            self._syncing = False
+        if self.png:
+            self._image.value = self.png
+        self._message.value = self.message_html()
+        self._readout.value = self.readout_html()
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.widget._repr_mimebundle_(**kwargs)
+
+    def __repr__(self):
+        state = "ok" if not self.message else "message: " + self.message[:60]
+        return f"Explorer({state})"
+
+
+def _crossing(kin):
+    """A SingularityError where a singularity is crossed between two valid samples, else None.
+
+    The checks refuse a sample within a tolerance of a singular pose; a
+    coarse sampling can step over one, which a change of sign of the type I
+    measure sin(phi - pi/3) or of the type II measure reveals. The error
+    points at the first sample past the crossing.
+    """
+    if kin is None or kin.t.shape[0] < 2:
+        return None
+    t = kin.t
+    found = []
+    for kind, measure, why in (
+            ("type I", sin_type_i(kin.q[2]),
+             "sin(phi - pi/3) changes sign: every slider rail turns parallel to its platform edge"),
+            ("type II", np.asarray(kin.type_ii),
+             "the normalised det K changes sign: the normals to the platform edges through the "
+             "collars meet in one point")):
+        flips = np.nonzero(measure[:-1] * measure[1:] < 0.0)[0]
+        if flips.size:
+            k = int(flips[0]) + 1
+            found.append(SingularityError(
+                f"{kind} singularity crossed between t = {t[k - 1]:.4g} s and t = {t[k]:.4g} s "
+                f"(samples {k - 1} and {k}): {why}",
+                kind=kind, time=float(t[k]), index=k, value=float(measure[k]), limit=0.0))
+    return min(found, key=lambda e: e.index) if found else None
+
+
+def _law_name(traj):
+    """Short name of a motion law, for titles."""
+    for name, cls in LAWS.items():
+        if type(traj) is cls:
+            return name
+    return type(traj).__name__
+
+
+def _positive(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0
+
+
+def _limits(vals):
+    """Axis limits that frame the finite values with a margin (a default when there is none)."""
+    v = np.asarray(vals, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return -1.0, 1.0
+    lo, hi = float(v.min()), float(v.max())
+    span = hi - lo
+    pad = 0.08 * span if span > 1e-9 * max(1.0, abs(hi)) else max(0.05 * abs(hi), 1e-3)
+    return lo - pad, hi + pad
+
+
+def explorer(robot=None, **kwargs):
+    r"""The interactive explorer of the book's last chapter: sliders, robot, forces, readouts.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Geometry and starting masses (default ``Robot()``).
+    **kwargs
+        Passed to :class:`Explorer` (``n``, ``dpi`` and initial parameters).
+
+    Returns
+    -------
+    Explorer
+        Displaying it (the last line of a cell) shows its ipywidgets
+        container; ``.update(...)`` changes the parameters from code.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> ex = explorer(y_amp=0.03)
+    >>> type(ex.widget).__name__
+    'HBox'
+    """
+    ex = Explorer(robot, **kwargs)
+    if not ex.png:
+        ex.png = ex.render_png()
+    return ex
+
+
+def _index(err):
+    return err.index if err.index is not None else -1
+
+
+def _lower_first(text):
+    return text[:1].lower() + text[1:]

@@ -1,0 +1,138 @@
+"""The checkers of chapter 11: right answers pass, the explorer's readings pass, known mistakes get their hint."""
+
+import re
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from prp3lib import CosineTrajectory, Robot, WorkspaceError, inverse_kinematics  # noqa: E402
+from prp3lib.exercises import check, exercises, reference  # noqa: E402
+from prp3lib.explorer import SLIDERS, Explorer  # noqa: E402
+
+LABELS = ["explorer-1", "explorer-2"]
+
+
+def test_all_registered():
+    assert set(LABELS) <= set(exercises())
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_reference_is_correct_and_finite(label):
+    ref = reference(label)
+    assert np.all(np.isfinite(ref))
+    assert check(label, ref).ok
+    assert not check(label, ref * 1.1 + 1.0).ok
+    assert not check(label, None).ok
+    assert "number" in check(label, "abc").message
+
+
+def test_explorer_1_by_hand():
+    """G ends at 2 y*; at 2 y* = -l0/2 slider A reaches A0 and collar B the end of its edge: y* = -l0/4."""
+    r = Robot()
+    assert reference("explorer-1") == pytest.approx(-r.l0 / 4, abs=1e-9)
+    t = np.linspace(0.0, 3.0, 301)
+    with pytest.raises(WorkspaceError) as info:
+        inverse_kinematics(r, CosineTrajectory(y_amp=-r.l0 / 4 - 1e-4), t)
+    assert info.value.leg == "A" and "slider" in str(info.value)      # lam10 is checked first
+    from prp3lib.geometry import leg_geometry
+    g = leg_geometry(r, np.array([[0.0], [-r.l0 / 2], [0.0]]), check=False)
+    assert g.lam10[0, 0] == pytest.approx(r.lam_min) and g.lam32[0, 1] == pytest.approx(r.lam_min)
+
+
+def test_explorer_1_from_the_slider():
+    """The last slider value without a message passes; the first with one is reported as a workspace exit."""
+    lo, hi, step, *_ = SLIDERS["y_amp"]
+    ex = Explorer()
+    values = np.round(np.arange(0.0, lo - step / 2, -step), 6)
+    last_ok = None
+    for y in values:
+        ex.update(y_amp=float(y), render=False)
+        if ex.message:
+            assert "Workspace exit" in ex.message
+            assert "leg A" in ex.message or "leg B" in ex.message
+            break
+        last_ok = float(y)
+    assert last_ok is not None
+    assert check("explorer-1", last_ok).ok
+    assert "twice the" in check("explorer-1", 2 * reference("explorer-1")).message
+    assert "upward" in check("explorer-1", 0.15).message
+
+
+def test_explorer_2_from_the_readouts():
+    ex = Explorer()
+    ex.update(m3=6.0, t=1.5, render=False)
+    assert ex.readouts["t"] == pytest.approx(1.5)
+    assert check("explorer-2", ex.readouts["f10"]).ok
+    assert check("explorer-2", ex.readouts["f10"].tolist()).ok
+    ex.update(m3=3.0, render=False)
+    fb = check("explorer-2", ex.readouts["f10"])
+    assert not fb.ok and "default robot" in fb.message
+
+
+def test_explorer_2_does_not_depend_on_J3():
+    """A vertical translation does not turn the platform: the platform's inertia plays no part."""
+    ex = Explorer()
+    a = ex.update(m3=6.0, J3=0.0675, t=1.5, render=False).readouts["f10"].copy()
+    b = ex.update(J3=0.25, render=False).readouts["f10"]
+    np.testing.assert_allclose(a, b, rtol=1e-12)
+
+
+# ----------------------------------------------------------------- the chapter's notebook
+NOTEBOOK = Path(__file__).resolve().parent.parent / "book" / "11-explorer.ipynb"
+
+
+def _cells():
+    import nbformat
+    if not NOTEBOOK.is_file():
+        pytest.skip(f"{NOTEBOOK} not written yet")
+    return nbformat.read(NOTEBOOK, as_version=4).cells
+
+
+def test_notebook_structure():
+    """CONTRIBUTING.md: objectives, hidden setup, a self-check, gated solutions, the live cell."""
+    cells = _cells()
+    assert cells[0].source.startswith("# ") and ":::{admonition} Learning objectives" in cells[0].source
+    tags = [c.metadata.get("tags", []) for c in cells]
+    setup = [c for c, t in zip(cells, tags) if "hide-cell" in t]
+    assert len(setup) == 1 and "%matplotlib inline" in setup[0].source
+    assert any("hide-input" in t and "assert" in c.source for c, t in zip(cells, tags))
+    live = [c for c, t in zip(cells, tags) if c.cell_type == "code" and "explorer()" in c.source]
+    assert len(live) == 1
+    assert {"remove-output", "nbval-ignore-output"} <= set(live[0].metadata["tags"])
+    static = [i for i, c in enumerate(cells) if c.cell_type == "code" and ".figure" in c.source]
+    assert static and static[0] < cells.index(live[0])       # a plain figure before the widget
+    labels = [m.group(1) for c in cells if c.cell_type == "markdown"
+              for m in re.finditer(r":label: ex-(\S+)", c.source)]
+    assert labels == LABELS
+    for label in labels:
+        i = next(k for k, c in enumerate(cells) if f":label: ex-{label}" in c.source)
+        assert cells[i + 1].source == f"```{{solution-start}} ex-{label}\n:class: dropdown\n```"
+        j = next(k for k in range(i + 2, len(cells)) if cells[k].source == "```{solution-end}\n```")
+        sol = [c for c in cells[i + 2:j] if c.cell_type == "code"]
+        assert sol and all("solution" in c.metadata.get("tags", []) for c in sol)
+        assert "check" in cells[j + 1].metadata.get("tags", [])
+        assert f'check("{label}", answer)' in cells[j + 1].source
+    for c in cells:
+        if c.cell_type == "code":
+            assert not c.get("outputs") and c.get("execution_count") is None
+
+
+def test_worked_solutions_pass():
+    import matplotlib.pyplot as plt
+    ns, results = {}, {}
+    for cell in _cells():
+        if cell.cell_type != "code" or "explorer()" in cell.source:
+            continue
+        src = "\n".join(line for line in cell.source.splitlines() if not line.lstrip().startswith("%"))
+        if "check" in cell.metadata.get("tags", []):
+            label = re.search(r'check\("([^"]+)", answer\)', src).group(1)
+            results[label] = check(label, ns["answer"])
+            continue
+        exec(compile(src, NOTEBOOK.name, "exec"), ns)
+        plt.close("all")
+    assert set(results) == set(LABELS) and all(fb.ok for fb in results.values()), results

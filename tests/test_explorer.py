@@ -1,0 +1,314 @@
+"""The explorer (prp3lib.explorer): driven through Explorer.update, without a browser."""
+from __future__ import annotations
+
+import io
+import itertools
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from prp3lib import CosineTrajectory, QuinticTrajectory, Robot  # noqa: E402
+from prp3lib.errors import SingularityError, WorkspaceError  # noqa: E402
+from prp3lib.explorer import DEFAULTS, SLIDERS, Explorer, _describe, explorer  # noqa: E402
+from prp3lib.kinematics import inverse_kinematics  # noqa: E402
+from prp3lib.virtual_work import inverse_dynamics  # noqa: E402
+
+FORCE_KEYS = ("f10", "p10", "f21y", "f21z")
+
+
+@pytest.fixture
+def ex():
+    return Explorer()
+
+
+def _slider_to_param(name, value):
+    return math.radians(value) if name == "phi_amp" else value
+
+
+def _artists(ex):
+    """Every artist of the figure, by identity, with the explorer's own handles."""
+    ids = [id(ax) for ax in ex.figure.axes]
+    for ax in ex.figure.axes:
+        ids += [id(a) for a in ax.get_children()]
+    for key, lines in ex.lines.items():
+        ids += [id(line) for line in lines]
+        ids += [id(ex.cursors[key]), id(ex.dots[key]), id(ex.fail_lines[key])]
+    for key in ("platform", "G", "path"):
+        ids.append(id(ex.art[key]))
+    ids += [id(a) for a in ex.art["sliders"] + ex.art["collars"]]
+    return ids
+
+
+def _reference(ex, **params):
+    """inverse_dynamics / inverse_kinematics of the explorer's parameters at the readout time."""
+    p = dict(ex.params, **params)
+    robot = Robot(m1=p["m1"], m2=p["m2"], m3=p["m3"], J2=p["J2"], J3=p["J3"])
+    law = {"cosine": CosineTrajectory, "quintic": QuinticTrajectory}[p["law"]]
+    traj = law(x_amp=p["x_amp"], y_amp=p["y_amp"], phi_amp=p["phi_amp"], duration=p["duration"])
+    t = np.array([ex.readouts["t"]])
+    return inverse_dynamics(robot, traj, t)
+
+
+# ----------------------------------------------------------------- the readouts
+@pytest.mark.parametrize("params", [
+    dict(),
+    dict(t=0.0),
+    dict(t=1.2),
+    dict(t=3.0),
+    dict(x_amp=0.02, y_amp=-0.015, phi_amp=-0.2, t=2.1),
+    dict(m1=2.5, m2=0.3, m3=7.0, J2=0.002, J3=0.15, t=0.9),
+    dict(law="quintic", duration=2.0, x_amp=-0.02, phi_amp=0.15, t=1.37),
+])
+def test_readouts_equal_inverse_dynamics_at_t(ex, params):
+    ex.update(**params)
+    assert ex.message == ""
+    assert ex.error is None
+    if "t" in params:
+        step = ex.params["duration"] / (ex.n - 1)
+        assert abs(ex.readouts["t"] - params["t"]) <= 0.5 * step + 1e-12
+    dyn = _reference(ex)
+    for key in FORCE_KEYS:
+        np.testing.assert_allclose(ex.readouts[key], getattr(dyn, key)[0], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(ex.readouts["lam10"], dyn.kin.lam10[0], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(ex.readouts["v10"], dyn.kin.v10[0], rtol=1e-9, atol=1e-12)
+    # the dots on the time axes sit at the readouts
+    for key in ("p10", "f21y", "f21z"):
+        np.testing.assert_allclose(ex.dots[key].get_offsets()[:, 1], ex.readouts[key])
+
+
+def test_readout_table_has_units_and_values(ex):
+    table = ex.update(t=1.5).readout_html()
+    for unit in ("(m)", "(m/s)", "(N)", "(W)"):
+        assert unit in table
+    for name in ("leg A", "leg B", "leg C"):
+        assert name in table
+    assert f"{ex.readouts['f10'][0]:+.3f}" in table
+    assert "t = 1.50 s" in table
+
+
+# ----------------------------------------------------------------- caching and incrementality
+def test_time_cursor_alone_does_not_solve_again(ex):
+    dyn = ex.dyn
+    solves = ex.n_solves
+    for t in np.linspace(0.0, 3.0, 13):
+        ex.update(t=float(t))
+        assert ex.dyn is dyn
+        assert ex.last_update_ms["solve"] is False
+    assert ex.n_solves == solves
+    ex.update(y_amp=0.03)
+    assert ex.n_solves == solves + 1
+    assert ex.dyn is not dyn
+    ex.update(y_amp=0.03)          # same values again: cached
+    assert ex.n_solves == solves + 1
+
+
+def test_updates_reuse_the_same_artists(ex):
+    before = _artists(ex)
+    n_texts = len(ex.figure.texts)
+    for params in (dict(y_amp=0.04, t=0.5), dict(phi_amp=math.pi / 6, y_amp=0.0, t=3.0),
+                   dict(phi_amp=0.0, x_amp=0.1), dict(x_amp=0.0, m1=0.0), dict(m1=1.0),
+                   dict(duration=0.5, law="quintic"), dict(t=0.2), dict(**DEFAULTS)):
+        ex.update(**params)
+        assert _artists(ex) == before, f"new or removed artists after update({params})"
+        assert len(ex.figure.texts) == n_texts
+
+
+def test_png_changes_with_the_cursor_and_blitting_matches_a_full_draw(ex):
+    from PIL import Image
+
+    png1 = ex.update(t=0.3).png
+    assert png1.startswith(b"\x89PNG\r\n\x1a\n")
+    png2 = ex.update(t=2.4).png
+    assert png1 != png2
+    blitted = np.asarray(Image.open(io.BytesIO(ex.update(y_amp=-0.03, t=1.0).png)))
+    full = np.asarray(Image.open(io.BytesIO(ex.redraw())))
+    assert blitted.shape == full.shape
+    assert np.array_equal(blitted, full)
+    w, h = ex.figure.canvas.get_width_height(physical=True)
+    assert blitted.shape[:2] == (h, w)
+
+
+# ----------------------------------------------------------------- slider extremes
+@pytest.mark.parametrize("name", [n for n in SLIDERS])
+@pytest.mark.parametrize("end", [0, 1])
+def test_each_slider_at_its_extremes_never_raises(ex, name, end):
+    value = _slider_to_param(name, SLIDERS[name][end])
+    ex.update(**{name: value})
+    assert isinstance(ex.message, str)
+    assert ex.png.startswith(b"\x89PNG")
+    if ex.error is not None:
+        assert ex.message and "(red marks)" in ex.message
+
+
+def test_all_corners_of_the_motion_sliders_never_raise(ex):
+    names = ("x_amp", "y_amp", "phi_amp", "duration")
+    for ends in itertools.product((0, 1), repeat=len(names)):
+        params = {n: _slider_to_param(n, SLIDERS[n][e]) for n, e in zip(names, ends)}
+        ex.update(render=False, t=SLIDERS["t"][1], **params)
+        assert isinstance(ex.message, str)
+        if ex.error is None:
+            assert ex.message == ""
+        else:
+            leg = ex.error.leg
+            assert (f"leg {leg}" in ex.message) if leg else ("all legs" in ex.message)
+
+
+# ----------------------------------------------------------------- failures
+def test_singularity_at_the_end_of_a_rotation():
+    """phi* = pi/6: phi reaches pi/3 at t = duration, a type I singularity (type II comes just before)."""
+    ex = Explorer()
+    ex.update(x_amp=0.0, y_amp=0.0, phi_amp=np.pi / 6, t=3.0)
+    traj = CosineTrajectory(phi_amp=np.pi / 6)
+    t = np.linspace(0.0, 3.0, ex.n)
+    assert math.isclose(traj.evaluate([3.0])[0][2, 0], np.pi / 3)
+    err = ex.error
+    assert isinstance(err, SingularityError)
+    assert err.kind in ("type I", "type II")
+    assert "singularity" in ex.message and "all legs" in ex.message
+    assert "type I singularity" in ex.message          # reported, even though type II comes first
+    assert "Type II singularity" in ex.message
+    assert f"t = {err.time:.2f} s" in ex.message
+    k = err.index
+    assert 0 < k < ex.n and err.time == pytest.approx(t[k])
+    # the earliest failure: the samples before it pass every check, one more does not
+    inverse_kinematics(Robot(), traj, t[:k])
+    with pytest.raises(SingularityError):
+        inverse_kinematics(Robot(), traj, t[:k + 1])
+    # the path is drawn up to that point; the failure is marked on every axes
+    x, y = ex.art["path"].get_data()
+    assert len(x) == k
+    kin_nc = inverse_kinematics(Robot(), traj, t[:k], check=False)
+    np.testing.assert_allclose(ex.kin.lam10, kin_nc.lam10)
+    for key, line in ex.fail_lines.items():
+        assert line.get_visible()
+        assert line.get_xdata()[0] == pytest.approx(err.time)
+        assert len(ex.lines[key][0].get_xdata()) == k
+    fx, fy = ex._fail_pose.get_data()
+    assert (fx[0], fy[0]) == pytest.approx((0.0, 0.0))
+    # the cursor past the failure shows the last valid sample
+    assert ex.index == k - 1
+    assert "past the failure" in ex.readouts["note"]
+    assert ex._fig_msg.get_visible() and "singularity" in ex._fig_msg.get_text()
+    assert "singularity" in ex.message_html()
+
+
+def test_type_i_message_names_its_kind_and_all_legs():
+    """A type I singularity concerns every leg at once (err.leg is None)."""
+    err = SingularityError("type I singularity at t = 3 s (sample 300): |sin(phi - pi/3)| = 0",
+                           kind="type I", time=3.0, index=300)
+    text = _describe(err)
+    assert text.startswith("Type I singularity (all legs)")
+    assert "t = 3 s" in text
+    assert _describe(err, short=True) == "Type I singularity (all legs) at t = 3.00 s"
+
+
+def test_workspace_exit_names_the_leg():
+    ex = Explorer()
+    ex.update(x_amp=0.1, y_amp=0.0, t=3.0)
+    err = ex.error
+    assert isinstance(err, WorkspaceError)
+    assert err.leg in "ABC"
+    assert f"leg {err.leg}" in ex.message
+    assert "Workspace exit" in ex.message
+    assert "slider leaves its base edge" in ex.message or "collar leaves its platform edge" in ex.message
+    k = err.index
+    q = CosineTrajectory(x_amp=0.1).evaluate(np.linspace(0, 3, ex.n))[0]
+    fx, fy = ex._fail_pose.get_data()
+    assert (fx[0], fy[0]) == pytest.approx((q[0, k], q[1, k]))
+    planned = ex._planned.get_data()[0]
+    assert len(planned) == ex.n                           # the whole planned path, dotted
+    assert len(ex.art["path"].get_data()[0]) == k         # the valid part, solid
+    # moving back inside clears everything
+    ex.update(x_amp=0.01)
+    assert ex.error is None and ex.message == ""
+    assert not any(line.get_visible() for line in ex.fail_lines.values())
+    assert not ex._fig_msg.get_visible()
+
+
+@pytest.mark.parametrize("phi_deg", [33.0, 36.0, 39.0])
+def test_a_singularity_stepped_over_between_samples_is_caught(phi_deg):
+    """These phi* take phi across pi/3 between two samples, none within the library's tolerance."""
+    ex = Explorer()
+    ex.update(y_amp=0.0, phi_amp=math.radians(phi_deg), t=3.0)
+    err = ex.error
+    assert isinstance(err, SingularityError)
+    assert "all legs" in ex.message and "Type I singularity" in ex.message
+    assert "crossed between" in ex.message
+    k = err.index
+    phi = ex._sol.q[2]
+    assert np.sin(phi[k] - np.pi / 3) > 0
+    d = np.sin(phi - np.pi / 3)
+    assert np.all(d[:k] < 0)                      # the valid part stays before the crossing
+    assert len(ex.art["path"].get_data()[0]) == k
+    assert ex.dyn.kin.t.shape[0] == k
+
+
+def test_large_x_amplitude_from_the_slider_range():
+    ex = Explorer()
+    ex.update(x_amp=SLIDERS["x_amp"][1])
+    assert isinstance(ex.error, WorkspaceError)
+    ex.update(x_amp=SLIDERS["x_amp"][0])
+    assert isinstance(ex.error, WorkspaceError)
+
+
+@pytest.mark.parametrize("params, text", [
+    (dict(m1=0.0), "m1 must be > 0"),
+    (dict(m3=0.0), "m3 must be > 0"),
+    (dict(J2=-1.0), "J2 must be >= 0"),
+    (dict(duration=0.0), "duration must be > 0"),
+    (dict(law="bogus"), "Unknown motion law"),
+])
+def test_invalid_parameters_give_a_message(ex, params, text):
+    ex.update(**params)
+    assert text in ex.message
+    assert ex.dyn is None
+    assert all(np.isnan(ex.readouts[k]).all() for k in FORCE_KEYS)
+    assert "\u2014" in ex.readout_html()
+    assert ex._fig_msg.get_visible()
+    ex.update(**{k: DEFAULTS[k] for k in params})
+    assert ex.message == "" and ex.dyn is not None
+
+
+def test_unknown_parameter_is_a_programming_error(ex):
+    with pytest.raises(TypeError, match="unknown explorer parameter"):
+        ex.update(z_amp=1.0)
+
+
+# ----------------------------------------------------------------- the widget
+def test_widget_sliders_drive_update():
+    ex = explorer()
+    w = ex.widget
+    assert type(w).__name__ == "HBox"
+    c = ex._controls
+    assert set(SLIDERS) <= set(c)
+    for name, (lo, hi, step, label, unit) in SLIDERS.items():
+        assert unit in c[name].description
+    solves = ex.n_solves
+    png = ex._image.value
+    c["t"].value = 2.5
+    assert ex.n_solves == solves and ex.readouts["t"] == pytest.approx(2.5)
+    assert ex._image.value != png
+    c["phi_amp"].value = 10.0                              # degrees on the slider
+    assert ex.params["phi_amp"] == pytest.approx(math.radians(10.0))
+    assert ex.n_solves == solves + 1
+    c["duration"].value = 1.0                              # the cursor follows the new duration
+    assert c["t"].max == 1.0 and ex.params["t"] <= 1.0
+    c["m2"].value = 0.0
+    assert "m2 must be &gt; 0" in ex._message.value       # HTML-escaped
+    ex.update(m2=0.75, y_amp=0.04)                         # code -> sliders
+    assert c["m2"].value == 0.75 and c["y_amp"].value == 0.04
+    assert "feasible" in ex._message.value
+    bundle = ex._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+
+
+def test_widgets_module_exports_explorer():
+    widgets = pytest.importorskip("prp3lib.widgets")
+    if not hasattr(widgets, "explorer"):
+        pytest.skip("prp3lib.widgets does not import explorer yet (from .explorer import explorer)")
+    assert widgets.explorer is explorer

@@ -1,0 +1,143 @@
+"""tools/make_student.py on a small synthetic notebook (independent of the book's chapters)."""
+from __future__ import annotations
+
+import importlib.util
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import nbformat
+import pytest
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
+
+ROOT = Path(__file__).resolve().parent.parent
+_spec = importlib.util.spec_from_file_location("make_student", ROOT / "tools" / "make_student.py")
+make_student = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(make_student)
+
+STATEMENT = "Compute the total mass. Give `answer` in kg and check it with `check(\"demo-total-mass\", answer)`."
+SECRET = "SECRET_WORKED_SOLUTION"
+
+
+def _code(src, *tags, outputs=()):
+    cell = new_code_cell(src)
+    if tags:
+        cell.metadata["tags"] = list(tags)
+    if outputs:
+        cell.outputs = list(outputs)
+        cell.execution_count = 3
+    return cell
+
+
+def synthetic_notebook():
+    cells = [
+        new_markdown_cell("# A chapter\n\nSome text. ![robot](images/robot.png)"),
+        _code("from prp3lib import Robot\nfrom prp3lib.exercises import check\nrobot = Robot()", "hide-cell",
+              outputs=[new_output("stream", name="stdout", text="hello\n")]),
+        new_markdown_cell(f":::{{exercise}}\n:label: ex-demo-1\n{STATEMENT}\n:::"),
+        new_markdown_cell("```{solution-start} ex-demo-1\n:class: dropdown\n```"),
+        _code(f"# {SECRET} 1\nanswer = robot.mass", "solution"),
+        new_markdown_cell(f"The trick ({SECRET} 2) is to count seven bodies."),
+        _code(f"print('{SECRET} 3', answer)"),                     # untagged, inside the gate
+        new_markdown_cell("```{solution-end}\n```"),
+        _code('check("demo-total-mass", answer)', "check",
+              outputs=[new_output("execute_result", data={"text/plain": "Correct."}, execution_count=5)]),
+        new_markdown_cell(":::{exercise}\n:label: ex-demo-2\nA second statement, kept.\n:::\n\n"
+                          f"```{{solution-start}} ex-demo-2\n:class: dropdown\n```\n{SECRET} 4 in markdown\n"
+                          "```{solution-end}\n```\nText after the gate, kept."),
+        _code(f"# {SECRET} 5\nanswer = 2 * robot.mass", "solution"),   # a stray solution cell
+        _code('check("demo-total-mass", answer)', "check"),
+        new_markdown_cell(f"Inline solution:\n\n````{{solution}} ex-demo-2\n{SECRET} 6\n```python\nx = 1\n```\n````\n"
+                          "After the inline solution, kept."),
+        _code("mass = robot.mass\nassert mass > 0", "hide-input"),
+        new_markdown_cell("## Summary\n\nThe end."),
+    ]
+    return new_notebook(cells=cells, metadata={
+        "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
+        "widgets": {"state": {}}})
+
+
+@pytest.fixture
+def book(tmp_path):
+    book = tmp_path / "book"
+    (book / "images").mkdir(parents=True)
+    (book / "images" / "robot.png").write_bytes(b"\x89PNG\r\n\x1a\nfake")
+    nbformat.write(synthetic_notebook(), book / "01-demo.ipynb")
+    return book
+
+
+def _edition(book, tmp_path):
+    out = tmp_path / "student"
+    assert make_student.main(["--book", str(book), "--out", str(out)]) == 0
+    return out, nbformat.read(out / "01-demo.ipynb", as_version=4)
+
+
+def test_solutions_removed_statements_kept(book, tmp_path):
+    out, nb = _edition(book, tmp_path)
+    text = "\n".join(c.source for c in nb.cells)
+    assert SECRET not in text
+    assert "solution-start" not in text and "solution-end" not in text and "{solution}" not in text
+    assert STATEMENT in text
+    assert "A second statement, kept." in text
+    assert "Text after the gate, kept." in text
+    assert "After the inline solution, kept." in text
+    assert not any("solution" in c.metadata.get("tags", []) for c in nb.cells)
+    assert nb.cells[0].source.startswith("# A chapter")
+    assert nb.cells[-1].source == "## Summary\n\nThe end."
+    assert "mass = robot.mass" in text                       # ordinary cells are kept
+    assert nb.metadata["prp3_edition"] == "student"
+    assert "widgets" not in nb.metadata
+    nbformat.validate(nb)
+
+
+def test_check_cells_become_answer_and_check_skipped_by_nbval(book, tmp_path):
+    out, nb = _edition(book, tmp_path)
+    sources = [c.source for c in nb.cells]
+    checks = [i for i, s in enumerate(sources) if s == 'check("demo-total-mass", answer)']
+    assert len(checks) == 2
+    for i in checks:
+        answer, check = nb.cells[i - 1], nb.cells[i]
+        assert answer.cell_type == check.cell_type == "code"
+        assert answer.source == "answer = ...  # your answer"
+        assert "nbval-skip" in answer.metadata["tags"]
+        assert "nbval-skip" in check.metadata["tags"] and "check" in check.metadata["tags"]
+    # the first check follows the exercise statement directly (the gated solution is gone)
+    assert STATEMENT in nb.cells[checks[0] - 2].source
+
+
+def test_outputs_cleared_and_assets_copied(book, tmp_path):
+    out, nb = _edition(book, tmp_path)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            assert cell.outputs == [] and cell.execution_count is None
+    assert (out / "images" / "robot.png").read_bytes() == (book / "images" / "robot.png").read_bytes()
+
+
+def test_the_source_notebook_is_not_changed(book, tmp_path):
+    before = (book / "01-demo.ipynb").read_text()
+    _edition(book, tmp_path)
+    assert (book / "01-demo.ipynb").read_text() == before
+
+
+def test_unclosed_solution_is_an_error(tmp_path, capsys):
+    nb = new_notebook(cells=[new_markdown_cell("```{solution-start} ex-x\n```"), _code("answer = 1", "solution")])
+    book = tmp_path / "book"
+    book.mkdir()
+    nbformat.write(nb, book / "02-broken.ipynb")
+    assert make_student.main(["--book", str(book), "--out", str(tmp_path / "out")]) == 1
+    assert "has no {solution-end}" in capsys.readouterr().err
+    with pytest.raises(make_student.EditionError):
+        make_student.student_notebook(nb)
+
+
+def test_the_edition_runs_under_nbval(book, tmp_path):
+    """The skipped answer/check cells are not run; everything else runs without the solutions."""
+    out, _ = _edition(book, tmp_path)
+    (tmp_path / "pytest.ini").write_text("[pytest]\n")
+    env = dict(os.environ, MPLBACKEND="Agg")
+    res = subprocess.run([sys.executable, "-m", "pytest", "-q", "-c", str(tmp_path / "pytest.ini"),
+                          "-p", "no:cacheprovider", "--nbval-lax", "--nbval-current-env", str(out)],
+                         capture_output=True, text=True, timeout=240, cwd=tmp_path, env=env)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-2000:]
+    assert "skipped" in res.stdout          # the answer and check cells
