@@ -20,7 +20,9 @@ All functions here work on component arrays: the pose ``q`` has shape
 
 from __future__ import annotations
 
+import functools
 import math
+import types
 
 import numpy as np
 
@@ -48,9 +50,26 @@ class LegGeometry:
         Vectors G -> A1 (= G -> A2) in the base frame (m).
     D : ndarray, shape (N,)
         ``sin(phi - pi/3)``, the determinant of every leg's 2x2 system.
+
+    Notes
+    -----
+    The (N, 3) arrays made by :func:`leg_geometry` are transposed views of
+    leg-major (3, N) buffers, so that a leg's column ``[:, j]`` is contiguous.
     """
 
-    __slots__ = ("lam10", "lam32", "dx", "dy", "rx", "ry", "D", "c", "s")
+    __slots__ = ("lam10", "lam32", "dx", "dy", "rx", "ry", "D", "c", "s", "_invD")
+
+
+def _inv_D(geom):
+    """1 / D of a geometry, (N,), kept on the geometry after the first call."""
+    inv = getattr(geom, "_invD", None)
+    if inv is None:
+        inv = 1.0 / geom.D
+        try:
+            geom._invD = inv
+        except AttributeError:   # pragma: no cover - a foreign geometry object
+            pass
+    return inv
 
 
 def sin_type_i(phi):
@@ -64,17 +83,149 @@ def sin_type_i(phi):
     return np.sin(np.asarray(phi, dtype=float) - math.pi / 3.0)
 
 
+def _when(t, k):
+    return f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
+
+
+def _raise_non_finite(q, t):
+    """Raise ValueError naming the first non-finite pose component, if there is one."""
+    bad = ~np.isfinite(q)
+    if bad.any():
+        k = int(np.argmax(bad.any(axis=0)))
+        r = int(np.argmax(bad[:, k]))
+        raise ValueError(f"pose is not finite: {('xG', 'yG', 'phi')[r]} = {q[r, k]}{_when(t, k)}")
+
+
 def _raise_type_i(t, D, tol):
+    if D.size == 0 or np.abs(D).min() >= tol:          # one pass when nothing is wrong
+        return
     bad = np.abs(D) < tol
     if bad.any():
         k = int(np.argmax(bad))
-        when = f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
         raise SingularityError(
-            f"type I singularity{when}: |sin(phi - pi/3)| = {abs(D[k]):.3g} < {tol:g}; "
+            f"type I singularity{_when(t, k)}: |sin(phi - pi/3)| = {abs(D[k]):.3g} < {tol:g}; "
             "every slider rail is parallel to its platform edge, so the legs' "
             "inverse geometry of eq. (10) has no unique solution",
             kind="type I", time=None if t is None else float(t[k]), index=k,
             value=float(D[k]), limit=tol)
+
+
+#: Samples per block of the vectorised kernels. The temporaries of one block are
+#: allocated once per call, stay in the cache and are reused from block to block.
+BLOCK = 8192
+
+
+def _block_len(n):
+    """Length of the scratch arrays for a motion of n samples."""
+    return min(n, BLOCK)
+
+
+def _blocks(n):
+    """Slices of ``range(n)`` in blocks of :data:`BLOCK` samples."""
+    return [slice(k0, min(n, k0 + BLOCK)) for k0 in range(0, n, BLOCK)]
+
+
+@functools.lru_cache(maxsize=64)
+def _constants(l0):
+    """Per-leg constants of eq. (10) for edge parameter ``l0``, as read-only (3, 1) columns.
+
+    ``cb, sb``: cos, sin of the edge angle alpha - pi/3 at phi = 0; ``e0, e1``: the
+    rail e; ``A0x, A0y``: the base vertex; ``px, py``: G -> A3 at phi = 0.
+    """
+    robot = Robot(l0=l0)
+    beta = robot.alpha - math.pi / 3.0
+    e, A0, p = robot.e, robot.r00, robot.rG3
+    cols = dict(cb=np.cos(beta), sb=np.sin(beta), e0=e[:, 0], e1=e[:, 1], A0x=A0[:, 0],
+                A0y=A0[:, 1], px=p[:, 0], py=p[:, 1])
+    for k, v in cols.items():
+        v = np.ascontiguousarray(v, dtype=float).reshape(3, 1)
+        v.setflags(write=False)
+        cols[k] = v
+    return types.SimpleNamespace(**cols)
+
+
+def _leg_constants(robot):
+    """The per-leg constants of :func:`_constants` for a robot."""
+    return _constants(robot.l0)
+
+
+def _geometry_block(K, l0, x, y, c, s, invD, dx, dy, rx, ry, lam10_, lam32_, wx, wy, X, Y, T):
+    """Eq. (10) for one block of n samples, all legs at once.
+
+    (n,) inputs ``x, y, c, s, invD`` (``invD = 1 / sin(phi - pi/3)``); leg-major
+    (3, n) outputs ``dx ... lam32_`` and scratch ``wx, wy, X, Y, T``; ``K`` from
+    :func:`_leg_constants`.
+    """
+    np.multiply(c, K.cb, out=dx)                    # d = R d0
+    np.multiply(s, K.sb, out=T)
+    dx -= T
+    np.multiply(s, K.cb, out=dy)
+    np.multiply(c, K.sb, out=T)
+    dy += T
+    np.multiply(c, K.px, out=wx)                    # w = A3 - A0 = R p + (G - A0)
+    np.multiply(s, K.py, out=T)
+    wx -= T
+    np.subtract(x, K.A0x, out=X)
+    wx += X
+    np.multiply(s, K.px, out=wy)
+    np.multiply(c, K.py, out=T)
+    wy += T
+    np.subtract(y, K.A0y, out=Y)
+    wy += Y
+    np.multiply(wx, dy, out=lam10_)                 # (l0/sqrt3 + lam10) D = w x d
+    np.multiply(wy, dx, out=T)
+    lam10_ -= T
+    lam10_ *= invD
+    np.multiply(wy, K.e0, out=lam32_)               # lam32 D = e x w
+    np.multiply(wx, K.e1, out=T)
+    lam32_ -= T
+    lam32_ *= invD
+    np.multiply(lam10_, K.e0, out=rx)               # r = A1 - G = A0 + (l0/sqrt3 + lam10) e - G
+    rx -= X
+    np.multiply(lam10_, K.e1, out=ry)
+    ry -= Y
+    lam10_ -= l0 / SQRT3
+
+
+def _pose_trig(robot, q, t, check, out=None):
+    """Checked pose rows and cos, sin, D = sin(phi - pi/3) of the whole motion.
+
+    ``out``, if given, is a (3, N) array to hold (c, s, D).
+    """
+    q = np.asarray(q, dtype=float)
+    x, y, phi = q
+    n = phi.shape[0]
+    if check and n and not math.isfinite(np.add.reduce(q, axis=None)):
+        _raise_non_finite(q, t)
+    c, s, D = np.empty((3, n)) if out is None else out
+    np.cos(phi, out=c)
+    np.sin(phi, out=s)
+    tmp = np.empty(_block_len(n))
+    for b in _blocks(n):                            # D = 0.5 s - (sqrt3/2) c
+        k = b.stop - b.start
+        np.multiply(s[b], 0.5, out=D[b])
+        np.multiply(c[b], 0.5 * SQRT3, out=tmp[:k])
+        D[b] -= tmp[:k]
+    if check:
+        _raise_type_i(t, D, TOL_TYPE_I)
+    return q, x, y, c, s, D
+
+
+def _new_geometry(c, s, D, n, bufs=None):
+    """A LegGeometry with empty leg-major buffers; returns it and the six (3, N) buffers."""
+    bufs = list(np.empty((6, 3, n))) if bufs is None else bufs
+    g = LegGeometry()
+    g.c, g.s, g.D, g._invD = c, s, D, None
+    g.dx, g.dy, g.rx, g.ry, g.lam10, g.lam32 = (b.T for b in bufs)
+    return g, bufs
+
+
+def _check_geometry(robot, g, t):
+    """Stroke check of a geometry made here: one pass over each array when all is well."""
+    lo, hi = robot.lam_min, robot.lam_max
+    l10, l32 = g.lam10.T, g.lam32.T
+    if l10.size and not (lo <= l10.min() and l10.max() <= hi and lo <= l32.min() and l32.max() <= hi):
+        check_strokes(robot, g.lam10, g.lam32, t)
 
 
 def leg_geometry(robot: Robot, q, t=None, *, check=True):
@@ -89,7 +240,8 @@ def leg_geometry(robot: Robot, q, t=None, *, check=True):
         Times, used only in error messages.
     check : bool
         Raise :class:`SingularityError` near a type I singularity and
-        :class:`WorkspaceError` outside the strokes (default True).
+        :class:`WorkspaceError` outside the strokes (default True), and
+        :class:`ValueError` for a pose that is not finite.
 
     Notes
     -----
@@ -102,44 +254,28 @@ def leg_geometry(robot: Robot, q, t=None, *, check=True):
     >>> bool(np.allclose(g.lam10, 0.0) and np.allclose(g.lam32, 0.0))
     True
     """
-    x, y, phi = np.asarray(q, dtype=float)
-    c = np.cos(phi)
-    s = np.sin(phi)
-    D = 0.5 * s - (0.5 * SQRT3) * c                 # sin(phi - pi/3)
+    q, x, y, c, s, D = _pose_trig(robot, q, t, check)
+    n = D.shape[0]
+    g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n)
+    K, l0 = _leg_constants(robot), robot.l0
+    m = _block_len(n)
+    invD = np.empty(m)
+    wx, wy, X, Y, T = np.empty((5, 3, m))
+    for b in _blocks(n):
+        k = b.stop - b.start
+        iD = np.divide(1.0, D[b], out=invD[:k])
+        _geometry_block(K, l0, x[b], y[b], c[b], s[b], iD, dx[:, b], dy[:, b], rx[:, b], ry[:, b],
+                        l10[:, b], l32[:, b], wx[:, :k], wy[:, :k], X[:, :k], Y[:, :k], T[:, :k])
     if check:
-        _raise_type_i(t, D, TOL_TYPE_I)
-    alpha = robot.alpha
-    beta = alpha - math.pi / 3.0
-    cb, sb = np.cos(beta), np.sin(beta)
-    e = robot.e
-    A0 = robot.r00
-    p = robot.rG3
-    c_ = c[:, None]
-    s_ = s[:, None]
-    g = LegGeometry()
-    g.c, g.s, g.D = c, s, D
-    g.dx = c_ * cb - s_ * sb
-    g.dy = s_ * cb + c_ * sb
-    # w = A3 - A0 = G + R p - A0
-    wx = (c_ * p[:, 0] - s_ * p[:, 1]) + (x[:, None] - A0[:, 0])
-    wy = (s_ * p[:, 0] + c_ * p[:, 1]) + (y[:, None] - A0[:, 1])
-    invD = (1.0 / D)[:, None]
-    sl = (wx * g.dy - wy * g.dx) * invD            # l0/sqrt3 + lam10
-    g.lam32 = (e[:, 0] * wy - e[:, 1] * wx) * invD
-    # r = A1 - G = A0 + sl e - G
-    g.rx = sl * e[:, 0] + (A0[:, 0] - x[:, None])
-    g.ry = sl * e[:, 1] + (A0[:, 1] - y[:, None])
-    sl -= robot.l0 / SQRT3
-    g.lam10 = sl
-    if check:
-        check_strokes(robot, g.lam10, g.lam32, t)
+        _check_geometry(robot, g, t)
     return g
 
 
 def check_strokes(robot: Robot, lam10, lam32, t=None):
     """Raise :class:`WorkspaceError` if a slider leaves its base edge or a collar its platform edge.
 
-    Both strokes are ``[-l0/sqrt(3), 2 l0/sqrt(3)]`` (the triangles' edges).
+    Both strokes are ``[-l0/sqrt(3), 2 l0/sqrt(3)]`` (the triangles' edges). A
+    value that is not finite raises :class:`ValueError`.
 
     Examples
     --------
@@ -151,12 +287,16 @@ def check_strokes(robot: Robot, lam10, lam32, t=None):
     lo, hi = robot.lam_min, robot.lam_max
     for name, arr, what in (("lam10", lam10, "slider leaves its base edge"),
                             ("lam32", lam32, "collar leaves its platform edge")):
-        bad = (arr < lo) | (arr > hi)
+        arr = np.asarray(arr)
+        if arr.size == 0 or (lo <= arr.min() and arr.max() <= hi):
+            continue
+        bad = ~((arr >= lo) & (arr <= hi))
         if bad.any():
             k, j = np.argwhere(bad)[0]
-            when = f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
+            if not math.isfinite(arr[k, j]):
+                raise ValueError(f"leg {LEGS[j]}: {name} is not finite{_when(t, k)}: {arr[k, j]}")
             raise WorkspaceError(
-                f"leg {LEGS[j]}: {what}{when}: {name} = {arr[k, j]:.4g} m, "
+                f"leg {LEGS[j]}: {what}{_when(t, k)}: {name} = {arr[k, j]:.4g} m, "
                 f"stroke [{lo:.4f}, {hi:.4f}] m",
                 leg=LEGS[j], time=None if t is None else float(t[k]), index=int(k),
                 value=float(arr[k, j]), limit=(lo, hi))

@@ -14,14 +14,35 @@ is used only for plots.
 from __future__ import annotations
 
 import math
+import numbers
 
 import numpy as np
 
 __all__ = ["CosineTrajectory", "QuinticTrajectory", "PoseTrajectory", "evaluate_motion", "as_time"]
 
 
+def _all_finite(arr):
+    """True if every element of a float array is finite (one pass in the usual case).
+
+    A sum is finite only if every term is; a non-finite sum (a NaN, an infinity or
+    an overflow of huge finite values) falls back to the element-wise test.
+    """
+    if arr.size < 4096:
+        return bool(np.isfinite(arr).all())
+    with np.errstate(all="ignore"):
+        total = np.add.reduce(arr, axis=None)
+    return math.isfinite(total) or bool(np.isfinite(arr).all())
+
+
+def _is_real_scalar(v):
+    return isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
+
+
 def as_time(t):
     """Check a time array: 1-D, finite, real; returns a float64 array.
+
+    Strings (even ``"1.5"``), booleans, dates, ``None`` and complex numbers are
+    refused with :class:`TypeError`.
 
     Examples
     --------
@@ -34,15 +55,25 @@ def as_time(t):
     """
     if isinstance(t, (int, float, np.integer, np.floating)) and not isinstance(t, bool):
         t = [t]
-    try:
-        arr = np.asarray(t, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"t must be an array of real numbers: {exc}") from None
+    if isinstance(t, np.ndarray) and t.dtype == np.float64:
+        arr = t
+    else:
+        try:
+            raw = np.asarray(t)
+        except (TypeError, ValueError) as exc:
+            raise TypeError(f"t must be an array of real numbers: {exc}") from None
+        kind = raw.dtype.kind
+        if kind == "O":
+            for v in raw.flat:
+                if not _is_real_scalar(v):
+                    raise TypeError(f"t must be an array of real numbers, got an element {v!r}")
+        elif kind not in "iuf":
+            raise TypeError(f"t must be an array of real numbers, got dtype {raw.dtype}")
+        arr = raw.astype(np.float64, copy=False)
     if arr.ndim != 1:
         raise ValueError(f"t must be a 1-D array of times, got shape {arr.shape}")
-    bad = ~np.isfinite(arr)
-    if bad.any():
-        i = int(np.argmax(bad))
+    if not _all_finite(arr):
+        i = int(np.argmax(~np.isfinite(arr)))
         raise ValueError(f"t must be finite: t[{i}] = {arr[i]}")
     return arr
 
@@ -82,9 +113,14 @@ class _RestToRest:
             Rows (xG, yG, phi) and their first and second derivatives.
         """
         t = as_time(t)
-        s, sd, sdd = self._shape(t)
-        a = self.amplitudes
-        return a * s, a * sd, a * sdd
+        out = np.empty((3, 3, t.shape[0]))
+        self._shape_into(t, out[0, 2], out[1, 2], out[2, 2])
+        for k in range(3):
+            shape = out[k, 2]                    # the law, scaled in place last
+            np.multiply(shape, self.x_amp, out=out[k, 0])
+            np.multiply(shape, self.y_amp, out=out[k, 1])
+            shape *= self.phi_amp
+        return out[0], out[1], out[2]
 
     def __repr__(self):
         return (f"{type(self).__name__}(x_amp={self.x_amp!r}, y_amp={self.y_amp!r}, "
@@ -124,10 +160,15 @@ class CosineTrajectory(_RestToRest):
     0.027416
     """
 
-    def _shape(self, t):
+    def _shape_into(self, t, s, sd, sdd):
+        """The law 1 - cos(w t) and its two derivatives, written into s, sd, sdd."""
         w = math.pi / self.duration
-        c = np.cos(w * t)
-        return 1.0 - c, w * np.sin(w * t), (w * w) * c
+        np.multiply(t, w, out=sd)
+        np.cos(sd, out=s)
+        np.sin(sd, out=sd)
+        sd *= w
+        np.multiply(s, w * w, out=sdd)
+        np.subtract(1.0, s, out=s)
 
 
 class QuinticTrajectory(_RestToRest):
@@ -144,14 +185,14 @@ class QuinticTrajectory(_RestToRest):
     ([0.0, 0.01, 0.02], 0.0, 0.0)
     """
 
-    def _shape(self, t):
+    def _shape_into(self, t, s, sd, sdd):
+        """The law 2 (10 tau^3 - 15 tau^4 + 6 tau^5) and its two derivatives, into s, sd, sdd."""
         T = self.duration
         tau = np.clip(t / T, 0.0, 1.0)
         t2 = tau * tau
-        s = 2.0 * t2 * tau * (10.0 - 15.0 * tau + 6.0 * t2)
-        sd = 2.0 * 30.0 * t2 * (1.0 - tau) ** 2 / T
-        sdd = 2.0 * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (T * T)
-        return s, sd, sdd
+        s[...] = 2.0 * t2 * tau * (10.0 - 15.0 * tau + 6.0 * t2)
+        sd[...] = 2.0 * 30.0 * t2 * (1.0 - tau) ** 2 / T
+        sdd[...] = 2.0 * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (T * T)
 
 
 class PoseTrajectory:
@@ -173,7 +214,14 @@ class PoseTrajectory:
     """
 
     def __init__(self, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0)):
-        self.q, self.qd, self.qdd = (np.asarray(v, dtype=float).reshape(3, 1) for v in (q, qd, qdd))
+        vals = []
+        for name, v in (("q", q), ("qd", qd), ("qdd", qdd)):
+            v = np.asarray(v, dtype=float)
+            if v.size != 3:
+                raise ValueError(f"PoseTrajectory: {name} must have 3 components (xG, yG, phi), "
+                                 f"got {v.size}")
+            vals.append(v.reshape(3, 1))
+        self.q, self.qd, self.qdd = vals
         for name, v in (("q", self.q), ("qd", self.qd), ("qdd", self.qdd)):
             if not np.isfinite(v).all():
                 raise ValueError(f"PoseTrajectory: {name} must be finite, got {v.ravel().tolist()}")
@@ -212,9 +260,8 @@ def evaluate_motion(traj, t):
         v = np.asarray(v, dtype=float)
         if v.shape != (3, t.shape[0]):
             raise ValueError(f"trajectory {name} must have shape (3, {t.shape[0]}), got {v.shape}")
-        bad = ~np.isfinite(v)
-        if bad.any():
-            r, c = np.argwhere(bad)[0]
+        if not _all_finite(v):
+            r, c = np.argwhere(~np.isfinite(v))[0]
             comp = ("xG", "yG", "phi")[r]
             raise ValueError(f"trajectory {name} is not finite: {comp} = {v[r, c]} at t = {t[c]} s")
         res.append(v)

@@ -17,8 +17,8 @@ at their collars.
 Two implementations are given. :func:`wrench_tree` follows eq. (19)-(22) with
 the 3x3 matrices of :mod:`prp3lib.frames` (the teaching route). The
 ``*_planar`` functions give the same quantities as component arrays in the base
-frame (the fast route of :func:`prp3lib.virtual_work.inverse_dynamics`); the
-tests check that both agree.
+frame (the terms that the fast route of :func:`prp3lib.virtual_work.inverse_dynamics`
+evaluates block by block); the tests check that both agree.
 
 Sign convention (see the errata, eq. 19): here :math:`\vec F^*_k` is the
 weight itself, :math:`-m_k g\, a_{k0}\vec u_2` with :math:`y_0` up, so that
