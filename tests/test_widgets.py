@@ -26,7 +26,7 @@ from matplotlib.text import Text  # noqa: E402
 
 from prp3lib import CosineTrajectory, Robot, inverse_dynamics  # noqa: E402
 from prp3lib.errors import SingularityError, WorkspaceError  # noqa: E402
-from prp3lib.widgets import (SLIDER_RANGES, crossing_message, describe_error,  # noqa: E402
+from prp3lib.widgets import (SLIDER_RANGES, describe_error,  # noqa: E402
                              simulation_figure, simulation_interact)
 
 
@@ -104,9 +104,10 @@ def test_type_i_singularity_message(duration):
 
 
 def test_singularity_crossed_between_samples_is_reported():
-    """phi* = 0.6 steps over phi = pi/3 between two samples; the library does not see it."""
+    """phi* = 0.6 steps over phi = pi/3 between two samples; the figure says so, without a traceback."""
     t = np.linspace(0.0, 3.0, 301)
-    inverse_dynamics(Robot(), CosineTrajectory(phi_amp=0.6), t)     # no error raised
+    with pytest.raises(SingularityError):
+        inverse_dynamics(Robot(), CosineTrajectory(phi_amp=0.6), t)
     fig, art = simulation_figure(0.0, 0.0, 0.6, 3.0)
     text = texts(fig)
     assert "Type I singularity" in text and "cross it between" in text
@@ -157,12 +158,6 @@ def test_describe_error_without_time():
     assert text.startswith("Outside the workspace: leg A at sample 4.")
     assert "collar leaves its platform edge" in text
     assert "Type II singularity" in describe_error(SingularityError("x", kind="type II", time=1.0))
-
-
-def test_crossing_message_none_for_paper_motions():
-    from prp3lib import inverse_kinematics
-    for traj in (CosineTrajectory(y_amp=0.025), CosineTrajectory(phi_amp=math.pi / 12)):
-        assert crossing_message(inverse_kinematics(Robot(), traj, np.linspace(0, 3, 301))) is None
 
 
 def _make_interact():

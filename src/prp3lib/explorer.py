@@ -40,7 +40,6 @@ import time
 import numpy as np
 
 from .errors import PRP3Error, SingularityError, WorkspaceError
-from .geometry import sin_type_i
 from .kinematics import inverse_kinematics
 from .plotting import LEG_COLORS, draw_robot, plot_legs, update_robot
 from .robot import LEGS, Robot
@@ -375,12 +374,6 @@ class Explorer:
             sol.kin = inverse_kinematics(geo, sol.traj, sol.t)
         except PRP3Error as exc:
             sol.error, sol.kin, sol.later = self._first_failure(geo, sol.traj, sol.t, exc)
-        crossing = _crossing(sol.kin)
-        if crossing is not None:          # a singularity stepped over between two samples
-            if sol.error is not None:
-                sol.later.append(sol.error)
-            sol.error = crossing
-            sol.kin = inverse_kinematics(geo, sol.traj, sol.t[:crossing.index])
         sol.n_valid = sol.kin.t.shape[0] if sol.kin is not None else 0
         if sol.robot is not None and sol.kin is not None:
             sol.dyn = inverse_dynamics(sol.robot, sol.traj, sol.kin.t, kin=sol.kin)
@@ -695,34 +688,6 @@ class Explorer:
     def __repr__(self):
         state = "ok" if not self.message else "message: " + self.message[:60]
         return f"Explorer({state})"
-
-
-def _crossing(kin):
-    """A SingularityError where a singularity is crossed between two valid samples, else None.
-
-    The checks refuse a sample within a tolerance of a singular pose; a
-    coarse sampling can step over one, which a change of sign of the type I
-    measure sin(phi - pi/3) or of the type II measure reveals. The error
-    points at the first sample past the crossing.
-    """
-    if kin is None or kin.t.shape[0] < 2:
-        return None
-    t = kin.t
-    found = []
-    for kind, measure, why in (
-            ("type I", sin_type_i(kin.q[2]),
-             "sin(phi - pi/3) changes sign: every slider rail turns parallel to its platform edge"),
-            ("type II", np.asarray(kin.type_ii),
-             "the normalised det K changes sign: the normals to the platform edges through the "
-             "collars meet in one point")):
-        flips = np.nonzero(measure[:-1] * measure[1:] < 0.0)[0]
-        if flips.size:
-            k = int(flips[0]) + 1
-            found.append(SingularityError(
-                f"{kind} singularity crossed between t = {t[k - 1]:.4g} s and t = {t[k]:.4g} s "
-                f"(samples {k - 1} and {k}): {why}",
-                kind=kind, time=float(t[k]), index=k, value=float(measure[k]), limit=0.0))
-    return min(found, key=lambda e: e.index) if found else None
 
 
 def _law_name(traj):

@@ -31,7 +31,7 @@ from .frames import a10, a20, a30, u3
 from .robot import LEGS, SQRT3, Robot
 
 __all__ = ["TOL_TYPE_I", "LegGeometry", "leg_geometry", "phi21", "lam10", "lam32",
-           "r10", "r32", "r3G", "loop_closure_residual", "check_strokes", "sin_type_i"]
+           "r10", "r32", "r3G", "loop_closure_residual", "check_strokes", "sin_type_i", "raise_crossing"]
 
 #: A pose with ``|sin(phi - pi/3)|`` below this is refused as type I singular.
 TOL_TYPE_I = 1e-3
@@ -96,8 +96,39 @@ def _raise_non_finite(q, t):
         raise ValueError(f"pose is not finite: {('xG', 'yG', 'phi')[r]} = {q[r, k]}{_when(t, k)}")
 
 
+def raise_crossing(t, measure, kind, name):
+    """Raise :class:`SingularityError` if ``measure`` changes sign between two samples of a motion.
+
+    A motion can step over a singularity without any sample falling within the
+    tolerance; the measure is continuous in time, so a change of sign between
+    consecutive samples means that it vanished in between. The error's
+    ``index`` and ``time`` are those of the first sample past the crossing.
+    Nothing is checked without times (a grid of poses is not a motion).
+
+    Examples
+    --------
+    >>> raise_crossing(np.array([0.0, 1.0, 2.0]), np.array([-0.2, -0.1, 0.3]), "type I", "sin(phi - pi/3)")
+    Traceback (most recent call last):
+    ...
+    prp3lib.errors.SingularityError: type I singularity crossed between t = 1 s and t = 2 s (samples 1 and 2): sin(phi - pi/3) changes sign from -0.1 to 0.3; no sample is within the tolerance, so sample the motion more finely to see where
+    """
+    if t is None or measure.shape[0] < 2:
+        return
+    neg = np.signbit(measure)
+    flips = neg[1:] != neg[:-1]
+    if flips.any():
+        k = int(np.argmax(flips))
+        raise SingularityError(
+            f"{kind} singularity crossed between t = {t[k]:.6g} s and t = {t[k + 1]:.6g} s "
+            f"(samples {k} and {k + 1}): {name} changes sign from {measure[k]:.3g} to "
+            f"{measure[k + 1]:.3g}; no sample is within the tolerance, so sample the motion "
+            "more finely to see where",
+            kind=kind, time=float(t[k + 1]), index=k + 1, value=float(measure[k + 1]), limit=0.0)
+
+
 def _raise_type_i(t, D, tol):
     if D.size == 0 or np.abs(D).min() >= tol:          # one pass when nothing is wrong
+        raise_crossing(t, D, "type I", "sin(phi - pi/3)")
         return
     bad = np.abs(D) < tol
     if bad.any():

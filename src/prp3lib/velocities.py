@@ -29,7 +29,7 @@ import numpy as np
 
 from .errors import SingularityError
 from .frames import a10, a20, a21, a30, a32, rot, skew, u3, u3_tilde
-from .geometry import (_block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32,
+from .geometry import (raise_crossing, _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32,
                        r3G as _r3G)
 from .robot import E_RAIL
 
@@ -298,6 +298,7 @@ def check_type_ii(robot, geom, t=None, tol=TOL_TYPE_II, measure=None):
     """
     mu = type_ii_measure(robot, geom=geom) if measure is None else measure
     if mu.size == 0 or np.abs(mu).min() >= tol:      # one pass when nothing is wrong
+        raise_crossing(t, mu, "type II", "the normalised det K")
         return
     bad = np.abs(mu) < tol
     if bad.any():

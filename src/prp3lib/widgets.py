@@ -18,12 +18,13 @@ module (and the book's API page) needs only matplotlib.
 
 from __future__ import annotations
 
+import re
+
 import math
 
 import numpy as np
 
 from .errors import PRP3Error, SingularityError, WorkspaceError
-from .geometry import sin_type_i
 from .robot import LEGS, Robot
 from .trajectory import CosineTrajectory
 from .virtual_work import inverse_dynamics
@@ -31,7 +32,7 @@ from .virtual_work import inverse_dynamics
 # The explorer (chapter 11) lives in its own module.
 from .explorer import Explorer, explorer  # noqa: E402
 
-__all__ = ["simulation_figure", "simulation_interact", "describe_error", "crossing_message",
+__all__ = ["simulation_figure", "simulation_interact", "describe_error",
            "html_table", "SLIDER_RANGES"]
 
 #: Slider ranges of :func:`simulation_interact`: name -> (min, max, step).
@@ -98,59 +99,24 @@ def describe_error(err):
         leg = f"leg {err.leg}" if err.leg else "a leg"
         return f"Outside the workspace: {leg} at {_when(err)}. {what}{detail}."
     if isinstance(err, SingularityError):
+        crossed = re.search(r"between t = (\S+) s and t = (\S+) s", str(err))
         if err.kind == "type I":
             legs = f"leg {err.leg}" if err.leg else "all three legs (A, B, C)"
-            return (f"Type I singularity: {legs} at {_when(err)}. Every slider rail is parallel to "
+            where = (f"cross it between t = {crossed[1]} s and t = {crossed[2]} s" if crossed
+                     else f"at {_when(err)}")
+            return (f"Type I singularity: {legs} {where}. Every slider rail is parallel to "
                     "its platform edge, so the joint rates are not determined by the platform's motion.")
         if err.kind == "type II":
             legs = f"leg {err.leg}" if err.leg else "the three legs together"
-            return (f"Type II singularity: {legs} at {_when(err)}. The normals to the platform edges "
+            where = (f"cross it between t = {crossed[1]} s and t = {crossed[2]} s" if crossed
+                     else f"at {_when(err)}")
+            return (f"Type II singularity: {legs} {where}. The normals to the platform edges "
                     "through the collars meet in one point: the actuators cannot hold the platform.")
         return f"Singularity at {_when(err)}: {err}"
     if isinstance(err, PRP3Error):
         leg = f" (leg {err.leg})" if err.leg else ""
         return f"Not possible{leg} at {_when(err)}: {err}"
     return f"Invalid input: {str(err).rstrip('.')}."
-
-
-def crossing_message(kin):
-    r"""A message if the motion crosses a singularity *between* two samples, else ``None``.
-
-    The library refuses a pose within a tolerance of a singular one, but a
-    coarse sampling can step over it. A change of sign of the type I measure
-    :math:`\sin(\phi - \pi/3)` or of the type II measure between consecutive
-    samples reveals the crossing.
-
-    Parameters
-    ----------
-    kin : Kinematics
-
-    Returns
-    -------
-    str or None
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
-    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.6), np.linspace(0, 3, 301))
-    >>> crossing_message(kin)[:62]
-    'Type I singularity: all three legs (A, B, C) cross it between '
-    >>> crossing_message(inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), [0.0, 3.0])) is None
-    True
-    """
-    t = kin.t
-    for name, measure, why in (
-            ("Type I", sin_type_i(kin.q[2]),
-             "every slider rail becomes parallel to its platform edge"),
-            ("Type II", np.asarray(kin.type_ii),
-             "the normals to the platform edges through the collars meet in one point")):
-        flips = np.nonzero(measure[:-1] * measure[1:] < 0.0)[0]
-        if flips.size:
-            k = int(flips[0])
-            return (f"{name} singularity: all three legs (A, B, C) cross it between "
-                    f"t = {t[k]:.3g} s and t = {t[k + 1]:.3g} s; {why}.")
-    return None
 
 
 def _new_figure(fig, layout):
@@ -252,15 +218,13 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
             traj = CosineTrajectory(x_amp=x_amp, y_amp=y_amp, phi_amp=phi_amp, duration=duration)
             t = np.linspace(0.0, traj.duration, int(n))
             dyn = inverse_dynamics(robot, traj, t)
-            message = crossing_message(dyn.kin)
-            if message is None:
-                for name in ("p10", "f21y", "f21z"):
-                    bad = ~np.isfinite(getattr(dyn, name))
-                    if bad.any():
-                        k, i = np.argwhere(bad)[0]
-                        message = (f"No finite result: {name} of leg {LEGS[i]} at t = {t[k]:.3g} s "
-                                   "is not a number (too close to a singularity).")
-                        break
+            for name in ("p10", "f21y", "f21z"):
+                bad = ~np.isfinite(getattr(dyn, name))
+                if bad.any():
+                    k, i = np.argwhere(bad)[0]
+                    message = (f"No finite result: {name} of leg {LEGS[i]} at t = {t[k]:.3g} s "
+                               "is not a number (too close to a singularity).")
+                    break
     except (PRP3Error, ValueError, TypeError, ArithmeticError) as err:
         message = describe_error(err)
     if message is not None:
