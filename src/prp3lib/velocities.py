@@ -381,7 +381,7 @@ def virtual_velocities(geom, *, cof=None, v32_legs=(0, 1, 2)):
         for col, i in enumerate(legs):
             if key == "a":     # d_i . e_i = cos(phi - pi/3)
                 v[:, i, col] -= e[i, 0] * geom.dx[:, i] + e[i, 1] * geom.dy[:, i]
-            else:              # d_i . y1_i = -sin(phi - pi/3)
+            else:              # d_i . y1_i = sin(phi - pi/3)
                 v[:, i, col] -= e[i, 0] * geom.dy[:, i] - e[i, 1] * geom.dx[:, i]
         vv.v32[key] = v
     vv.omega["z"], vv.vG["z"], vv.v32["z"] = vv.omega["a"], vv.vG["a"], vv.v32["a"]
