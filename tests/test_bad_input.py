@@ -420,3 +420,12 @@ def test_check_false_skips_the_checks():
         inverse_kinematics(Robot(), CosineTrajectory(x_amp=0.1), T)
     with pytest.raises(SingularityError):
         inverse_kinematics(Robot(), PoseTrajectory([0.0, 0.0, TYPE_II_PHI]), [0.0])
+
+
+def test_kin_computed_at_other_times_is_refused():
+    from prp3lib import CosineTrajectory, Robot, inverse_dynamics, inverse_kinematics
+    traj = CosineTrajectory(y_amp=0.025)
+    kin = inverse_kinematics(Robot(), traj, np.linspace(0.0, 3.0, 11))
+    with pytest.raises(ValueError, match="other times than t"):
+        inverse_dynamics(Robot(), traj, np.linspace(0.0, 3.0, 12), kin=kin)
+    assert inverse_dynamics(Robot(), traj, np.linspace(0.0, 3.0, 11), kin=kin).f10.shape == (11, 3)

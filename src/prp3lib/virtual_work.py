@@ -29,6 +29,7 @@ from .frames import u2, u3
 from .geometry import _block_len, _blocks, _constants
 from .kinematics import Kinematics, _Block, _solve, inverse_kinematics
 from .robot import SQRT3, Robot
+from .trajectory import as_time
 from .velocities import _cofactor_block, _lever_block, virtual_velocities
 from .wrenches import planar_wrenches, wrench_tree
 
@@ -231,6 +232,11 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
         raise ValueError(f"method must be 'planar' or 'matrix', got {method!r}")
     if kin is not None and kin.robot is not robot and kin.robot != robot:
         raise ValueError("kin was computed for another robot")
+    if kin is not None and t is not None:
+        t_ = as_time(t)
+        if t_.shape != kin.t.shape or not np.array_equal(t_, kin.t):
+            raise ValueError(f"kin was computed at other times than t ({kin.t.shape[0]} samples "
+                             f"from {kin.t[:1]} s, t has {t_.shape[0]} from {t_[:1]} s)")
     d = Dynamics()
     if method == "planar":
         if kin is None:               # kinematics and dynamics in one pass over the samples
