@@ -18,18 +18,14 @@ differences in test_newton_euler.py), not from the lead's
 * for the lead's ``prp3lib.inverse_dynamics`` p10 as well.
 """
 
-import math
-
 import numpy as np
 import pytest
 
 from prp3lib.newton_euler import leg_kinematics, newton_euler
 from prp3lib.robot import Robot
-from prp3lib.trajectory import CosineTrajectory, PoseTrajectory, QuinticTrajectory, evaluate_motion
+from prp3lib.trajectory import CosineTrajectory, QuinticTrajectory, evaluate_motion
 
-ALPHA = np.array([math.pi / 3.0, math.pi, -math.pi / 3.0])
-S3 = math.sqrt(3.0)
-T = np.linspace(0.0, 3.0, 301)
+from _shared import ALPHA, S3, T, random_case
 
 MOTIONS = {
     "paper_y": CosineTrajectory(y_amp=0.025, duration=3.0),
@@ -76,13 +72,7 @@ def test_power_balance_random_states():
     rng = np.random.default_rng(7)
     worst = 0.0
     for _ in range(100):
-        robot = Robot(l0=rng.uniform(0.2, 0.5), m1=rng.uniform(0.2, 3), m2=rng.uniform(0.2, 3),
-                      m3=rng.uniform(0.5, 10), J2=rng.uniform(0, 0.01), J3=rng.uniform(0.01, 0.5),
-                      g=rng.uniform(0, 15))
-        q = [*rng.uniform(-0.05, 0.05, 2), rng.uniform(-0.4, 0.4)]
-        qd = [*rng.uniform(-0.5, 0.5, 2), rng.uniform(-2, 2)]
-        qdd = [*rng.uniform(-5, 5, 2), rng.uniform(-20, 20)]
-        traj = PoseTrajectory(q, qd, qdd)
+        robot, traj = random_case(rng)
         t, q_, qd_, qdd_ = evaluate_motion(traj, [0.0])
         res = newton_euler(robot, traj, t)
         dE = energy_rate(robot, qd_, qdd_, res.kin)

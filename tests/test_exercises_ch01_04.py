@@ -28,6 +28,8 @@ from prp3lib.singularities import workspace_map  # noqa: E402
 from prp3lib.velocities import inverse_jacobian, type_ii_measure, v10  # noqa: E402
 from prp3lib import teaching  # noqa: E402
 
+from _shared import run_worked_solutions  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ["01-robot", "02-frames", "03-geometry", "04-velocities"]
 S3 = math.sqrt(3.0)
@@ -197,20 +199,8 @@ def test_notebook_structure(name):
 
 @pytest.mark.parametrize("name", NOTEBOOKS)
 def test_worked_solutions_pass(name, monkeypatch, tmp_path):
-    import matplotlib.pyplot as plt
     monkeypatch.chdir(ROOT / "book")
-    ns: dict = {}
-    results = {}
-    for cell in _cells(name):
-        if cell.cell_type != "code":
-            continue
-        src = "\n".join(line for line in cell.source.splitlines() if not line.lstrip().startswith("%"))
-        if "check" in cell.metadata.get("tags", []):
-            label = re.search(r'check\("([^"]+)", answer\)', src).group(1)
-            results[label] = check(label, ns["answer"])
-            continue
-        exec(compile(src, f"{name}.ipynb", "exec"), ns)
-        plt.close("all")
+    results = run_worked_solutions(_cells(name), f"{name}.ipynb")
     assert results and all(fb.ok for fb in results.values()), results
 
 

@@ -10,25 +10,22 @@ import numpy as np
 import pytest
 
 from prp3lib import CosineTrajectory, Robot, inverse_dynamics, inverse_kinematics
-from prp3lib.exercises import check, exercises, reference
+from prp3lib.exercises import check, reference
 from prp3lib.validation import energy, fd_step_study
+
+from _shared import assert_reference_is_correct_and_finite, assert_registered
 
 LABELS = ["simulations-1", "simulations-2", "simulations-3",
           "validation-1", "validation-2", "validation-3"]
 
 
 def test_all_registered():
-    assert set(LABELS) <= set(exercises())
+    assert_registered(LABELS)
 
 
 @pytest.mark.parametrize("label", LABELS)
 def test_reference_is_correct_and_finite(label):
-    ref = reference(label)
-    assert np.all(np.isfinite(ref))
-    assert check(label, ref).ok
-    assert not check(label, ref * 1.1 + 1.0).ok
-    assert not check(label, None).ok
-    assert "number" in check(label, "abc").message
+    assert_reference_is_correct_and_finite(label)
 
 
 def test_simulations_1_by_hand():

@@ -11,24 +11,21 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from prp3lib import CosineTrajectory, Robot, WorkspaceError, inverse_kinematics  # noqa: E402
-from prp3lib.exercises import check, exercises, reference  # noqa: E402
+from prp3lib.exercises import check, reference  # noqa: E402
 from prp3lib.explorer import SLIDERS, Explorer  # noqa: E402
+
+from _shared import assert_reference_is_correct_and_finite, assert_registered, run_worked_solutions  # noqa: E402
 
 LABELS = ["explorer-1", "explorer-2"]
 
 
 def test_all_registered():
-    assert set(LABELS) <= set(exercises())
+    assert_registered(LABELS)
 
 
 @pytest.mark.parametrize("label", LABELS)
 def test_reference_is_correct_and_finite(label):
-    ref = reference(label)
-    assert np.all(np.isfinite(ref))
-    assert check(label, ref).ok
-    assert not check(label, ref * 1.1 + 1.0).ok
-    assert not check(label, None).ok
-    assert "number" in check(label, "abc").message
+    assert_reference_is_correct_and_finite(label)
 
 
 def test_explorer_1_by_hand():
@@ -123,16 +120,5 @@ def test_notebook_structure():
 
 
 def test_worked_solutions_pass():
-    import matplotlib.pyplot as plt
-    ns, results = {}, {}
-    for cell in _cells():
-        if cell.cell_type != "code" or "explorer()" in cell.source:
-            continue
-        src = "\n".join(line for line in cell.source.splitlines() if not line.lstrip().startswith("%"))
-        if "check" in cell.metadata.get("tags", []):
-            label = re.search(r'check\("([^"]+)", answer\)', src).group(1)
-            results[label] = check(label, ns["answer"])
-            continue
-        exec(compile(src, NOTEBOOK.name, "exec"), ns)
-        plt.close("all")
+    results = run_worked_solutions(_cells(), NOTEBOOK.name, skip=lambda cell: "explorer()" in cell.source)
     assert set(results) == set(LABELS) and all(fb.ok for fb in results.values()), results

@@ -17,9 +17,8 @@ from prp3lib.newton_euler import leg_kinematics, newton_euler
 from prp3lib.robot import Robot
 from prp3lib.trajectory import CosineTrajectory, PoseTrajectory, evaluate_motion
 
-ALPHA = np.array([math.pi / 3.0, math.pi, -math.pi / 3.0])
-S3 = math.sqrt(3.0)
-T = np.linspace(0.0, 3.0, 301)
+from _shared import ALPHA, S3, T, random_case
+
 PAPER = {
     "y_amp=0.025": CosineTrajectory(y_amp=0.025, duration=3.0),
     "phi_amp=pi/12": CosineTrajectory(phi_amp=np.pi / 12, duration=3.0),
@@ -32,16 +31,6 @@ def close(a, b, rel=1e-9):
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     assert a.shape == b.shape, (a.shape, b.shape)
     return np.abs(a - b).max() / (rel * max(1.0, np.abs(b).max()))
-
-
-def random_case(rng):
-    robot = Robot(l0=rng.uniform(0.2, 0.5), m1=rng.uniform(0.2, 3), m2=rng.uniform(0.2, 3),
-                  m3=rng.uniform(0.5, 10), J2=rng.uniform(0, 0.01), J3=rng.uniform(0.01, 0.5),
-                  g=rng.uniform(0, 15))
-    q = [*rng.uniform(-0.05, 0.05, 2), rng.uniform(-0.4, 0.4)]
-    qd = [*rng.uniform(-0.5, 0.5, 2), rng.uniform(-2, 2)]
-    qdd = [*rng.uniform(-5, 5, 2), rng.uniform(-20, 20)]
-    return robot, PoseTrajectory(q, qd, qdd)
 
 
 # ---------------------------------------------------------------------------

@@ -10,29 +10,13 @@ the notebooks, then re-run it.
 """
 from __future__ import annotations
 
+import functools
 import sys
-from pathlib import Path
 
-import nbformat
-from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
-
-ROOT = Path(__file__).resolve().parent.parent
-BOOK = ROOT / "book"
-
-
-def md(text):
-    return new_markdown_cell(text.strip("\n"))
-
-
-def code(src, *tags):
-    cell = new_code_cell(src.strip("\n"))
-    if tags:
-        cell.metadata["tags"] = list(tags)
-    return cell
-
+from nbgen import code, md, notebook, selfcheck, setup, write_chapters
+from nbgen import exercise as _exercise
 
 SETUP = r"""
-%matplotlib inline
 import math
 
 import numpy as np
@@ -46,32 +30,8 @@ robot = Robot()          # the paper's data (chapter 1)
 """
 
 
-def setup():
-    return code(SETUP, "hide-cell")
-
-
-def exercise(label, statement, solution_cells, after=""):
-    """The five (or more) cells of one exercise with a gated, folded, executed solution."""
-    cells = [md(f":::{{exercise}}\n:label: ex-{label}\n{statement.strip()}\n:::"),
-             md(f"```{{solution-start}} ex-{label}\n:class: dropdown\n```")]
-    for item in solution_cells:
-        if isinstance(item, tuple) and item[0] == "md":
-            cells.append(md(item[1]))
-        else:
-            cells.append(code(item, "solution"))
-    if after:
-        cells.append(md(after))
-    cells.append(md("```{solution-end}\n```"))
-    cells.append(code(f'from prp3lib.exercises import check\ncheck("{label}", answer)', "check"))
-    return cells
-
-
-def notebook(cells):
-    nb = new_notebook(cells=cells)
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)",
-                                 "language": "python"}
-    nb.metadata["language_info"] = {"name": "python", "pygments_lexer": "ipython3"}
-    return nb
+#: The check cells of chapters 1-4 import ``check`` themselves.
+exercise = functools.partial(_exercise, import_check=True)
 
 
 # =============================================================================
@@ -97,7 +57,7 @@ The whole book studies one mechanism, the planar parallel robot analysed by
 {cite:t}`staicu2012`. This first chapter fixes the vocabulary: bodies, joints,
 frames and numbers. The equations start in [the next chapter](02-frames.ipynb).
 """))
-    c.append(setup())
+    c.append(setup(SETUP))
     c.append(md(r"""
 ## The mechanism in words
 
@@ -230,7 +190,7 @@ Each collar must lie at the same time on its rail (it rides on the slider) and
 on its platform edge (it is threaded on it). This double condition is the whole
 geometry of the robot; the next cell checks it on the drawing's points.
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: every collar lies on its rail and on its platform edge, and the sliders of
 # the central configuration stand l0/sqrt(3) from their base vertex. The rails are
 # rebuilt here from the base vertices alone.
@@ -249,7 +209,7 @@ P0 = plotting.robot_points(robot, q_central)
 assert np.allclose(np.linalg.norm(P0["joints"] - base, axis=1), robot.l0 / math.sqrt(3))
 assert np.allclose(rails, robot.e)      # the angles of eq. (1)
 print("collars on rails and edges: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## The robot's data
 
@@ -293,7 +253,7 @@ $\Delta t = 3$ s: a vertical translation of $G$ with amplitude $y^* = 0.025$ m,
 and a rotation of the platform with amplitude $\phi^* = \pi/12$
 (`CosineTrajectory(y_amp=0.025)` and `CosineTrajectory(phi_amp=np.pi/12)`).
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: the assumed plate inertia against the triangle formula
 # J_G = (m/12) (|v1|^2 + |v2|^2 + |v3|^2), v_k the vertices seen from the centroid,
 # and the total moving mass counted body by body.
@@ -303,7 +263,7 @@ assert math.isclose(J3_vertices, robot.J3, rel_tol=1e-12)
 assert math.isclose(robot.mass, 3 * 1.0 + 3 * 0.75 + 3.0)
 assert math.isclose(robot.J2, 0.75 * 0.1 ** 2 / 12)
 print(f"J3 = {robot.J3:.4f} kg m^2 from the vertices: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## Exercises
 """))
@@ -380,7 +340,7 @@ body to body along each leg, from the base to the platform. This chapter sets up
 the frames and matrices that carry them. It uses the robot of
 [chapter 1](01-robot.ipynb).
 """))
-    c.append(setup())
+    c.append(setup(SETUP))
     c.append(md(r"""
 ## One frame per body, with $z$ along the joint
 
@@ -492,7 +452,7 @@ ax.set_xlim(-0.08, 0.32)
 ax.set_ylim(-0.3, 0.08)
 ax.set_title(r"Frames of leg A at $\phi$ = 0.25 rad");
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: every a_k0 is a proper rotation, and the joint axes agree with the
 # geometry computed independently from eq. (10) (edge directions of leg_geometry)
 # and with the rail directions rebuilt from the base vertices.
@@ -511,7 +471,7 @@ for i in range(3):
         assert np.allclose(frames.a30(al, ph).T @ frames.u1, [0.0, 0.0, -1.0])
         assert np.allclose(frames.a20(al, ph), frames.rot(al + ph))
 print("rails, revolute axes and platform edges: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## The platform's orientation (eq. 5–7)
 
@@ -552,7 +512,7 @@ for i, leg in enumerate("ABC"):
     wrong = np.allclose(frames.a30_central(al).T @ frames.a30(al, phi + 0.1), R)
     print(f"leg {leg}: eq. (5) with phi21 = phi: {right}; with phi + 0.1: {wrong}")
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: eq. (5) over many orientations for the three legs, and the product
 # a30_central^T a30 is the rotation by the collar angle whatever that angle is.
 for ph in np.linspace(-np.pi, np.pi, 13):
@@ -561,7 +521,7 @@ for ph in np.linspace(-np.pi, np.pi, 13):
         assert np.allclose(frames.a30_central(al).T @ frames.a30(al, ph + 0.4), frames.rot(ph + 0.4))
         assert not np.allclose(frames.a30_central(al).T @ frames.a30(al, ph + 0.4), frames.rot(ph))
 print("eq. (5) forces phi21 = phi: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## Exercises
 """))
@@ -640,7 +600,7 @@ not needed for the inverse dynamics the book is heading to. By eq. (7) of
 [chapter 2](02-frames.ipynb) the collar angles are $\varphi^i_{21} = \phi$; two
 unknowns per leg are left, $\lambda_{10}^i$ and $\lambda_{32}^i$.
 """))
-    c.append(setup())
+    c.append(setup(SETUP))
     c.append(md(r"""
 ## The loop of one leg (eq. 8–9)
 
@@ -717,7 +677,7 @@ second check uses a hand value: for a vertical translation by $y$ at
 $\phi = 0$ the solution is $\lambda_{10} = \tfrac{y}{\sqrt3}(2, -1, -1)$ and
 $\lambda_{32} = \tfrac{y}{\sqrt3}(-1, 2, -1)$.
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: the matrix loop closure of eq. (8) vanishes at the closed-form solution,
 # not at a perturbed one, and a vertical translation gives the hand values.
 rng = np.random.default_rng(1)
@@ -731,7 +691,7 @@ Gv = geometry.leg_geometry(robot, np.array([[0.0], [y], [0.0]]))
 assert np.allclose(Gv.lam10[0], y / math.sqrt(3) * np.array([2, -1, -1]))
 assert np.allclose(Gv.lam32[0], y / math.sqrt(3) * np.array([-1, 2, -1]))
 print(f"largest loop-closure residual over 50 poses: {np.abs(res).max():.1e} m")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## Along the paper's two motions
 
@@ -766,14 +726,14 @@ coincide, since turning about $O$ respects the $120^\circ$ symmetry of the
 robot. For the rotation the joint values are not proportional to $\phi$:
 eq. (10) is linear in the position of $G$ but not in $\phi$.
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: the end values of the vertical motion are the hand values (y = 2 y* = 0.05 m),
 # and the rotation keeps the three legs equal.
 assert np.allclose(kin_y.lam10[-1], 0.05 / math.sqrt(3) * np.array([2, -1, -1]))
 assert np.allclose(kin_phi.lam10, kin_phi.lam10[:, [0]]) and np.allclose(kin_phi.lam32, kin_phi.lam32[:, [0]])
 assert np.allclose(kin_y.lam10[:, 1], kin_y.lam10[:, 2])
 print("end of the vertical motion, lam10 =", kin_y.lam10[-1].round(5), "m: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## Stroke limits and the workspace
 
@@ -851,7 +811,7 @@ The only passage between the two lobes is the singular pose $G = O$,
 $\phi = 60^\circ$; in practice the robot works in the first lobe, where all the
 paper's motions stay.
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: at phi = 0 the exact workspace is the platform triangle, of area sqrt(3)/4 l^2,
 # and the grid of workspace_map (an independent route) agrees with the polygons.
 area0 = teaching.workspace_area(robot, 0.0)
@@ -863,7 +823,7 @@ for deg in (0, -35, 120):
     h = m.x[0, 1] - m.x[0, 0]
     assert math.isclose(m.inside.sum() * h * h, teaching.workspace_area(robot, math.radians(deg)), rel_tol=0.02)
 print(f"workspace area at phi = 0: {teaching.workspace_area(robot, 0.0):.5f} m^2 = sqrt(3)/4 l^2: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## Exercises
 """))
@@ -954,7 +914,7 @@ frames of [chapter 2](02-frames.ipynb); then the time derivative of the loop
 closure gives the joint rates; finally the matrix that maps the platform's
 velocity to the actuators' rates tells us where the robot loses control.
 """))
-    c.append(setup())
+    c.append(setup(SETUP))
     c.append(md(r"""
 ## Angular velocities (eq. 11–12)
 
@@ -1011,7 +971,7 @@ body, so once brought back to the base ($a_{30}^T\vec v_{30}$) its velocity must
 also equal $\dot{\vec r}^{\,G}_0 + \dot\phi\,\vec k\times(A_3 - G)$: a check
 that uses only the motion of the platform.
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: eq. (13) against the rigid-body velocity of the platform point A3, for each leg,
 # and eq. (11)-(12) brought back to the base: (0, phi-dot, phi-dot) about z0.
 for i, leg in enumerate("ABC"):
@@ -1029,7 +989,7 @@ for i, leg in enumerate("ABC"):
                               (frames.a30(al, ph), Wl[2][n], wz)):
             assert np.allclose(vector_of(M.T @ Wk @ M), [0.0, 0.0, expect], atol=1e-14)
 print("eq. (11)-(13) agree with the rigid motion of the platform: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## The connectivity conditions (eq. 14)
 
@@ -1083,14 +1043,14 @@ The rates are the time derivatives of the positions of chapter 3. A central
 finite difference of $\lambda_{10}$ and $\lambda_{32}$ (`numpy.gradient`) is an
 independent check that needs nothing but the positions.
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: velocities = central finite differences of the positions (error O(h^2)).
 for pos, vel in ((kin.lam10, kin.v10), (kin.lam32, kin.v32), (kin_y.lam10, kin_y.v10), (kin_y.lam32, kin_y.v32)):
     fd = np.gradient(pos, t, axis=0)
     err = np.abs(fd[1:-1] - vel[1:-1]).max()
     assert err < 1e-4 * np.abs(vel).max(), err
 print(f"finite differences agree to {err:.1e} m/s (h = {t[1] - t[0]:.2f} s)")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## The inverse Jacobian
 
@@ -1116,14 +1076,14 @@ print("J^-1 at t = 1.5 s =\n", Jinv.round(4))
 print("J^-1 @ qd =", (Jinv @ qdk[:, 0]).round(6))
 print("v10      =", kin.v10[k].round(6))
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: J^-1 qd = v10 along the motion, and J^-1 = -K / sin(phi - pi/3).
 Jall = velocities.inverse_jacobian(robot, kin.q)
 assert np.allclose(np.einsum("nij,jn->ni", Jall, kin.qd), kin.v10, atol=1e-15)
 D = np.sin(kin.q[2] - np.pi / 3)
 assert np.allclose(Jall, -velocities.type_ii_matrix(robot, kin.q) / D[:, None, None])
 print("inverse Jacobian: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 ## Singularities
 
@@ -1181,7 +1141,7 @@ $$
 \frac{\det K}{\det K_{\rm central}} = -\sqrt3\,\tan\frac{\phi - \pi/3}{2}.
 $$
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: at fixed phi the type II measure is the same at random positions of G,
 # equal to the closed form; translations leave sum(lam32) unchanged.
 rng = np.random.default_rng(7)
@@ -1194,7 +1154,7 @@ for ph in (-0.6, -0.1, 0.0, 0.4, 0.9):
     dl10, dl32 = teaching.translation_shift(ph, (0.03, -0.02))
     assert abs(dl32.sum()) < 1e-15
 print("type II measure depends on phi only: OK")
-""", "hide-input"))
+"""))
     c.append(code(r"""
 fig, ax = plt.subplots(figsize=(8, 4.4), layout="constrained")
 plotting.plot_singularity_measures(robot, ax)
@@ -1243,7 +1203,7 @@ for ax, deg in zip(axes.flat, (0, 20, 40, -30)):
     ax.set_xlim(-0.3, 0.3)
     ax.set_ylim(-0.2, 0.32)
 """))
-    c.append(code(r"""
+    c.append(selfcheck(r"""
 # Self-check: det J^-1 is the same over the workspace at fixed phi while kappa varies,
 # and kappa = sqrt(6) at the centre.
 for deg in (0, 20, -30):
@@ -1261,7 +1221,7 @@ for deg in (0, 20, -30):
 assert math.isclose(teaching.condition_number(robot, np.zeros((3, 1)))[0], math.sqrt(6))
 assert math.isclose(teaching.condition_number(robot, np.array([[0.0], [0.0], [-np.pi / 6]]))[0], math.sqrt(2))
 print("det J^-1 constant, kappa varying with |OG| only: OK")
-""", "hide-input"))
+"""))
     c.append(md(r"""
 The level curves are circles about $O$. The reason is the one that made
 $\det K$ independent of position: the translation columns of $J^{-1}$ depend on
@@ -1339,17 +1299,5 @@ CHAPTERS = {
 }
 
 
-def main(argv):
-    keys = argv or list(CHAPTERS)
-    for key in keys:
-        name, build = CHAPTERS[key]
-        nb = build()
-        nbformat.validate(nb)
-        path = BOOK / name
-        nbformat.write(nb, path)
-        print(f"wrote {path.relative_to(ROOT)} ({len(nb.cells)} cells)")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(write_chapters(CHAPTERS, sys.argv[1:]))

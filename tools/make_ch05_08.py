@@ -9,50 +9,8 @@ them). Edit the text here, not in the notebooks, then run this script.
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
-import nbformat
-from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
-
-ROOT = Path(__file__).resolve().parent.parent
-BOOK = ROOT / "book"
-
-
-def md(text):
-    return new_markdown_cell(text.strip("\n"))
-
-
-def code(src, tags=()):
-    cell = new_code_cell(src.strip("\n"))
-    if tags:
-        cell.metadata["tags"] = list(tags)
-    return cell
-
-
-def setup(src):
-    return code("%matplotlib inline\n" + src.strip("\n"), ["hide-cell"])
-
-
-def selfcheck(src):
-    return code(src, ["hide-input"])
-
-
-def exercise(label, statement, solutions):
-    """The exercise block of CONTRIBUTING.md: statement, gated solution, check cell."""
-    return [
-        md(f":::{{exercise}}\n:label: ex-{label}\n{statement.strip()}\n:::"),
-        md(f"```{{solution-start}} ex-{label}\n:class: dropdown\n```"),
-        *[code(s, ["solution"]) for s in solutions],
-        md("```{solution-end}\n```"),
-        code(f'check("{label}", answer)', ["check"]),
-    ]
-
-
-def notebook(cells):
-    nb = new_notebook(cells=cells)
-    nb.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
-    nb.metadata["language_info"] = {"name": "python"}
-    return nb
+from nbgen import code, exercise, md, notebook, selfcheck, setup, write_chapters
 
 
 # ===========================================================================
@@ -1147,16 +1105,5 @@ CHAPTERS = {
 }
 
 
-def main(argv):
-    for key in argv or list(CHAPTERS):
-        name, build = CHAPTERS[key]
-        nb = build()
-        nbformat.validate(nb)
-        path = BOOK / name
-        nbformat.write(nb, path)
-        print(f"wrote {path.relative_to(ROOT)} ({len(nb.cells)} cells)")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(write_chapters(CHAPTERS, sys.argv[1:]))

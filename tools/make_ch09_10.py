@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generate book/09-simulations.ipynb and book/10-validation.ipynb (without outputs).
 
-Usage: .venv/bin/python tools/make_ch09_10.py
+Usage: .venv/bin/python tools/make_ch09_10.py [09 10]
 
 The notebooks are written from the cell lists below with nbformat, so that the
 structure required by CONTRIBUTING.md (tags, exercise blocks) is kept in one
@@ -9,42 +9,9 @@ place. Edit this file, not the notebooks, then run it again.
 """
 from __future__ import annotations
 
-from pathlib import Path
+import sys
 
-import nbformat
-from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
-
-ROOT = Path(__file__).resolve().parent.parent
-
-
-def md(text):
-    return new_markdown_cell(text.strip("\n"))
-
-
-def code(text, *tags):
-    cell = new_code_cell(text.strip("\n"))
-    if tags:
-        cell.metadata["tags"] = list(tags)
-    return cell
-
-
-def exercise(label, statement, solution, check_label):
-    """The four/five cells of a gated exercise (CONTRIBUTING.md)."""
-    return [
-        md(f":::{{exercise}}\n:label: ex-{label}\n{statement.strip()}\n:::"),
-        md(f"```{{solution-start}} ex-{label}\n:class: dropdown\n```"),
-        code(solution, "solution"),
-        md("```{solution-end}\n```"),
-        code(f'check("{check_label}", answer)', "check"),
-    ]
-
-
-def notebook(cells):
-    nb = new_notebook(cells=cells)
-    nb.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)", "language": "python",
-                                 "name": "python3"}
-    nb.metadata["language_info"] = {"name": "python"}
-    return nb
+from nbgen import code, exercise, md, notebook, selfcheck, setup, write_chapters
 
 
 # ---------------------------------------------------------------------------
@@ -65,8 +32,7 @@ CH09 = [
   or meets a singularity.
 :::
 """),
-    code(r"""
-%matplotlib inline
+    setup(r"""
 import math
 
 import matplotlib.pyplot as plt
@@ -77,7 +43,7 @@ from prp3lib import CosineTrajectory, Robot, inverse_dynamics, inverse_kinematic
 from prp3lib import plotting, validation
 from prp3lib.exercises import check
 from prp3lib.widgets import html_table, simulation_figure, simulation_interact
-""", "hide-cell"),
+"""),
     md(r"""
 ## Two rest-to-rest motions
 
@@ -253,7 +219,7 @@ print(f"work of the actuators   W = {validation.work_done(dyn_v):.5f} J")
 print(f"change of potential    dV = {potential[-1] - potential[0]:.5f} J")
 print(f"(naive m_total g dy       = {robot.mass * robot.g * 0.05:.5f} J)")
 """),
-    code(r"""
+    selfcheck(r"""
 # Self-check: work of the actuators = change of potential energy (rest to rest).
 for dyn in (dyn_v, dyn_r):
     V = validation.potential_energy(robot, dyn.kin)
@@ -272,7 +238,7 @@ assert np.abs(dyn_v.f10 - static_v.f10).max() < 0.01 * np.abs(dyn_v.f10).max()
 dyn_r0 = inverse_dynamics(robot.replace(g=0.0), rotation, t)   # no gravity: legs alike
 assert np.allclose(dyn_r0.f10, dyn_r0.f10[:, :1], rtol=1e-9, atol=1e-12)
 assert (dyn_r.p10[1:-1, 0] > 0).all() and (dyn_r.p10[1:-1, 1:] < 0).all()
-""", "hide-input"),
+"""),
     md(r"""
 ## Other motions: try the sliders
 
@@ -313,7 +279,7 @@ total_power = dyn_v.p10.sum(axis=1)                  # W, one value per sample
 answer = np.trapezoid(total_power, dyn_v.t)          # J
 # = g [(m1 + m2)(0.05 + 0 + 0.025) + m3 0.05]: sliders A, C and the platform rise
 answer
-""", "simulations-1"),
+"""),
     *exercise("simulations-2", r"""
 **A faster lift.** Repeat the vertical translation in $\Delta t = 0.5$ s instead of 3 s
 (301 samples on $[0, 0.5]$ s). What is the peak power of actuator A, $\max_t |p_{10}^A|$, in W?
@@ -325,7 +291,7 @@ dyn_fast = inverse_dynamics(robot, fast, np.linspace(0.0, 0.5, 301))
 ratio = np.abs(dyn_fast.p10[:, 0]).max() / np.abs(dyn_v.p10[:, 0]).max()
 print(f"ratio to the 3 s peak: {ratio:.3f}")   # above 6: inertial forces grow as 1/dt^2
 answer = np.abs(dyn_fast.p10[:, 0]).max()
-""", "simulations-2"),
+"""),
     *exercise("simulations-3", r"""
 **Legs alike without gravity.** Switch gravity off (`robot.replace(g=0.0)`) and run the
 rotation again. Give the peak actuator forces $\max_t |f_{10}^i|$ of legs A, B, C as an array
@@ -336,7 +302,7 @@ weightless = robot.replace(g=0.0)
 dyn_r0 = inverse_dynamics(weightless, rotation, t)
 print("with gravity:", np.abs(dyn_r.f10).max(axis=0).round(2), "N")
 answer = np.abs(dyn_r0.f10).max(axis=0)     # three equal values, about 0.1 N
-""", "simulations-3"),
+"""),
 ]
 
 
@@ -357,8 +323,7 @@ CH10 = [
 - Compare the two implementations of eq. (19)-(25) in `prp3lib`.
 :::
 """),
-    code(r"""
-%matplotlib inline
+    setup(r"""
 import math
 
 import matplotlib.pyplot as plt
@@ -367,7 +332,7 @@ from prp3lib import CosineTrajectory, Robot, inverse_dynamics, inverse_kinematic
 from prp3lib import plotting, validation
 from prp3lib.exercises import check
 from prp3lib.widgets import html_table
-""", "hide-cell"),
+"""),
     md(r"""
 ## Residuals
 
@@ -535,7 +500,7 @@ for name, traj in motions.items():
 html_table(["motion", "Newton-Euler (N)", "power balance (W)", "FD velocity (m/s)",
             "FD acceleration (m/s²)", "planar vs matrix (N)", "largest force (N)"], rows)
 """),
-    code(r"""
+    selfcheck(r"""
 # Self-check: every residual at round-off (or at the finite difference's own error).
 eps = np.finfo(float).eps
 for name, s in summary.items():
@@ -548,7 +513,7 @@ assert np.abs(pb_fd).max() < 1e-6 * np.abs(dyn.p10.sum(axis=1)).max()
 assert np.allclose(study_v[-1] / study_v[-2], 10.0, rtol=0.05)
 assert np.allclose(study_a[-1] / study_a[-2], 10.0, rtol=0.05)
 assert study_v.min() < 1e-10
-""", "hide-input"),
+"""),
     md(r"""
 ## Exercises
 """),
@@ -562,7 +527,7 @@ the checker compares it with $\sum_i p_{10}^i$ at 1 s from the virtual work.
 h = 1e-3
 E = validation.energy(robot, inverse_kinematics(robot, motion, [1.0 - h, 1.0 + h]))
 answer = (E[1] - E[0]) / (2 * h)     # W
-""", "validation-1"),
+"""),
     *exercise("validation-2", r"""
 **The order of a difference.** For the rotation `rotation`, on the times
 `np.linspace(0.1, 2.9, 29)`, compute the largest finite-difference residual of $v_{10}$ for
@@ -572,7 +537,7 @@ leg A's residual fall when the step is halved? Give the ratio (no unit) and chec
 """, r"""
 err = validation.fd_step_study(robot, rotation, np.linspace(0.1, 2.9, 29), [1e-2, 5e-3])
 answer = err[0, 0] / err[1, 0]       # about 4: the error is O(h^2)
-""", "validation-2"),
+"""),
     *exercise("validation-3", r"""
 **A missing term.** Suppose the energy had forgotten the rotation of the three collars,
 the term $\tfrac12\cdot 3J_2\dot\phi^2$. How large would the power-balance residual become over
@@ -585,16 +550,15 @@ k = dyn_rot.kin
 wrong = validation.power_balance_residual(robot, dyn_rot) + 3 * robot.J2 * k.qd[2] * k.qdd[2]
 print(f"correct balance: {np.abs(validation.power_balance_residual(robot, dyn_rot)).max():.1e} W")
 answer = np.abs(wrong).max()         # W: about 1e-4, far above round-off
-""", "validation-3"),
+"""),
 ]
 
 
-def main():
-    for name, cells in (("09-simulations.ipynb", CH09), ("10-validation.ipynb", CH10)):
-        path = ROOT / "book" / name
-        nbformat.write(notebook(cells), path)
-        print(f"wrote {path.relative_to(ROOT)}")
+CHAPTERS = {
+    "09": ("09-simulations.ipynb", lambda: notebook(CH09)),
+    "10": ("10-validation.ipynb", lambda: notebook(CH10)),
+}
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(write_chapters(CHAPTERS, sys.argv[1:]))

@@ -68,6 +68,14 @@ def robot_points(robot: Robot, q):
                 lam10=g.lam10[0], lam32=g.lam32[0], d=d)
 
 
+def _slider_corners(robot: Robot, i, joint):
+    """Corners (4, 2) of the rectangle drawn for slider ``i``, centred on its joint, along its rail."""
+    e = E_RAIL[i]
+    n = np.array([-e[1], e[0]])
+    size = 0.06 * robot.l0
+    return np.array([joint + size * (a * e + b * n) for a, b in ((-1, -0.6), (1, -0.6), (1, 0.6), (-1, 0.6))])
+
+
 def draw_robot(robot: Robot, q=(0.0, 0.0, 0.0), ax=None, *, labels=True, frames=True, path=None):
     r"""Draw the 3-PRP robot at a pose: base, rails, sliders, collars, platform.
 
@@ -108,14 +116,10 @@ def draw_robot(robot: Robot, q=(0.0, 0.0, 0.0), ax=None, *, labels=True, frames=
     ax.add_patch(art["platform"])
     art["sliders"] = []
     art["collars"] = []
-    size = 0.06 * robot.l0
     for i in range(3):
         col = LEG_COLORS[i]
         J = P["joints"][i]
-        e = E_RAIL[i]
-        n = np.array([-e[1], e[0]])
-        corners = np.array([J + size * (a * e + b * n) for a, b in ((-1, -0.6), (1, -0.6), (1, 0.6), (-1, 0.6))])
-        sl = mpatches.Polygon(corners, closed=True, fc=col, ec="k", lw=0.8, zorder=4)
+        sl = mpatches.Polygon(_slider_corners(robot, i, J), closed=True, fc=col, ec="k", lw=0.8, zorder=4)
         ax.add_patch(sl)
         art["sliders"].append(sl)
         (cl,) = ax.plot([J[0]], [J[1]], "o", ms=7, mfc="white", mec=col, mew=2, zorder=5)
@@ -168,13 +172,9 @@ def update_robot(art, q):
     robot = art["robot"]
     P = robot_points(robot, q)
     art["platform"].set_xy(P["platform"])
-    size = 0.06 * robot.l0
     for i in range(3):
         J = P["joints"][i]
-        e = E_RAIL[i]
-        n = np.array([-e[1], e[0]])
-        corners = np.array([J + size * (a * e + b * n) for a, b in ((-1, -0.6), (1, -0.6), (1, 0.6), (-1, 0.6))])
-        art["sliders"][i].set_xy(corners)
+        art["sliders"][i].set_xy(_slider_corners(robot, i, J))
         art["collars"][i].set_data([J[0]], [J[1]])
     art["G"].set_data([P["G"][0]], [P["G"][1]])
     return art

@@ -100,16 +100,14 @@ def describe_error(err):
         return f"Outside the workspace: {leg} at {_when(err)}. {what}{detail}."
     if isinstance(err, SingularityError):
         crossed = re.search(r"between t = (\S+) s and t = (\S+) s", str(err))
+        where = (f"cross it between t = {crossed[1]} s and t = {crossed[2]} s" if crossed
+                 else f"at {_when(err)}")
         if err.kind == "type I":
             legs = f"leg {err.leg}" if err.leg else "all three legs (A, B, C)"
-            where = (f"cross it between t = {crossed[1]} s and t = {crossed[2]} s" if crossed
-                     else f"at {_when(err)}")
             return (f"Type I singularity: {legs} {where}. Every slider rail is parallel to "
                     "its platform edge, so the joint rates are not determined by the platform's motion.")
         if err.kind == "type II":
             legs = f"leg {err.leg}" if err.leg else "the three legs together"
-            where = (f"cross it between t = {crossed[1]} s and t = {crossed[2]} s" if crossed
-                     else f"at {_when(err)}")
             return (f"Type II singularity: {legs} {where}. The normals to the platform edges "
                     "through the collars meet in one point: the actuators cannot hold the platform.")
         return f"Singularity at {_when(err)}: {err}"
