@@ -96,7 +96,13 @@ def exercise(label, statement, solutions, after="", *, import_check=False):
 
 
 def notebook(cells):
-    """A notebook of these cells with the book's kernel metadata."""
+    """A notebook of these cells with the book's kernel metadata.
+
+    Cell ids are numbered (``cell-000``, ...), so that regenerating a chapter
+    changes only what was edited.
+    """
+    for k, cell in enumerate(cells):
+        cell["id"] = f"cell-{k:03d}"
     nb = new_notebook(cells=cells)
     nb.metadata["kernelspec"] = dict(KERNELSPEC)
     nb.metadata["language_info"] = dict(LANGUAGE_INFO)
