@@ -342,8 +342,7 @@ def test_page(rel, site, browser):
 
 def test_simulation_page_has_animation(site, browser):
     pages = [p for p in PAGES if "simulation" in Path(p).name]
-    if not pages:
-        pytest.skip("no page named *simulation* in the book yet")
+    assert pages, "the book has no simulations page (book/09-simulations)"
     problems = []
     for rel in pages:
         soup = _soup(rel)

@@ -85,8 +85,6 @@ NOTEBOOK = Path(__file__).resolve().parent.parent / "book" / "11-explorer.ipynb"
 
 def _cells():
     import nbformat
-    if not NOTEBOOK.is_file():
-        pytest.skip(f"{NOTEBOOK} not written yet")
     return nbformat.read(NOTEBOOK, as_version=4).cells
 
 

@@ -308,7 +308,5 @@ def test_widget_sliders_drive_update():
 
 
 def test_widgets_module_exports_explorer():
-    widgets = pytest.importorskip("prp3lib.widgets")
-    if not hasattr(widgets, "explorer"):
-        pytest.skip("prp3lib.widgets does not import explorer yet (from .explorer import explorer)")
+    import prp3lib.widgets as widgets
     assert widgets.explorer is explorer
