@@ -66,7 +66,8 @@ of them running from the fixed base to the moving part. Here the moving part is
 a triangular plate, the **platform**, and there are three chains, the **legs**.
 
 The base is an equilateral triangle $A_0B_0C_0$ standing in a vertical plane.
-Each of its sides is a straight guide, a **rail**. A leg is made of two bodies:
+Each of its sides is a straight guide, a **rail**. A leg is made of two bodies,
+joined to the base, to each other and to the platform by three joints:
 
 1. a **slider** (body 1) that runs along one rail. The base–slider joint is
    prismatic (P), and it is the only *driven* joint of the leg: a linear
@@ -191,9 +192,9 @@ on its platform edge (it is threaded on it). This double condition is the whole
 geometry of the robot; the next cell checks it on the drawing's points.
 """))
     c.append(selfcheck(r"""
-# Self-check: every collar lies on its rail and on its platform edge, and the sliders of
-# the central configuration stand l0/sqrt(3) from their base vertex. The rails are
-# rebuilt here from the base vertices alone.
+# Self-check: every collar lies on its rail and on its platform edge, and the
+# sliders of the central configuration stand l0/sqrt(3) from their base vertex.
+# The rails are rebuilt here from the base vertices alone.
 def cross2(a, b):
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
 
@@ -202,11 +203,13 @@ rails = np.roll(base, -1, axis=0) - base
 rails /= np.linalg.norm(rails, axis=1)[:, None]
 for q in (q_central, q_other):
     P = plotting.robot_points(robot, q)
-    assert np.allclose(cross2(P["joints"] - base, rails), 0.0, atol=1e-12)      # on the rail
-    assert np.allclose(cross2(P["joints"] - P["A3"], P["d"]), 0.0, atol=1e-12)  # on the edge
-    assert np.allclose(np.linalg.norm(P["platform"] - P["G"], axis=1), robot.l0)  # platform size
+    # on the rail, on the edge, and the platform's size
+    assert np.allclose(cross2(P["joints"] - base, rails), 0.0, atol=1e-12)
+    assert np.allclose(cross2(P["joints"] - P["A3"], P["d"]), 0.0, atol=1e-12)
+    assert np.allclose(np.linalg.norm(P["platform"] - P["G"], axis=1), robot.l0)
 P0 = plotting.robot_points(robot, q_central)
-assert np.allclose(np.linalg.norm(P0["joints"] - base, axis=1), robot.l0 / math.sqrt(3))
+dist = np.linalg.norm(P0["joints"] - base, axis=1)
+assert np.allclose(dist, robot.l0 / math.sqrt(3))
 assert np.allclose(rails, robot.e)      # the angles of eq. (1)
 print("collars on rails and edges: OK")
 """))
@@ -391,7 +394,8 @@ Three particular matrices build the legs:
     c.append(code(r"""
 print("theta_1 =\n", frames.theta_1())
 print("theta_2 =\n", frames.theta_2().round(4))
-print("rot(pi/2) @ x0 =", (frames.rot(np.pi / 2) @ frames.u1).round(12) + 0.0)
+x0_seen = frames.rot(np.pi / 2) @ frames.u1      # x0 in a frame turned by 90 deg
+print("rot(pi/2) @ x0 =", x0_seen.round(12) + 0.0)
 """))
     c.append(md(r"""
 ## The chain of one leg
@@ -464,7 +468,8 @@ for i in range(3):
     al = robot.alpha[i]
     for k, ph in enumerate(phis):
         for M in (frames.a10(al), frames.a20(al, ph), frames.a30(al, ph)):
-            assert np.allclose(M @ M.T, np.eye(3)) and math.isclose(np.linalg.det(M), 1.0)
+            assert np.allclose(M @ M.T, np.eye(3))
+            assert math.isclose(np.linalg.det(M), 1.0)
         assert np.allclose(frames.a10(al).T @ u3, [*rails[i], 0.0])
         assert np.allclose(frames.a20(al, ph).T @ u3, [0.0, 0.0, 1.0])
         assert np.allclose(frames.a30(al, ph).T @ u3, [g.dx[k, i], g.dy[k, i], 0.0])
@@ -510,16 +515,18 @@ for i, leg in enumerate("ABC"):
     al = robot.alpha[i]
     right = np.allclose(frames.a30_central(al).T @ frames.a30(al, phi), R)
     wrong = np.allclose(frames.a30_central(al).T @ frames.a30(al, phi + 0.1), R)
-    print(f"leg {leg}: eq. (5) with phi21 = phi: {right}; with phi + 0.1: {wrong}")
+    print(f"leg {leg}: eq. (5) with phi21 = phi: {right};"
+          f" with phi + 0.1: {wrong}")
 """))
     c.append(selfcheck(r"""
 # Self-check: eq. (5) over many orientations for the three legs, and the product
 # a30_central^T a30 is the rotation by the collar angle whatever that angle is.
 for ph in np.linspace(-np.pi, np.pi, 13):
     for al in robot.alpha:
-        assert np.allclose(frames.a30_central(al).T @ frames.a30(al, ph), frames.rot(ph))
-        assert np.allclose(frames.a30_central(al).T @ frames.a30(al, ph + 0.4), frames.rot(ph + 0.4))
-        assert not np.allclose(frames.a30_central(al).T @ frames.a30(al, ph + 0.4), frames.rot(ph))
+        A0T = frames.a30_central(al).T
+        assert np.allclose(A0T @ frames.a30(al, ph), frames.rot(ph))
+        assert np.allclose(A0T @ frames.a30(al, ph + 0.4), frames.rot(ph + 0.4))
+        assert not np.allclose(A0T @ frames.a30(al, ph + 0.4), frames.rot(ph))
 print("eq. (5) forces phi21 = phi: OK")
 """))
     c.append(md(r"""
@@ -551,7 +558,8 @@ print("x1 =", answer)
 $x_1 = -z_0$: the first row of $a_{10} = \theta_1\theta_\alpha$ is minus the
 third row of $\theta_\alpha$, which is $(0, 0, 1)$ whatever $\alpha$ is. The
 same holds for $x_3$. This is why, in $T_3$, the
-platform's angular velocity has components $(-\dot\phi, 0, 0)$ (chapter 4).
+platform's angular velocity has components $(-\dot\phi, 0, 0)$
+([chapter 4](04-velocities.ipynb)).
 """)
     c += exercise("frames-3", r"""
 For leg B at $\phi = 0.2$ rad, compute the cosine of the angle between the rail
@@ -617,8 +625,8 @@ Every step is written in the frame where it is simplest and brought back to
 the base by the transpose of the accumulated matrix (eq. 9):
 
 * $\vec r^{\,i}_{10} = \vec r^{\,i}_{00} + (l_0/\sqrt3 + \lambda^i_{10})\,a_{10}^T\vec u_3$:
-  from the vertex $\vec r^{\,i}_{00}$ along the rail $z_1$; the slider starts a
-  third of the way along, at $l_0/\sqrt3$;
+  from the vertex $\vec r^{\,i}_{00}$ along the rail $z_1$; at $\lambda^i_{10} = 0$
+  the slider stands a third of the way along, $l_0/\sqrt3$ from the vertex;
 * $\vec r^{\,i}_{21} = \vec 0$: the pin joins the slider and the collar at one point;
 * $\vec r^{\,i}_{32} = \lambda^i_{32}\,a_{32}^T\vec u_3$, in collar coordinates: a
   slide of $\lambda_{32}$ along the edge $z_3$;
@@ -685,7 +693,8 @@ Q = np.vstack([rng.uniform(-0.05, 0.05, (2, 50)), rng.uniform(-0.4, 0.4, (1, 50)
 G = geometry.leg_geometry(robot, Q)
 res = geometry.loop_closure_residual(robot, Q, G.lam10, G.lam32)
 assert np.abs(res).max() < 1e-15
-assert np.abs(geometry.loop_closure_residual(robot, Q, G.lam10 + 1e-4, G.lam32)).max() > 5e-5
+res_off = geometry.loop_closure_residual(robot, Q, G.lam10 + 1e-4, G.lam32)
+assert np.abs(res_off).max() > 5e-5
 y = 0.04
 Gv = geometry.leg_geometry(robot, np.array([[0.0], [y], [0.0]]))
 assert np.allclose(Gv.lam10[0], y / math.sqrt(3) * np.array([2, -1, -1]))
@@ -706,13 +715,15 @@ t = np.linspace(0.0, 3.0, 301)
 kin_y = inverse_kinematics(robot, CosineTrajectory(y_amp=0.025), t)
 kin_phi = inverse_kinematics(robot, CosineTrajectory(phi_amp=np.pi / 12), t)
 
-fig, axes = plt.subplots(2, 2, figsize=(9, 6.5), layout="constrained", sharex=True)
+fig, axes = plt.subplots(2, 2, figsize=(9, 6.5), layout="constrained",
+                         sharex=True)
 panels = [(kin_y.lam10, r"\lambda_{10}", "vertical motion: sliders"),
           (kin_phi.lam10, r"\lambda_{10}", "rotation: sliders"),
           (kin_y.lam32, r"\lambda_{32}", "vertical motion: collars"),
           (kin_phi.lam32, r"\lambda_{32}", "rotation: collars")]
 for ax, (values, symbol, title) in zip(axes.flat, panels):
-    plotting.plot_legs(t, 1e3 * values, ax, symbol=symbol, unit="mm", title=title);
+    plotting.plot_legs(t, 1e3 * values, ax, symbol=symbol, unit="mm",
+                       title=title);
 """))
     c.append(md(r"""
 The curves have the cosine shape of the motion law, scaled leg by leg. In the
@@ -721,16 +732,18 @@ opposite direction, and B and C move alike. Cramer's rule explains it: at
 $\phi = 0$ a vertical shift $\Delta y$ changes $\lambda^i_{10}$ by
 $-\Delta y\, d_{ix}/\sin(\phi - \pi/3)$, and the edges of legs B and C have the
 same horizontal component, $d_x = -1/2$, against $d_x = 1$ for leg A (likewise
-$\lambda_{32}$ follows $e_{ix}$: $1/2, -1, 1/2$). In the rotation, all three legs
+$\lambda^i_{32}$ changes by $\Delta y\, e_{ix}/\sin(\phi - \pi/3)$, with
+$e_x = 1/2, -1, 1/2$: collar B moves twice as far as A and C, and the other way). In the rotation, all three legs
 coincide, since turning about $O$ respects the $120^\circ$ symmetry of the
 robot. For the rotation the joint values are not proportional to $\phi$:
 eq. (10) is linear in the position of $G$ but not in $\phi$.
 """))
     c.append(selfcheck(r"""
-# Self-check: the end values of the vertical motion are the hand values (y = 2 y* = 0.05 m),
-# and the rotation keeps the three legs equal.
+# Self-check: the end values of the vertical motion are the hand values
+# (y = 2 y* = 0.05 m), and the rotation keeps the three legs equal.
 assert np.allclose(kin_y.lam10[-1], 0.05 / math.sqrt(3) * np.array([2, -1, -1]))
-assert np.allclose(kin_phi.lam10, kin_phi.lam10[:, [0]]) and np.allclose(kin_phi.lam32, kin_phi.lam32[:, [0]])
+assert np.allclose(kin_phi.lam10, kin_phi.lam10[:, [0]])
+assert np.allclose(kin_phi.lam32, kin_phi.lam32[:, [0]])
 assert np.allclose(kin_y.lam10[:, 1], kin_y.lam10[:, 2])
 print("end of the vertical motion, lam10 =", kin_y.lam10[-1].round(5), "m: OK")
 """))
@@ -745,12 +758,14 @@ $-l_0/\sqrt3 \le \lambda \le 2l_0/\sqrt3$. `geometry.check_strokes` (called by
 leg and the joint that leaves its stroke:
 """))
     c.append(code(r"""
+import textwrap
+
 from prp3lib import WorkspaceError
 
 try:
     geometry.leg_geometry(robot, np.array([[0.0], [-0.2], [0.0]]))
 except WorkspaceError as err:
-    print(err)
+    print(textwrap.fill(str(err), 72))     # the message, wrapped
 """))
     c.append(md(r"""
 The **constant-orientation workspace** is the set of positions of $G$ that
@@ -764,16 +779,11 @@ last panel, plots its area against $\phi$ (`teaching.workspace_area`
 intersects the half-planes exactly).
 """))
     c.append(code(r"""
-from matplotlib.patches import Patch
-
 fig, axes = plt.subplots(2, 2, figsize=(9.5, 9.0), layout="constrained")
 for ax, deg in zip(axes.flat, (0, -35, 120)):
     plotting.plot_workspace(robot, math.radians(deg), ax, n=201)
     ax.set_xlabel("$x_0^G$ (m)")
     ax.set_ylabel("$y_0^G$ (m)")
-key = [Patch(fc="#56B4E9", ec="#0072B2", alpha=0.45, label="workspace of $G$"),
-       Patch(fc="#F0E442", ec="k", alpha=0.55, label="platform at $G = O$")]
-axes[0, 0].legend(handles=key, loc="lower center", fontsize=9)
 
 phis = np.radians(np.linspace(-179.75, 179.75, 720))   # avoids 60 and -120
 area = [1e4 * teaching.workspace_area(robot, ph) for ph in phis]      # cm^2
@@ -812,17 +822,20 @@ $\phi = 60^\circ$; in practice the robot works in the first lobe, where all the
 paper's motions stay.
 """))
     c.append(selfcheck(r"""
-# Self-check: at phi = 0 the exact workspace is the platform triangle, of area sqrt(3)/4 l^2,
-# and the grid of workspace_map (an independent route) agrees with the polygons.
+# Self-check: at phi = 0 the exact workspace is the platform triangle, of area
+# sqrt(3)/4 l^2, and the grid of workspace_map (an independent route) agrees with
+# the polygons.
 area0 = teaching.workspace_area(robot, 0.0)
 assert math.isclose(area0, math.sqrt(3) / 4 * robot.l ** 2, rel_tol=1e-12)
-assert math.isclose(teaching.workspace_area(robot, 2 * math.pi / 3), area0, rel_tol=1e-12)
+area120 = teaching.workspace_area(robot, 2 * math.pi / 3)
+assert math.isclose(area120, area0, rel_tol=1e-12)
 assert teaching.workspace_area(robot, math.radians(-90)) == 0.0
 for deg in (0, -35, 120):
     m = singularities.workspace_map(robot, math.radians(deg), n=301)
     h = m.x[0, 1] - m.x[0, 0]
-    assert math.isclose(m.inside.sum() * h * h, teaching.workspace_area(robot, math.radians(deg)), rel_tol=0.02)
-print(f"workspace area at phi = 0: {teaching.workspace_area(robot, 0.0):.5f} m^2 = sqrt(3)/4 l^2: OK")
+    exact = teaching.workspace_area(robot, math.radians(deg))
+    assert math.isclose(m.inside.sum() * h * h, exact, rel_tol=0.02)
+print(f"workspace area at phi = 0: {area0:.5f} m^2 = sqrt(3)/4 l^2: OK")
 """))
     c.append(md(r"""
 ## Exercises
@@ -935,7 +948,7 @@ Hence the slider never rotates, and the collar and the platform both rotate at
 $\dot\phi$ about the normal of the plane (eq. 12).
 
 One caution. In $T_3$ the normal of the plane is $-x_3$ (exercise 2 of
-chapter 2), so the components of $\vec\omega_{30}$ *in the platform frame* are
+[chapter 2](02-frames.ipynb)), so the components of $\vec\omega_{30}$ *in the platform frame* are
 $(-\dot\phi, 0, 0)$, not $\dot\phi\,\vec u_3$ as eq. (12) reads if taken
 literally; see the [errata](errata.md). The cell uses the paper's rotation at
 $t = 1.5$ s, when the platform turns fastest.
@@ -968,12 +981,14 @@ $$
 with $v_{10} = \dot\lambda_{10}$, $v_{21} = 0$ (revolute) and
 $v_{32} = \dot\lambda_{32}$. The platform point $A_3$ is a point of a rigid
 body, so once brought back to the base ($a_{30}^T\vec v_{30}$) its velocity must
-also equal $\dot{\vec r}^{\,G}_0 + \dot\phi\,\vec k\times(A_3 - G)$: a check
-that uses only the motion of the platform.
+also equal $\dot{\vec r}^{\,G}_0 + \dot\phi\,\vec k\times(A_3 - G)$, where $\vec k$
+is the unit vector of $z_0$, normal to the plane: a check that uses only the motion
+of the platform.
 """))
     c.append(selfcheck(r"""
-# Self-check: eq. (13) against the rigid-body velocity of the platform point A3, for each leg,
-# and eq. (11)-(12) brought back to the base: (0, phi-dot, phi-dot) about z0.
+# Self-check: eq. (13) against the rigid-body velocity of the platform point A3,
+# for each leg, and eq. (11)-(12) brought back to the base: (0, phi-dot, phi-dot)
+# about z0.
 for i, leg in enumerate("ABC"):
     al = robot.alpha[i]
     V = velocities.joint_velocities(robot, kin, leg)
@@ -984,10 +999,13 @@ for i, leg in enumerate("ABC"):
         r = A3 - kin.q[:2, n]
         v_A3 = frames.a30(al, ph).T @ V[2][n]
         assert np.allclose(v_A3, [vx - wz * r[1], vy + wz * r[0], 0.0], atol=1e-14)
-        assert np.allclose(frames.a10(al).T @ V[0][n], kin.v10[n, i] * np.array([*robot.e[i], 0.0]))
-        for M, Wk, expect in ((frames.a10(al), Wl[0][n], 0.0), (frames.a20(al, ph), Wl[1][n], wz),
+        rail = np.array([*robot.e[i], 0.0])
+        assert np.allclose(frames.a10(al).T @ V[0][n], kin.v10[n, i] * rail)
+        for M, Wk, expect in ((frames.a10(al), Wl[0][n], 0.0),
+                              (frames.a20(al, ph), Wl[1][n], wz),
                               (frames.a30(al, ph), Wl[2][n], wz)):
-            assert np.allclose(vector_of(M.T @ Wk @ M), [0.0, 0.0, expect], atol=1e-14)
+            w_base = vector_of(M.T @ Wk @ M)
+            assert np.allclose(w_base, [0.0, 0.0, expect], atol=1e-14)
 print("eq. (11)-(13) agree with the rigid motion of the platform: OK")
 """))
     c.append(md(r"""
@@ -1024,13 +1042,15 @@ for name, kk in (("vertical motion", kin_y), ("rotation", kin)):
     res = np.abs(velocities.connectivity_residual(robot, kk)).max()
     print(f"{name}: largest residual of eq. (14) = {res:.1e} m/s")
 
-fig, axes = plt.subplots(2, 2, figsize=(9, 6.5), layout="constrained", sharex=True)
+fig, axes = plt.subplots(2, 2, figsize=(9, 6.5), layout="constrained",
+                         sharex=True)
 panels = [(kin_y.v10, "v_{10}", "vertical motion: sliders"),
           (kin.v10, "v_{10}", "rotation: sliders"),
           (kin_y.v32, "v_{32}", "vertical motion: collars"),
           (kin.v32, "v_{32}", "rotation: collars")]
 for ax, (values, symbol, title) in zip(axes.flat, panels):
-    plotting.plot_legs(t, 1e3 * values, ax, symbol=symbol, unit="mm/s", title=title);
+    plotting.plot_legs(t, 1e3 * values, ax, symbol=symbol, unit="mm/s",
+                       title=title);
 """))
     c.append(md(r"""
 In the vertical motion the rates are proportional to $\dot y^G_0$, with the
@@ -1045,7 +1065,9 @@ independent check that needs nothing but the positions.
 """))
     c.append(selfcheck(r"""
 # Self-check: velocities = central finite differences of the positions (error O(h^2)).
-for pos, vel in ((kin.lam10, kin.v10), (kin.lam32, kin.v32), (kin_y.lam10, kin_y.v10), (kin_y.lam32, kin_y.v32)):
+pairs = ((kin.lam10, kin.v10), (kin.lam32, kin.v32),
+         (kin_y.lam10, kin_y.v10), (kin_y.lam32, kin_y.v32))
+for pos, vel in pairs:
     fd = np.gradient(pos, t, axis=0)
     err = np.abs(fd[1:-1] - vel[1:-1]).max()
     assert err < 1e-4 * np.abs(vel).max(), err
@@ -1158,7 +1180,8 @@ print("type II measure depends on phi only: OK")
     c.append(code(r"""
 fig, ax = plt.subplots(figsize=(8, 4.4), layout="constrained")
 plotting.plot_singularity_measures(robot, ax)
-ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2, fontsize=9);
+ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2,
+          fontsize=9);
 """))
     c.append(md(r"""
 Reading the plot (the dotted verticals mark the type I orientations):
@@ -1208,18 +1231,21 @@ for ax, deg in zip(axes.flat, (0, 20, 40, -30)):
 # and kappa = sqrt(6) at the centre.
 for deg in (0, 20, -30):
     P = teaching.workspace_polygon(robot, math.radians(deg))
-    pts = np.vstack([np.zeros((1, 2)), 0.8 * P])          # O and points near the corners
+    pts = np.vstack([np.zeros((1, 2)), 0.8 * P])     # O and points near the corners
     Q = np.vstack([pts.T, np.full((1, len(pts)), math.radians(deg))])
     dets = np.linalg.det(velocities.inverse_jacobian(robot, Q))
     assert np.allclose(dets, dets[0])
     kap = teaching.condition_number(robot, Q)
     assert kap.max() - kap.min() > 0.1
-    ang = np.linspace(0, 2 * np.pi, 7)          # kappa is constant on a circle about O
-    circle = np.vstack([0.05 * np.cos(ang), 0.05 * np.sin(ang), np.full(7, math.radians(deg))])
+    ang = np.linspace(0, 2 * np.pi, 7)     # kappa is constant on a circle about O
+    circle = np.vstack([0.05 * np.cos(ang), 0.05 * np.sin(ang),
+                        np.full(7, math.radians(deg))])
     kc = teaching.condition_number(robot, circle)
     assert np.allclose(kc, kc[0])
-assert math.isclose(teaching.condition_number(robot, np.zeros((3, 1)))[0], math.sqrt(6))
-assert math.isclose(teaching.condition_number(robot, np.array([[0.0], [0.0], [-np.pi / 6]]))[0], math.sqrt(2))
+kap0 = teaching.condition_number(robot, np.zeros((3, 1)))[0]
+assert math.isclose(kap0, math.sqrt(6))
+q_turned = np.array([[0.0], [0.0], [-np.pi / 6]])
+assert math.isclose(teaching.condition_number(robot, q_turned)[0], math.sqrt(2))
 print("det J^-1 constant, kappa varying with |OG| only: OK")
 """))
     c.append(md(r"""

@@ -41,26 +41,28 @@ import matplotlib.pyplot as plt
 from prp3lib import Robot, CosineTrajectory, inverse_kinematics
 from prp3lib.accelerations import joint_accelerations
 from prp3lib.plotting import plot_legs
-from prp3lib.teaching_dynamics import (ACCELERATION_TERMS, acceleration_terms, plot_acceleration_terms,
-                                       joint_accelerations_base, platform_point_acceleration)
+from prp3lib.teaching_dynamics import (ACCELERATION_TERMS, acceleration_terms,
+                                       plot_acceleration_terms,
+                                       joint_accelerations_base,
+                                       platform_point_acceleration)
 from prp3lib.exercises import check
 
-robot = Robot()                   # the paper's data: l0 = 0.3 m, m1 = 1 kg, m2 = 0.75 kg, m3 = 3 kg
+robot = Robot()                   # the paper's data (chapter 1)
 t = np.linspace(0.0, 3.0, 121)    # s, the paper's 3 s motions
 """))
     c.append(md(r"""
 ## What moves, and how fast it changes
 
-Recall the three joints of a leg (chapter [the robot](01-robot.ipynb)). The slider runs along
+Recall the three joints of a leg ([chapter 1](01-robot.ipynb)). The slider runs along
 its fixed rail, direction $\vec e_i$, with the displacement $\lambda_{10}$; the collar is pinned
 to the slider at $A_2 = A_1$ and turns with the platform, $\varphi_{21} = \phi$ (eq. 7); the
 platform's edge $i$, direction $\vec d_i$, slides through the collar with $\lambda_{32}$.
-Chapter [velocities](04-velocities.ipynb) turned this into one vector condition per leg
+[Chapter 4](04-velocities.ipynb) turned this into one vector condition per leg
 (eq. 14): the point of the platform that is at $A_2$ at this instant moves with the slider
 plus a slip along the edge,
 
 $$
-v_{10}\,\vec e_i + v_{32}\,\vec d_i = \dot{\vec r}_G + \dot\phi\,\vec k\times\vec r_i,
+v_{10}\,\vec e_i + v_{32}\,\vec d_i = \dot{\vec r}^{\,G}_0 + \dot\phi\,\vec k\times\vec r_i,
 \qquad \vec r_i = A_1 - G, \qquad \omega_{21} = \dot\phi .
 $$
 
@@ -68,7 +70,7 @@ To differentiate it we need the rates of the three vectors in it:
 
 - the rail is fixed, so $\dot{\vec e}_i = 0$;
 - the edge belongs to the platform, so it turns with it: $\dot{\vec d}_i = \dot\phi\,\vec k\times\vec d_i$;
-- $A_1$ moves along the rail and $G$ with the platform: $\dot{\vec r}_i = v_{10}\,\vec e_i - \dot{\vec r}_G$.
+- $A_1$ moves along the rail and $G$ with the platform: $\dot{\vec r}_i = v_{10}\,\vec e_i - \dot{\vec r}^{\,G}_0$.
 """))
     c.append(md(r"""
 ## Differentiating the velocity condition
@@ -83,14 +85,14 @@ $$
 The right side gives
 
 $$
-\ddot{\vec r}_G + \ddot\phi\,\vec k\times\vec r_i + \dot\phi\,\vec k\times\left(v_{10}\vec e_i - \dot{\vec r}_G\right).
+\ddot{\vec r}^{\,G}_0 + \ddot\phi\,\vec k\times\vec r_i + \dot\phi\,\vec k\times\left(v_{10}\vec e_i - \dot{\vec r}^{\,G}_0\right).
 $$
 
-In the last bracket we use eq. (14) once more, $v_{10}\vec e_i - \dot{\vec r}_G = \dot\phi\,\vec k\times\vec r_i - v_{32}\vec d_i$,
+In the last bracket we use eq. (14) once more, $v_{10}\vec e_i - \dot{\vec r}^{\,G}_0 = \dot\phi\,\vec k\times\vec r_i - v_{32}\vec d_i$,
 and $\vec k\times(\vec k\times\vec r) = -\vec r$ for a vector of the plane:
 
 $$
-\dot\phi\,\vec k\times\left(v_{10}\vec e_i - \dot{\vec r}_G\right) = -\dot\phi^2\,\vec r_i - v_{32}\dot\phi\,\vec k\times\vec d_i .
+\dot\phi\,\vec k\times\left(v_{10}\vec e_i - \dot{\vec r}^{\,G}_0\right) = -\dot\phi^2\,\vec r_i - v_{32}\dot\phi\,\vec k\times\vec d_i .
 $$
 
 Moving the edge term of the left side to the right, the two $v_{32}\dot\phi\,\vec k\times\vec d_i$
@@ -98,7 +100,7 @@ add up:
 
 $$
 \gamma_{10}\,\vec e_i + \gamma_{32}\,\vec d_i =
-\underbrace{\ddot{\vec r}_G}_{\text{translation}}
+\underbrace{\ddot{\vec r}^{\,G}_0}_{\text{translation}}
 \;+\; \underbrace{\ddot\phi\,\vec k\times\vec r_i}_{\text{tangential}}
 \;\underbrace{-\,\dot\phi^2\,\vec r_i}_{\text{centripetal}}
 \;\underbrace{-\,2\,v_{32}\,\dot\phi\,\vec k\times\vec d_i}_{\text{Coriolis}},
@@ -131,12 +133,16 @@ $$
 ## The matrix recursion of eq. (18)
 
 The paper also carries the accelerations from body to body along a leg, with the matrices
-$a_{k,k-1}$ of chapter [frames](02-frames.ipynb), in the same way as it did for velocities
-(eq. 11, 13). For body $k$, knowing body $k-1$, the angular acceleration and the
-acceleration of the joint $A_k$ (both in the frame $T_k$) are built from four pieces:
+$a_{k,k-1}$ of [chapter 2](02-frames.ipynb), in the same way as it did for velocities
+(eq. 11, 13). For body $k$, knowing body $k-1$, the angular acceleration is that of body
+$k-1$ plus the relative one, $\varepsilon_{k,k-1}$ about $z_k$ (for our legs $0$, $\ddot\phi$,
+$0$, so $\vec\varepsilon_{20} = \vec\varepsilon_{30}$ is $\ddot\phi$ about the normal of the plane;
+the third term of eq. 18, a product of two angular velocities, vanishes in the plane, where all
+rotation axes are parallel).
+The acceleration of the joint $A_k$, in the frame $T_k$, is built from four pieces:
 
 1. the acceleration of the previous joint, brought into the new frame by $a_{k,k-1}$;
-2. the rigid-body step from $A_{k-1}$ to $A_k$ on body $k-1$, $(\tilde\omega^2_{k-1,0} + \tilde\varepsilon_{k-1,0})\,\vec r_{k,k-1}$;
+2. the rigid-body step from $A_{k-1}$ to $A_k$ on body $k-1$, $a_{k,k-1}(\tilde\omega^2_{k-1,0} + \tilde\varepsilon_{k-1,0})\,\vec r_{k,k-1}$;
 3. a Coriolis term $2 v_{k,k-1}\, a_{k,k-1}\tilde\omega_{k-1,0}a^T_{k,k-1}\vec u_3$ when joint $k$ slides on a turning body;
 4. the relative acceleration $\gamma_{k,k-1}\vec u_3$ along the joint axis $z_k$.
 
@@ -146,7 +152,7 @@ not turn, so $A_2$ has the slider's acceleration; the platform (k = 3) adds the 
 $\vec r_{32}$, of length $\lambda_{32}$ along the edge, the Coriolis term with $v_{32}$ and $\gamma_{32}$
 along $z_3$. The recursion therefore ends at the acceleration of $A_3$, a point of the platform,
 which rigid-body kinematics gives independently:
-$\vec a_{A_3} = \ddot{\vec r}_G + \ddot\phi\,\vec k\times\vec\rho - \dot\phi^2\vec\rho$ with
+$\vec a_{A_3} = \ddot{\vec r}^{\,G}_0 + \ddot\phi\,\vec k\times\vec\rho - \dot\phi^2\vec\rho$ with
 $\vec\rho = A_3 - G$. We use that as a check below.
 """))
     c.append(md(r"""
@@ -157,33 +163,37 @@ without rotation, and a rotation of the platform by $2\phi^* = 30°$ about $O$.
 """))
     c.append(code(r"""
 vertical = CosineTrajectory(y_amp=0.025)          # y* = 25 mm
-rotation = CosineTrajectory(phi_amp=np.pi / 12)   # phi* = 15 degrees, in radians
+rotation = CosineTrajectory(phi_amp=np.pi / 12)   # phi* = 15 deg, in rad
 kin_v = inverse_kinematics(robot, vertical, t)
 kin_r = inverse_kinematics(robot, rotation, t)
 """))
     c.append(code(r"""
-fig, axs = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
-plot_legs(t, kin_v.gamma10, axs[0], symbol=r"\gamma_{10}", unit="m/s$^2$", title="Vertical motion: sliders")
-plot_legs(t, kin_v.gamma32, axs[1], symbol=r"\gamma_{32}", unit="m/s$^2$", title="Vertical motion: collars");
+fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), layout="constrained")
+plot_legs(t, kin_v.gamma10, axs[0], symbol=r"\gamma_{10}", unit="m/s$^2$",
+          title="Vertical motion: sliders")
+plot_legs(t, kin_v.gamma32, axs[1], symbol=r"\gamma_{32}", unit="m/s$^2$",
+          title="Vertical motion: collars");
 """))
     c.append(md(r"""
 In the vertical motion the platform does not turn, so only the translation term is left, and
 the $2\times2$ matrix depends on $\phi$ alone: every acceleration is a fixed multiple of
-$\ddot y_G = y^*(\pi/3)^2\cos(\pi t/3)$, a cosine that changes sign at $t = 1.5$ s. At
+$\ddot y^G_0 = y^*(\pi/3)^2\cos(\pi t/3)$, a cosine that changes sign at $t = 1.5$ s. At
 $\phi = 0$ the multiples are $(2, -1, -1)/\sqrt3$ for the sliders: slider A accelerates twice as
 much as B and C, in the opposite direction. For the collars it is leg B's that takes the double
 share.
 """))
     c.append(code(r"""
-fig, axs = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
-plot_legs(t, kin_r.gamma10, axs[0], symbol=r"\gamma_{10}", unit="m/s$^2$", title="Rotation motion: sliders")
-plot_legs(t, kin_r.gamma32, axs[1], symbol=r"\gamma_{32}", unit="m/s$^2$", title="Rotation motion: collars");
+fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), layout="constrained")
+plot_legs(t, kin_r.gamma10, axs[0], symbol=r"\gamma_{10}", unit="m/s$^2$",
+          title="Rotation motion: sliders")
+plot_legs(t, kin_r.gamma32, axs[1], symbol=r"\gamma_{32}", unit="m/s$^2$",
+          title="Rotation motion: collars");
 """))
     c.append(md(r"""
 In the rotation the three curves coincide: turning about $O$ keeps the threefold symmetry of
 the robot, so each leg sees the same motion. The curves are *not* a scaled copy of
 $\ddot\phi$: they cross zero before $t = 1.5$ s, where $\ddot\phi$ does. The centripetal and
-Coriolis terms grow with $\dot\phi^2$, largest at mid-motion, and they do not cancel, as the next
+Coriolis terms grow with $\dot\phi^2$, largest near mid-motion, and they do not cancel, as the next
 section shows.
 """))
     c.append(md(r"""
@@ -193,17 +203,22 @@ section shows.
 term of eq. (17); the four shares add up to the accelerations.
 """))
     c.append(code(r"""
-fig, axs = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
+fig, axs = plt.subplots(1, 2, figsize=(9, 4.0), layout="constrained")
 plot_acceleration_terms(kin_r, "A", axs[0], which="gamma10")
 plot_acceleration_terms(kin_r, "A", axs[1], which="gamma32")
 axs[0].set_title("Rotation motion, slider A")
-axs[1].set_title("Rotation motion, collar A");
+axs[1].set_title("Rotation motion, collar A")
+for ax in axs:                                   # one legend, below the panels
+    ax.get_legend().remove()
+handles, labels = axs[0].get_legend_handles_labels()
+fig.legend(handles, labels, loc="outside lower center", ncol=5);
 """))
     c.append(code(r"""
 parts = acceleration_terms(kin_r)
-k = int(np.argmin(np.abs(t - 1.5)))                 # mid-motion: phi'' = 0, phi' largest
+k = int(np.argmin(np.abs(t - 1.5)))        # mid-motion: phi'' = 0, phi' largest
 for name in ACCELERATION_TERMS:
-    print(f"{name:12s} share of gamma10^A: {parts[name][0][k, 0] + 0.0: .5f} m/s^2")
+    share = parts[name][0][k, 0] + 0.0           # leg A is column 0
+    print(f"{name:12s} share of gamma10^A: {share: .5f} m/s^2")
 print(f"{'total':12s}          gamma10^A: {kin_r.gamma10[k, 0]: .5f} m/s^2")
 """))
     c.append(md(r"""
@@ -226,7 +241,8 @@ worst = 0.0
 for motion, kin in ((vertical, kin_v), (rotation, kin_r)):
     kp = inverse_kinematics(robot, motion, inner + h)
     km = inverse_kinematics(robot, motion, inner - h)
-    for rate_p, rate_m, acc in ((kp.v10, km.v10, kin.gamma10), (kp.v32, km.v32, kin.gamma32)):
+    for rate_p, rate_m, acc in ((kp.v10, km.v10, kin.gamma10),
+                                (kp.v32, km.v32, kin.gamma32)):
         worst = max(worst, np.abs((rate_p - rate_m) / (2 * h) - acc[1:-1]).max())
 assert worst < 1e-8, worst
 print(f"eq. (17) vs finite differences of eq. (14): {worst:.1e} m/s^2")
@@ -240,7 +256,8 @@ the base frame, the rigid-body acceleration of the platform point $A_3$.
     c.append(selfcheck(r"""
 combo = CosineTrajectory(x_amp=0.01, y_amp=-0.01, phi_amp=0.2)
 kin_c = inverse_kinematics(robot, combo, t)
-assert np.abs(acceleration_terms(kin_c)["coriolis"][0]).max() > 1e-3   # the Coriolis term is present
+# the Coriolis term is present on this motion
+assert np.abs(acceleration_terms(kin_c)["coriolis"][0]).max() > 1e-3
 worst = 0.0
 for j, leg in enumerate("ABC"):
     gam1 = joint_accelerations(robot, kin_c, leg)[0]                    # frame T1
@@ -257,12 +274,13 @@ print(f"eq. (18) at A3 vs rigid-body kinematics: {worst:.1e} m/s^2")
 """))
     c += exercise("accelerations-1", r"""
 At $t = 0$ the vertical motion starts from rest at the central configuration, with
-$\ddot y_G = y^*(\pi/3)^2$ and $y^* = 0.025$ m. Using eq. (17) and the central geometry of leg A,
+$\ddot y^G_0 = y^*(\pi/3)^2$ and $y^* = 0.025$ m. Using eq. (17) and the central geometry of leg A,
 $\vec e_A = (1/2,\ \sqrt3/2)$ and $\vec d_A = (1,\ 0)$, find $\gamma_{10}^A$ by hand, then confirm it
 with prp3lib. Give `answer` in m/s² and check it with `check("accelerations-1", answer)`.
 """, [r"""
 # At rest phi' = v32 = 0, and phi'' = 0: only the translation term is left.
-# The y row of eq. (17): gamma10 * sqrt(3)/2 + gamma32 * 0 = y''(0)  (the x row gives gamma32).
+# The y row of eq. (17): gamma10 * sqrt(3)/2 + gamma32 * 0 = y''(0)
+# (the x row gives gamma32).
 ydd0 = 0.025 * (np.pi / 3) ** 2
 by_hand = ydd0 / (np.sqrt(3) / 2)
 answer = inverse_kinematics(robot, vertical, [0.0]).gamma10[0, 0]
@@ -277,7 +295,8 @@ kin = inverse_kinematics(robot, rotation, [1.5])
 answer = kin.gamma10[0, 0]
 coriolis = acceleration_terms(kin)["coriolis"][0][0, 0]
 print(f"gamma10^A = {answer:.5f} m/s^2; the Coriolis share is {coriolis:.5f} m/s^2,")
-print(f"so without it one would find {answer - coriolis:.5f} m/s^2, of the other sign.")
+print(f"so without it one would find {answer - coriolis:.5f} m/s^2, "
+      "of the other sign.")
 """])
     c += exercise("accelerations-3", r"""
 At $t = 0$ of the rotation motion ($\phi^* = 15°$) the platform is at rest at the central
@@ -285,13 +304,15 @@ configuration. Which terms of eq. (17) vanish? Derive $\gamma_{10}^A$ by hand fr
 one, using $A_1 - G = (l_0/(2\sqrt3),\ -l_0/2)$ for leg A, and show that it equals
 $(l_0/3)\,\ddot\phi(0)$. Give `answer` in m/s² and check it with `check("accelerations-3", answer)`.
 """, [r"""
-# phi' = 0 and v32 = 0 at rest: translation (G does not move), centripetal and Coriolis vanish.
+# phi' = 0 and v32 = 0 at rest: translation (G does not move), centripetal
+# and Coriolis vanish.
 phidd0 = (np.pi / 12) * (np.pi / 3) ** 2            # rad/s^2, with phi* in radians
 r_A = np.array([robot.l0 / (2 * np.sqrt(3)), -robot.l0 / 2])
 b = phidd0 * np.array([-r_A[1], r_A[0]])            # phi'' k x r_A
 by_hand = b[1] / (np.sqrt(3) / 2)                   # y row, since d_A = (1, 0)
 answer = inverse_kinematics(robot, rotation, [0.0]).gamma10[0, 0]
-print(f"by hand {by_hand:.6f}, (l0/3) phi''(0) = {robot.l0 / 3 * phidd0:.6f}, prp3lib {answer:.6f} m/s^2")
+print(f"by hand {by_hand:.6f}, (l0/3) phi''(0) = {robot.l0 / 3 * phidd0:.6f}, "
+      f"prp3lib {answer:.6f} m/s^2")
 """])
     c.append(md(r"""
 ## Summary
@@ -299,8 +320,8 @@ print(f"by hand {by_hand:.6f}, (l0/3) phi''(0) = {robot.l0 / 3 * phidd0:.6f}, pr
 Differentiating the velocity condition once more gives eq. (17): the same $2\times2$ system per
 leg, now with the acceleration of the platform point at $A_2$ and a Coriolis term
 $-2v_{32}\dot\phi\,\vec k\times\vec d_i$ on the right. The recursion of eq. (18) carries the same
-information body by body and is what the wrenches of chapter [wrenches](07-wrenches.ipynb)
-are built on; before that, chapter [virtual velocities](06-virtual-velocities.ipynb) prepares the
+information body by body and is what the wrenches of [chapter 7](07-wrenches.ipynb)
+are built on; before that, [chapter 6](06-virtual-velocities.ipynb) prepares the
 virtual motions that the principle of virtual work needs.
 """))
     return notebook(c)
@@ -333,7 +354,8 @@ import matplotlib.pyplot as plt
 from prp3lib import Robot, CosineTrajectory, PoseTrajectory, inverse_kinematics
 from prp3lib.robot import E_RAIL
 from prp3lib.velocities import inverse_jacobian, type_ii_matrix, virtual_velocities
-from prp3lib.teaching_dynamics import draw_virtual_motion, virtual_twist, virtual_velocity_table
+from prp3lib.teaching_dynamics import (draw_virtual_motion, virtual_twist,
+                                       virtual_velocity_table)
 from prp3lib.exercises import check
 
 robot = Robot()
@@ -341,12 +363,12 @@ robot = Robot()
     c.append(md(r"""
 ## What is a virtual motion?
 
-Freeze the robot at one instant, in the pose $\vec q = (x_G, y_G, \phi)$. A *virtual motion* is
+Freeze the robot at one instant, in the pose $\vec q = (x^G_0, y^G_0, \phi)$. A *virtual motion* is
 a set of velocities that we imagine for all the bodies at that pose. It must be compatible with
 the joints we keep, but it has nothing to do with the velocities the robot actually has; in
 particular the virtual motion of a robot at rest need not be zero.
 
-The use of such motions is the principle of virtual work ({cite:t}`tsai1999`): the virtual power
+The use of such motions is the principle of virtual work {cite}`tsai1999`: the virtual power
 of all forces, inertia forces included, vanishes for every compatible virtual motion. An ideal
 (frictionless) joint does no work in any motion it allows, so its reaction drops out. That is
 a blessing, since we do not have to compute all the internal forces, and a difficulty when we
@@ -370,7 +392,8 @@ For each leg $j$ the paper uses three virtual motions; all other inputs are zero
 In sets y and z the collar leaves its slider, which the real revolute joint forbids: this
 fictitious translation is what lets the joint force at $A_2$ do work. In the paper, eq. (15) is
 eq. (14) once more, now for virtual velocities and with extra terms for the imagined translations
-of $A_2$; eq. (16) lists the unit inputs of the three sets.
+of $A_2$ (two of its terms are misprinted, see the [errata](errata.md)); eq. (16) lists the unit
+inputs of the three sets.
 
 In every set the collars keep turning with the platform (eq. 7), so one virtual angular velocity
 $\omega^v$ serves for the platform and the three collars, and each collar may slide along its
@@ -408,7 +431,7 @@ $$
 
 with $\hat{\mathbf e}_j$ the $j$-th unit column. Locking the two other inputs leaves the platform
 exactly one degree of freedom, driven by the input: three equations for three unknowns. $K$ is
-the type II matrix of chapter [velocities](04-velocities.ipynb); where the three normals through
+the type II matrix of [chapter 4](04-velocities.ipynb); where the three normals through
 the collars meet in one point it is singular {cite:p}`bonev2003` and the virtual motion is no
 longer determined.
 
@@ -434,7 +457,7 @@ nine motions (three sets times three input legs); `prp3lib.teaching_dynamics.vir
 lays them out, one row per motion.
 """))
     c.append(code(r"""
-q0 = (0.01, 0.02, 0.1)                                  # xG, yG in m, phi in rad
+q0 = (0.01, 0.02, 0.1)              # xG, yG in m, phi in rad
 kin0 = inverse_kinematics(robot, PoseTrajectory(q0), [0.0])
 vv = virtual_velocities(kin0.geom)
 virtual_velocity_table(robot, q0)
@@ -442,8 +465,9 @@ virtual_velocity_table(robot, q0)
     c.append(md(r"""
 Read the table by blocks. The rows of sets a and z are identical, as predicted. In each row of
 set y the platform twist (the first three numbers) is that of the matching row of set a times one
-and the same factor; the collar slips are not scaled, because the input itself, subtracted in the
-sliding formula, points another way. The collar columns also show that an input at one leg makes
+and the same factor, and so are the slips of the two other legs' collars; only the slip of the
+input leg's own collar is not scaled, because there the input itself, subtracted in the sliding
+formula, points another way. The collar columns also show that an input at one leg makes
 the platform slide through the collars of the other legs.
 
 Within a set, $\omega^v$ is the same for the three input legs. This holds at every pose: the three
@@ -455,7 +479,7 @@ The arrows below show two of these motions: the unit input at $A_2$ of leg A (co
 resulting virtual velocities of $G$ and of the platform's corners (grey), drawn at 80 mm per m/s.
 """))
     c.append(code(r"""
-fig, axs = plt.subplots(1, 2, figsize=(11, 5.5), layout="constrained")
+fig, axs = plt.subplots(1, 2, figsize=(9.4, 4.9), layout="constrained")
 draw_virtual_motion(robot, q0, "a", "A", axs[0])
 draw_virtual_motion(robot, q0, "y", "A", axs[1]);
 """))
@@ -484,15 +508,16 @@ for key in "ayz":
 print("virtual_velocities = direct solution of K, for all 9 motions")
 """))
     c.append(md(r"""
-Second, an independent route through the inverse Jacobian of chapter
-[velocities](04-velocities.ipynb), whose rows come from eq. (14) leg by leg: it maps a platform
+Second, an independent route through the inverse Jacobian of
+[chapter 4](04-velocities.ipynb), whose rows come from eq. (14) leg by leg: it maps a platform
 twist to the slider rates that produce it. Set a of leg $j$ is by definition "slider $j$ at unit
 speed, the others still", so the inverse Jacobian applied to its twist must give the unit vector
 $\hat{\mathbf e}_j$. We test it along a motion that translates and turns the platform.
 """))
     c.append(selfcheck(r"""
 tt = np.linspace(0.0, 3.0, 31)
-kin_c = inverse_kinematics(robot, CosineTrajectory(x_amp=0.01, y_amp=-0.01, phi_amp=0.2), tt)
+combo = CosineTrajectory(x_amp=0.01, y_amp=-0.01, phi_amp=0.2)
+kin_c = inverse_kinematics(robot, combo, tt)
 vv_c = virtual_velocities(kin_c.geom)
 Jinv = inverse_jacobian(robot, kin_c.q)
 worst = 0.0
@@ -515,15 +540,18 @@ Then compute $\omega^v$ with prp3lib. Give `answer` in rad/s (per m/s) and check
 kc = inverse_kinematics(robot, PoseTrajectory((0.0, 0.0, 0.0)), [0.0])
 g = kc.geom
 rd = g.rx[0] * g.dx[0] + g.ry[0] * g.dy[0]        # r_i . d_i for i = A, B, C
-print("r_i . d_i =", rd.round(5), " and l0 / (2 sqrt3) =", round(robot.l0 / (2 * np.sqrt(3)), 5))
-# Sum of the rows: (n_A + n_B + n_C) . vG + 3 (r . d) omega = n_A . e_A = -sin(-pi/3) = sqrt(3)/2
+print("r_i . d_i =", rd.round(5), " and l0 / (2 sqrt3) =",
+      round(robot.l0 / (2 * np.sqrt(3)), 5))
+# Sum of the rows: (n_A + n_B + n_C) . vG + 3 (r . d) omega = n_A . e_A
+#                                                         = -sin(-pi/3) = sqrt(3)/2
 by_hand = (np.sqrt(3) / 2) / (3 * rd[0])           # = 1 / l0
 answer = virtual_velocities(kc.geom).omega["a"][0, 0]
-print(f"by hand {by_hand:.5f}, 1/l0 = {1 / robot.l0:.5f}, prp3lib {answer:.5f} rad/s per m/s")
+print(f"by hand {by_hand:.5f}, 1/l0 = {1 / robot.l0:.5f}, "
+      f"prp3lib {answer:.5f} rad/s per m/s")
 """])
     c += exercise("virtual-velocities-2", r"""
 At the pose $\vec q_0 = (0.01\ \text{m},\ 0.02\ \text{m},\ 0.1\ \text{rad})$ used above, compute with
-prp3lib the virtual velocity of $G$, $(v^{Gv}_x,\ v^{Gv}_y)$, for set y of leg B (a unit translation
+prp3lib the virtual velocity $\vec v^{\,v}_G$ of $G$ (its two components) for set y of leg B (a unit translation
 of the joint $B_2$ across its rail). Give `answer` as two numbers in m/s and check it with
 `check("virtual-velocities-2", answer)`.
 """, [r"""
@@ -537,7 +565,8 @@ angular velocities in sets y and a is the same for the three input legs and depe
 only. Compute it with prp3lib for leg C at $\vec q_0$ and compare with your formula. Give `answer`
 (dimensionless) and check it with `check("virtual-velocities-3", answer)`.
 """, [r"""
-# Both twists solve K x = (n_j . u_j) e_j with the same K: only the scalar n_j . u_j differs,
+# Both twists solve K x = (n_j . u_j) e_j with the same K: only the scalar
+# n_j . u_j differs,
 # n_j . y1 = cos(phi - pi/3) and n_j . e_j = -sin(phi - pi/3), the same for every leg.
 phi = q0[2]
 formula = np.cos(phi - np.pi / 3) / (-np.sin(phi - np.pi / 3))
@@ -551,8 +580,7 @@ print("ratios for legs A, B, C:", ratios.round(6), " formula:", round(formula, 6
 A virtual motion is a velocity field we choose at a frozen pose. Eq. (16) chooses nine per pose:
 a unit slider speed (set a) or a unit fictitious translation of a joint $A_2$ across or along its
 rail (sets y, z), with all other inputs locked. The platform's twist then follows from the
-$3\times3$ system $K$, and the collars' slips from it. Chapter
-[virtual work](08-virtual-work.ipynb) weighs the wrenches of chapter [wrenches](07-wrenches.ipynb)
+$3\times3$ system $K$, and the collars' slips from it. [Chapter 8](08-virtual-work.ipynb) weighs the wrenches of [chapter 7](07-wrenches.ipynb)
 with these velocities.
 """))
     return notebook(c)
@@ -581,11 +609,13 @@ After this chapter you can
 import numpy as np
 import matplotlib.pyplot as plt
 
-from prp3lib import Robot, CosineTrajectory, PoseTrajectory, inverse_kinematics
+from prp3lib import Robot, CosineTrajectory, PoseTrajectory
+from prp3lib import inverse_kinematics
 from prp3lib.frames import a10, u3
 from prp3lib.plotting import plot_legs
-from prp3lib.wrenches import inertia_wrench, planar_wrenches, weight_wrench, wrench_tree
-from prp3lib.teaching_dynamics import body_wrenches_base, tree_components, wrench_table
+from prp3lib.wrenches import planar_wrenches, wrench_tree
+from prp3lib.teaching_dynamics import (body_wrenches_base,
+                                       tree_components, wrench_table)
 from prp3lib.exercises import check
 
 robot = Robot()
@@ -631,10 +661,12 @@ $\vec r\times(\vec\varepsilon\times\vec r) = \lvert\vec r\rvert^2\vec\varepsilon
 $\vec r\times(\vec\omega\times(\vec\omega\times\vec r)) = \vec 0$, so
 
 $$
-\vec F^{in} = -m\left[\vec\gamma + (\tilde\omega^2 + \tilde\varepsilon)\,\vec r^{\,C}\right],
-\qquad
-\vec M^{in} = -\left[m\,\tilde r^{\,C}\vec\gamma + \hat J\,\vec\varepsilon + \tilde\omega\,\hat J\,\vec\omega\right],
+\begin{aligned}
+\vec F^{in} &= -m\left[\vec\gamma + (\tilde\omega^2 + \tilde\varepsilon)\,\vec r^{\,C}\right],\\
+\vec M^{in} &= -\left[m\,\tilde r^{\,C}\vec\gamma + \hat J\,\vec\varepsilon
++ \tilde\omega\,\hat J\,\vec\omega\right],
 \qquad \hat J = J_C + m\lvert\vec r^{\,C}\rvert^2 ,
+\end{aligned}
 $$
 
 which is eq. (20); the gyroscopic term $\tilde\omega\hat J\vec\omega$ belongs to the spatial
@@ -696,7 +728,8 @@ start = inverse_kinematics(robot, vertical, [0.0])
 wrench_table(robot, start, "A")
 """))
     c.append(md(r"""
-The weights dominate; the inertia forces are three orders of magnitude smaller. The platform's
+The weights dominate: the inertia forces are smaller by the factor $g/\ddot y_G \approx 360$,
+between two and three orders of magnitude. The platform's
 required moment about $A_3$ is, up to the small inertia part, the opposite of the moment of its
 weight about that point: $G$ is not above $A_3$.
 
@@ -707,7 +740,8 @@ is horizontal: in $T_1$ the vertical is $-y_1$ (since $\vec e_B$ points along $-
 rest = inverse_kinematics(robot, PoseTrajectory((0.0, 0.0, 0.0)), [0.0])
 (F1, M1), (F2, M2), (F3, M3) = wrench_tree(robot, rest, "B")
 print("leg B, F1 in frame T1:", F1[0].round(4), "N")
-print("leg B, F1 in the base:", (a10(robot.alpha[1]).T @ F1[0]).round(4), "N")
+F1_base = a10(robot.alpha[1]).T @ F1[0]     # from frame T1 to the base
+print("leg B, F1 in the base:", F1_base.round(4), "N")
 print("leg B, F3:", F3[0], "(the platform is in leg A's tree)")
 """))
     c.append(md(r"""
@@ -720,22 +754,25 @@ the paper (`prp3lib.teaching_dynamics.tree_components`):
 kin_v = inverse_kinematics(robot, vertical, t)
 kin_r = inverse_kinematics(robot, rotation, t)
 tc_v, tc_r = tree_components(robot, kin_v), tree_components(robot, kin_r)
-tree_mass = robot.m1 + robot.m2 + np.array([robot.m3, 0.0, 0.0])     # leg A's tree holds the platform
-weights = tree_mass * robot.g * np.sin(robot.alpha)                  # N, along each rail
-print("weight of each tree along its rail, N:  ", np.round(weights, 4).tolist())
-print("u3^T F1 at t = 0 of the vertical motion, N:", np.round(tc_v.F1z[0], 4).tolist())
+# leg A's tree also holds the platform
+tree_mass = robot.m1 + robot.m2 + np.array([robot.m3, 0.0, 0.0])
+weights = tree_mass * robot.g * np.sin(robot.alpha)     # N, along each rail
+print("tree weights along the rails (N):", weights.round(4).tolist())
+print("u3^T F1 at t = 0, vertical (N):  ", tc_v.F1z[0].round(4).tolist())
 """))
     c.append(md(r"""
 Each $u_3^T\vec F_1$ is, to within a fraction of a newton, the weight of the tree projected on the
 rail, the same at every pose: a force has no lever arm to change. Leg A carries the platform;
 leg B's rail is horizontal, so the weights of its slider and collar have no component along it.
 What is left once the weights are taken off is the dynamic part, $\sum m\,\vec a_C\cdot\vec e_i$
-over the tree, written $\Delta F_{1z} = u_3^T\vec F_1 - W_z$ below:
+over the tree, written $\Delta F_{1z} = u_3^T\vec F_1 - W_z$ below, with $W_z$ the weight of the
+tree along the rail (the array `weights` above):
 """))
     c.append(code(r"""
 fig, axs = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
-plot_legs(t, tc_v.F1z - weights, axs[0], symbol=r"\Delta F_{1z}", unit="N", title="Vertical motion")
-plot_legs(t, tc_r.F1z - weights, axs[1], symbol=r"\Delta F_{1z}", unit="N", title="Rotation motion");
+dF = dict(symbol=r"\Delta F_{1z}", unit="N")
+plot_legs(t, tc_v.F1z - weights, axs[0], title="Vertical motion", **dF)
+plot_legs(t, tc_r.F1z - weights, axs[1], title="Rotation motion", **dF);
 """))
     c.append(md(r"""
 The dynamic parts are a few thousandths of the weights and follow the accelerations of
@@ -752,9 +789,11 @@ with the $3\times3$ matrices, on a motion that translates and turns. Note that i
 slider's own term $u_3^T\vec F_{10}$, so the accumulated $u_3^T\vec F_1$ is `F10z + F2z`.
 """))
     c.append(selfcheck(r"""
-kin_c = inverse_kinematics(robot, CosineTrajectory(x_amp=0.01, y_amp=-0.01, phi_amp=0.2), t)
+general = CosineTrajectory(x_amp=0.01, y_amp=-0.01, phi_amp=0.2)
+kin_c = inverse_kinematics(robot, general, t)
 tree, comp = tree_components(robot, kin_c), planar_wrenches(robot, kin_c)
-pairs = {"F1z": (tree.F1z, comp.F10z + comp.F2z), "F2y": (tree.F2y, comp.F2y), "F2z": (tree.F2z, comp.F2z),
+pairs = {"F1z": (tree.F1z, comp.F10z + comp.F2z),
+         "F2y": (tree.F2y, comp.F2y), "F2z": (tree.F2z, comp.F2z),
          "M2sum": (tree.M2sum, comp.M2sum), "F3z": (tree.F3z, comp.F3z)}
 for name, (a, b) in pairs.items():
     assert np.allclose(a, b, rtol=0, atol=1e-12), name
@@ -768,12 +807,15 @@ read directly from the trajectory.
 """))
     c.append(selfcheck(r"""
 F1_B = a10(robot.alpha[1]).T @ wrench_tree(robot, rest, "B")[0][0][0]
-assert np.allclose(F1_B, [0.0, (robot.m1 + robot.m2) * robot.g, 0.0], atol=1e-12)
+m12g = (robot.m1 + robot.m2) * robot.g
+assert np.allclose(F1_B, [0.0, m12g, 0.0], atol=1e-12)
 F3_A = body_wrenches_base(robot, rest, "A", "required")[2][0][0]
 assert np.allclose(F3_A, [0.0, robot.m3 * robot.g, 0.0], atol=1e-12)
 F_in = body_wrenches_base(robot, kin_c, "A", "inertia")[2][0]
-assert np.allclose(F_in[:, :2], -robot.m3 * kin_c.qdd[:2].T, rtol=0, atol=1e-12)
-print(f"at rest F1 of leg B = (m1 + m2) g y0 = {F1_B[1]:.4f} N and F3 of leg A = m3 g y0")
+a_G = kin_c.qdd[:2].T                # the trajectory's acceleration of G
+assert np.allclose(F_in[:, :2], -robot.m3 * a_G, rtol=0, atol=1e-12)
+print(f"at rest F1 of leg B = (m1 + m2) g y0 = {F1_B[1]:.4f} N,"
+      " and F3 of leg A = m3 g y0")
 print("along the motion the platform's inertia force is -m3 a_G")
 """))
     c.append(md(r"""
@@ -784,8 +826,9 @@ At rest at the central configuration, find by hand the component along rail A ($
 accumulated force $\vec F_1$ of leg A, then read it from
 `prp3lib.wrenches.wrench_tree`. Give `answer` in N and check it with `check("wrenches-1", answer)`.
 """, [r"""
-# At rest every required force is m g y0; leg A's tree holds slider A, collar A and the platform.
-by_hand = (robot.m1 + robot.m2 + robot.m3) * robot.g * np.sin(np.pi / 3)   # y0 . e_A = sin(alpha_A)
+# At rest every required force is m g y0; leg A's tree holds slider A,
+# collar A and the platform. Along rail A: y0 . e_A = sin(alpha_A).
+by_hand = (robot.m1 + robot.m2 + robot.m3) * robot.g * np.sin(np.pi / 3)
 answer = wrench_tree(robot, rest, "A")[0][0][0] @ u3
 print(f"by hand {by_hand:.4f} N, prp3lib {answer:.4f} N")
 """])
@@ -799,20 +842,25 @@ $-J_3\ddot\phi$ with $J_3$ taken about $G$, although eq. (20) uses the inertia a
 k0 = inverse_kinematics(robot, rotation, [0.0])
 answer = body_wrenches_base(robot, k0, "A", "inertia")[2][1][0, 2]
 phidd0 = k0.qdd[2, 0]
-# G is fixed and the platform is at rest: gamma_A3 = phi'' k x (A3 - G) = -phi'' k x r^C, so
-# m3 r^C x gamma_A3 = -m3 |r^C|^2 phi'' k, which cancels the transfer term of J3_A3 = J3 + m3 |r^C|^2.
-print(f"prp3lib {answer:.6f} N m; -J3 phi'' = {-robot.J3 * phidd0:.6f} N m;"
-      f" -J3_A3 phi'' alone would be {-robot.J3_A3 * phidd0:.6f} N m")
+# G is fixed and phi' = 0 at t = 0, so
+#   gamma_A3 = phi'' k x (A3 - G) = -phi'' k x r^C,
+#   m3 r^C x gamma_A3 = -m3 |r^C|^2 phi'' k.
+# This cancels the transfer term of J3_A3 = J3 + m3 |r^C|^2 and leaves
+# -J3 phi''.
+print(f"prp3lib:                        {answer:.6f} N m")
+print(f"-J3 phi'':                      {-robot.J3 * phidd0:.6f} N m")
+print(f"-J3_A3 phi'' alone would give:  {-robot.J3_A3 * phidd0:.6f} N m")
 """])
     c += exercise("wrenches-3", r"""
 At rest at the central configuration, compute the sum $\sum_i u_3^T\vec M_2^i$ of the accumulated
 moments about the three joints $A_2$ by hand, and with prp3lib (`planar_wrenches(robot, rest).M2sum`).
 Which body's weight produces it? Give `answer` in N m and check it with `check("wrenches-3", answer)`.
 """, [r"""
-# Sliders and collars have their mass centres on the joints: no moment about A2. The platform
-# (only in leg A's tree) has its weight at G; A2 of leg A is at (l0/(2 sqrt3), -l0/2) from G.
+# Sliders and collars have their mass centres on the joints: no moment
+# about A2. The platform (only in leg A's tree) has its weight at G, and
+# A2 of leg A is at (l0/(2 sqrt3), -l0/2) from G.
 xA2 = robot.l0 / (2 * np.sqrt(3))
-by_hand = (-xA2) * robot.m3 * robot.g            # z component of (G - A2) x (m3 g y0)
+by_hand = (-xA2) * robot.m3 * robot.g      # z of (G - A2) x (m3 g y0)
 answer = planar_wrenches(robot, rest).M2sum[0]
 print(f"by hand {by_hand:.4f} N m, prp3lib {answer:.4f} N m")
 """])
@@ -852,12 +900,21 @@ After this chapter you can
 import numpy as np
 import matplotlib.pyplot as plt
 
-from prp3lib import Robot, CosineTrajectory, PoseTrajectory, inverse_kinematics, inverse_dynamics
+from prp3lib import Robot, CosineTrajectory, PoseTrajectory
+from prp3lib import inverse_dynamics, inverse_kinematics
 from prp3lib.velocities import inverse_jacobian
 from prp3lib.plotting import plot_f21y, plot_f21z, plot_legs, plot_powers
-from prp3lib.teaching_dynamics import (forces_table, printed_joint_forces, static_actuator_forces,
+from prp3lib.teaching_dynamics import (forces_table, printed_joint_forces,
+                                       static_actuator_forces,
                                        virtual_work_table)
 from prp3lib.exercises import check
+
+
+def legend_above(ax):
+    # the legend in one row above the curves, where it hides no data
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(lo, hi + 0.3 * (hi - lo))
+    ax.legend(loc="upper center", ncols=3)
 
 robot = Robot()
 t = np.linspace(0.0, 3.0, 121)
@@ -887,8 +944,9 @@ the left side has a single term:
 
 - **set a, leg $j$:** only slider $j$ moves along its rail, all joints intact. The locked actuators
   do not move, the ideal joints do no work; only the actuator force $f_{10}^j$ works, at unit speed.
-- **set y, leg $j$:** slider $j$ is locked and its collar is moved across the rail, away from the
-  slider: the slider's force on the collar does work through its component $f_{21y}^j$ along $\vec y_1$.
+- **set y, leg $j$:** all three sliders are locked and collar $j$ is moved across its rail, away
+  from its slider: the slider's force on the collar does work through its component $f_{21y}^j$
+  along $\vec y_1$.
 - **set z, leg $j$:** the same along the rail, exposing $f_{21z}^j$.
 
 So each unknown equals the virtual power of the required wrenches for its own set.
@@ -964,10 +1022,12 @@ virtual_work_table(robot, dyn0.kin)
     c.append(code(r"""
 dyn_v = inverse_dynamics(robot, vertical, t)
 fig, axs = plt.subplots(2, 2, figsize=(10, 7), layout="constrained")
-plot_legs(t, dyn_v.f10, axs[0, 0], symbol="f_{10}", unit="N", title="Actuator forces")
+plot_legs(t, dyn_v.f10, axs[0, 0], symbol="f_{10}", unit="N",
+          title="Actuator forces")
 plot_powers(dyn_v, axs[0, 1])
 plot_f21y(dyn_v, axs[1, 0])
-plot_f21z(dyn_v, axs[1, 1]);
+plot_f21z(dyn_v, axs[1, 1])
+legend_above(axs[1, 0])
 """))
     c.append(md(r"""
 The weights dominate. As the platform rises, the geometry shares them out differently (leg A's
@@ -985,9 +1045,10 @@ joint forces themselves:
 kin_r = inverse_kinematics(robot, CosineTrajectory(phi_amp=np.pi / 12), t)
 dyn_r = inverse_dynamics(robot, None, t, kin=kin_r)
 fig, axs = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
-for ax, dyn, name in ((axs[0], dyn_v, "Vertical motion"), (axs[1], dyn_r, "Rotation motion")):
-    plot_legs(t, printed_joint_forces(robot, dyn.kin)[0] - dyn.f21y, ax,
-              symbol=r"\Delta f_{21y}", unit="N", title=f"{name}: printed eq. (24) minus corrected");
+for ax, dyn, name in zip(axs, (dyn_v, dyn_r), ("Vertical", "Rotation")):
+    delta = printed_joint_forces(robot, dyn.kin)[0] - dyn.f21y
+    plot_legs(t, delta, ax, symbol=r"\Delta f_{21y}", unit="N",
+              title=f"{name} motion: printed eq. (24) minus corrected")
 """))
     c.append(md(r"""
 ## Self-checks
@@ -996,15 +1057,18 @@ for ax, dyn, name in ((axs[0], dyn_v, "Vertical motion"), (axs[1], dyn_r, "Rotat
 `method="matrix"` with the paper's $3\times3$ recursions; they must agree.
 """))
     c.append(selfcheck(r"""
-motions = {"vertical": vertical, "rotation": CosineTrajectory(phi_amp=np.pi / 12),
-           "translation and rotation": CosineTrajectory(x_amp=0.01, y_amp=-0.01, phi_amp=0.2)}
+motions = {"vertical": vertical,
+           "rotation": CosineTrajectory(phi_amp=np.pi / 12),
+           "translation and rotation":
+               CosineTrajectory(x_amp=0.01, y_amp=-0.01, phi_amp=0.2)}
 worst = 0.0
 for name, motion in motions.items():
     kin = inverse_kinematics(robot, motion, t)
     fast = inverse_dynamics(robot, motion, t, kin=kin, method="planar")
     slow = inverse_dynamics(robot, motion, t, kin=kin, method="matrix")
     for out in ("f10", "f21y", "f21z", "p10"):
-        worst = max(worst, np.abs(getattr(fast, out) - getattr(slow, out)).max())
+        diff = np.abs(getattr(fast, out) - getattr(slow, out)).max()
+        worst = max(worst, diff)
 assert worst < 1e-9, worst
 print(f"planar = matrix route to {worst:.1e} N on {len(motions)} motions")
 """))
@@ -1030,7 +1094,8 @@ for q in poses:
     f_pe = static_actuator_forces(robot, q)
     worst = max(worst, np.abs(f_vw - f_pe).max())
 assert worst < 1e-10, worst
-print(f"eq. (23) at rest = grad V at {len(poses)} poses, to {worst:.1e} N")
+print(f"eq. (23) at rest = grad V at {len(poses)} poses,"
+      f" to {worst:.1e} N")
 """))
     c.append(md(r"""
 **The slider's balance**, $f_{21z} = f_{10} - m_1(\gamma_{10} + g\sin\alpha_i)$, along a motion that
@@ -1039,7 +1104,8 @@ translates and turns:
     c.append(selfcheck(r"""
 kin = inverse_kinematics(robot, motions["translation and rotation"], t)
 dyn = inverse_dynamics(robot, None, t, kin=kin)
-balance = dyn.f10 - robot.m1 * (kin.gamma10 + robot.g * np.sin(robot.alpha))
+g_rail = robot.g * np.sin(robot.alpha)        # g along each rail
+balance = dyn.f10 - robot.m1 * (kin.gamma10 + g_rail)
 assert np.allclose(dyn.f21z, balance, rtol=0, atol=1e-10)
 print("f21z = f10 - m1 (gamma10 + g sin alpha), legs A, B, C")
 """))
@@ -1056,8 +1122,10 @@ forces $(f^A_{10}, f^B_{10}, f^C_{10})$ by hand, and compare with
 m1, m2, m3, g = robot.m1, robot.m2, robot.m3, robot.g
 J2 = np.array([1.0, -0.5, -0.5]) / np.sqrt(3)
 by_hand = m3 * g * J2 + (m1 + m2) * g * np.sin(robot.alpha)
-answer = inverse_dynamics(robot, PoseTrajectory((0.0, 0.0, 0.0)), [0.0]).f10[0]
-print("by hand", by_hand.round(4), "N;  prp3lib", answer.round(4), "N")
+central = PoseTrajectory((0.0, 0.0, 0.0))
+answer = inverse_dynamics(robot, central, [0.0]).f10[0]
+print("by hand:", by_hand.round(4), "N")
+print("prp3lib:", answer.round(4), "N")
 """])
     c += exercise("virtual-work-2", r"""
 With prp3lib, compute the joint force $f^B_{21y}$ of leg B (slider B on collar B, across the rail)
@@ -1068,7 +1136,8 @@ velocities, make it? Give `answer` (the corrected value) in N and check it with
 kin05 = inverse_kinematics(robot, vertical, [0.5])
 answer = inverse_dynamics(robot, vertical, [0.5], kin=kin05).f21y[0, 1]
 printed = printed_joint_forces(robot, kin05)[0][0, 1]
-print(f"f21y^B = {answer:.4f} N (set y); the printed eq. (24) would give {printed:.4f} N")
+print(f"f21y^B = {answer:.4f} N (set y)")
+print(f"the printed eq. (24) would give {printed:.4f} N")
 """])
     c += exercise("virtual-work-3", r"""
 At rest at the pose $x_G = 10$ mm, $y_G = 20$ mm, $\phi = 6°$, compute the three actuator forces
@@ -1079,9 +1148,11 @@ with `check("virtual-work-3", answer)`.
 """, [r"""
 q = np.array([[0.01], [0.02], [np.radians(6.0)]])        # m, m, rad
 J = np.linalg.inv(inverse_jacobian(robot, q)[0])
-answer = robot.m3 * robot.g * J[1] + (robot.m1 + robot.m2) * robot.g * np.sin(robot.alpha)
+m3g, m12g = robot.m3 * robot.g, (robot.m1 + robot.m2) * robot.g
+answer = m3g * J[1] + m12g * np.sin(robot.alpha)
 f_vw = inverse_dynamics(robot, PoseTrajectory(q.ravel()), [0.0]).f10[0]
-print("statics", answer.round(4), "N;  eq. (23)", f_vw.round(4), "N")
+print("statics: ", answer.round(4), "N")
+print("eq. (23):", f_vw.round(4), "N")
 """])
     c.append(md(r"""
 ## Summary

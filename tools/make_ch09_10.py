@@ -22,6 +22,7 @@ CH09 = [
 # Simulations: the paper's two motions
 
 :::{admonition} Learning objectives
+:class: tip
 - Run the complete inverse dynamics along the two motions of {cite:t}`staicu2012` and
   regenerate the curves of their Fig. 3-8 with `prp3lib`.
 - Read actuator powers and joint forces: tell the share of gravity from that of inertia,
@@ -39,10 +40,19 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import HTML
 
-from prp3lib import CosineTrajectory, Robot, inverse_dynamics, inverse_kinematics
+from prp3lib import CosineTrajectory, Robot
+from prp3lib import inverse_dynamics, inverse_kinematics
 from prp3lib import plotting, validation
 from prp3lib.exercises import check
-from prp3lib.widgets import html_table, simulation_figure, simulation_interact
+from prp3lib.widgets import (html_table, simulation_figure,
+                             simulation_interact)
+
+
+def legend_above(ax):
+    # the legend in one row above the curves, where it hides no data
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(lo, hi + 0.3 * (hi - lo))
+    ax.legend(loc="upper center", ncols=3)
 """),
     md(r"""
 ## Two rest-to-rest motions
@@ -102,9 +112,10 @@ plotting.plot_powers(dyn_v, title="Actuator powers, vertical translation");
     md(r"""
 All three powers are positive: every actuator delivers energy while the robot is lifted.
 Their shape follows the speeds, zero at both ends and largest near mid-motion. Actuator A
-works hardest: it pushes with the largest force (about 30 N, most of the weight) and its
-slider moves twice as fast as the other two. The curves are not exactly symmetric about $t = 1.5$ s because the forces
-themselves drift as the pose changes (next plots).
+works hardest: it pushes with the largest force (about 30 N, against about 10 N for B and
+24 N for C) and its slider moves twice as fast as the other two. The curves are not exactly
+symmetric about $t = 1.5$ s because the forces themselves drift as the pose changes (next
+plots).
 
 ### Joint forces at the revolute joints
 
@@ -112,10 +123,13 @@ $f_{21y}^i$ is the force of slider *i* on its collar across the rail, $f_{21z}^i
 component along the rail (the paper's Fig. 4 and 5).
 """),
     code(r"""
-plotting.plot_f21y(dyn_v, title="Joint forces across the rails, vertical translation");
+lines = plotting.plot_f21y(
+    dyn_v, title="Joint forces across the rails, vertical translation")
+legend_above(lines[0].axes)
 """),
     code(r"""
-plotting.plot_f21z(dyn_v, title="Joint forces along the rails, vertical translation");
+plotting.plot_f21z(
+    dyn_v, title="Joint forces along the rails, vertical translation");
 """),
     md(r"""
 These forces hardly look dynamic: they are almost straight lines. The motion is slow, its
@@ -130,8 +144,10 @@ would hold the robot still at each pose.
 static_v = inverse_dynamics(robot, validation.QuasiStatic(vertical), t)
 for name in ("f10", "f21y", "f21z"):
     inertia = np.abs(getattr(dyn_v, name) - getattr(static_v, name)).max()
-    drift = np.abs(getattr(static_v, name) - getattr(static_v, name)[0]).max()
-    print(f"{name}: inertial part up to {inertia:.3f} N, drift with the pose up to {drift:.2f} N")
+    quasi = getattr(static_v, name)
+    drift = np.abs(quasi - quasi[0]).max()
+    print(f"{name}: inertial part up to {inertia:.3f} N,"
+          f" drift with the pose up to {drift:.2f} N")
 """),
     md(r"""
 Are legs B and C mirror images of each other? The robot has a three-fold rotational
@@ -150,7 +166,9 @@ The same three plots for the rotation (compare the paper's Fig. 6-8).
 plotting.plot_powers(dyn_r, title="Actuator powers, rotation");
 """),
     code(r"""
-plotting.plot_f21y(dyn_r, title="Joint forces across the rails, rotation");
+lines = plotting.plot_f21y(dyn_r,
+                           title="Joint forces across the rails, rotation")
+legend_above(lines[0].axes)
 """),
     code(r"""
 plotting.plot_f21z(dyn_r, title="Joint forces along the rails, rotation");
@@ -163,9 +181,9 @@ parts are the same for every leg (exercise 3 below). Gravity, fixed in the base 
 breaks the symmetry: the forces are dominated by their static values, which differ from
 leg to leg.
 
-The powers tell an instructive story. All sliders move at the same speed, so
-$p_{10}^i = f_{10}^i v_{10}$ takes the sign of $f_{10}^i$: actuator A delivers power while B
-and C absorb it. Their sum is tiny, since the rotation does not change the potential
+The powers tell an instructive story. All sliders move at the same speed $v_{10} > 0$ (they
+advance along their rails), so $p_{10}^i = f_{10}^i v_{10}$ takes the sign of $f_{10}^i$:
+actuator A delivers power while B and C absorb it. Their sum is tiny, since the rotation does not change the potential
 energy at all: the three sliders move by the same amount along rails whose vertical
 components add up to zero, and G stays put. The actuators merely pass the weights' work
 from one to another through the platform; only the small kinetic energy of the motion is
@@ -192,9 +210,10 @@ rows = []
 for name, dyn in (("vertical translation", dyn_v), ("rotation", dyn_r)):
     peak = validation.peak_values(dyn)
     for i, leg in enumerate("ABC"):
-        rows.append([name, leg, f"{peak['p10'][i]:.3f}", f"{peak['f21y'][i]:.2f}",
-                     f"{peak['f21z'][i]:.2f}"])
-html_table(["motion", "leg", "peak |p10| (W)", "peak |f21y| (N)", "peak |f21z| (N)"], rows)
+        rows.append([name, leg, f"{peak['p10'][i]:.3f}",
+                     f"{peak['f21y'][i]:.2f}", f"{peak['f21z'][i]:.2f}"])
+html_table(["motion", "leg", "peak |p10| (W)", "peak |f21y| (N)",
+            "peak |f21z| (N)"], rows)
 """),
     md(r"""
 ## An energy check
@@ -211,7 +230,7 @@ rise by $\Delta y = 5$ cm. Slider and collar of a leg sit at $A_1$, whose height
 by $\Delta\lambda_{10}\sin\alpha_i$.
 """),
     code(r"""
-h = validation.heights(robot, dyn_v.kin)          # heights of A1, B1, C1 and G
+h = validation.heights(robot, dyn_v.kin)    # heights of A1, B1, C1 and G
 rise = h[-1] - h[0]
 potential = validation.potential_energy(robot, dyn_v.kin)
 print("rise of A1, B1, C1, G (cm):", np.round(100 * rise, 4))
@@ -220,24 +239,39 @@ print(f"change of potential    dV = {potential[-1] - potential[0]:.5f} J")
 print(f"(naive m_total g dy       = {robot.mass * robot.g * 0.05:.5f} J)")
 """),
     selfcheck(r"""
-# Self-check: work of the actuators = change of potential energy (rest to rest).
+# Self-check: work of the actuators = change of potential energy
+# (rest to rest).
+W_v = validation.work_done(dyn_v)
 for dyn in (dyn_v, dyn_r):
     V = validation.potential_energy(robot, dyn.kin)
-    assert abs(validation.work_done(dyn) - (V[-1] - V[0])) < 1e-6, validation.work_done(dyn)
-# the rises by hand: A1 by dy, B1 not at all, C1 by dy / 2; the platform by dy
+    W = validation.work_done(dyn)
+    assert abs(W - (V[-1] - V[0])) < 1e-6, W
+# the rises by hand: A1 by dy, B1 not at all, C1 by dy / 2, the platform
+# by dy
 assert np.allclose(rise, [0.05, 0.0, 0.025, 0.05], atol=1e-12)
-dV_hand = robot.g * ((robot.m1 + robot.m2) * (0.05 + 0.0 + 0.025) + robot.m3 * 0.05)
+m12 = robot.m1 + robot.m2
+dV_hand = robot.g * (m12 * (0.05 + 0.0 + 0.025) + robot.m3 * 0.05)
 assert abs(validation.work_done(dyn_v) - dV_hand) < 1e-6 * dV_hand
-assert abs(validation.work_done(dyn_r)) < 1e-9            # a rotation about O lifts nothing
-# the claims of the text
-assert (dyn_v.p10 >= -1e-12).all()                        # vertical: every actuator delivers
+# a rotation about O lifts nothing
+assert abs(validation.work_done(dyn_r)) < 1e-9
+# the claims of the text: in the vertical motion every actuator delivers
+assert (dyn_v.p10 >= -1e-12).all()
 assert np.allclose(dyn_r.kin.lam10, dyn_r.kin.lam10[:, :1], atol=1e-12)
-off = dyn_v.f21y[:, 1] - dyn_v.f21y[:, 2]                 # B and C: shifted by a constant
-assert abs(off[0]) > 1.0 and np.ptp(off) < 1e-9
-assert np.abs(dyn_v.f10 - static_v.f10).max() < 0.01 * np.abs(dyn_v.f10).max()
-dyn_r0 = inverse_dynamics(robot.replace(g=0.0), rotation, t)   # no gravity: legs alike
-assert np.allclose(dyn_r0.f10, dyn_r0.f10[:, :1], rtol=1e-9, atol=1e-12)
+# B and C: shifted by a constant
+for name in ("f10", "f21y", "f21z"):
+    off = getattr(dyn_v, name)[:, 1] - getattr(dyn_v, name)[:, 2]
+    assert abs(off[0]) > 1.0 and np.ptp(off) < 1e-9, name
+inertial = np.abs(dyn_v.f10 - static_v.f10).max()
+assert inertial < 0.01 * np.abs(dyn_v.f10).max()
+# no gravity
+dyn_r0 = inverse_dynamics(robot.replace(g=0.0), rotation, t)
+for name in ("f10", "f21y", "f21z"):      # ... the three legs alike
+    f = getattr(dyn_r0, name)
+    assert np.allclose(f, f[:, :1], rtol=1e-9, atol=1e-12), name
+assert (dyn_r.kin.v10[1:-1] > 0).all()
 assert (dyn_r.p10[1:-1, 0] > 0).all() and (dyn_r.p10[1:-1, 1:] < 0).all()
+print(f"work of the actuators = change of potential energy = {W_v:.5f} J,"
+      "\nas by hand from the heights; the signs and symmetries hold")
 """),
     md(r"""
 ## Other motions: try the sliders
@@ -275,10 +309,14 @@ actuators deliver in total? Compute $W = \int_0^{3} \sum_i p_{10}^i\,dt$ from `d
 instance with `np.trapezoid`), then explain the value body by body. Give `answer` in J and
 check it with `check("simulations-1", answer)`.
 """, r"""
-total_power = dyn_v.p10.sum(axis=1)                  # W, one value per sample
-answer = np.trapezoid(total_power, dyn_v.t)          # J
-# = g [(m1 + m2)(0.05 + 0 + 0.025) + m3 0.05]: sliders A, C and the platform rise
-answer
+total_power = dyn_v.p10.sum(axis=1)              # W, one value per sample
+answer = np.trapezoid(total_power, dyn_v.t)      # J
+# Body by body: sliders and collars A and C rise by 5 and 2.5 cm, B's
+# do not rise, the platform rises by 5 cm.
+m12, m3, g = robot.m1 + robot.m2, robot.m3, robot.g
+by_body = g * (m12 * (0.05 + 0.0 + 0.025) + m3 * 0.05)
+print(f"W = {answer:.5f} J")
+print(f"body by body, g [(m1 + m2) 0.075 + m3 0.05] = {by_body:.5f} J")
 """),
     *exercise("simulations-2", r"""
 **A faster lift.** Repeat the vertical translation in $\Delta t = 0.5$ s instead of 3 s
@@ -289,8 +327,11 @@ Is it six times the 3 s value, as the speeds (which scale as $1/\Delta t$) would
 fast = CosineTrajectory(y_amp=0.025, duration=0.5)
 dyn_fast = inverse_dynamics(robot, fast, np.linspace(0.0, 0.5, 301))
 ratio = np.abs(dyn_fast.p10[:, 0]).max() / np.abs(dyn_v.p10[:, 0]).max()
-print(f"ratio to the 3 s peak: {ratio:.3f}")   # above 6: inertial forces grow as 1/dt^2
 answer = np.abs(dyn_fast.p10[:, 0]).max()
+print(f"peak p10^A = {answer:.3f} W, {ratio:.3f} times the 3 s peak")
+# Slightly above 6: the speeds grow as 1/dt, while the small inertial
+# part of the forces grows as 1/dt^2 (36 times); the weights, which
+# dominate, do not change.
 """),
     *exercise("simulations-3", r"""
 **Legs alike without gravity.** Switch gravity off (`robot.replace(g=0.0)`) and run the
@@ -300,8 +341,9 @@ and how large are they compared with the forces of the rotation with gravity?
 """, r"""
 weightless = robot.replace(g=0.0)
 dyn_r0 = inverse_dynamics(weightless, rotation, t)
-print("with gravity:", np.abs(dyn_r.f10).max(axis=0).round(2), "N")
-answer = np.abs(dyn_r0.f10).max(axis=0)     # three equal values, about 0.1 N
+answer = np.abs(dyn_r0.f10).max(axis=0)
+print("without gravity:", answer.round(4), "N")   # three equal values
+print("with gravity:   ", np.abs(dyn_r.f10).max(axis=0).round(2), "N")
 """),
 ]
 
@@ -314,6 +356,7 @@ CH10 = [
 # Validation: why the numbers can be trusted
 
 :::{admonition} Learning objectives
+:class: tip
 - Explain what a residual is, and read a residual plot on a log scale against the double
   precision round-off.
 - Compare the virtual-work forces with an independent Newton-Euler solution, and the
@@ -328,10 +371,21 @@ import math
 
 import matplotlib.pyplot as plt
 import numpy as np
-from prp3lib import CosineTrajectory, Robot, inverse_dynamics, inverse_kinematics
+from prp3lib import CosineTrajectory, Robot
+from prp3lib import inverse_dynamics, inverse_kinematics
 from prp3lib import plotting, validation
 from prp3lib.exercises import check
 from prp3lib.widgets import html_table
+
+
+def legend_above(ax):
+    # the legend in one row above the curves, where it hides no data
+    lo, hi = ax.get_ylim()
+    if ax.get_yscale() == "log":
+        ax.set_ylim(lo, hi * (hi / lo) ** 0.35)
+    else:
+        ax.set_ylim(lo, hi + 0.3 * (hi - lo))
+    ax.legend(loc="upper center", ncols=3)
 """),
     md(r"""
 ## Residuals
@@ -358,7 +412,8 @@ rotation at once.
     code(r"""
 robot = Robot()
 t = np.linspace(0.0, 3.0, 301)
-motion = CosineTrajectory(x_amp=0.02, y_amp=0.025, phi_amp=math.pi / 12, duration=3.0)
+motion = CosineTrajectory(x_amp=0.02, y_amp=0.025, phi_amp=math.pi / 12,
+                          duration=3.0)
 rotation = CosineTrajectory(phi_amp=math.pi / 12, duration=3.0)
 dyn = inverse_dynamics(robot, motion, t)
 """),
@@ -374,11 +429,16 @@ residual is the virtual-work result minus the Newton-Euler one.
 """),
     code(r"""
 ne = validation.newton_euler_residual(robot, motion, t, dyn=dyn)
-fig, axes = plt.subplots(3, 1, figsize=(7.5, 8.0), layout="constrained", sharey=True)
+fig, axes = plt.subplots(3, 1, figsize=(7.5, 8.0), layout="constrained",
+                         sharey=True)
 for ax, name in zip(axes, ("f10", "f21y", "f21z")):
-    shown = validation.with_floor(ne[name], 1e-17)       # exact zeros drawn at 1e-17 N
-    plotting.plot_residual(t, shown, ax, ylabel="|virtual work - Newton-Euler| (N)")
+    shown = validation.with_floor(ne[name], 1e-17)  # zeros drawn at 1e-17
+    plotting.plot_residual(t, shown, ax,
+                           ylabel="|virtual work - Newton-Euler| (N)")
     ax.set_title(f"${name[0]}_{{{name[1:]}}}$")
+legend_above(axes[0])
+for ax in axes[1:]:
+    ax.legend(loc="upper center", ncols=3)
 """),
     md(r"""
 The residuals never exceed about $10^{-13}$ N, for forces of tens of newtons: the two
@@ -409,13 +469,16 @@ only positions and velocities.
 """),
     code(r"""
 pb = validation.power_balance_residual(robot, dyn)
-t_in = t[1:-1]                                   # keep t - h and t + h inside the motion
+t_in = t[1:-1]                # keep t - h and t + h inside the motion
 pb_fd = validation.energy_fd_residual(robot, motion, t_in, h=1e-4)
 fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.8), layout="constrained")
-plotting.plot_residual(t, validation.with_floor(pb, 1e-18), axes[0], label="analytic rate",
-                       ylabel="|sum p10 - dE/dt| (W)")
-plotting.plot_residual(t_in, pb_fd, axes[1], label="central difference, h = 1e-4 s",
-                       ylabel="|sum p10 - dE/dt| (W)");
+balance = r"$|\Sigma_i\, p_{10}^i - \dot E|$ (W)"
+plotting.plot_residual(t, validation.with_floor(pb, 1e-18), axes[0],
+                       label=r"$\dot E$ analytic", ylabel=balance)
+fd_label = r"$\dot E$ by a central difference, $h = 10^{-4}$ s"
+plotting.plot_residual(t_in, pb_fd, axes[1], ylabel=balance, label=fd_label)
+for ax in axes:
+    legend_above(ax)
 """),
     md(r"""
 Against the analytic rate the balance holds to round-off (below $10^{-15}$ W for powers of
@@ -426,7 +489,7 @@ so only the Newton-Euler comparison checks them.
 
 ## Finite differences of the kinematics
 
-A central difference $[x(t+h) - x(t-h)]/2h$ differs from $\dot x(t)$ by about
+A central difference $D_h x = [x(t+h) - x(t-h)]/2h$ differs from $\dot x(t)$ by about
 $h^2\,\dddot x/6$. If the velocities of eq. (14) are right, the residual of the joint
 positions' differences against them must therefore fall as $h^2$; if they are wrong, it
 stops at the size of the mistake. The same holds one level up for the accelerations of
@@ -437,8 +500,12 @@ t_fd = np.linspace(0.05, 2.95, 59)
 rv = validation.fd_velocity_residual(robot, motion, t_fd, h=1e-5)
 ra = validation.fd_acceleration_residual(robot, motion, t_fd, h=1e-5)
 fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.8), layout="constrained")
-plotting.plot_residual(t_fd, rv["v10"], axes[0], ylabel="|FD of lam10 - v10| (m/s)")
-plotting.plot_residual(t_fd, ra["gamma10"], axes[1], ylabel="|FD of v10 - gamma10| (m/s$^2$)");
+plotting.plot_residual(t_fd, rv["v10"], axes[0],
+                       ylabel=r"$|D_h\lambda_{10} - v_{10}|$ (m/s)")
+plotting.plot_residual(t_fd, ra["gamma10"], axes[1],
+                       ylabel=r"$|D_h v_{10} - \gamma_{10}|$ (m/s$^2$)")
+for ax in axes:
+    legend_above(ax)
 """),
     md(r"""
 How small is small enough? The step study below repeats the comparison for steps from
@@ -449,11 +516,17 @@ near $h \approx 10^{-5}$ s.
 """),
     code(r"""
 steps = np.logspace(-7, -1, 13)
-study_v = validation.fd_step_study(robot, motion, t_fd, steps, quantity="v10")
-study_a = validation.fd_step_study(robot, motion, t_fd, steps, quantity="gamma10")
+study_v = validation.fd_step_study(robot, motion, t_fd, steps,
+                                   quantity="v10")
+study_a = validation.fd_step_study(robot, motion, t_fd, steps,
+                                   quantity="gamma10")
 fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.8), layout="constrained")
-plotting.plot_residual(steps, study_v, axes[0], ylabel="max |FD of lam10 - v10| (m/s)")
-plotting.plot_residual(steps, study_a, axes[1], ylabel="max |FD of v10 - gamma10| (m/s$^2$)")
+plotting.plot_residual(
+    steps, study_v, axes[0],
+    ylabel=r"max$_t\, |D_h\lambda_{10} - v_{10}|$ (m/s)")
+plotting.plot_residual(
+    steps, study_a, axes[1],
+    ylabel=r"max$_t\, |D_h v_{10} - \gamma_{10}|$ (m/s$^2$)")
 for ax in axes:
     ax.set_xscale("log")
     ax.set_xlabel("step $h$ (s)")
@@ -469,11 +542,15 @@ weaker than the others, but it guards the reduction.
 """),
     code(r"""
 routes = validation.route_residual(robot, motion, t)
-fig, axes = plt.subplots(3, 1, figsize=(7.5, 8.0), layout="constrained", sharey=True)
+fig, axes = plt.subplots(3, 1, figsize=(7.5, 8.0), layout="constrained",
+                         sharey=True)
 for ax, name in zip(axes, ("f10", "f21y", "f21z")):
-    plotting.plot_residual(t, validation.with_floor(routes[name], 1e-17), ax,
-                           ylabel="|planar - matrix| (N)")
+    shown = validation.with_floor(routes[name], 1e-17)
+    plotting.plot_residual(t, shown, ax, ylabel="|planar - matrix| (N)")
     ax.set_title(f"${name[0]}_{{{name[1:]}}}$")
+legend_above(axes[0])
+for ax in axes[1:]:
+    ax.legend(loc="upper center", ncols=3)
 """),
     md(r"""
 ## Summary
@@ -487,21 +564,31 @@ motions = {"vertical translation": CosineTrajectory(y_amp=0.025),
 rows, summary = [], {}
 for name, traj in motions.items():
     d = inverse_dynamics(robot, traj, t)
-    ne_d = validation.max_abs(validation.newton_euler_residual(robot, traj, t, dyn=d))
+    forces = ("f10", "f21y", "f21z")
+    ne_d = validation.max_abs(
+        validation.newton_euler_residual(robot, traj, t, dyn=d))
     ro_d = validation.max_abs(validation.route_residual(robot, traj, t))
-    s = {"ne": max(ne_d[k] for k in ("f10", "f21y", "f21z")),
-         "pb": validation.max_abs(validation.power_balance_residual(robot, d)),
-         "fv": max(validation.max_abs(validation.fd_velocity_residual(robot, traj, t_fd)).values()),
-         "fa": max(validation.max_abs(validation.fd_acceleration_residual(robot, traj, t_fd)).values()),
-         "ro": max(ro_d[k] for k in ("f10", "f21y", "f21z")),
-         "scale": max(np.abs(d.f10).max(), np.abs(d.f21y).max(), np.abs(d.f21z).max())}
+    fv_d = validation.max_abs(
+        validation.fd_velocity_residual(robot, traj, t_fd))
+    fa_d = validation.max_abs(
+        validation.fd_acceleration_residual(robot, traj, t_fd))
+    s = {"ne": max(ne_d[k] for k in forces),
+         "pb": validation.max_abs(
+             validation.power_balance_residual(robot, d)),
+         "fv": max(fv_d.values()), "fa": max(fa_d.values()),
+         "ro": max(ro_d[k] for k in forces),
+         "scale": max(np.abs(getattr(d, k)).max() for k in forces)}
     summary[name] = s
-    rows.append([name] + [f"{s[k]:.1e}" for k in ("ne", "pb", "fv", "fa", "ro")] + [f"{s['scale']:.1f}"])
-html_table(["motion", "Newton-Euler (N)", "power balance (W)", "FD velocity (m/s)",
-            "FD acceleration (m/s²)", "planar vs matrix (N)", "largest force (N)"], rows)
+    cols = ("ne", "pb", "fv", "fa", "ro")
+    rows.append([name] + [f"{s[k]:.1e}" for k in cols]
+                + [f"{s['scale']:.1f}"])
+html_table(["motion", "Newton-Euler (N)", "power balance (W)",
+            "FD velocity (m/s)", "FD acceleration (m/s²)",
+            "planar vs matrix (N)", "largest force (N)"], rows)
 """),
     selfcheck(r"""
-# Self-check: every residual at round-off (or at the finite difference's own error).
+# Self-check: every residual at round-off (or at the finite difference's
+# own error).
 eps = np.finfo(float).eps
 for name, s in summary.items():
     assert s["ne"] < 1e3 * eps * s["scale"], (name, s)
@@ -513,6 +600,8 @@ assert np.abs(pb_fd).max() < 1e-6 * np.abs(dyn.p10.sum(axis=1)).max()
 assert np.allclose(study_v[-1] / study_v[-2], 10.0, rtol=0.05)
 assert np.allclose(study_a[-1] / study_a[-2], 10.0, rtol=0.05)
 assert study_v.min() < 1e-10
+print("every residual is at round-off, or at the finite difference's own"
+      " error;\nthe truncation error falls as h^2")
 """),
     md(r"""
 ## Exercises
@@ -525,8 +614,10 @@ $[E(1+h) - E(1-h)]/2h$. Give `answer` in W and check it with `check("validation-
 the checker compares it with $\sum_i p_{10}^i$ at 1 s from the virtual work.
 """, r"""
 h = 1e-3
-E = validation.energy(robot, inverse_kinematics(robot, motion, [1.0 - h, 1.0 + h]))
+kin_h = inverse_kinematics(robot, motion, [1.0 - h, 1.0 + h])
+E = validation.energy(robot, kin_h)
 answer = (E[1] - E[0]) / (2 * h)     # W
+print(f"central difference of E at 1 s: {answer:.6f} W")
 """),
     *exercise("validation-2", r"""
 **The order of a difference.** For the rotation `rotation`, on the times
@@ -535,8 +626,11 @@ $h = 10^{-2}$ s and for $h = 5\times10^{-3}$ s with `validation.fd_step_study`. 
 leg A's residual fall when the step is halved? Give the ratio (no unit) and check it with
 `check("validation-2", answer)`.
 """, r"""
-err = validation.fd_step_study(robot, rotation, np.linspace(0.1, 2.9, 29), [1e-2, 5e-3])
-answer = err[0, 0] / err[1, 0]       # about 4: the error is O(h^2)
+times = np.linspace(0.1, 2.9, 29)
+err = validation.fd_step_study(robot, rotation, times, [1e-2, 5e-3])
+answer = err[0, 0] / err[1, 0]
+print(f"halving h divides leg A's error by {answer:.3f}:"
+      " the error is O(h^2)")
 """),
     *exercise("validation-3", r"""
 **A missing term.** Suppose the energy had forgotten the rotation of the three collars,
@@ -547,9 +641,11 @@ in W, compare it with the residual of the correct balance, and check it with
 """, r"""
 dyn_rot = inverse_dynamics(robot, rotation, t)
 k = dyn_rot.kin
-wrong = validation.power_balance_residual(robot, dyn_rot) + 3 * robot.J2 * k.qd[2] * k.qdd[2]
-print(f"correct balance: {np.abs(validation.power_balance_residual(robot, dyn_rot)).max():.1e} W")
-answer = np.abs(wrong).max()         # W: about 1e-4, far above round-off
+right = validation.power_balance_residual(robot, dyn_rot)
+wrong = right + 3 * robot.J2 * k.qd[2] * k.qdd[2]
+answer = np.abs(wrong).max()         # W
+print(f"without the collars' rotation: {answer:.2e} W")
+print(f"correct balance:               {np.abs(right).max():.1e} W")
 """),
 ]
 

@@ -26,9 +26,11 @@ import numpy as np
 __all__ = ["u1", "u2", "u3", "u3_tilde", "rot", "theta_alpha", "theta_1", "theta_2",
            "a10", "a21", "a32", "a20", "a30", "a30_central", "skew"]
 
-#: Unit vectors of eq. (9).
+#: Unit vector of the local x axis, eq. (9).
 u1 = np.array([1.0, 0.0, 0.0])
+#: Unit vector of the local y axis, eq. (9).
 u2 = np.array([0.0, 1.0, 0.0])
+#: Unit vector of the local z axis (each joint's axis), eq. (9).
 u3 = np.array([0.0, 0.0, 1.0])
 #: Skew-symmetric matrix of u3, eq. (9): ``u3_tilde @ v == cross(u3, v)``.
 u3_tilde = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]])

@@ -150,7 +150,7 @@ def plot_acceleration_terms(kin: Kinematics, leg="A", ax=None, *, which="gamma10
     lines = []
     for name in ACCELERATION_TERMS:
         c, ls = styles[name]
-        (ln,) = ax.plot(kin.t, parts[name][col][:, j], ls, color=c, lw=2, label=name)
+        (ln,) = ax.plot(kin.t, parts[name][col][:, j], ls, color=c, lw=2, label=name.capitalize())
         lines.append(ln)
     total = kin.gamma10 if which == "gamma10" else kin.gamma32
     (ln,) = ax.plot(kin.t, total[:, j], "-", color="k", lw=1.2, label="total")

@@ -45,7 +45,8 @@ register(Exercise(
     hint="x1 in the base is the first row of a10 = theta_1 theta_alpha, that is a10^T u1.",
     mistakes=[
         (lambda: -(a10(ALPHA[0]).T @ u1),
-         "Check the sign: theta_1 sends the first row of theta_alpha to the third with a minus sign."),
+         "Check the sign: the first row of theta_1 is (0, 0, -1), so the first row of a10 is "
+         "minus the third row of theta_alpha, (0, 0, -1)."),
         (lambda: a10(ALPHA[0]) @ u1,
          "a10 @ u1 is a column: the base's x0 written in T1 coordinates. Use the transpose."),
         (lambda: a10(ALPHA[0]).T @ u3,

@@ -39,8 +39,8 @@ register(Exercise(
     reference=lambda: float(_vv((0.0, 0.0, 0.0)).omega["a"][0, 0]),
     unit="rad/s per m/s",
     rtol=1e-4,
-    hint=("Add the three rows of K [vG; omega] = [n_i . u_i]: the normals n_i add up to zero at "
-          "the central configuration, and every (A1 - G) . d_i has the same value there."),
+    hint=("Add the three rows of K [vG; omega] = [n_i . u_i]: the normals n_i always add up to "
+          "zero, and at the central configuration every (A1 - G) . d_i has the same value."),
     mistakes=[
         (lambda: 1.0 / Robot().l,
          "That is 1 / l (and also set y's omega at this pose): the lever arm (A1 - G) . d_i is "
