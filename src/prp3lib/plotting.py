@@ -30,6 +30,12 @@ def _axes(ax, figsize=(6.0, 4.0)):
     return ax
 
 
+def _legend_outside(ax):
+    """One legend entry per leg, right of the axes, where it can never hide a curve."""
+    return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
+                     frameon=False, handlelength=2.5)
+
+
 def robot_points(robot: Robot, q):
     """Key points of the robot at one pose, for drawing.
 
@@ -219,7 +225,7 @@ def plot_legs(t, values, ax=None, *, ylabel="", title=None, symbol=None, unit=No
     ax.set_ylabel(yl)
     ax.set_xlabel("$t$ (s)")
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="best")
+    _legend_outside(ax)
     if title:
         ax.set_title(title)
     return lines
@@ -459,5 +465,5 @@ def plot_residual(t, residual, ax=None, *, label="", ylabel="residual"):
     ax.set_xlabel("$t$ (s)")
     ax.set_ylabel(ylabel)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(loc="best")
+    _legend_outside(ax)
     return lines
