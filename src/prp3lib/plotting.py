@@ -234,14 +234,18 @@ def plot_legs(t, values, ax=None, *, ylabel="", title=None, symbol=None, unit=No
 def plot_powers(dyn, ax=None, title="Actuator powers"):
     r"""Powers :math:`p_{10}^i` of the three actuators (W) against time (the paper's Fig. 3, 6).
 
+    Notes
+    -----
+    :math:`p_{10} = f_{10} v_{10}`, with :math:`f_{10}` from eq. (23).
+
     Examples
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> from prp3lib import CosineTrajectory, inverse_dynamics
     >>> dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 31))
-    >>> len(plot_powers(dyn))
-    3
+    >>> [line.get_label() for line in plot_powers(dyn)]
+    ['$p_{10}^A$', '$p_{10}^B$', '$p_{10}^C$']
     """
     return plot_legs(dyn.kin.t, dyn.p10, ax, symbol="p_{10}", unit="W", title=title)
 
@@ -249,14 +253,18 @@ def plot_powers(dyn, ax=None, title="Actuator powers"):
 def plot_f21y(dyn, ax=None, title="Joint forces across the rails"):
     r"""Joint forces :math:`f_{21y}^i` (N) against time (the paper's Fig. 4, 7).
 
+    Notes
+    -----
+    Eq. (24).
+
     Examples
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> from prp3lib import CosineTrajectory, inverse_dynamics
-    >>> dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 31))
-    >>> len(plot_f21y(dyn))
-    3
+    >>> turn = inverse_dynamics(Robot(), CosineTrajectory(phi_amp=np.pi / 12), np.linspace(0, 3, 7))
+    >>> bool(np.array_equal(plot_f21y(turn)[1].get_ydata(), turn.f21y[:, 1]))   # leg B's line
+    True
     """
     return plot_legs(dyn.kin.t, dyn.f21y, ax, symbol="f_{21y}", unit="N", title=title)
 
@@ -264,14 +272,18 @@ def plot_f21y(dyn, ax=None, title="Joint forces across the rails"):
 def plot_f21z(dyn, ax=None, title="Joint forces along the rails"):
     r"""Joint forces :math:`f_{21z}^i` (N) against time (the paper's Fig. 5, 8).
 
+    Notes
+    -----
+    Eq. (25).
+
     Examples
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
-    >>> from prp3lib import CosineTrajectory, inverse_dynamics
-    >>> dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 31))
-    >>> len(plot_f21z(dyn))
-    3
+    >>> from prp3lib import PoseTrajectory, inverse_dynamics
+    >>> rest = inverse_dynamics(Robot(), PoseTrajectory([0, 0, 0]), [0.0, 1.0])
+    >>> plot_f21z(rest)[0].axes.get_ylabel()
+    '$f_{21z}$ (N)'
     """
     return plot_legs(dyn.kin.t, dyn.f21z, ax, symbol="f_{21z}", unit="N", title=title)
 
