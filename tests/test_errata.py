@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from prp3lib import CosineTrajectory, PoseTrajectory, Robot, inverse_dynamics, inverse_kinematics
-from prp3lib.frames import a10, a20, a30, a32, u1, u2, u3, u3_tilde
+from prp3lib.frames import a10, a20, a30, a32, u1, u3, u3_tilde
 from prp3lib.geometry import r32, r3G
 from prp3lib.robot import E_RAIL
 from prp3lib.velocities import angular_velocities, inverse_jacobian, virtual_velocities

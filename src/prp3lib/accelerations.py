@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .frames import a10, a21, a32, u3, u3_tilde
+from .frames import a10, a21, a32, u3
 from .geometry import _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32
 from .velocities import _leg_velocities, angular_velocities
 

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from .geometry import leg_geometry
-from .robot import E_RAIL, LEGS, SQRT3, Robot
+from .robot import E_RAIL, LEGS, Robot
 
 __all__ = ["LEG_COLORS", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",

@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from .errors import SingularityError
-from .frames import a10, a20, a21, a30, a32, rot, skew, u3, u3_tilde
+from .frames import a10, a20, a21, a30, a32, u3, u3_tilde
 from .geometry import (raise_crossing, _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32,
                        r3G as _r3G)
 from .robot import E_RAIL

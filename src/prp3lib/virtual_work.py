@@ -31,7 +31,7 @@ from .kinematics import Kinematics, _Block, _solve, inverse_kinematics
 from .robot import SQRT3, Robot
 from .trajectory import as_time
 from .velocities import _cofactor_block, _lever_block, virtual_velocities
-from .wrenches import planar_wrenches, wrench_tree
+from .wrenches import wrench_tree
 
 __all__ = ["Dynamics", "inverse_dynamics", "f10", "f21y", "f21z", "p10"]
 

@@ -30,7 +30,7 @@ from .trajectory import CosineTrajectory
 from .virtual_work import inverse_dynamics
 
 # The explorer (chapter 11) lives in its own module.
-from .explorer import Explorer, explorer  # noqa: E402
+from .explorer import Explorer, explorer  # noqa: E402,F401  (re-exported)
 
 __all__ = ["simulation_figure", "simulation_interact", "describe_error",
            "html_table", "SLIDER_RANGES"]

@@ -9,7 +9,6 @@ Examples
 
 import math
 
-import numpy as np
 
 from ..frames import a10, a20, a30, u1, u3
 from ..robot import ALPHA
