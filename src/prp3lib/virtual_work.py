@@ -283,8 +283,8 @@ def f21y(robot: Robot, traj, t):
     Examples
     --------
     >>> from prp3lib import Robot, PoseTrajectory
-    >>> f21y(Robot(), PoseTrajectory([0, 0, 0]), [0.0]).shape
-    (1, 3)
+    >>> f21y(Robot(), PoseTrajectory([0, 0, 0]), [0.0]).round(3).tolist()   # statics, by hand too
+    [[13.489, -12.263, -1.226]]
     """
     return inverse_dynamics(robot, traj, t).f21y
 
@@ -295,7 +295,8 @@ def f21z(robot: Robot, traj, t):
     Examples
     --------
     >>> from prp3lib import Robot, PoseTrajectory
-    >>> f21z(Robot(), PoseTrajectory([0, 0, 0]), [0.0]).shape
-    (1, 3)
+    >>> rest = PoseTrajectory([0, 0, 0])
+    >>> (f10(Robot(), rest, [0.0]) - f21z(Robot(), rest, [0.0])).round(4).tolist()  # m1 g sin(alpha_i)
+    [[8.4957, 0.0, -8.4957]]
     """
     return inverse_dynamics(robot, traj, t).f21z
