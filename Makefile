@@ -1,13 +1,9 @@
 # Build, test and serve "The 3-PRP Planar Parallel Robot" book.
 #
-#   make book    set up, then build the HTML book with -W (executes every notebook)
-#   make test    set up, unit tests + doctests, nbval, -W book build, browser test
-#   make lab     JupyterLab on 127.0.0.1, in book/
-#   make strip   remove outputs / execution counts from book/**/*.ipynb
-#   make clean   remove build products (keeps .venv and node_modules)
-#
-# More targets are added at the end of this file by others: `make student`,
-# `make explore`.
+# The chapters are MyST Markdown notebooks, book/NN-*.md: the only source of
+# each chapter. Notebooks (.ipynb) are build products, written under _build/.
+# `make help` lists the targets: every target documented with a `## ` comment
+# on its own line is listed, with that comment.
 
 SHELL := /bin/bash
 .DEFAULT_GOAL := book
@@ -19,27 +15,38 @@ PY        := $(BIN)/python
 PYTEST    := $(BIN)/pytest
 JB        := $(BIN)/jupyter-book
 STAMP     := $(VENV)/.installed
-VENDOR    := book/_vendor
+# JupyterLab settings shipped with the project (open a chapter .md as a notebook)
+LAB_OVERRIDES     := tools/jupyterlab/overrides.json
+LAB_OVERRIDES_DST := $(VENV)/share/jupyter/lab/settings/overrides.json
+VENDOR    := _build/vendor
 MATHJAX   := $(VENDOR)/mathjax
 MJ_STAMP  := $(MATHJAX)/.vendored
 MJ_SRC    := node_modules/mathjax
 HTML      := _build/html
+NOTEBOOKS := _build/notebooks
+STUDENT   ?= _build/student
 LAB_PORT  ?= 8888
+EXPLORE_DIR  ?= _build/explore
+EXPLORE_PORT ?= 0
+EXPLORE_NB   := 11-explorer.md
 
-# Notebooks of the book (same set as tests/test_notebooks_clean.py).
-NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' -not -path '*/_build/*' 2>/dev/null)
-
-.PHONY: all setup venv vendor book test unit nbval browser lab strip clean distclean help
+.PHONY: all help setup venv vendor book notebooks student test unit nbval test-student \
+        browser browser-explorer lab explore bench bench-explorer clean distclean
 
 all: book
 
+## List the targets with their descriptions.
 help:
-	@sed -n "2,11p" Makefile
+	@awk '/^## /{desc=substr($$0,4); next} \
+	  /^[a-zA-Z][a-zA-Z0-9_-]*:/ && desc {split($$0,t,":"); printf "  make %-17s %s\n", t[1], desc} \
+	  {if ($$0 !~ /^## /) desc=""}' $(firstword $(MAKEFILE_LIST))
 
 # ---------------------------------------------------------------- set-up
+## Create the virtual environment and vendor MathJax (every other target runs it).
 setup: venv vendor
 
-venv: $(STAMP)
+## Create .venv and install the pinned requirements and prp3lib (editable).
+venv: $(STAMP) $(LAB_OVERRIDES_DST)
 
 $(STAMP): requirements.txt pyproject.toml
 	@if [ ! -x "$(PY)" ]; then \
@@ -49,7 +56,12 @@ $(STAMP): requirements.txt pyproject.toml
 	$(PY) -m pip install --disable-pip-version-check -q -r requirements.txt
 	@touch $(STAMP)
 
-# MathJax 3 from npm, copied into book/_vendor (served by Sphinx as _static/).
+# JupyterLab reads overrides.json from the environment's app settings folder.
+$(LAB_OVERRIDES_DST): $(LAB_OVERRIDES) $(STAMP)
+	mkdir -p $(dir $@)
+	cp $(LAB_OVERRIDES) $@
+
+## Copy MathJax 3 from npm into _build/vendor (served by Sphinx as _static/).
 vendor: $(MJ_STAMP)
 
 node_modules/.package-lock.json: package.json package-lock.json
@@ -67,16 +79,27 @@ $(MJ_STAMP): node_modules/.package-lock.json
 	cp -R $(MJ_SRC)/es5/a11y $(MJ_SRC)/es5/ui $(MJ_SRC)/es5/sre $(MATHJAX)/es5/
 	@touch $@
 
-# ---------------------------------------------------------------- book
+# ---------------------------------------------------------------- book and editions
 # execute_notebooks: force (in _config.yml) plus --all (fresh Sphinx environment)
-# and an emptied _build/html: every page is re-read, every notebook re-executed,
+# and an emptied _build/html: every page is re-read, every chapter re-executed,
 # every warning re-reported, and no stale page of a removed chapter survives.
+## Build the HTML book (reader edition) with -W -n; executes every chapter.
 book: setup
 	rm -rf $(HTML)
 	$(JB) build . -W -n --keep-going --all
 	@echo "Start page: $(abspath $(HTML)/index.html)"
 
+## Write the .ipynb of every chapter, without outputs: _build/notebooks (reader) and _build/student.
+notebooks: setup
+	$(PY) tools/editions.py reader --clean --out $(NOTEBOOKS)
+	$(PY) tools/editions.py student --clean --out $(STUDENT)
+
+## Write the student edition (solutions removed) into _build/student.
+student: setup
+	$(PY) tools/editions.py student --clean --out $(STUDENT)
+
 # ---------------------------------------------------------------- tests
+## Everything CI runs: unit tests, nbval of both editions, the book, the browser tests.
 test: setup
 	$(MAKE) --no-print-directory unit
 	$(MAKE) --no-print-directory nbval
@@ -85,24 +108,34 @@ test: setup
 	$(MAKE) --no-print-directory test-student
 	$(MAKE) --no-print-directory browser-explorer
 
+## Unit tests and the doctests of prp3lib.
 unit: setup
 	$(PYTEST) -m "not browser" --doctest-modules src/prp3lib tests
 
-# nbval exits 5 ("no tests collected") when there is no notebook: only run it
-# when notebooks exist; any real failure still fails the target.
+## Execute every chapter of the reader edition under nbval.
 nbval: setup
-	@if [ -n "$(strip $(NOTEBOOKS))" ]; then \
-	  set -x; $(PYTEST) --nbval-lax --nbval-current-env book/; \
-	else \
-	  echo "nbval: no notebooks in book/ yet, nothing to run"; \
-	fi
+	$(PY) tools/editions.py reader --clean --out $(NOTEBOOKS)
+	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(NOTEBOOKS)/
 
-# Needs a built book in _build/html (run `make book` first).
+# nbval skips the answer/check cells (tag nbval-skip); a chapter whose later
+# cells use a variable set only in a removed solution cell fails here.
+## Write the student edition and execute every chapter of it under nbval.
+test-student: student
+	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(STUDENT)/
+
+## Browser test of the built book (needs `make book` first).
 browser: setup
 	$(PYTEST) -v -m browser tests/test_browser.py
 
-# ---------------------------------------------------------------- lab
+## Real-browser test of the explorer chapter in JupyterLab (headless Chromium).
+browser-explorer: setup
+	$(PYTEST) -v -p no:cacheprovider -m browser tests/test_explorer_browser.py
+
+# ---------------------------------------------------------------- JupyterLab
 # A fresh random token each time; --allow-root only when run as root (CI, sandboxes).
+# The chapters (.md) open as notebooks (tools/jupyterlab/overrides.json), and
+# saving writes the .md back, without outputs.
+## JupyterLab on 127.0.0.1 in book/; chapters open as notebooks.
 lab: setup
 	@token=$$($(PY) -c 'import secrets; print(secrets.token_hex(16))'); \
 	echo "JupyterLab (root: book/, Ctrl-C to stop):"; \
@@ -111,17 +144,45 @@ lab: setup
 	  --no-browser --ServerApp.port_retries=0 --IdentityProvider.token="$$token" \
 	  $(if $(filter 0,$(shell id -u)),--allow-root)
 
-# ---------------------------------------------------------------- misc
-strip: venv
-	$(PY) tools/strip_outputs.py $(NOTEBOOKS)
+# EXPLORE_PORT=0 picks a free port. Same server flags as tests/test_explorer_browser.py:
+# no news, no update check, no PyPI extension manager, settings/workspaces under _build/explore.
+## JupyterLab on 127.0.0.1 with the explorer chapter; prints its address.
+explore: setup
+	@port=$(EXPLORE_PORT); \
+	if [ "$$port" = 0 ]; then \
+	  port=$$($(PY) -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'); \
+	fi; \
+	token=$$($(PY) -c 'import secrets; print(secrets.token_hex(16))'); \
+	settings=$(EXPLORE_DIR)/settings/@jupyterlab/apputils-extension; \
+	mkdir -p "$$settings" $(EXPLORE_DIR)/workspaces; \
+	printf '{"fetchNews": "false", "checkForUpdates": false}\n' > "$$settings/notification.jupyterlab-settings"; \
+	echo "The explorer (chapter 11) in JupyterLab, root book/ (Ctrl-C to stop). Open:"; \
+	echo "    http://127.0.0.1:$$port/lab/tree/$(EXPLORE_NB)?token=$$token"; \
+	echo "then Run > Run All Cells. Saving writes book/$(EXPLORE_NB) back, without outputs."; \
+	exec $(BIN)/jupyter lab --no-browser --ServerApp.ip=127.0.0.1 --ServerApp.port=$$port \
+	  --ServerApp.port_retries=0 --IdentityProvider.token="$$token" --ServerApp.root_dir="$(CURDIR)/book" \
+	  --LabApp.news_url=None --LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate \
+	  --LabApp.extension_manager=readonly \
+	  --LabApp.user_settings_dir="$(CURDIR)/$(EXPLORE_DIR)/settings" \
+	  --LabApp.workspaces_dir="$(CURDIR)/$(EXPLORE_DIR)/workspaces" \
+	  $(if $(filter 0,$(shell id -u)),--allow-root)
 
+# ---------------------------------------------------------------- benchmarks
+## Time inverse_dynamics (samples/s, memory per sample) at several N.
+bench: setup
+	$(PY) benchmarks/bench_inverse_dynamics.py
+
+## Time the explorer's update (median and p90, ms).
+bench-explorer: setup
+	$(PY) benchmarks/bench_explorer.py
+
+# ---------------------------------------------------------------- misc
+## Remove build products (keeps .venv and node_modules).
 clean:
-	rm -rf _build .pytest_cache $(VENDOR)
+	rm -rf _build .pytest_cache
 	find . -path ./.venv -prune -o -path ./node_modules -prune -o \
 	  \( -name __pycache__ -o -name .ipynb_checkpoints \) -type d -print0 | xargs -0 rm -rf
 
+## Remove build products, .venv and node_modules.
 distclean: clean
 	rm -rf $(VENV) node_modules
-
-# ---------------------------------------------------------------- student edition, explorer
-include make-fragments/issue4.mk

@@ -21,7 +21,6 @@ exclude_patterns:
   - README.md
   - .ci
   - tools
-  - book/_vendor
   - book/_ext
   - "**.ipynb_checkpoints"
 
@@ -86,11 +85,11 @@ sphinx:
     html_theme_options:
       use_download_button: true   # download each page as .ipynb / .md source, or print to PDF
       use_source_button: false
-    # MathJax 3 is vendored from npm (see Makefile target `vendor`) into book/_vendor,
+    # MathJax 3 is vendored from npm (see Makefile target `vendor`) into _build/vendor,
     # which is served as _static/: pages typeset math without any network access.
     bibtex_reference_style: author_year   # {cite:t} -> "Staicu and Chablat [2012]"
     html_static_path:
-      - book/_vendor
+      - _build/vendor
     mathjax_path: mathjax/es5/tex-mml-chtml.js
     # Never load the ipywidgets html-manager / require.js from a CDN. Widgets are
     # interactive only in JupyterLab (`make lab`); in the static book they render

@@ -72,3 +72,20 @@ def run_worked_solutions(cells, filename, skip=lambda cell: False):
         exec(compile(src, filename, "exec"), ns)
         plt.close("all")
     return results
+
+
+# ---------------------------------------------------------------------------
+# The chapters' MyST Markdown sources
+# ---------------------------------------------------------------------------
+def chapter_sources():
+    """The chapter sources ``book/NN-*.md``, sorted."""
+    from pathlib import Path
+    book = Path(__file__).resolve().parent.parent / "book"
+    return sorted(book.glob("[0-9][0-9]-*.md"))
+
+
+def chapter_cells(name):
+    """The cells of chapter ``name`` (``"03-geometry"``), read from its MyST source with jupytext."""
+    import jupytext
+    path = next(p for p in chapter_sources() if p.stem == name)
+    return jupytext.read(path, fmt="md:myst").cells

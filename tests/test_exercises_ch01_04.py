@@ -14,7 +14,6 @@ import re
 from pathlib import Path
 
 import matplotlib
-import nbformat
 import numpy as np
 import pytest
 
@@ -28,7 +27,7 @@ from prp3lib.singularities import workspace_map  # noqa: E402
 from prp3lib.velocities import inverse_jacobian, type_ii_measure, v10  # noqa: E402
 from prp3lib import teaching  # noqa: E402
 
-from _shared import run_worked_solutions  # noqa: E402
+from _shared import chapter_cells, run_worked_solutions  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ["01-robot", "02-frames", "03-geometry", "04-velocities"]
@@ -166,41 +165,10 @@ def test_typical_slips_are_named():
 # ---------------------------------------------------------------------------
 # the notebooks: structure, and the worked solutions pass their checkers
 # ---------------------------------------------------------------------------
-def _cells(name):
-    return nbformat.read(ROOT / "book" / f"{name}.ipynb", as_version=4).cells
-
-
-@pytest.mark.parametrize("name", NOTEBOOKS)
-def test_notebook_structure(name):
-    cells = _cells(name)
-    assert cells[0].cell_type == "markdown" and cells[0].source.startswith("# ")
-    assert ":::{admonition} Learning objectives" in cells[0].source
-    tags = [c.metadata.get("tags", []) for c in cells]
-    setup = [c for c, t in zip(cells, tags) if "hide-cell" in t]
-    assert len(setup) == 1 and "%matplotlib inline" in setup[0].source
-    assert any("hide-input" in t and "assert" in c.source for c, t in zip(cells, tags))
-    labels = [m.group(1) for c in cells if c.cell_type == "markdown"
-              for m in re.finditer(r":label: ex-(\S+)", c.source)]
-    assert 2 <= len(labels) <= 4
-    for label in labels:
-        assert label in exercises()
-        i = next(k for k, c in enumerate(cells) if f":label: ex-{label}" in c.source)
-        assert cells[i + 1].source == f"```{{solution-start}} ex-{label}\n:class: dropdown\n```"
-        j = next(k for k in range(i + 2, len(cells)) if cells[k].source == "```{solution-end}\n```")
-        sol = [c for c in cells[i + 2:j] if c.cell_type == "code"]
-        assert sol and all("solution" in c.metadata.get("tags", []) for c in sol)
-        assert "answer =" in "\n".join(c.source for c in sol)
-        assert "check" in cells[j + 1].metadata.get("tags", [])
-        assert f'check("{label}", answer)' in cells[j + 1].source
-    for c in cells:
-        if c.cell_type == "code":
-            assert not c.get("outputs") and c.get("execution_count") is None
-
-
 @pytest.mark.parametrize("name", NOTEBOOKS)
 def test_worked_solutions_pass(name, monkeypatch, tmp_path):
     monkeypatch.chdir(ROOT / "book")
-    results = run_worked_solutions(_cells(name), f"{name}.ipynb")
+    results = run_worked_solutions(chapter_cells(name), f"{name}.md")
     assert results and all(fb.ok for fb in results.values()), results
 
 

@@ -14,7 +14,8 @@ from prp3lib import CosineTrajectory, Robot, WorkspaceError, inverse_kinematics 
 from prp3lib.exercises import check, reference  # noqa: E402
 from prp3lib.explorer import SLIDERS, Explorer  # noqa: E402
 
-from _shared import assert_reference_is_correct_and_finite, assert_registered, run_worked_solutions  # noqa: E402
+from _shared import (assert_reference_is_correct_and_finite, assert_registered, chapter_cells,  # noqa: E402
+                     run_worked_solutions)
 
 LABELS = ["explorer-1", "explorer-2"]
 
@@ -79,44 +80,7 @@ def test_explorer_2_does_not_depend_on_J3():
     np.testing.assert_allclose(a, b, rtol=1e-12)
 
 
-# ----------------------------------------------------------------- the chapter's notebook
-NOTEBOOK = Path(__file__).resolve().parent.parent / "book" / "11-explorer.ipynb"
-
-
-def _cells():
-    import nbformat
-    return nbformat.read(NOTEBOOK, as_version=4).cells
-
-
-def test_notebook_structure():
-    """CONTRIBUTING.md: objectives, hidden setup, a self-check, gated solutions, the live cell."""
-    cells = _cells()
-    assert cells[0].source.startswith("# ") and ":::{admonition} Learning objectives" in cells[0].source
-    tags = [c.metadata.get("tags", []) for c in cells]
-    setup = [c for c, t in zip(cells, tags) if "hide-cell" in t]
-    assert len(setup) == 1 and "%matplotlib inline" in setup[0].source
-    assert any("hide-input" in t and "assert" in c.source for c, t in zip(cells, tags))
-    live = [c for c, t in zip(cells, tags) if c.cell_type == "code" and "explorer()" in c.source]
-    assert len(live) == 1
-    assert {"remove-output", "nbval-ignore-output"} <= set(live[0].metadata["tags"])
-    static = [i for i, c in enumerate(cells) if c.cell_type == "code" and ".figure" in c.source]
-    assert static and static[0] < cells.index(live[0])       # a plain figure before the widget
-    labels = [m.group(1) for c in cells if c.cell_type == "markdown"
-              for m in re.finditer(r":label: ex-(\S+)", c.source)]
-    assert labels == LABELS
-    for label in labels:
-        i = next(k for k, c in enumerate(cells) if f":label: ex-{label}" in c.source)
-        assert cells[i + 1].source == f"```{{solution-start}} ex-{label}\n:class: dropdown\n```"
-        j = next(k for k in range(i + 2, len(cells)) if cells[k].source == "```{solution-end}\n```")
-        sol = [c for c in cells[i + 2:j] if c.cell_type == "code"]
-        assert sol and all("solution" in c.metadata.get("tags", []) for c in sol)
-        assert "check" in cells[j + 1].metadata.get("tags", [])
-        assert f'check("{label}", answer)' in cells[j + 1].source
-    for c in cells:
-        if c.cell_type == "code":
-            assert not c.get("outputs") and c.get("execution_count") is None
-
-
+# ----------------------------------------------------------------- the chapter's worked solutions
 def test_worked_solutions_pass():
-    results = run_worked_solutions(_cells(), NOTEBOOK.name, skip=lambda cell: "explorer()" in cell.source)
+    results = run_worked_solutions(chapter_cells("11-explorer"), "11-explorer.md", skip=lambda cell: "explorer()" in cell.source)
     assert set(results) == set(LABELS) and all(fb.ok for fb in results.values()), results

@@ -44,7 +44,7 @@ import pytest
 pytestmark = pytest.mark.browser
 
 ROOT = Path(__file__).resolve().parent.parent
-NOTEBOOK = ROOT / "book" / "11-explorer.ipynb"
+NOTEBOOK = ROOT / "book" / "11-explorer.md"
 SHOTS = ROOT / "_build" / "screenshots"
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 IN_CI = os.environ.get("CI", "").lower() == "true"
@@ -70,7 +70,7 @@ def _free_port():
 
 
 def lab_command(root_dir, port, token, tmp):
-    """The JupyterLab command line shared with ``make explore`` (see make-fragments/issue4.mk)."""
+    """The JupyterLab command line shared with ``make explore`` (see the Makefile)."""
     cmd = [str(JUPYTER), "lab", "--no-browser",
            f"--ServerApp.ip={LOCAL_HOST}", f"--ServerApp.port={port}", "--ServerApp.port_retries=0",
            f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={root_dir}",

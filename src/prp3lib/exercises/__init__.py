@@ -5,15 +5,17 @@ says right or wrong, with a hint (tolerance, units, the usual mistake). The
 reference answers are computed by prp3lib when asked, so that they follow the
 robot's defaults.
 
-Each chapter's exercises live in a module of this package (``geometry.py``,
-``velocities.py``, ...) that calls :func:`register` at import time.
+Each chapter's exercises live in a module of this package named after the
+chapter (``ch03_geometry.py`` holds the checkers of ``book/03-geometry.md``),
+which calls :func:`register` at import time. Every registered label is an
+exercise of the book (``tests/test_chapter_structure.py``).
 
 Examples
 --------
->>> fb = check("demo-total-mass", 8.25)
+>>> fb = check("robot-1", 3)        # Gruebler's count of chapter 1
 >>> fb.ok
 True
->>> check("demo-total-mass", 5.25).ok
+>>> check("robot-1", 0).ok
 False
 """
 
@@ -103,7 +105,7 @@ def exercises():
 
     Examples
     --------
-    >>> "demo-total-mass" in exercises()
+    >>> "geometry-1" in exercises()
     True
     """
     _load_all()

@@ -1,4 +1,4 @@
-"""Checkers for the exercises of chapter 1, the 3-PRP robot (book/01-robot.ipynb).
+"""Checkers for the exercises of chapter 1, the 3-PRP robot (book/01-robot.md).
 
 Examples
 --------

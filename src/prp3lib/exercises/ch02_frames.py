@@ -1,4 +1,4 @@
-"""Checkers for the exercises of chapter 2, frames and rotation matrices (book/02-frames.ipynb).
+"""Checkers for the exercises of chapter 2, frames and rotation matrices (book/02-frames.md).
 
 Examples
 --------

@@ -1,4 +1,4 @@
-"""Checkers for the exercises of chapter 3, inverse geometry (book/03-geometry.ipynb).
+"""Checkers for the exercises of chapter 3, inverse geometry (book/03-geometry.md).
 
 Examples
 --------

@@ -1,4 +1,4 @@
-"""Checkers for the exercises of chapter 4, velocities and the Jacobian (book/04-velocities.ipynb).
+"""Checkers for the exercises of chapter 4, velocities and the Jacobian (book/04-velocities.md).
 
 Examples
 --------

@@ -1,4 +1,4 @@
-"""tools/make_student.py on a small synthetic notebook (independent of the book's chapters)."""
+"""tools/editions.py on a small synthetic chapter (independent of the book's chapters)."""
 from __future__ import annotations
 
 import importlib.util
@@ -7,14 +7,15 @@ import subprocess
 import sys
 from pathlib import Path
 
+import jupytext
 import nbformat
 import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
 ROOT = Path(__file__).resolve().parent.parent
-_spec = importlib.util.spec_from_file_location("make_student", ROOT / "tools" / "make_student.py")
-make_student = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(make_student)
+_spec = importlib.util.spec_from_file_location("editions", ROOT / "tools" / "editions.py")
+editions = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(editions)
 
 STATEMENT = "Compute the total mass. Give `answer` in kg and check it with `check(\"demo-total-mass\", answer)`."
 SECRET = "SECRET_WORKED_SOLUTION"
@@ -32,7 +33,7 @@ def _code(src, *tags, outputs=()):
 
 def synthetic_notebook():
     cells = [
-        new_markdown_cell("# A chapter\n\nSome text. ![robot](images/robot.png)"),
+        new_markdown_cell("# A chapter\n\nSome text. ![robot](images/robot.png), see [frames](02-frames.md#eq)."),
         _code("from prp3lib import Robot\nfrom prp3lib.exercises import check\nrobot = Robot()", "hide-cell",
               outputs=[new_output("stream", name="stdout", text="hello\n")]),
         new_markdown_cell(f":::{{exercise}}\n:label: ex-demo-1\n{STATEMENT}\n:::"),
@@ -63,13 +64,18 @@ def book(tmp_path):
     book = tmp_path / "book"
     (book / "images").mkdir(parents=True)
     (book / "images" / "robot.png").write_bytes(b"\x89PNG\r\n\x1a\nfake")
-    nbformat.write(synthetic_notebook(), book / "01-demo.ipynb")
+    write_md(synthetic_notebook(), book / "01-demo.md")
     return book
+
+
+def write_md(nb, path):
+    """Write ``nb`` as a MyST Markdown chapter (outputs are not stored in the text)."""
+    path.write_text(jupytext.writes(nb, fmt="md:myst"))
 
 
 def _edition(book, tmp_path):
     out = tmp_path / "student"
-    assert make_student.main(["--book", str(book), "--out", str(out)]) == 0
+    assert editions.main(["student", "--book", str(book), "--out", str(out)]) == 0
     return out, nbformat.read(out / "01-demo.ipynb", as_version=4)
 
 
@@ -115,20 +121,21 @@ def test_outputs_cleared_and_assets_copied(book, tmp_path):
 
 
 def test_the_source_notebook_is_not_changed(book, tmp_path):
-    before = (book / "01-demo.ipynb").read_text()
+    before = (book / "01-demo.md").read_text()
     _edition(book, tmp_path)
-    assert (book / "01-demo.ipynb").read_text() == before
+    assert (book / "01-demo.md").read_text() == before
+    assert sorted(p.name for p in book.iterdir()) == ["01-demo.md", "images"]
 
 
 def test_unclosed_solution_is_an_error(tmp_path, capsys):
     nb = new_notebook(cells=[new_markdown_cell("```{solution-start} ex-x\n```"), _code("answer = 1", "solution")])
     book = tmp_path / "book"
     book.mkdir()
-    nbformat.write(nb, book / "02-broken.ipynb")
-    assert make_student.main(["--book", str(book), "--out", str(tmp_path / "out")]) == 1
+    write_md(nb, book / "02-broken.md")
+    assert editions.main(["student", "--book", str(book), "--out", str(tmp_path / "out")]) == 1
     assert "has no {solution-end}" in capsys.readouterr().err
-    with pytest.raises(make_student.EditionError):
-        make_student.student_notebook(nb)
+    with pytest.raises(editions.EditionError):
+        editions.student_notebook(nb)
 
 
 def test_the_edition_runs_under_nbval(book, tmp_path):
@@ -141,3 +148,17 @@ def test_the_edition_runs_under_nbval(book, tmp_path):
                          capture_output=True, text=True, timeout=240, cwd=tmp_path, env=env)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-2000:]
     assert "skipped" in res.stdout          # the answer and check cells
+
+
+def test_reader_edition_keeps_every_cell_and_links_notebooks(book, tmp_path):
+    out = tmp_path / "reader"
+    assert editions.main(["reader", "--book", str(book), "--out", str(out)]) == 0
+    nb = nbformat.read(out / "01-demo.ipynb", as_version=4)
+    source = jupytext.read(book / "01-demo.md")
+    assert len(nb.cells) == len(source.cells)
+    assert [c.metadata.get("tags", []) for c in nb.cells] == [c.metadata.get("tags", []) for c in source.cells]
+    assert SECRET in "\n".join(c.source for c in nb.cells)
+    assert "[frames](02-frames.ipynb#eq)" in nb.cells[0].source
+    assert nb.metadata["prp3_edition"] == "reader"
+    assert len({c.id for c in nb.cells}) == len(nb.cells)
+    nbformat.validate(nb)

@@ -1,12 +1,20 @@
 #!/usr/bin/env python3
-"""Write the student edition of the book's notebooks: exercises kept, solutions removed.
+"""Write the notebook editions of the book from its MyST Markdown chapters.
 
 Usage::
 
-    python tools/make_student.py [--book book] [--out _build/student] [NOTEBOOK ...]
+    python tools/editions.py reader  [--book book] [--out _build/notebooks] [CHAPTER.md ...]
+    python tools/editions.py student [--book book] [--out _build/student]   [CHAPTER.md ...]
 
-For every ``book/*.ipynb`` (or the notebooks named) a notebook of the same name
-is written to the output folder, with
+The chapters ``book/NN-*.md`` (MyST Markdown notebooks, read with jupytext) are
+the only source of the book. This tool turns them into ``.ipynb`` files, without
+outputs, that a reader downloads or nbval executes; nothing under ``book/`` is
+written.
+
+Both editions rewrite the links between chapters (``02-frames.md``) to the
+notebooks of the same edition (``02-frames.ipynb``).
+
+The **reader** edition keeps every cell. The **student** edition has
 
 * every cell tagged ``solution`` removed;
 * the gated solutions of sphinx-exercise removed: a markdown
@@ -17,14 +25,12 @@ is written to the output folder, with
 * every cell tagged ``check`` replaced by two code cells, both tagged
   ``nbval-skip`` (nbval does not run them): ``answer = ...  # your answer``
   and the check call itself;
-* outputs and execution counts cleared; every other cell kept as it is.
+* every other cell kept as it is.
 
 Local files that the kept markdown cells show (``![...](path)``, ``{image}``
-or ``{figure}`` directives) are copied along, at the same relative path. The
-notebooks import ``prp3lib``, which the student installs with the repository
-(``pip install -e .``). The instructor edition is the book itself (``make book``).
+or ``{figure}`` directives) are copied along, at the same relative path.
 
-The tool exits with status 1, after writing what it could, if a notebook has
+The tool exits with status 1, after writing what it could, if a chapter has
 a ``{solution-start}`` without its ``{solution-end}``.
 """
 from __future__ import annotations
@@ -36,17 +42,22 @@ import shutil
 import sys
 from pathlib import Path
 
+import jupytext
 import nbformat
 
 ROOT = Path(__file__).resolve().parent.parent
 ANSWER_SOURCE = "answer = ...  # your answer"
 SKIP_TAG = "nbval-skip"
+#: Where each edition goes by default.
+DEFAULT_OUT = {"reader": ROOT / "_build" / "notebooks", "student": ROOT / "_build" / "student"}
 
 #: The opening line of a MyST directive: a fence of ``` or ~~~ or :::, then {name}.
 _DIRECTIVE = re.compile(r"^(?P<indent>\s*)(?P<fence>`{3,}|~{3,}|:{3,})\{(?P<name>[\w:-]+)\}(?P<arg>.*)$")
 _SOLUTION_NAMES = {"solution", "solution-start", "solution-end"}
 _IMAGE_LINK = re.compile(r"!\[[^\]]*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
 _IMAGE_DIRECTIVE = re.compile(r"^\s*(?:`{3,}|:{3,})\{(?:image|figure)\}\s*(\S+)\s*$", re.M)
+#: A link to another chapter's source: ``](02-frames.md`` or ``](02-frames.md#anchor``.
+_CHAPTER_LINK = re.compile(r"\]\((\d\d-[\w-]+)\.md(?=[#)])")
 
 
 class EditionError(Exception):
@@ -173,38 +184,65 @@ def local_assets(nb):
     return sorted(set(found))
 
 
-def book_notebooks(book):
-    return sorted(p for p in Path(book).glob("*.ipynb") if not p.name.startswith("."))
+def reader_notebook(nb, name="notebook"):
+    """The reader edition of a notebook: every cell, no output (a new NotebookNode)."""
+    out = copy.deepcopy(nb)
+    out.cells = [_clean_code(c) if c.get("cell_type") == "code" else copy.deepcopy(c) for c in nb.cells]
+    out.metadata["prp3_edition"] = "reader"
+    return out
 
 
-def write_edition(notebooks, book, out):
-    """Write the student edition of ``notebooks`` (paths under ``book``) into ``out``.
+EDITIONS = {"reader": reader_notebook, "student": student_notebook}
+
+
+def link_notebooks(nb):
+    """Point the links between chapters at the notebooks (``02-frames.md`` -> ``02-frames.ipynb``)."""
+    for cell in nb.cells:
+        if cell.get("cell_type") == "markdown":
+            cell["source"] = _CHAPTER_LINK.sub(r"](\1.ipynb", cell.source)
+    return nb
+
+
+def read_chapter(path):
+    """A chapter's MyST Markdown source as a notebook (jupytext), with stable cell ids."""
+    nb = jupytext.read(path, fmt="md:myst")
+    stem = Path(path).stem
+    for k, cell in enumerate(nb.cells):
+        cell["id"] = f"{stem[:2]}-{k:03d}"
+    nb.metadata.pop("jupytext", None)
+    nb.metadata.setdefault("language_info", {"name": "python", "pygments_lexer": "ipython3"})
+    return nb
+
+
+def book_chapters(book):
+    """The chapter sources of the book: ``NN-*.md`` in ``book``, sorted."""
+    return sorted(p for p in Path(book).glob("[0-9][0-9]-*.md"))
+
+
+def write_edition(chapters, book, out, edition="student"):
+    """Write the ``edition`` of ``chapters`` (MyST sources under ``book``) into ``out``.
 
     Returns
     -------
     written : list of Path
     problems : list of str
     """
+    make = EDITIONS[edition]
     book, out = Path(book), Path(out)
     out.mkdir(parents=True, exist_ok=True)
     written, problems = [], []
-    for path in notebooks:
+    for path in chapters:
         path = Path(path)
-        nb = nbformat.read(path, as_version=4)
         try:
-            student = student_notebook(nb, name=str(path))
+            nb = link_notebooks(make(read_chapter(path), name=str(path)))
         except EditionError as exc:
             problems.append(str(exc))
             continue
-        try:
-            rel = path.resolve().relative_to(book.resolve())
-        except ValueError:
-            rel = Path(path.name)
-        target = out / rel
-        target.parent.mkdir(parents=True, exist_ok=True)
-        nbformat.write(student, target)
+        nbformat.validate(nb)
+        target = out / path.with_suffix(".ipynb").name
+        nbformat.write(nb, target)
         written.append(target)
-        for asset in local_assets(student):
+        for asset in local_assets(nb):
             src = (path.parent / asset).resolve()
             dst = target.parent / asset
             if src.is_file():
@@ -217,21 +255,21 @@ def write_edition(notebooks, book, out):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("notebooks", nargs="*", type=Path, help="notebooks (default: BOOK/*.ipynb)")
+    ap.add_argument("edition", choices=sorted(EDITIONS), help="which edition to write")
+    ap.add_argument("chapters", nargs="*", type=Path, help="chapter sources (default: BOOK/NN-*.md)")
     ap.add_argument("--book", type=Path, default=ROOT / "book", help="the book's folder (default book/)")
-    ap.add_argument("--out", type=Path, default=ROOT / "_build" / "student",
-                    help="output folder (default _build/student)")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="output folder (default _build/notebooks or _build/student)")
     ap.add_argument("--clean", action="store_true", help="empty the output folder first")
     args = ap.parse_args(argv)
-    notebooks = args.notebooks or book_notebooks(args.book)
-    if args.clean and args.out.exists():
-        shutil.rmtree(args.out)
-    written, problems = write_edition(notebooks, args.book, args.out)
-    for path in written:
-        print(f"wrote {path}")
+    out = args.out or DEFAULT_OUT[args.edition]
+    chapters = args.chapters or book_chapters(args.book)
+    if args.clean and out.exists():
+        shutil.rmtree(out)
+    written, problems = write_edition(chapters, args.book, out, args.edition)
     for problem in problems:
         print(f"error: {problem}", file=sys.stderr)
-    print(f"Student edition: {len(written)} notebook(s) in {args.out.resolve()}")
+    print(f"{args.edition} edition: {len(written)} notebook(s) in {out}")
     return 1 if problems else 0
 
 
