@@ -1,0 +1,501 @@
+r"""Forward dynamics from the virtual-work model (beyond the paper).
+
+The paper stops at inverse dynamics: given the platform's motion, eq. (23)
+gives the actuator forces. Those forces are affine in the platform's
+accelerations :math:`\ddot q = (\ddot x^G, \ddot y^G, \ddot\phi)`:
+
+.. math::
+
+   f_{10} = M(q)\,\ddot q + b(q, \dot q),
+
+where :math:`b` (the *bias forces*) holds the velocity terms and gravity.
+Column *k* of :math:`M` is the change of :math:`f_{10}` for a unit
+acceleration along coordinate *k* at the same pose and velocity, so both come
+out of :func:`~prp3lib.virtual_work.inverse_dynamics` itself, evaluated at
+four accelerations per state. Solving :math:`M\ddot q = f_{10} - b` gives the
+forward dynamics, and :func:`simulate` integrates it with
+``scipy.integrate.solve_ivp``.
+
+:math:`M` maps accelerations to *actuator* forces, so it mixes units (N per
+m/s^2 and N per rad/s^2) and is not symmetric. The symmetric, positive
+definite inertia matrix of the pose coordinates is
+:math:`M_q = J^{-T} M` (:func:`pose_mass_matrix`), where
+:math:`J^{-1}` is the inverse Jacobian of eq. (14) (:math:`v_{10} = J^{-1}\dot q`):
+the actuators' power :math:`f_{10}\cdot v_{10}` equals
+:math:`(J^{-T} f_{10})\cdot\dot q`.
+
+States are given as (N, 3) arrays: rows are samples, columns
+:math:`x^G, y^G, \phi` (m, m, rad) for ``q`` and their rates for ``qd``; forces
+``f10`` have columns legs A, B, C (N).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .errors import PRP3Error, SingularityError, WorkspaceError
+from .geometry import TOL_TYPE_I, _raise_type_i, check_strokes
+from .kinematics import _solve
+from .robot import LEGS, Robot
+from .trajectory import as_time
+from .velocities import TOL_TYPE_II, check_type_ii, inverse_jacobian, type_ii_measure
+from .virtual_work import _PlanarForces
+
+__all__ = ["actuator_forces", "mass_matrix", "bias_forces", "pose_mass_matrix",
+           "forward_dynamics", "state_matrix", "open_loop_eigenvalues", "Simulation",
+           "simulate"]
+
+_COORDS = ("xG", "yG", "phi")
+
+
+class _States:
+    """The trajectory protocol over given (3, N) rows of poses, rates and accelerations."""
+
+    def __init__(self, q, qd, qdd):
+        self.rows = (q, qd, qdd)
+
+    def evaluate(self, t):
+        return self.rows
+
+
+def _as_states(name, a, n=None):
+    """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong."""
+    try:
+        arr = np.asarray(a, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be an array of real numbers of shape (N, 3)") from None
+    if arr.ndim == 1 and arr.shape[0] == 3:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise ValueError(f"{name} must have shape (N, 3) (columns {', '.join(_COORDS)} or legs "
+                         f"A, B, C), got {arr.shape}")
+    if n is not None and arr.shape[0] != n:
+        raise ValueError(f"{name} must have {n} rows like q, got {arr.shape[0]}")
+    if not np.isfinite(arr).all():
+        k, j = np.argwhere(~np.isfinite(arr))[0]
+        raise ValueError(f"{name} is not finite at sample {k}, column {j}: {arr[k, j]}")
+    return arr
+
+
+def _check_robot(robot):
+    if not isinstance(robot, Robot):
+        raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+
+
+def _check_kin(robot, kin):
+    """The library's checks on states that are not a motion: type I, strokes, type II."""
+    g = kin.geom
+    _raise_type_i(None, np.asarray(g.D), TOL_TYPE_I)
+    check_strokes(robot, g.lam10, g.lam32)
+    check_type_ii(robot, g, measure=kin.type_ii)
+
+
+def _forces(robot, q, qd, qdd, check):
+    """f10 of eq. (23) at (N, 3) states, with the kinematics; (N, 3)."""
+    kin, out = _solve(robot, _States(q.T, qd.T, qdd.T), np.zeros(q.shape[0]), False,
+                      consumer=_PlanarForces)
+    if check:
+        _check_kin(robot, kin)
+    return out.f10.T, kin
+
+
+def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
+    r"""Actuator forces :math:`f_{10}` (N) at given states and accelerations; (N, 3).
+
+    The inverse dynamics of :func:`~prp3lib.virtual_work.inverse_dynamics` at
+    states that need not form a motion (no crossing check between samples).
+
+    Parameters
+    ----------
+    robot : Robot
+    q, qd, qdd : array_like, shape (N, 3) or (3,)
+        Poses, rates and accelerations, columns (xG, yG, phi).
+    check : bool
+        Raise :class:`~prp3lib.errors.SingularityError` near type I or II
+        singularities and :class:`~prp3lib.errors.WorkspaceError` outside the
+        strokes (default).
+
+    Notes
+    -----
+    Eq. (23), beyond the paper only in its input (states instead of a motion).
+
+    Examples
+    --------
+    >>> actuator_forces(Robot(), [0, 0, 0], [0, 0, 0], [0, 0, 0]).round(3).tolist()   # statics
+    [[31.859, -8.496, -23.363]]
+    """
+    _check_robot(robot)
+    q = _as_states("q", q)
+    n = q.shape[0]
+    return _forces(robot, q, _as_states("qd", qd, n), _as_states("qdd", qdd, n), check)[0]
+
+
+def _model(robot, q, qd, check):
+    """M (N, 3, 3) and b (N, 3) from one inverse-dynamics call on 4N states, and the kinematics."""
+    n = q.shape[0]
+    Q = np.tile(q, (4, 1))
+    Qd = np.tile(qd, (4, 1))
+    Qdd = np.zeros((4 * n, 3))
+    for k in range(3):
+        Qdd[k * n:(k + 1) * n, k] = 1.0
+    f, kin = _forces(robot, Q, Qd, Qdd, check)
+    f = f.reshape(4, n, 3)
+    b = f[3]
+    M = np.transpose(f[:3] - b, (1, 2, 0))       # M[:, i, k] = f10_i(e_k) - b_i
+    return M, b, kin
+
+
+def mass_matrix(robot: Robot, q):
+    r"""The matrix :math:`M(q)` that maps platform accelerations to actuator forces; (N, 3, 3).
+
+    ``M[n] @ qdd`` is the part of :math:`f_{10}` that the accelerations
+    :math:`(\ddot x^G, \ddot y^G, \ddot\phi)` need; row *i* is leg *i*.
+
+    Parameters
+    ----------
+    robot : Robot
+    q : array_like, shape (N, 3) or (3,)
+        Poses (xG, yG, phi).
+
+    Notes
+    -----
+    Beyond the paper: column *k* is eq. (23) for a unit acceleration along
+    coordinate *k*, less eq. (23) at zero acceleration (the forces are affine
+    in the accelerations).
+
+    Examples
+    --------
+    At the central configuration slider A, on the rail at 60 degrees, does not
+    feel a horizontal acceleration of the platform:
+
+    >>> mass_matrix(Robot(), [0, 0, 0])[0].round(4).tolist()
+    [[0.0, 3.7528, 0.4062], [-3.25, -1.8764, 0.4062], [3.25, -1.8764, 0.4062]]
+    """
+    _check_robot(robot)
+    q = _as_states("q", q)
+    return _model(robot, q, np.zeros_like(q), True)[0]
+
+
+def bias_forces(robot: Robot, q, qd):
+    r"""The actuator forces at zero platform acceleration, :math:`b(q, \dot q)` (N); (N, 3).
+
+    They hold the velocity (centripetal and Coriolis) terms and gravity:
+    :math:`f_{10} = M(q)\ddot q + b(q, \dot q)`.
+
+    Notes
+    -----
+    Beyond the paper: eq. (23) with :math:`\ddot q = 0`.
+
+    Examples
+    --------
+    At rest, the static forces:
+
+    >>> bias_forces(Robot(), [0, 0, 0], [0, 0, 0]).round(3).tolist()
+    [[31.859, -8.496, -23.363]]
+    """
+    _check_robot(robot)
+    q = _as_states("q", q)
+    return _forces(robot, q, _as_states("qd", qd, q.shape[0]), np.zeros_like(q), True)[0]
+
+
+def pose_mass_matrix(robot: Robot, q):
+    r"""The inertia matrix of the pose coordinates, :math:`M_q = J^{-T} M`; (N, 3, 3).
+
+    Symmetric and positive definite away from singularities; the kinetic
+    energy is :math:`\tfrac12\dot q^T M_q\dot q`.
+
+    Notes
+    -----
+    Beyond the paper: :math:`J^{-1}` of eq. (14) (``inverse_jacobian``) and
+    :func:`mass_matrix`.
+
+    Examples
+    --------
+    At the centre the platform's translations carry the whole moving mass, 6.5 kg:
+
+    >>> pose_mass_matrix(Robot(), [0, 0, 0])[0].round(4).tolist()
+    [[6.5, 0.0, 0.0], [0.0, 6.5, 0.0], [0.0, 0.0, 0.1219]]
+    """
+    _check_robot(robot)
+    q = _as_states("q", q)
+    M = _model(robot, q, np.zeros_like(q), True)[0]
+    Jinv = inverse_jacobian(robot, q.T)                      # eq. (14), rows legs
+    return np.einsum("nik,nij->nkj", Jinv, M)
+
+
+def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
+    r"""Platform accelerations produced by actuator forces: solve :math:`M\ddot q = f_{10} - b`; (N, 3).
+
+    Parameters
+    ----------
+    robot : Robot
+    q, qd : array_like, shape (N, 3) or (3,)
+        Poses (xG, yG, phi) and their rates.
+    f10 : array_like, shape (N, 3) or (3,)
+        Actuator forces of legs A, B, C (N).
+    check : bool
+        Raise :class:`~prp3lib.errors.SingularityError` near a type I or a type
+        II singularity (where :math:`M` grows without bound and
+        :math:`M^{-1}` loses rank) and :class:`~prp3lib.errors.WorkspaceError`
+        outside the strokes (default).
+
+    Returns
+    -------
+    ndarray, shape (N, 3)
+        :math:`(\ddot x^G, \ddot y^G, \ddot\phi)`.
+
+    Notes
+    -----
+    Beyond the paper: the inverse of eq. (23) at a given state.
+
+    Examples
+    --------
+    The static forces hold the platform at rest:
+
+    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])
+    >>> bool(abs(forward_dynamics(Robot(), [0, 0, 0], [0, 0, 0], f)).max() < 1e-12)
+    True
+    """
+    _check_robot(robot)
+    q = _as_states("q", q)
+    n = q.shape[0]
+    qd = _as_states("qd", qd, n)
+    f10 = _as_states("f10", f10, n)
+    M, b, _ = _model(robot, q, qd, check)
+    return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+
+
+def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=1e-6):
+    r"""Linearisation of the forward dynamics with the actuator forces held; (N, 6, 6).
+
+    With :math:`f_{10}` held at the value that produces ``qdd`` at the state
+    ``(q, qd)``, a small state error :math:`\delta = (\delta q, \delta\dot q)`
+    obeys :math:`\dot\delta = A\,\delta` with
+
+    .. math::
+
+       A = \begin{pmatrix} 0 & I \\ -M^{-1}\,\partial f/\partial q &
+           -M^{-1}\,\partial f/\partial\dot q \end{pmatrix},
+
+    where :math:`f(q, \dot q, \ddot q)` is the inverse dynamics at fixed
+    :math:`\ddot q`. The derivatives are central finite differences of step
+    ``h``.
+
+    Notes
+    -----
+    Beyond the paper: eq. (23) differentiated numerically.
+
+    Examples
+    --------
+    >>> A = state_matrix(Robot(), [0, 0, 0])
+    >>> A.shape, A[0, :3, 3:].tolist()[0]
+    ((1, 6, 6), [1.0, 0.0, 0.0])
+    """
+    _check_robot(robot)
+    q = _as_states("q", q)
+    n = q.shape[0]
+    qd = _as_states("qd", qd, n)
+    qdd = _as_states("qdd", qdd, n)
+    M = _model(robot, q, qd, True)[0]
+    # 12 perturbed copies of every state: +-h along each of the 6 state coordinates
+    Q, Qd = np.tile(q, (12, 1)), np.tile(qd, (12, 1))
+    for k in range(6):
+        for s, sign in enumerate((1.0, -1.0)):
+            rows = slice((2 * k + s) * n, (2 * k + s + 1) * n)
+            (Q if k < 3 else Qd)[rows, k % 3] += sign * h
+    f = _forces(robot, Q, Qd, np.tile(qdd, (12, 1)), True)[0].reshape(6, 2, n, 3)
+    dfdx = np.transpose((f[:, 0] - f[:, 1]) / (2.0 * h), (1, 2, 0))      # (n, 3 legs, 6 coords)
+    A = np.zeros((n, 6, 6))
+    A[:, :3, 3:] = np.eye(3)
+    A[:, 3:, :] = -np.linalg.solve(M, dfdx)
+    return A
+
+
+def open_loop_eigenvalues(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=1e-6):
+    r"""Eigenvalues (1/s) of :func:`state_matrix`, sorted by decreasing real part; (N, 6) complex.
+
+    A positive real part is an error mode that grows like :math:`e^{\lambda t}`
+    when the actuator forces are held.
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    The central configuration is a saddle: one mode grows at about 6.2 1/s.
+
+    >>> lam = open_loop_eigenvalues(Robot(), [0, 0, 0])[0]
+    >>> round(float(lam[0].real), 2)
+    6.18
+    """
+    A = state_matrix(robot, q, qd, qdd, h=h)
+    lam = np.linalg.eigvals(A)
+    order = np.argsort(-lam.real, axis=1, kind="stable")
+    return np.take_along_axis(lam, order, axis=1)
+
+
+class Simulation:
+    """Result of :func:`simulate`.
+
+    Attributes
+    ----------
+    t : ndarray (N,)
+        Output times (s).
+    q, qd : ndarray (N, 3)
+        Pose (xG, yG, phi) and its rates at ``t``.
+    f10 : ndarray (N, 3)
+        Actuator forces applied at ``t`` (N), legs A, B, C.
+    stats : dict
+        ``solve_ivp``'s statistics: ``nfev``, ``njev``, ``nlu``, ``status``,
+        ``message``, ``method``.
+    """
+
+    __slots__ = ("t", "q", "qd", "f10", "stats")
+
+    def __repr__(self):
+        return f"Simulation(N={self.t.shape[0]}, t={self.t[0]:.4g}..{self.t[-1]:.4g} s)"
+
+
+def _force_law(f10, t):
+    """A callable (t, q, qd) -> (3,) from an (N, 3) array sampled at t (cubic spline) or a callable."""
+    if callable(f10):
+        def law(tk, q, qd):
+            f = np.asarray(f10(tk, q, qd), dtype=float)
+            if f.shape != (3,):
+                raise ValueError(f"the force law f10(t, q, qd) must return 3 forces, got shape "
+                                 f"{f.shape} at t = {tk:.6g} s")
+            if not np.isfinite(f).all():
+                raise ValueError(f"the force law f10(t, q, qd) returned {f.tolist()} at "
+                                 f"t = {tk:.6g} s")
+            return f
+        return law
+    from scipy.interpolate import CubicSpline
+    arr = _as_states("f10", f10, t.shape[0])
+    if t.shape[0] < 2:
+        raise ValueError("f10 sampled at t needs at least 2 samples")
+    spline = CubicSpline(t, arr, axis=0)
+    return lambda tk, q, qd: spline(tk)
+
+
+def _margins(robot, q):
+    """Stroke margin (m, negative outside), type I and type II measures at one pose."""
+    kin = _solve(robot, _States(q[:, None], np.zeros((3, 1)), np.zeros((3, 1))),
+                 np.zeros(1), False)[0]
+    g = kin.geom
+    lo, hi = robot.lam_min, robot.lam_max
+    lam = np.concatenate([g.lam10[0], g.lam32[0]])
+    return (min((lam - lo).min(), (hi - lam).min()), abs(float(g.D[0])) - TOL_TYPE_I,
+            abs(float(kin.type_ii[0])) - TOL_TYPE_II)
+
+
+def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e-10,
+             max_step=math.inf):
+    r"""Integrate the forward dynamics under given actuator forces.
+
+    Parameters
+    ----------
+    robot : Robot
+    f10 : array_like (N, 3) or callable
+        Actuator forces of legs A, B, C (N): samples at the times ``t``
+        (interpolated by a cubic spline), or a force law (a controller)
+        ``f10(t, q, qd) -> (3,)`` with ``q``, ``qd`` of shape (3,).
+    t : array_like (N,)
+        Increasing output times (s); the integration runs from ``t[0]`` to ``t[-1]``.
+    q0, qd0 : sequence of 3 floats
+        Initial pose (xG, yG, phi) and its rates.
+    method, rtol, atol, max_step
+        Passed to ``scipy.integrate.solve_ivp``.
+
+    Returns
+    -------
+    Simulation
+
+    Raises
+    ------
+    WorkspaceError, SingularityError
+        When the platform reaches a stroke end or comes within the tolerance of a
+        type I or type II singularity (a terminal ``solve_ivp`` event); the
+        error's ``time`` is the event's and its ``result`` the
+        :class:`Simulation` up to the last output time before it.
+    PRP3Error
+        When the integrator fails.
+
+    Notes
+    -----
+    Beyond the paper: :func:`forward_dynamics` integrated with ``solve_ivp``.
+
+    Examples
+    --------
+    The static forces held: the platform stays at rest (it is an equilibrium,
+    though an unstable one).
+
+    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])[0]
+    >>> sim = simulate(Robot(), lambda t, q, qd: f, [0.0, 0.5], [0, 0, 0], [0, 0, 0])
+    >>> bool(abs(sim.q).max() < 1e-9), sim.q.shape
+    (True, (2, 3))
+    """
+    from scipy.integrate import solve_ivp
+    _check_robot(robot)
+    t = as_time(t)
+    if t.shape[0] < 2 or not (np.diff(t) > 0).all():
+        raise ValueError("t must hold at least 2 increasing times")
+    y0 = np.concatenate([_as_states("q0", q0)[0], _as_states("qd0", qd0)[0]])
+    law = _force_law(f10, t)
+    _check_kin(robot, _solve(robot, _States(y0[:3, None], y0[3:, None], np.zeros((3, 1))),
+                             t[:1], False)[0])
+
+    def rhs(tk, y):
+        q, qd = y[:3], y[3:]
+        f = law(tk, q, qd)
+        M, b, _ = _model(robot, q[None], qd[None], False)
+        return np.concatenate([qd, np.linalg.solve(M[0], f - b[0])])
+
+    events = [lambda tk, y, k=k: _margins(robot, y[:3])[k] for k in range(3)]
+    for ev in events:
+        ev.terminal = True
+        ev.direction = -1
+    sol = solve_ivp(rhs, (t[0], t[-1]), y0, method=method, t_eval=t, events=events,
+                    rtol=rtol, atol=atol, max_step=max_step)
+    res = Simulation()
+    res.t, res.q, res.qd = sol.t, sol.y[:3].T.copy(), sol.y[3:].T.copy()
+    res.f10 = (np.array([law(tk, q, qd) for tk, q, qd in zip(res.t, res.q, res.qd)])
+               if res.t.size else np.zeros((0, 3)))
+    res.stats = dict(nfev=sol.nfev, njev=sol.njev, nlu=sol.nlu, status=sol.status,
+                     message=sol.message, method=method)
+    if sol.status == -1:
+        raise PRP3Error(f"simulate: the integrator failed: {sol.message}")
+    if sol.status == 1:
+        k = next(k for k in range(3) if sol.t_events[k].size)
+        te, ye = float(sol.t_events[k][0]), sol.y_events[k][0]
+        err = _event_error(robot, k, te, ye)
+        err.result = res
+        raise err
+    return res
+
+
+def _event_error(robot, k, te, ye):
+    """The PRP3Error for the event ``k`` (0 strokes, 1 type I, 2 type II) at time te, state ye."""
+    pose = ", ".join(f"{n} = {v:.4g}" for n, v in zip(_COORDS, ye[:3]))
+    if k == 0:
+        kin = _solve(robot, _States(ye[:3, None], np.zeros((3, 1)), np.zeros((3, 1))),
+                     np.zeros(1), False)[0]
+        lam = np.stack([kin.geom.lam10[0], kin.geom.lam32[0]])
+        lo, hi = robot.lam_min, robot.lam_max
+        dist = np.minimum(lam - lo, hi - lam)
+        r, j = np.unravel_index(np.argmin(dist), dist.shape)
+        name, what = (("lam10", "slider reaches the end of its base edge"),
+                      ("lam32", "collar reaches the end of its platform edge"))[r]
+        return WorkspaceError(
+            f"simulate: leg {LEGS[j]}: {what} at t = {te:.6g} s: {name} = {lam[r, j]:.4g} m, "
+            f"stroke [{lo:.4f}, {hi:.4f}] m (pose {pose})",
+            leg=LEGS[j], time=te, value=float(lam[r, j]), limit=(lo, hi))
+    kind = "type I" if k == 1 else "type II"
+    tol = TOL_TYPE_I if k == 1 else TOL_TYPE_II
+    value = (math.sin(ye[2] - math.pi / 3.0) if k == 1
+             else float(type_ii_measure(robot, ye[:3, None])[0]))
+    return SingularityError(
+        f"simulate: {kind} singularity reached at t = {te:.6g} s: measure {value:.3g}, "
+        f"|.| < {tol:g} (pose {pose})", kind=kind, time=te, value=value, limit=tol)
