@@ -1,0 +1,408 @@
+r"""The robot as a MuJoCo model: an independent check of the dynamics (beyond the paper).
+
+:func:`model_xml` writes an MJCF model of a :class:`~prp3lib.robot.Robot`:
+
+* the world frame is the base frame :math:`Ox_0y_0z_0` (:math:`z_0` out of the
+  plane), gravity is :math:`-g\,y_0`;
+* leg A's chain is a kinematic tree: ``slider_A`` (slide joint ``lam10_A``
+  along :math:`e_A`), ``collar_A`` (hinge ``phi21_A`` about :math:`z_0` at
+  :math:`A_2`), ``platform`` (slide joint ``lam32_A`` along edge A; its frame
+  is the platform's, at G, aligned with the base frame at the central
+  configuration; site ``G``), then ``collar_B`` and ``collar_C`` on the
+  platform (slide joints ``lam32_B``, ``lam32_C`` along their edges);
+  ``slider_B`` and ``slider_C`` slide on their rails;
+* legs B and C are closed by ``connect`` equality constraints ``pin_B``,
+  ``pin_C`` at their revolute joints :math:`A_2` (collar to slider);
+* actuators ``slider_A``, ``slider_B``, ``slider_C`` apply a force (N) along
+  each rail :math:`e_i`;
+* the masses and inertias are the Robot's (a plate's inertia tensor
+  ``(J/2, J/2, J)`` about its centre, which MuJoCo's triangle inequality
+  accepts); the initial state is the central configuration at rest.
+
+Every joint coordinate equals the library's: ``lam10_i`` is
+:math:`\lambda_{10}^i`, ``phi21_A`` is :math:`\phi`, ``lam32_i`` is
+:math:`\lambda_{32}^i`. MuJoCo's constraints are soft: ``solref`` gives
+them a time constant and ``solimp`` an impedance (at most 0.9999); with
+``refsafe`` on, MuJoCo raises a time constant below two timesteps to two
+timesteps, so the model turns it off and uses one timestep.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .geometry import leg_geometry
+from .robot import LEGS, Robot
+
+__all__ = ["model_xml", "load", "joint_state", "set_pose", "platform_pose", "pin_forces",
+           "rigid_forces", "Tracking", "track"]
+
+#: Joints in the order of the model's degrees of freedom (the tree's order).
+JOINTS = ("lam10_A", "phi21_A", "lam32_A", "lam32_B", "lam32_C", "lam10_B", "lam10_C")
+
+
+def _mujoco():
+    try:
+        import mujoco
+    except ImportError as exc:      # pragma: no cover - the package is a pinned requirement
+        raise ImportError("prp3lib.mujoco needs the 'mujoco' package (see requirements.txt)") from exc
+    return mujoco
+
+
+def _v(*xs):
+    return " ".join(f"{x:.17g}" for x in xs)
+
+
+def _plate(m, J):
+    """MJCF inertial of a planar body: mass m, J about z, (J/2, J/2, J) (at least a tiny J)."""
+    J = max(J, 1e-9)
+    return f'<inertial pos="0 0 0" mass="{m:.17g}" diaginertia="{_v(J / 2, J / 2, J)}"/>'
+
+
+def model_xml(robot: Robot, *, timestep=2e-5, integrator="RK4", timeconst=None, impedance=0.9999):
+    r"""MJCF text of the robot (see the module's description).
+
+    Parameters
+    ----------
+    robot : Robot
+    timestep : float
+        MuJoCo's time step (s).
+    integrator : str
+        MuJoCo's integrator (``"RK4"``, ``"Euler"``, ``"implicit"``, ...).
+    timeconst : float, optional
+        Time constant of the constraints (s), default one timestep (with
+        ``refsafe`` off), critically damped.
+    impedance : float
+        Constraint impedance, ``solimp = (impedance, impedance, ...)``, < 1.
+
+    Notes
+    -----
+    Beyond the paper: the geometry of eq. (1), (8)-(10) at the central
+    configuration.
+
+    Examples
+    --------
+    >>> xml = model_xml(Robot())
+    >>> xml.count("<body "), 'gravity="0 -9.81 0"' in xml
+    (7, True)
+    """
+    if not isinstance(robot, Robot):
+        raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    for name, v in (("timestep", timestep), ("impedance", impedance)):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise ValueError(f"model_xml: {name} must be a finite number > 0, got {v!r}")
+    if impedance >= 1.0:
+        raise ValueError(f"model_xml: impedance must be < 1 (MuJoCo's limit 0.9999), got {impedance}")
+    tc = timestep if timeconst is None else float(timeconst)
+    g0 = leg_geometry(robot, np.zeros((3, 1)))
+    A1 = np.stack([g0.rx[0], g0.ry[0]], axis=1)          # A1 - G with G = O at the centre
+    d0 = np.stack([g0.dx[0], g0.dy[0]], axis=1)
+    e = robot.e
+    J1 = robot.m1 * 1e-4                                   # a slider never turns: any valid inertia
+    solref, solimp = _v(tc, 1.0), _v(impedance, impedance, 0.001, 0.5, 2)
+
+    def collar(i):
+        return (f'<body name="collar_{LEGS[i]}" pos="{_v(*A1[i], 0)}">'
+                f'<joint name="lam32_{LEGS[i]}" type="slide" axis="{_v(*(-d0[i]), 0)}"/>'
+                f'{_plate(robot.m2, robot.J2)}<site name="A2_{LEGS[i]}"/></body>')
+
+    def slider(i, inner=""):
+        return (f'<body name="slider_{LEGS[i]}" pos="{_v(*A1[i], 0)}">'
+                f'<joint name="lam10_{LEGS[i]}" type="slide" axis="{_v(*e[i], 0)}"/>'
+                f'{_plate(robot.m1, J1)}{inner}</body>')
+
+    platform = (f'<body name="platform" pos="{_v(*(-A1[0]), 0)}">'
+                f'<joint name="lam32_A" type="slide" axis="{_v(*d0[0], 0)}"/>'
+                f'{_plate(robot.m3, robot.J3)}<site name="G"/>{collar(1)}{collar(2)}</body>')
+    collar_a = (f'<body name="collar_A"><joint name="phi21_A" type="hinge" axis="0 0 1"/>'
+                f'{_plate(robot.m2, robot.J2)}<site name="A2_A"/>{platform}</body>')
+    return f"""<mujoco model="prp3">
+  <compiler angle="radian" inertiafromgeom="false"/>
+  <option timestep="{timestep:.17g}" gravity="0 {-robot.g:.17g} 0" integrator="{integrator}"
+          tolerance="1e-14" iterations="200">
+    <flag contact="disable" refsafe="disable"/>
+  </option>
+  <worldbody>
+    {slider(0, collar_a)}
+    {slider(1)}
+    {slider(2)}
+  </worldbody>
+  <equality>
+    <connect name="pin_B" body1="collar_B" body2="slider_B" anchor="0 0 0" solref="{solref}" solimp="{solimp}"/>
+    <connect name="pin_C" body1="collar_C" body2="slider_C" anchor="0 0 0" solref="{solref}" solimp="{solimp}"/>
+  </equality>
+  <actuator>
+    <motor name="slider_A" joint="lam10_A"/>
+    <motor name="slider_B" joint="lam10_B"/>
+    <motor name="slider_C" joint="lam10_C"/>
+  </actuator>
+</mujoco>
+"""
+
+
+def load(robot: Robot, **options):
+    """An ``MjModel`` and an ``MjData`` of :func:`model_xml` (same options).
+
+    Examples
+    --------
+    >>> m, d = load(Robot())
+    >>> m.nv, m.nu, m.neq
+    (7, 3, 2)
+    """
+    mujoco = _mujoco()
+    m = mujoco.MjModel.from_xml_string(model_xml(robot, **options))
+    return m, mujoco.MjData(m)
+
+
+def _dofs(m):
+    """Velocity addresses of :data:`JOINTS` in the model."""
+    mujoco = _mujoco()
+    return np.array([m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)]
+                     for j in JOINTS])
+
+
+def joint_state(kin):
+    r"""The model's (qpos, qvel, qacc), each (N, 7), from a :class:`~prp3lib.kinematics.Kinematics`.
+
+    In the order of :data:`JOINTS`; every joint of this model has one
+    coordinate, so positions and velocities share the addresses.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, PoseTrajectory, inverse_kinematics
+    >>> qpos, qvel, qacc = joint_state(inverse_kinematics(Robot(), PoseTrajectory([0, 0, 0.1]), [0.0]))
+    >>> round(float(qpos[0, 1]), 3)
+    0.1
+    """
+    def cols(lam10, phi, lam32):
+        lam10, lam32 = np.asarray(lam10), np.asarray(lam32)
+        return np.column_stack([lam10[:, 0], np.asarray(phi)[:, 0], lam32[:, 0], lam32[:, 1],
+                                lam32[:, 2], lam10[:, 1], lam10[:, 2]])
+    return (cols(kin.lam10, kin.phi21, kin.lam32), cols(kin.v10, kin.omega21, kin.v32),
+            cols(kin.gamma10, kin.eps21, kin.gamma32))
+
+
+def set_pose(robot: Robot, m, d, q, qd=(0.0, 0.0, 0.0)):
+    """Put the model in the platform pose ``q`` with rates ``qd`` (each 3 values) and run mj_forward.
+
+    Examples
+    --------
+    >>> m, d = load(Robot())
+    >>> set_pose(Robot(), m, d, [0.01, 0.0, 0.0])
+    >>> round(float(platform_pose(m, d)[0][0]), 6)
+    0.01
+    """
+    from .kinematics import inverse_kinematics
+    from .trajectory import PoseTrajectory
+    kin = inverse_kinematics(robot, PoseTrajectory(q, qd), [0.0])
+    qpos, qvel, _ = joint_state(kin)
+    dof = _dofs(m)
+    d.qpos[dof], d.qvel[dof] = qpos[0], qvel[0]
+    _mujoco().mj_forward(m, d)
+
+
+def platform_pose(m, d):
+    """Pose (xG, yG, phi) from site G and the hinge, and its rates, each (3,); runs mj_kinematics.
+
+    Examples
+    --------
+    >>> m, d = load(Robot())
+    >>> platform_pose(m, d)[0].tolist()
+    [0.0, 0.0, 0.0]
+    """
+    mujoco = _mujoco()
+    mujoco.mj_kinematics(m, d)
+    mujoco.mj_comPos(m, d)
+    sid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "G")
+    jac = np.zeros((3, m.nv))
+    mujoco.mj_jacSite(m, d, jac, None, sid)
+    dof = _dofs(m)
+    q = np.array([d.site_xpos[sid, 0], d.site_xpos[sid, 1], d.qpos[dof[1]]])
+    v = jac @ d.qvel
+    return q, np.array([v[0], v[1], d.qvel[dof[1]]])
+
+
+def pin_forces(m, d):
+    r"""Forces of the sliders on the collars at :math:`A_2` of legs B and C from MuJoCo's solver; (2, 2).
+
+    Rows legs B, C; columns :math:`f_{21y}` (along :math:`y_1 = k\times e_i`)
+    and :math:`f_{21z}` (along :math:`e_i`), N. Read from ``efc_force``: each
+    ``connect`` has three rows (x, y, z of the force on ``body1``, the collar),
+    found through ``efc_type`` and ``efc_id``. Call after ``mj_forward``.
+
+    Examples
+    --------
+    >>> m, d = load(Robot())
+    >>> mujoco = _mujoco()
+    >>> mujoco.mj_forward(m, d)
+    >>> pin_forces(m, d).shape
+    (2, 2)
+    """
+    mujoco = _mujoco()
+    out = np.zeros((2, 2))
+    alpha = Robot().alpha
+    for r, name in enumerate(("pin_B", "pin_C")):
+        eq = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, name)
+        rows = np.flatnonzero((d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+                              & (d.efc_id[:d.nefc] == eq))
+        F = d.efc_force[rows[:2]]
+        a = alpha[r + 1]
+        out[r] = (-math.sin(a) * F[0] + math.cos(a) * F[1], math.cos(a) * F[0] + math.sin(a) * F[1])
+    return out
+
+
+def rigid_forces(robot: Robot, kin):
+    r"""f10, f21y, f21z (N), each (N, 3), by MuJoCo's inverse dynamics of the rigid tree.
+
+    With MuJoCo's constraints off, ``mj_inverse`` gives the generalised forces
+    that the tree needs for the planned joint accelerations; they are the
+    actuator forces plus the pin forces of legs B and C through the pins'
+    Jacobians (7 equations, 7 unknowns, solved per sample). Leg A's joint
+    force at :math:`A_2` is the force that ``collar_A``'s subtree receives
+    from its parent (``cfrc_int`` of ``mj_rnePostConstraint``) less the pin
+    forces of legs B and C.
+
+    Notes
+    -----
+    Beyond the paper: the quantities of eq. (23)-(25) by another solver.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, PoseTrajectory, inverse_kinematics
+    >>> f10, f21y, f21z = rigid_forces(Robot(), inverse_kinematics(Robot(), PoseTrajectory([0, 0, 0]), [0.0]))
+    >>> f10.round(3).tolist()
+    [[31.859, -8.496, -23.363]]
+    """
+    mujoco = _mujoco()
+    m, d = load(robot)
+    m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONSTRAINT
+    dof = _dofs(m)
+    qpos, qvel, qacc = joint_state(kin)
+    body = {n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n)
+            for n in ("collar_A", "collar_B", "collar_C", "slider_B", "slider_C")}
+    e = robot.e
+    y1 = np.stack([-e[:, 1], e[:, 0]], axis=1)
+    n = qpos.shape[0]
+    f10, f21y, f21z = np.zeros((3, n, 3))
+    jp1, jp2 = np.zeros((3, m.nv)), np.zeros((3, m.nv))
+    A = np.zeros((m.nv, 7))
+    for k in range(n):
+        d.qpos[dof], d.qvel[dof], d.qacc[dof] = qpos[k], qvel[k], qacc[k]
+        mujoco.mj_inverse(m, d)
+        mujoco.mj_rnePostConstraint(m, d)
+        A[:] = 0.0
+        for j, name in enumerate(("lam10_A", "lam10_B", "lam10_C")):
+            A[dof[JOINTS.index(name)], j] = 1.0
+        for r, leg in enumerate("BC"):
+            point = d.xpos[body[f"collar_{leg}"]]
+            mujoco.mj_jac(m, d, jp1, None, point, body[f"collar_{leg}"])
+            mujoco.mj_jac(m, d, jp2, None, point, body[f"slider_{leg}"])
+            A[:, 3 + 2 * r:5 + 2 * r] = (jp1 - jp2)[:2].T
+        x = np.linalg.solve(A, d.qfrc_inverse)
+        F = np.array([d.cfrc_int[body["collar_A"], 3:5] - x[3:5] - x[5:7], x[3:5], x[5:7]])
+        f10[k] = x[:3]
+        f21y[k] = (F * y1).sum(axis=1)
+        f21z[k] = (F * e).sum(axis=1)
+    return f10, f21y, f21z
+
+
+class Tracking:
+    """Result of :func:`track`, sampled every ``every`` steps.
+
+    Attributes
+    ----------
+    t : ndarray (N,)
+    q : ndarray (N, 3)
+        Platform pose from MuJoCo (xG, yG, phi).
+    f10 : ndarray (N, 3)
+        Forces applied in the step that starts at ``t`` (N).
+    pd : ndarray (N, 3)
+        Their PD part (N).
+    pins : ndarray (N, 2, 2)
+        :func:`pin_forces` at ``t``: legs B, C; f21y, f21z.
+    """
+
+    __slots__ = ("t", "q", "f10", "pd", "pins")
+
+
+def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None, feedforward=True,
+          **options):
+    r"""Drive MuJoCo with inverse-dynamics feedforward and a PD loop on the sliders.
+
+    In the step from :math:`t_k` to :math:`t_k + h` the sliders receive
+    :math:`f_{10}` of :func:`~prp3lib.virtual_work.inverse_dynamics` at the
+    middle of the step (a force held from the start would lag by half a step,
+    which the open-loop instability amplifies) plus
+    :math:`k_p(\lambda_{10,d} - \lambda_{10}) + k_d(v_{10,d} - v_{10})` with
+    the plan at :math:`t_k`.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot simulated and planned for.
+    traj : trajectory
+    duration : float
+        Simulated time (s).
+    kp, kd : float
+        PD gains on the slider positions (N/m, N s/m).
+    every : int
+        Record every ``every`` steps.
+    model : Robot, optional
+        The robot whose inverse dynamics gives the feedforward (default
+        ``robot``), to show a model error.
+    feedforward : bool
+        False leaves the PD loop alone.
+    **options
+        Passed to :func:`model_xml`.
+
+    Returns
+    -------
+    Tracking
+
+    Notes
+    -----
+    Beyond the paper: the forces of eq. (23) applied to an independent model.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, CosineTrajectory
+    >>> tr = track(Robot(), CosineTrajectory(y_amp=0.025), 0.01, kp=1e4, kd=200.0, timestep=1e-4, every=10)
+    >>> tr.q.shape, bool(abs(tr.q[:, 1] - CosineTrajectory(y_amp=0.025).evaluate(tr.t)[0][1]).max() < 1e-6)
+    ((11, 3), True)
+    """
+    from .kinematics import inverse_kinematics
+    from .virtual_work import inverse_dynamics
+    mujoco = _mujoco()
+    m, d = load(robot, **options)
+    h = m.opt.timestep
+    nsteps = int(round(duration / h))
+    ts = np.arange(nsteps + 1) * h
+    ff = inverse_dynamics(robot if model is None else model, traj, ts[:-1] + 0.5 * h).f10
+    if not feedforward:
+        ff[:] = 0.0
+    plan = inverse_kinematics(robot, traj, ts)
+    qpos, qvel, _ = joint_state(plan)
+    dof = _dofs(m)
+    sl = dof[[0, 5, 6]]
+    d.qpos[dof], d.qvel[dof] = qpos[0], qvel[0]
+    lam_d, v_d = np.asarray(plan.lam10), np.asarray(plan.v10)
+    rec = list(range(0, nsteps + 1, every))
+    out = Tracking()
+    out.t = ts[rec]
+    out.q, out.f10, out.pd = np.zeros((3, len(rec), 3))
+    out.pins = np.zeros((len(rec), 2, 2))
+    r = 0
+    for k in range(nsteps + 1):
+        pd = kp * (lam_d[k] - d.qpos[sl]) + kd * (v_d[k] - d.qvel[sl])
+        f = pd + ff[min(k, nsteps - 1)]
+        d.ctrl[:] = f
+        if k % every == 0:
+            mujoco.mj_forward(m, d)
+            out.q[r] = platform_pose(m, d)[0]
+            out.f10[r], out.pd[r], out.pins[r] = f, pd, pin_forces(m, d)
+            r += 1
+        if k < nsteps:
+            mujoco.mj_step(m, d)
+    return out
