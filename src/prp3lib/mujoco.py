@@ -52,13 +52,13 @@ def _mujoco():
 
 
 def _v(*xs):
-    return " ".join(f"{x:.17g}" for x in xs)
+    return " ".join(repr(float(x)) for x in xs)
 
 
 def _plate(m, J):
     """MJCF inertial of a planar body: mass m, J about z, (J/2, J/2, J) (at least a tiny J)."""
     J = max(J, 1e-9)
-    return f'<inertial pos="0 0 0" mass="{m:.17g}" diaginertia="{_v(J / 2, J / 2, J)}"/>'
+    return f'<inertial pos="0 0 0" mass="{_v(m)}" diaginertia="{_v(J / 2, J / 2, J)}"/>'
 
 
 def model_xml(robot: Robot, *, timestep=2e-5, integrator="RK4", timeconst=None, impedance=0.9999):
@@ -85,7 +85,7 @@ def model_xml(robot: Robot, *, timestep=2e-5, integrator="RK4", timeconst=None, 
     Examples
     --------
     >>> xml = model_xml(Robot())
-    >>> xml.count("<body "), 'gravity="0 -9.81 0"' in xml
+    >>> xml.count("<body "), 'gravity="0.0 -9.81 0.0"' in xml
     (7, True)
     """
     if not isinstance(robot, Robot):
@@ -120,7 +120,7 @@ def model_xml(robot: Robot, *, timestep=2e-5, integrator="RK4", timeconst=None, 
                 f'{_plate(robot.m2, robot.J2)}<site name="A2_A"/>{platform}</body>')
     return f"""<mujoco model="prp3">
   <compiler angle="radian" inertiafromgeom="false"/>
-  <option timestep="{timestep:.17g}" gravity="0 {-robot.g:.17g} 0" integrator="{integrator}"
+  <option timestep="{_v(timestep)}" gravity="{_v(0, -robot.g, 0)}" integrator="{integrator}"
           tolerance="1e-14" iterations="200">
     <flag contact="disable" refsafe="disable"/>
   </option>
