@@ -85,11 +85,14 @@ def _check_robot(robot):
 
 
 def _check_kin(robot, kin):
-    """The library's checks on states that are not a motion: type I, strokes, type II."""
+    """The library's checks on states that are not a motion: type I, type II, then strokes.
+
+    The singularities come first: there the model itself fails, in or out of the strokes.
+    """
     g = kin.geom
     _raise_type_i(None, np.asarray(g.D), TOL_TYPE_I)
-    check_strokes(robot, g.lam10, g.lam32)
     check_type_ii(robot, g, measure=kin.type_ii)
+    check_strokes(robot, g.lam10, g.lam32)
 
 
 def _forces(robot, q, qd, qdd, check):
