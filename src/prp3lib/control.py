@@ -34,7 +34,7 @@ from .robot import Robot
 from .trajectory import evaluate_motion
 from .velocities import v10
 
-__all__ = ["gains", "ComputedForce", "JointPD", "Disturbed"]
+__all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers"]
 
 
 def gains(wn, zeta=1.0, mass=1.0):
@@ -188,3 +188,59 @@ class Disturbed:
 
     def __call__(self, t, q, qd):
         return np.asarray(self.controller(t, q, qd), dtype=float) + self.force
+
+
+def tracking_error(sim, traj):
+    r"""Planned pose less simulated pose, :math:`q_d - q`, at the simulation's times; (N, 3).
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> from prp3lib import PoseTrajectory
+    >>> sim = SimpleNamespace(t=np.array([0.0]), q=np.array([[0.0, -0.001, 0.0]]))
+    >>> tracking_error(sim, PoseTrajectory([0, 0, 0])).tolist()
+    [[0.0, 0.001, 0.0]]
+    """
+    _, q, _, _ = evaluate_motion(traj, sim.t)
+    return q.T - sim.q
+
+
+def compare_controllers(robot: Robot, traj, wn=20.0, *, mass_error=0.2, disturbance=2.0, n=61,
+                        rtol=1e-7, atol=1e-10):
+    r"""Simulate the planned motion under four controllers from the planned initial state.
+
+    The cases: computed force with the exact model; with the platform's mass
+    ``mass_error`` too low in the model (``m3 (1 - mass_error)``); exact model
+    with a constant ``disturbance`` (N) against every slider; and
+    :class:`JointPD` alone with gains of the same bandwidth and the nominal
+    mass ``robot.mass / 3`` per actuator.
+
+    Returns
+    -------
+    dict
+        label -> :class:`~prp3lib.dynamics.Simulation`.
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, CosineTrajectory
+    >>> sims = compare_controllers(Robot(), CosineTrajectory(y_amp=0.025, duration=0.2), n=3)
+    >>> list(sims)
+    ['computed force, exact model', 'computed force, m3 20 % low', 'computed force, 2 N disturbance', 'PD alone']
+    """
+    from .dynamics import simulate
+    t = np.linspace(0.0, traj.duration, n)
+    _, q, qd, _ = evaluate_motion(traj, t[:1])
+    model = robot.replace(m3=robot.m3 * (1.0 - mass_error))
+    cases = {
+        "computed force, exact model": ComputedForce(robot, traj, wn),
+        f"computed force, m3 {100 * mass_error:.3g} % low": ComputedForce(model, traj, wn),
+        f"computed force, {disturbance:.3g} N disturbance":
+            Disturbed(ComputedForce(robot, traj, wn), [-disturbance] * 3),
+        "PD alone": JointPD(robot, traj, *gains(wn, mass=robot.mass / 3)),
+    }
+    return {label: simulate(robot, ctl, t, q[:, 0], qd[:, 0], rtol=rtol, atol=atol)
+            for label, ctl in cases.items()}

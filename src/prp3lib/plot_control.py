@@ -1,0 +1,248 @@
+r"""Plots and sliders of the control chapter (beyond the paper).
+
+* :func:`plot_growth`: an open-loop error on a log scale against the
+  exponential of the linearisation's eigenvalue;
+* :func:`plot_errors`: the position error of several simulations;
+* :func:`plot_forces`: actuator forces with the actuators' limit;
+* :func:`control_figure` and :func:`control_interact`: the four controllers of
+  :func:`~prp3lib.control.compare_controllers` for chosen gains and model
+  error, as a figure and with sliders.
+
+ipywidgets is imported only by :func:`control_interact`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .control import compare_controllers, tracking_error
+from .errors import PRP3Error
+from .plotting import _axes, plot_legs, show_message
+from .robot import Robot
+from .trajectory import CosineTrajectory
+
+__all__ = ["F_LIMIT", "plot_growth", "plot_errors", "plot_forces", "control_figure",
+           "control_interact"]
+
+#: The actuator force limit assumed in the book (N), per slider.
+F_LIMIT = 40.0
+
+_COLORS = ("#0072B2", "#E69F00", "#009E73", "#CC79A7", "#D55E00")
+
+
+def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
+    r"""An error norm on a log scale and the growth :math:`e^{\lambda t}` that the eigenvalue predicts.
+
+    Parameters
+    ----------
+    t : (N,) array
+    error : (N,) array
+        Positive error norm (m).
+    rate : float
+        The eigenvalue :math:`\lambda` (1/s); the reference line passes through
+        the last sample.
+
+    Returns
+    -------
+    list of two Line2D
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> t = np.linspace(0, 1, 11)
+    >>> [l.get_label() for l in plot_growth(t, 1e-8 * np.exp(6 * t), 6.0)]
+    ['simulated error', '$e^{\\lambda t}$, $\\lambda$ = 6 1/s']
+    """
+    ax = _axes(ax)
+    t, error = np.asarray(t), np.asarray(error)
+    (a,) = ax.semilogy(t, error, color=_COLORS[0], lw=2, label=label)
+    ref = error[-1] * np.exp(rate * (t - t[-1]))
+    (b,) = ax.semilogy(t, ref, "--", color=_COLORS[4], lw=1.5,
+                       label=rf"$e^{{\lambda t}}$, $\lambda$ = {rate:.3g} 1/s")
+    ax.set_xlabel("$t$ (s)")
+    ax.set_ylabel("error (m)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="upper left")
+    return [a, b]
+
+
+def plot_errors(t, errors, ax=None, *, floor=1e-12):
+    r"""Norm of the position error :math:`|(e_x, e_y)|` (m) of several simulations, log scale.
+
+    Parameters
+    ----------
+    t : (N,) array
+    errors : dict
+        label -> (N, 3) pose errors (xG, yG, phi).
+    floor : float
+        Values below it are drawn at it (a log scale has no zero).
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> lines = plot_errors([0.0, 1.0], {"a": np.zeros((2, 3)), "b": np.ones((2, 3))})
+    >>> len(lines), lines[0].get_ydata().tolist()
+    (2, [1e-12, 1e-12])
+    """
+    ax = _axes(ax)
+    lines = []
+    for k, (label, e) in enumerate(errors.items()):
+        e = np.asarray(e)
+        (ln,) = ax.semilogy(t, np.maximum(np.hypot(e[:, 0], e[:, 1]), floor),
+                            color=_COLORS[k % len(_COLORS)], lw=2, label=label)
+        lines.append(ln)
+    ax.set_xlabel("$t$ (s)")
+    ax.set_ylabel("position error of G (m)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8)
+    return lines
+
+
+def plot_forces(t, f10, ax=None, *, limit=F_LIMIT, title=None):
+    r"""Actuator forces :math:`f_{10}^i` (N) of the three legs and the limit :math:`\pm` ``limit``.
+
+    Returns
+    -------
+    list of Line2D
+        The three legs' lines, then the two limit lines.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> len(plot_forces(np.linspace(0, 1, 3), np.zeros((3, 3))))
+    5
+    """
+    ax = _axes(ax)
+    lines = plot_legs(t, f10, ax, symbol="f_{10}", unit="N", title=title)
+    for s in (1.0, -1.0):
+        lines.append(ax.axhline(s * limit, color="0.4", lw=1, ls=":"))
+    return lines
+
+
+def control_figure(wn=20.0, mass_error=0.2, disturbance=2.0, duration=3.0, *, robot=None,
+                   traj=None, fig=None):
+    r"""The four controllers of :func:`~prp3lib.control.compare_controllers` on the vertical lift.
+
+    Left: the position error of each; right: the actuator forces of the
+    computed-force controller with the wrong mass, with the limit
+    :data:`F_LIMIT`. Never raises: a library error is drawn as a message.
+
+    Parameters
+    ----------
+    wn : float
+        Bandwidth (rad/s).
+    mass_error : float
+        Relative error of the model's platform mass (0.2: 20 % low).
+    disturbance : float
+        Constant force against each slider (N).
+    duration : float
+        :math:`\Delta t` of the lift ``CosineTrajectory(y_amp=0.025)``.
+    traj : trajectory, optional
+        Another planned motion (``duration`` is then ignored).
+
+    Returns
+    -------
+    fig : matplotlib Figure
+    art : dict
+        ``"axes"``, ``"errors"`` and ``"forces"`` (Line2D lists), ``"sims"``
+        (the simulations) and ``"message"`` (a Text, or None).
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig, art = control_figure(duration=0.3)
+    >>> len(art["errors"]), art["message"] is None
+    (4, True)
+    >>> print(control_figure(wn=-1.0)[1]["message"].get_text())
+    gains: wn must be finite and > 0, got -1.0
+    """
+    import matplotlib.pyplot as plt
+    if fig is None:
+        fig = plt.figure(figsize=(10.0, 3.8), layout="constrained")
+    else:
+        fig.clear()
+    axes = fig.subplots(1, 2)
+    art = {"axes": list(axes), "errors": [], "forces": [], "sims": None, "message": None}
+    try:
+        robot = Robot() if robot is None else robot
+        traj = CosineTrajectory(y_amp=0.025, duration=duration) if traj is None else traj
+        sims = compare_controllers(robot, traj, wn, mass_error=mass_error, disturbance=disturbance)
+    except (PRP3Error, ValueError, TypeError) as err:
+        for ax in axes:
+            ax.set_visible(False)
+        over = fig.add_axes((0.0, 0.0, 1.0, 1.0))
+        over.set_axis_off()
+        art["message"] = show_message(over, str(err))
+        return fig, art
+    art["sims"] = sims
+    first = next(iter(sims.values()))
+    art["errors"] = plot_errors(first.t, {k: tracking_error(s, traj) for k, s in sims.items()},
+                                axes[0])
+    label = list(sims)[1]
+    art["forces"] = plot_forces(first.t, sims[label].f10, axes[1], title=label)
+    fig.suptitle(rf"$\omega_n$ = {wn:.3g} rad/s, model error {100 * mass_error:.3g} %, "
+                 f"disturbance {disturbance:.3g} N", fontsize=11)
+    return fig, art
+
+
+def control_interact(robot=None):
+    r"""Sliders for the bandwidth, the model's mass error and the disturbance, drawing :func:`control_figure`.
+
+    The figure is drawn by the callback itself (``display`` then
+    ``plt.close``) into an output area.
+
+    Returns
+    -------
+    ipywidgets.VBox
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import contextlib, io
+    >>> with contextlib.redirect_stdout(io.StringIO()):
+    ...     box = control_interact()
+    >>> [c.description for c in box.children[0].children]
+    ['ωn (rad/s)', 'm3 error', 'disturbance (N)']
+    """
+    import ipywidgets as widgets
+    import matplotlib.pyplot as plt
+    from IPython.display import display
+
+    def slider(desc, value, lo, hi, step, fmt):
+        return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, description=desc,
+                                   readout_format=fmt, continuous_update=False,
+                                   style={"description_width": "initial"})
+
+    s = [slider("ωn (rad/s)", 20.0, 5.0, 60.0, 1.0, ".0f"),
+         slider("m3 error", 0.2, -0.5, 0.5, 0.05, ".2f"),
+         slider("disturbance (N)", 2.0, 0.0, 10.0, 0.5, ".1f")]
+    out = widgets.Output()
+
+    def redraw(_=None):
+        with out:
+            out.clear_output(wait=True)
+            fig, _art = control_figure(s[0].value, s[1].value, s[2].value, robot=robot)
+            display(fig)
+            plt.close(fig)
+
+    for w in s:
+        w.observe(redraw, names="value")
+    redraw()
+    return widgets.VBox([widgets.HBox(s), out])
