@@ -1,0 +1,81 @@
+"""Checkers for the exercises of chapter 12 (forward dynamics and control)."""
+
+import numpy as np
+
+from ..robot import Robot
+from . import Exercise, register
+
+WN = 20.0
+
+
+def _growth_at_top():
+    """Largest open-loop eigenvalue (1/s) at rest at the end pose of the vertical lift."""
+    from ..dynamics import open_loop_eigenvalues
+    return float(open_loop_eigenvalues(Robot(), [0.0, 0.05, 0.0])[0, 0].real)
+
+
+def _growth_at_centre():
+    from ..dynamics import open_loop_eigenvalues
+    return float(open_loop_eigenvalues(Robot(), [0.0, 0.0, 0.0])[0, 0].real)
+
+
+def _sag(wn, model_mass):
+    """Steady sag of G (m) at the centre when the model's platform is 20 % light: M_q^-1 dQ / wn^2."""
+    from ..dynamics import pose_mass_matrix
+    r = Robot()
+    model = r.replace(m3=0.8 * r.m3)
+    Mq = pose_mass_matrix(model if model_mass else r, [0.0, 0.0, 0.0])[0]
+    dQ = np.array([0.0, 0.2 * r.m3 * r.g, 0.0])
+    return float(np.linalg.solve(Mq, dQ)[1] / wn ** 2)
+
+
+def _kp_for_1mm():
+    """Slider stiffness (N/m) that keeps slider A within 1 mm of its plan at rest, PD alone."""
+    from ..dynamics import bias_forces
+    return float(bias_forces(Robot(), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])[0, 0] / 1e-3)
+
+
+register(Exercise(
+    label="control-1",
+    reference=_growth_at_top,
+    unit="1/s",
+    rtol=1e-3,
+    hint=("Use open_loop_eigenvalues(robot, q) at the pose q = (0, 0.05, 0) (the end of the lift, "
+          "at rest) and take the real part of the first eigenvalue."),
+    mistakes=[
+        (_growth_at_centre,
+         "That is the value at the central configuration; the exercise asks at the end pose of "
+         "the lift, y_G = 0.05 m."),
+    ],
+))
+
+register(Exercise(
+    label="control-2",
+    reference=lambda: _sag(WN, True),
+    unit="m",
+    rtol=1e-3,
+    hint=("At rest the PD term must make up the missing weight 0.2 m3 g: M_q e wn^2 = (0, 0.2 m3 g, 0), "
+          "with the model's M_q along y: its platform mass plus what the sliders and collars add."),
+    mistakes=[
+        (lambda: _sag(WN, False),
+         "You used the true masses in M_q; the controller multiplies by its model's matrix, "
+         "whose platform is 20 % light."),
+        (lambda: 0.2 * Robot().m3 * Robot().g / (0.8 * Robot().m3 * WN ** 2),
+         "That counts the platform's mass only; two sliders and two collars also move with y_G "
+         "at the centre (M_q,yy = m3 + 2 (m1 + m2))."),
+    ],
+))
+
+register(Exercise(
+    label="control-3",
+    reference=_kp_for_1mm,
+    unit="N/m",
+    rtol=1e-3,
+    hint=("Without a model the PD loop alone carries the static force of slider A: kp times the "
+          "error equals f10^A at rest (bias_forces at the centre)."),
+    mistakes=[
+        (lambda: Robot().mass * Robot().g / 3 / 1e-3,
+         "A third of the total weight is not slider A's share: its rail is inclined and the "
+         "legs share the weight unequally (compute the static forces)."),
+    ],
+))

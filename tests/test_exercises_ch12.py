@@ -1,0 +1,49 @@
+"""The checkers of chapter 12: references recomputed by hand, known mistakes get their hint."""
+
+import pytest
+
+from _shared import assert_reference_is_correct_and_finite, assert_registered
+from prp3lib import Robot
+from prp3lib.dynamics import simulate
+from prp3lib.exercises import check, reference
+
+LABELS = ["control-1", "control-2", "control-3"]
+
+
+def test_all_registered():
+    assert_registered(LABELS)
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_reference_is_correct_and_finite(label):
+    assert_reference_is_correct_and_finite(label)
+
+
+def test_control_1_growth_rate_measured():
+    # the growth of a small error with the static forces held, measured in a simulation
+    import numpy as np
+    from prp3lib.dynamics import bias_forces
+    r = Robot()
+    q0 = np.array([0.0, 0.05, 0.0])
+    f0 = bias_forces(r, q0, [0, 0, 0])[0]
+    t = np.linspace(0.0, 2.0, 101)
+    sim = simulate(r, lambda tk, q, qd: f0, t, q0 + [1e-8, 0, 0], [0, 0, 0], method="DOP853",
+                   rtol=1e-11, atol=1e-16)
+    err = np.linalg.norm(sim.q - q0, axis=1)
+    rate = np.polyfit(t[t >= 1.0], np.log(err[t >= 1.0]), 1)[0]
+    assert reference("control-1") == pytest.approx(rate, rel=0.01)
+    assert "central configuration" in check("control-1", 6.179).message
+
+
+def test_control_2_by_hand():
+    r = Robot()
+    hand = 0.2 * r.m3 * r.g / ((0.8 * r.m3 + 2 * (r.m1 + r.m2)) * 20.0 ** 2)
+    assert reference("control-2") == pytest.approx(hand, rel=1e-9)
+    assert check("control-2", hand).ok
+    assert "platform's mass only" in check("control-2", 0.2 * r.g / (0.8 * 400)).message
+
+
+def test_control_3_by_hand():
+    # slider A at rest: f10^A = 31.859 N (chapter 8's statics), so kp = 31859 N/m for 1 mm
+    assert reference("control-3") == pytest.approx(31859.0, rel=1e-4)
+    assert not check("control-3", Robot().mass * Robot().g / 3 / 1e-3).ok
