@@ -24,6 +24,10 @@ parts:
       - file: book/09-simulations
       - file: book/10-validation
       - file: book/11-explorer
+  - caption: Beyond the paper
+    numbered: true
+    chapters:
+      - file: book/12-control
   - caption: Appendices
     chapters:
       - file: book/appendix-notation
