@@ -176,6 +176,10 @@ class Disturbed:
     force : sequence of 3 floats
         The disturbance on sliders A, B, C (N).
 
+    Notes
+    -----
+    Beyond the paper.
+
     Examples
     --------
     >>> Disturbed(lambda t, q, qd: np.zeros(3), [1.0, 0.0, 0.0])(0.0, None, None).tolist()
@@ -192,6 +196,10 @@ class Disturbed:
 
 def tracking_error(sim, traj):
     r"""Planned pose less simulated pose, :math:`q_d - q`, at the simulation's times; (N, 3).
+
+    Notes
+    -----
+    Beyond the paper.
 
     Examples
     --------

@@ -354,6 +354,16 @@ class Simulation:
     stats : dict
         ``solve_ivp``'s statistics: ``nfev``, ``njev``, ``nlu``, ``status``,
         ``message``, ``method``.
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])[0]
+    >>> simulate(Robot(), lambda t, q, qd: f, [0.0, 0.1], [0, 0, 0], [0, 0, 0])
+    Simulation(N=2, t=0..0.1 s)
     """
 
     __slots__ = ("t", "q", "qd", "f10", "stats")

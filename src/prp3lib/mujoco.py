@@ -35,6 +35,7 @@ import numpy as np
 
 from .geometry import leg_geometry
 from .robot import LEGS, Robot
+from .trajectory import PoseTrajectory
 
 __all__ = ["model_xml", "load", "joint_state", "set_pose", "platform_pose", "pin_forces",
            "rigid_forces", "Tracking", "track"]
@@ -145,6 +146,10 @@ def model_xml(robot: Robot, *, timestep=2e-5, integrator="RK4", timeconst=None, 
 def load(robot: Robot, **options):
     """An ``MjModel`` and an ``MjData`` of :func:`model_xml` (same options).
 
+    Notes
+    -----
+    Beyond the paper.
+
     Examples
     --------
     >>> m, d = load(Robot())
@@ -169,6 +174,10 @@ def joint_state(kin):
     In the order of :data:`JOINTS`; every joint of this model has one
     coordinate, so positions and velocities share the addresses.
 
+    Notes
+    -----
+    Beyond the paper.
+
     Examples
     --------
     >>> from prp3lib import Robot, PoseTrajectory, inverse_kinematics
@@ -187,6 +196,10 @@ def joint_state(kin):
 def set_pose(robot: Robot, m, d, q, qd=(0.0, 0.0, 0.0)):
     """Put the model in the platform pose ``q`` with rates ``qd`` (each 3 values) and run mj_forward.
 
+    Notes
+    -----
+    Beyond the paper.
+
     Examples
     --------
     >>> m, d = load(Robot())
@@ -195,7 +208,6 @@ def set_pose(robot: Robot, m, d, q, qd=(0.0, 0.0, 0.0)):
     0.01
     """
     from .kinematics import inverse_kinematics
-    from .trajectory import PoseTrajectory
     kin = inverse_kinematics(robot, PoseTrajectory(q, qd), [0.0])
     qpos, qvel, _ = joint_state(kin)
     dof = _dofs(m)
@@ -205,6 +217,10 @@ def set_pose(robot: Robot, m, d, q, qd=(0.0, 0.0, 0.0)):
 
 def platform_pose(m, d):
     """Pose (xG, yG, phi) from site G and the hinge, and its rates, each (3,); runs mj_kinematics.
+
+    Notes
+    -----
+    Beyond the paper.
 
     Examples
     --------
@@ -231,6 +247,10 @@ def pin_forces(m, d):
     and :math:`f_{21z}` (along :math:`e_i`), N. Read from ``efc_force``: each
     ``connect`` has three rows (x, y, z of the force on ``body1``, the collar),
     found through ``efc_type`` and ``efc_id``. Call after ``mj_forward``.
+
+    Notes
+    -----
+    Beyond the paper.
 
     Examples
     --------
@@ -322,6 +342,16 @@ class Tracking:
         Their PD part (N).
     pins : ndarray (N, 2, 2)
         :func:`pin_forces` at ``t``: legs B, C; f21y, f21z.
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> tr = track(Robot(), PoseTrajectory([0, 0, 0]), 0.001, timestep=1e-4, every=5)
+    >>> tr.t.tolist(), tr.pins.shape
+    ([0.0, 0.0005, 0.001], (3, 2, 2))
     """
 
     __slots__ = ("t", "q", "f10", "pd", "pins")

@@ -46,6 +46,10 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     -------
     list of two Line2D
 
+    Notes
+    -----
+    Beyond the paper.
+
     Examples
     --------
     >>> import matplotlib
@@ -82,6 +86,10 @@ def plot_errors(t, errors, ax=None, *, floor=1e-12):
     -------
     list of Line2D
 
+    Notes
+    -----
+    Beyond the paper.
+
     Examples
     --------
     >>> import matplotlib
@@ -111,6 +119,10 @@ def plot_forces(t, f10, ax=None, *, limit=F_LIMIT, title=None):
     -------
     list of Line2D
         The three legs' lines, then the two limit lines.
+
+    Notes
+    -----
+    Beyond the paper.
 
     Examples
     --------
