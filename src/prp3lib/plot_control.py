@@ -57,6 +57,7 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     >>> t = np.linspace(0, 1, 11)
     >>> [l.get_label() for l in plot_growth(t, 1e-8 * np.exp(6 * t), 6.0)]
     ['simulated error', '$e^{\\lambda t}$, $\\lambda$ = 6 1/s']
+    >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     ax = _axes(ax)
     t, error = np.asarray(t), np.asarray(error)
@@ -97,6 +98,7 @@ def plot_errors(t, errors, ax=None, *, floor=1e-12):
     >>> lines = plot_errors([0.0, 1.0], {"a": np.zeros((2, 3)), "b": np.ones((2, 3))})
     >>> len(lines), lines[0].get_ydata().tolist()
     (2, [1e-12, 1e-12])
+    >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     ax = _axes(ax)
     lines = []
@@ -130,6 +132,7 @@ def plot_forces(t, f10, ax=None, *, limit=F_LIMIT, title=None):
     >>> matplotlib.use("Agg")
     >>> len(plot_forces(np.linspace(0, 1, 3), np.zeros((3, 3))))
     5
+    >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     ax = _axes(ax)
     lines = plot_legs(t, f10, ax, symbol="f_{10}", unit="N", title=title)
@@ -179,6 +182,7 @@ def control_figure(wn=20.0, mass_error=0.2, disturbance=2.0, duration=3.0, *, ro
     (4, True)
     >>> print(control_figure(wn=-1.0)[1]["message"].get_text())
     gains: wn must be finite and > 0, got -1.0
+    >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     import matplotlib.pyplot as plt
     if fig is None:
