@@ -466,7 +466,17 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         M, b, _ = _model(robot, q[None], qd[None], False)
         return np.concatenate([qd, np.linalg.solve(M[0], f - b[0])])
 
-    events = [lambda tk, y, k=k: _margins(robot, y[:3])[k] for k in range(3)]
+    last = {}
+
+    def margins(y):
+        """The three event measures at y, computed once for the three events of a step."""
+        key = y[:3].tobytes()
+        if key not in last:
+            last.clear()
+            last[key] = _margins(robot, y[:3])
+        return last[key]
+
+    events = [lambda tk, y, k=k: margins(y)[k] for k in range(3)]
     for ev in events:
         ev.terminal = True
         ev.direction = -1

@@ -34,7 +34,7 @@ import math
 import numpy as np
 
 from .geometry import leg_geometry
-from .robot import LEGS, Robot
+from .robot import ALPHA, LEGS, Robot
 from .trajectory import PoseTrajectory
 
 __all__ = ["model_xml", "load", "joint_state", "set_pose", "platform_pose", "pin_forces",
@@ -262,13 +262,12 @@ def pin_forces(m, d):
     """
     mujoco = _mujoco()
     out = np.zeros((2, 2))
-    alpha = Robot().alpha
     for r, name in enumerate(("pin_B", "pin_C")):
         eq = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, name)
         rows = np.flatnonzero((d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
                               & (d.efc_id[:d.nefc] == eq))
         F = d.efc_force[rows[:2]]
-        a = alpha[r + 1]
+        a = ALPHA[r + 1]
         out[r] = (-math.sin(a) * F[0] + math.cos(a) * F[1], math.cos(a) * F[0] + math.sin(a) * F[1])
     return out
 
