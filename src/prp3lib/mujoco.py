@@ -162,7 +162,7 @@ def load(robot: Robot, **options):
 
 
 def _dofs(m):
-    """Velocity addresses of :data:`JOINTS` in the model."""
+    """Velocity addresses of ``JOINTS`` in the model."""
     mujoco = _mujoco()
     return np.array([m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)]
                      for j in JOINTS])
@@ -171,7 +171,7 @@ def _dofs(m):
 def joint_state(kin):
     r"""The model's (qpos, qvel, qacc), each (N, 7), from a :class:`~prp3lib.kinematics.Kinematics`.
 
-    In the order of :data:`JOINTS`; every joint of this model has one
+    In the order of ``JOINTS``; every joint of this model has one
     coordinate, so positions and velocities share the addresses.
 
     Notes
