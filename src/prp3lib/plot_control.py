@@ -72,7 +72,7 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     return [a, b]
 
 
-def plot_errors(t, errors, ax=None, *, floor=1e-12):
+def plot_errors(t, errors, ax=None, *, floor=1e-12, first_color=0):
     r"""Norm of the position error :math:`|(e_x, e_y)|` (m) of several simulations, log scale.
 
     Parameters
@@ -82,6 +82,8 @@ def plot_errors(t, errors, ax=None, *, floor=1e-12):
         label -> (N, 3) pose errors (xG, yG, phi).
     floor : float
         Values below it are drawn at it (a log scale has no zero).
+    first_color : int
+        Index of the first line's colour, to add curves to an axes without repeating colours.
 
     Returns
     -------
@@ -105,7 +107,8 @@ def plot_errors(t, errors, ax=None, *, floor=1e-12):
     for k, (label, e) in enumerate(errors.items()):
         e = np.asarray(e)
         (ln,) = ax.semilogy(t, np.maximum(np.hypot(e[:, 0], e[:, 1]), floor),
-                            color=_COLORS[k % len(_COLORS)], lw=2, label=label)
+                            color=_COLORS[(k + first_color) % len(_COLORS)], lw=2,
+                            label=label)
         lines.append(ln)
     ax.set_xlabel("$t$ (s)")
     ax.set_ylabel("position error of G (m)")
