@@ -91,3 +91,25 @@ def test_simulate_and_mujoco_agree_under_the_same_controller():
     diff = np.abs(sim.q - tr.q).max(axis=0)
     assert far[1] > 0.01                                   # 2.6 cm below the plan
     assert (diff < 1e-3 * far).all()
+
+
+def test_model_xml_rejects_bad_options():
+    with pytest.raises(TypeError, match="robot"):
+        pm.model_xml("robot")
+    with pytest.raises(ValueError, match="timestep"):
+        pm.model_xml(ROBOT, timestep=0.0)
+    with pytest.raises(ValueError, match="0.9999"):
+        pm.model_xml(ROBOT, impedance=1.0)
+
+
+def test_set_pose_puts_site_g_at_the_pose():
+    m, d = pm.load(ROBOT)
+    pm.set_pose(ROBOT, m, d, [0.01, -0.02, 0.1], [0.05, 0.0, 0.2])
+    q, qd = pm.platform_pose(m, d)
+    assert q.tolist() == pytest.approx([0.01, -0.02, 0.1], abs=1e-15)
+    assert qd.tolist() == pytest.approx([0.05, 0.0, 0.2], abs=1e-14)
+    # the pins are closed there: the collars' joints sit on the sliders
+    for leg in "BC":
+        c = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"collar_{leg}")
+        s = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"slider_{leg}")
+        assert np.abs(d.xpos[c] - d.xpos[s]).max() < 1e-15
