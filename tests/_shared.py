@@ -11,7 +11,7 @@ import numpy as np
 
 from prp3lib.exercises import check, exercises, reference
 from prp3lib.robot import Robot
-from prp3lib.trajectory import PoseTrajectory
+from prp3lib.trajectory import CosineTrajectory, PoseTrajectory
 
 # ---------------------------------------------------------------------------
 # Hand-written robot data for the Newton-Euler and energy tests
@@ -89,3 +89,35 @@ def chapter_cells(name):
     import jupytext
     path = next(p for p in chapter_sources() if p.stem == name)
     return jupytext.read(path, fmt="md:myst").cells
+
+
+# ---------------------------------------------------------------------------
+# Hand routes of chapters 3-4 (numpy only: nothing from prp3lib.geometry / velocities)
+# ---------------------------------------------------------------------------
+def hand_base(l0=0.3):
+    A0 = np.array([[0.0, -l0], [S3 / 2 * l0, l0 / 2], [-S3 / 2 * l0, l0 / 2]])
+    e = np.roll(A0, -1, axis=0) - A0              # rail i: from i0 to the next vertex
+    return A0, e / np.linalg.norm(e, axis=1)[:, None]
+
+
+def hand_eq10(x, y, phi, l0=0.3):
+    """Eq. (10) as printed in the paper, each leg's 2x2 system solved with np.linalg.solve."""
+    A0, _ = hand_base(l0)
+    lam10, lam32 = np.empty(3), np.empty(3)
+    for i, a in enumerate(ALPHA):
+        M = np.array([[math.cos(a), math.cos(phi - math.pi / 3 + a)],
+                      [math.sin(a), math.sin(phi - math.pi / 3 + a)]])
+        rhs = np.array([
+            x - A0[i, 0] - l0 / (2 * S3) * math.cos(phi + a) + l0 / 2 * math.sin(phi + a),
+            y - A0[i, 1] - l0 / (2 * S3) * math.sin(phi + a) - l0 / 2 * math.cos(phi + a)])
+        s, lam32[i] = np.linalg.solve(M, rhs)
+        lam10[i] = s - l0 / S3
+    return lam10, lam32
+
+
+def hand_velocities_1():
+    # finite difference of the own eq. (10) solution along the paper's rotation
+    traj = CosineTrajectory(phi_amp=math.pi / 12)
+    h = 1e-6
+    qp, qm = traj.evaluate([1.5 + h])[0][:, 0], traj.evaluate([1.5 - h])[0][:, 0]
+    return (hand_eq10(*qp)[0] - hand_eq10(*qm)[0]) / (2 * h)

@@ -17,12 +17,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from .frames import a10, a21, a32, u3
+from typing import TYPE_CHECKING
+
+from .frames import a10, a20, a21, a30, a32, u3
 from .geometry import _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32
+from .robot import E_RAIL, Robot, leg_index as _leg
 from .velocities import _leg_velocities, angular_velocities
 
+if TYPE_CHECKING:  # annotations only: kinematics sits above this module
+    from .kinematics import Kinematics
+
 __all__ = ["acceleration_rhs", "gamma10", "gamma32", "eps21",
-           "angular_accelerations", "joint_accelerations"]
+           "angular_accelerations", "joint_accelerations", "ACCELERATION_TERMS", "acceleration_terms", "joint_accelerations_base", "platform_point_acceleration"]
 
 
 def acceleration_rhs(geom, qd, qdd, v32_):
@@ -226,3 +232,135 @@ def joint_accelerations(robot, kin, leg):
         out.append(gam)
         Wprev, Eprev = W[k], skew(E[k])
     return out
+
+
+# ---------------------------------------------------------------------------
+# the terms of eq. (17), and accelerations in the base frame (second routes)
+# ---------------------------------------------------------------------------
+#: Names of the four right-hand terms of eq. (17), in the order of :func:`acceleration_terms`.
+ACCELERATION_TERMS = ("translation", "tangential", "centripetal", "coriolis")
+
+
+def _solve_ab(geom, bx, by):
+    """Solve a e_i + b d_i = (bx, by) leg by leg (the 2x2 system of eq. 10, 14, 17)."""
+    e = E_RAIL
+    invD = (1.0 / geom.D)[:, None]
+    return (bx * geom.dy - by * geom.dx) * invD, (e[:, 0] * by - e[:, 1] * bx) * invD
+
+
+def acceleration_terms(kin: Kinematics):
+    r"""The slider and collar accelerations split into the four terms of eq. (17).
+
+    The right side of eq. (17) is the acceleration of the platform point that
+    coincides with :math:`A_2`, plus the Coriolis term of the collar sliding on
+    the turning edge. Since the 2x2 system is linear, each term gives its own
+    share of :math:`(\gamma_{10}, \gamma_{32})`:
+
+    ``translation``
+        :math:`\ddot{\vec r}^G_0`
+    ``tangential``
+        :math:`\ddot\phi\,\vec k\times(A_1-G)`
+    ``centripetal``
+        :math:`-\dot\phi^2 (A_1-G)`
+    ``coriolis``
+        :math:`-2 v_{32}\dot\phi\,\vec k\times d_i`
+
+    Parameters
+    ----------
+    kin : Kinematics
+
+    Returns
+    -------
+    dict
+        ``{name: (gamma10_part, gamma32_part)}``, each part (N, 3) in m/s^2;
+        the four parts add up to ``kin.gamma10`` and ``kin.gamma32``.
+
+    Notes
+    -----
+    Eq. (17), right-hand side term by term.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=np.pi / 12), [1.5])
+    >>> parts = acceleration_terms(kin)
+    >>> total = sum(parts[k][0] for k in ACCELERATION_TERMS)
+    >>> bool(np.allclose(total, kin.gamma10))
+    True
+    >>> round(float(parts["coriolis"][0][0, 0]), 5)   # leg A, m/s^2
+    -0.01868
+    """
+    g = kin.geom
+    ax, ay, eps = kin.qdd
+    w = kin.qd[2][:, None]
+    eps = eps[:, None]
+    zero = np.zeros_like(g.rx)
+    rhs = {
+        "translation": (ax[:, None] + zero, ay[:, None] + zero),
+        "tangential": (-eps * g.ry, eps * g.rx),
+        "centripetal": (-w * w * g.rx, -w * w * g.ry),
+        "coriolis": (2.0 * w * kin.v32 * g.dy, -2.0 * w * kin.v32 * g.dx),
+    }
+    return {k: _solve_ab(g, *rhs[k]) for k in ACCELERATION_TERMS}
+
+
+def joint_accelerations_base(robot: Robot, kin: Kinematics, leg):
+    r"""Accelerations of the joints :math:`A_1, A_2, A_3` of a leg from the recursion (18), in the base frame.
+
+    :func:`prp3lib.accelerations.joint_accelerations` returns each vector in
+    its own body's frame; this maps them back with :math:`a_{k0}^T`.
+
+    Returns
+    -------
+    list of three (N, 3) arrays (m/s^2), base-frame components.
+
+    Notes
+    -----
+    Eq. (18) followed by :math:`a_{k0}^T` of eq. (3).
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), [0.0])
+    >>> G1, G2, G3 = joint_accelerations_base(Robot(), kin, "A")
+    >>> G3[0].round(6).tolist()   # A3 moves with the (non-turning) platform
+    [0.0, 0.027416, 0.0]
+    """
+    j = _leg(leg)
+    phi = kin.q[2]
+    al = robot.alpha[j]
+    n = phi.shape[0]
+    A = [np.broadcast_to(a10(al), (n, 3, 3)), a20(al, phi), a30(al, phi)]
+    return [np.einsum("nki,nk->ni", a, g) for a, g in zip(A, joint_accelerations(robot, kin, j))]
+
+
+def platform_point_acceleration(robot: Robot, kin: Kinematics, leg):
+    r"""Acceleration of the platform point :math:`A_3` of a leg as a point of a rigid body, (N, 2).
+
+    :math:`\vec a_{A_3} = \ddot{\vec r}^G + \ddot\phi\,\vec k\times\vec\rho
+    - \dot\phi^2\vec\rho`, with :math:`\vec\rho = A_3 - G = R(\phi)\,\vec\rho_0`
+    fixed in the platform. Nothing from eq. (17)-(18) is used: it is an
+    independent check of the recursion (18) carried to the platform.
+
+    Notes
+    -----
+    Rigid-body kinematics (not an equation of the paper); compare with
+    eq. (18) for k = 3.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.2), [0.0])
+    >>> platform_point_acceleration(Robot(), kin, "A").round(5).tolist()   # eps k x rho, at rest
+    [[0.0329, 0.01899]]
+    """
+    j = _leg(leg)
+    phi, w, eps = kin.q[2], kin.qd[2], kin.qdd[2]
+    c, s = np.cos(phi), np.sin(phi)
+    p = robot.rG3[j]
+    rho_x = c * p[0] - s * p[1]
+    rho_y = s * p[0] + c * p[1]
+    ax = kin.qdd[0] - eps * rho_y - w * w * rho_x
+    ay = kin.qdd[1] + eps * rho_x - w * w * rho_y
+    return np.stack([ax, ay], axis=1)

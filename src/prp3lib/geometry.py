@@ -28,10 +28,10 @@ import numpy as np
 
 from .errors import SingularityError, WorkspaceError
 from .frames import a10, a20, a30, u3
-from .robot import LEGS, SQRT3, Robot
+from .robot import E_RAIL, LEGS, SQRT3, Robot
 
 __all__ = ["TOL_TYPE_I", "LegGeometry", "leg_geometry", "phi21", "lam10", "lam32",
-           "r10", "r32", "r3G", "loop_closure_residual", "check_strokes", "sin_type_i", "raise_crossing"]
+           "r10", "r32", "r3G", "loop_closure_residual", "check_strokes", "sin_type_i", "raise_crossing", "translation_shift", "lam32_sum"]
 
 #: A pose with ``|sin(phi - pi/3)|`` below this is refused as type I singular.
 TOL_TYPE_I = 1e-3
@@ -439,3 +439,76 @@ def loop_closure_residual(robot: Robot, q, lam10_, lam32_):
         term4 = np.einsum("nki,k->ni", A30, rg3)
         out[:, j, :] = term1 + term3 + term4 - rG[:, 0, :]
     return out
+
+
+# ---------------------------------------------------------------------------
+# closed forms derived by hand in the book (chapters 3-4)
+# ---------------------------------------------------------------------------
+def _cross(a, b):
+    """2-D cross product a_x b_y - a_y b_x along the last axis."""
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def translation_shift(phi, delta):
+    r"""Change of the joint values when the platform is translated by :math:`\Delta` at fixed :math:`\phi`.
+
+    Parameters
+    ----------
+    phi : float
+        Platform orientation (rad), away from the type I orientations.
+    delta : sequence of 2 floats
+        Translation :math:`\Delta = (\Delta x, \Delta y)` of G (m).
+
+    Returns
+    -------
+    dlam10, dlam32 : ndarray, shape (3,)
+        :math:`\Delta\lambda_{10}^i = (\Delta\times d_i)/\sin(\phi-\pi/3)` and
+        :math:`\Delta\lambda_{32}^i = (e_i\times\Delta)/\sin(\phi-\pi/3)` (m),
+        legs A, B, C.
+
+    Notes
+    -----
+    Eq. (10) is linear in :math:`(x_0^G, y_0^G)` at fixed :math:`\phi`, and a
+    translation adds :math:`\Delta` to every right-hand side; Cramer's rule with
+    the determinant :math:`e_i\times d_i = \sin(\phi-\pi/3)` gives the shifts.
+    Since :math:`\sum_i e_i = 0`, the shifts of :math:`\lambda_{32}` add up to zero.
+
+    Examples
+    --------
+    >>> d10, d32 = translation_shift(0.0, (0.0, 0.05))
+    >>> d10.round(5).tolist()       # vertical: (y / sqrt3) (2, -1, -1)
+    [0.05774, -0.02887, -0.02887]
+    >>> abs(float(d32.sum())) < 1e-15
+    True
+    """
+    phi = float(phi)
+    delta = np.asarray(delta, dtype=float).reshape(2)
+    D = math.sin(phi - math.pi / 3.0)
+    if abs(D) < 1e-12:
+        raise ValueError(f"phi = {phi} is a type I orientation: sin(phi - pi/3) = 0")
+    ang = np.array([math.pi / 3.0, math.pi, -math.pi / 3.0]) + phi - math.pi / 3.0
+    d = np.stack([np.cos(ang), np.sin(ang)], axis=1)
+    dlam10 = _cross(np.broadcast_to(delta, (3, 2)), d) / D
+    dlam32 = _cross(E_RAIL, np.broadcast_to(delta, (3, 2))) / D
+    return dlam10, dlam32
+
+
+def lam32_sum(robot: Robot, phi):
+    r"""Closed form of :math:`\sum_i \lambda_{32}^i` (m), the same at every position of G.
+
+    Notes
+    -----
+    From eq. (10) at G = O, :math:`\lambda_{32}^i\sin(\phi-\pi/3) =
+    l_0/2 + (l_0/\sqrt3)\sin(\phi - 2\pi/3)` for every leg, and a translation
+    does not change the sum (:func:`translation_shift`); hence
+    :math:`\sum_i\lambda_{32}^i = \tfrac{\sqrt3}{2}l_0 + \tfrac32 l_0\tan\tfrac{\phi-\pi/3}{2}`.
+
+    Examples
+    --------
+    >>> round(float(lam32_sum(Robot(), 0.0)), 12)
+    0.0
+    >>> round(float(lam32_sum(Robot(), np.pi / 6)), 5)     # 3 x 0.04641 m
+    0.13923
+    """
+    phi = np.asarray(phi, dtype=float)
+    return 0.5 * SQRT3 * robot.l0 + 1.5 * robot.l0 * np.tan(0.5 * (phi - math.pi / 3.0))

@@ -11,13 +11,18 @@ import math
 
 import numpy as np
 
+from .accelerations import ACCELERATION_TERMS, acceleration_terms
+from .frames import a10, a20, a30
 from .geometry import leg_geometry
-from .robot import E_RAIL, LEGS, Robot
+from .kinematics import Kinematics, inverse_kinematics
+from .robot import E_RAIL, LEGS, Robot, leg_index as _leg
+from .trajectory import PoseTrajectory
+from .velocities import virtual_twist, virtual_velocities
 
 __all__ = ["LEG_COLORS", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
            "plot_condition_map",
-           "animate_motion", "show_message", "plot_residual"]
+           "animate_motion", "show_message", "plot_residual", "draw_platform_frame", "draw_leg_frames", "draw_force_lines", "plot_acceleration_terms", "draw_virtual_motion"]
 
 #: One colour per leg, A, B, C (colour-blind safe).
 LEG_COLORS = ("#0072B2", "#D55E00", "#009E73")
@@ -94,7 +99,7 @@ def draw_robot(robot: Robot, q=(0.0, 0.0, 0.0), ax=None, *, labels=True, frames=
     labels : bool
         Label A0, B0, C0, A1, B1, C1, G and O.
     frames : bool
-        Draw the base frame x0, y0 at O (``prp3lib.teaching.draw_platform_frame``
+        Draw the base frame x0, y0 at O (``prp3lib.plotting.draw_platform_frame``
         adds the platform's frame at G).
     path : (2, M) array, optional
         A path of G to draw as a thin line.
@@ -479,3 +484,306 @@ def plot_residual(t, residual, ax=None, *, label="", ylabel="residual"):
     ax.grid(True, which="both", alpha=0.3)
     _legend_outside(ax)
     return lines
+
+
+# ---------------------------------------------------------------------------
+# frames, lines of force, terms of eq. (17) and virtual motions
+# ---------------------------------------------------------------------------
+def _arrow(ax, start, vec, color, label, *, lw=1.6, ls="-", label_pos=1.12, fontsize=10):
+    (x0, y0), (dx, dy) = start, vec
+    arr = ax.annotate("", xy=(x0 + dx, y0 + dy), xytext=(x0, y0),
+                      arrowprops=dict(arrowstyle="-|>", color=color, lw=lw, ls=ls,
+                                      shrinkA=0, shrinkB=0, mutation_scale=12), zorder=7)
+    txt = ax.text(x0 + label_pos * dx, y0 + label_pos * dy, label, color=color,
+                  ha="center", va="center", fontsize=fontsize, zorder=8, clip_on=True)
+    return [arr, txt]
+
+
+def draw_platform_frame(robot: Robot, q, ax, *, length=None, points=True, color="#CC79A7"):
+    r"""Draw the platform frame :math:`Gx_Gy_G` and the points :math:`A_3, B_3, C_3` on an axes.
+
+    Completes :func:`prp3lib.plotting.draw_robot` (which draws the base frame
+    :math:`Ox_0y_0`): the platform frame is the base frame turned by
+    :math:`\phi`, the columns of :math:`R^T` (:math:`R = \mathrm{rot}(\phi)`).
+
+    Parameters
+    ----------
+    robot : Robot
+    q : sequence of 3 floats
+        Pose (xG, yG, phi).
+    ax : matplotlib Axes
+    length : float, optional
+        Arrow length (m); default ``0.4 l0``.
+    points : bool
+        Mark and label the platform points :math:`A_3, B_3, C_3` (eq. 9).
+
+    Returns
+    -------
+    list of artists
+
+    Notes
+    -----
+    Eq. (5): :math:`R = \mathrm{rot}(\phi)`; eq. (9): :math:`A_3 = G - a_{30}^T\vec r_3^G`.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> len(draw_platform_frame(Robot(), (0.0, 0.0, 0.2), ax)) > 4
+    True
+    """
+    from .plotting import LEG_COLORS, robot_points
+    x, y, phi = (float(v) for v in q)
+    L = 0.4 * robot.l0 if length is None else float(length)
+    c, s = math.cos(phi), math.sin(phi)
+    art = []
+    art += _arrow(ax, (x, y), (L * c, L * s), color, r"$x_G$", lw=1.8)
+    art += _arrow(ax, (x, y), (-L * s, L * c), color, r"$y_G$", lw=1.8)
+    if points:
+        P = robot_points(robot, q)
+        for i, name in enumerate(LEGS):
+            A3 = P["A3"][i]
+            (m,) = ax.plot([A3[0]], [A3[1]], "D", ms=5, mfc=LEG_COLORS[i], mec="k", mew=0.6, zorder=6)
+            # the label goes inside the platform, towards G
+            inward = np.array([x, y]) - A3
+            inward = inward / max(np.linalg.norm(inward), 1e-12)
+            t = ax.text(*(A3 + 0.09 * robot.l0 * inward), f"${name}_3$", color=LEG_COLORS[i],
+                        ha="center", va="center", fontsize=10, zorder=8)
+            art += [m, t]
+    return art
+
+
+def draw_leg_frames(robot: Robot, q, ax, leg="A", *, length=None, labels=True):
+    r"""Draw the in-plane axes of the frames :math:`T_1, T_2, T_3` of one leg, from :mod:`prp3lib.frames`.
+
+    The rows of :math:`a_{k0}` are the axes of :math:`T_k` in base
+    coordinates. :math:`T_1` (at :math:`A_1`): :math:`y_1, z_1`, with
+    :math:`z_1` along the rail; :math:`T_2` (at :math:`A_2 = A_1`, dashed):
+    :math:`x_2, y_2`, its :math:`z_2` being the revolute axis, normal to the
+    plane; :math:`T_3` (at :math:`A_3`): :math:`y_3, z_3`, with :math:`z_3`
+    along the platform edge. :math:`x_1` and :math:`x_3` point into the page
+    (:math:`-z_0`), drawn as a circled cross.
+
+    Parameters
+    ----------
+    robot : Robot
+    q : sequence of 3 floats
+        Pose (xG, yG, phi).
+    ax : matplotlib Axes
+    leg : {"A", "B", "C"} or int
+    length : float, optional
+        Arrow length (m); default ``0.3 l0``.
+    labels : bool
+        Label the points :math:`A_1 = A_2` and :math:`A_3` (outside the rail
+        and the platform).
+
+    Returns
+    -------
+    list of artists
+
+    Notes
+    -----
+    Eq. (2)-(3) and (6): :math:`a_{10} = \theta_1\theta_\alpha`,
+    :math:`a_{20} = a_{21}a_{10}`, :math:`a_{30} = a_{32}a_{20}`.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> len(draw_leg_frames(Robot(), (0.02, 0.01, 0.3), ax, "B")) >= 14
+    True
+    """
+    from .plotting import LEG_COLORS, robot_points
+    j = LEGS.index(leg) if isinstance(leg, str) else int(leg)
+    x, y, phi = (float(v) for v in q)
+    L = 0.3 * robot.l0 if length is None else float(length)
+    al = robot.alpha[j]
+    P = robot_points(robot, q)
+    A1, A3 = P["joints"][j], P["A3"][j]
+    M1, M2, M3 = a10(al), a20(al, phi), a30(al, phi)
+    col = LEG_COLORS[j]
+    art = []
+    art += _arrow(ax, A1, L * M1[1, :2], col, r"$y_1$")
+    art += _arrow(ax, A1, L * M1[2, :2], col, r"$z_1$")
+    art += _arrow(ax, A1, 0.75 * L * M2[0, :2], "0.25", r"$x_2$", ls="--", lw=1.2)
+    art += _arrow(ax, A1, 0.75 * L * M2[1, :2], "0.25", r"$y_2$", ls="--", lw=1.2)
+    art += _arrow(ax, A3, L * M3[1, :2], "k", r"$y_3$")
+    art += _arrow(ax, A3, L * M3[2, :2], "k", r"$z_3$")
+    for pnt in (A1, A3):          # x1 and x3 = -z0: into the page
+        art += ax.plot([pnt[0]], [pnt[1]], "o", ms=9, mfc="white", mec="k", mew=1.0, zorder=9)
+        art += ax.plot([pnt[0]], [pnt[1]], "x", ms=6, mec="k", mew=1.0, zorder=10)
+    if labels:
+        name = LEGS[j]
+        l0 = robot.l0        # A1 behind the slider along the rail, A3 outside the platform
+        p1 = A1 - 0.15 * l0 * M1[2, :2] - 0.08 * l0 * M1[1, :2]
+        p3 = A3 - 0.07 * l0 * M3[1, :2] + 0.06 * l0 * M3[2, :2]
+        art.append(ax.text(*p1, f"${name}_1 = {name}_2$", color=col,
+                           ha="center", va="center", fontsize=10, zorder=8, clip_on=True))
+        art.append(ax.text(*p3, f"${name}_3$", color="k",
+                           ha="center", va="center", fontsize=10, zorder=8, clip_on=True))
+    return art
+
+
+def draw_force_lines(robot: Robot, q, ax, *, half_length=None):
+    r"""Draw, for each leg, the line through the collar normal to its platform edge.
+
+    A frictionless collar sliding on the edge, pinned to its slider, can push
+    on the platform only along the edge's normal :math:`n_i = \vec k\times d_i`
+    through :math:`A_2`. The type II singularity (:math:`\det K = 0`) is the
+    pose where the three lines meet in one point (or are parallel).
+
+    Parameters
+    ----------
+    robot : Robot
+    q : sequence of 3 floats
+        Pose (xG, yG, phi).
+    ax : matplotlib Axes
+    half_length : float, optional
+        Half the drawn length of each line (m); default ``1.2 l0``.
+
+    Returns
+    -------
+    list of three Line2D, labelled "force line A" etc.
+
+    Notes
+    -----
+    Rows of :math:`K` (:func:`prp3lib.velocities.type_ii_matrix`), from the
+    connectivity conditions (14).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots()
+    >>> [l.get_label() for l in draw_force_lines(Robot(), (0.0, 0.0, 0.0), ax)]
+    ['force line A', 'force line B', 'force line C']
+    """
+    from .plotting import LEG_COLORS, robot_points
+    P = robot_points(robot, q)
+    h = 1.2 * robot.l0 if half_length is None else float(half_length)
+    lines = []
+    for i, name in enumerate(LEGS):
+        d = P["d"][i]
+        n = np.array([-d[1], d[0]])
+        J = P["joints"][i]
+        ends = np.stack([J - h * n, J + h * n])
+        (ln,) = ax.plot(ends[:, 0], ends[:, 1], ":", color=LEG_COLORS[i], lw=2.0, zorder=3,
+                        label=f"force line {name}")
+        lines.append(ln)
+    return lines
+
+
+def plot_acceleration_terms(kin: Kinematics, leg="A", ax=None, *, which="gamma10"):
+    r"""Plot the four terms of eq. (17) in one leg's :math:`\gamma_{10}` (or :math:`\gamma_{32}`) and their sum.
+
+    Parameters
+    ----------
+    kin : Kinematics
+    leg : str or int
+    ax : matplotlib Axes, optional
+    which : {"gamma10", "gamma32"}
+
+    Returns
+    -------
+    list of five Line2D (the four terms, then the total)
+
+    Notes
+    -----
+    Eq. (17); the terms are those of :func:`acceleration_terms`.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from prp3lib import Robot, CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.2), np.linspace(0, 3, 11))
+    >>> [l.get_label() for l in plot_acceleration_terms(kin, "A")][-1]
+    'total'
+    """
+    if which not in ("gamma10", "gamma32"):
+        raise ValueError(f"which must be 'gamma10' or 'gamma32', got {which!r}")
+    if ax is None:
+        import matplotlib.pyplot as plt
+        _, ax = plt.subplots(figsize=(6.0, 4.0), layout="constrained")
+    j = _leg(leg)
+    col = 0 if which == "gamma10" else 1
+    parts = acceleration_terms(kin)
+    styles = {"translation": ("#56B4E9", "-"), "tangential": ("#E69F00", "--"),
+              "centripetal": ("#CC79A7", "-."), "coriolis": ("#009E73", ":")}
+    lines = []
+    for name in ACCELERATION_TERMS:
+        c, ls = styles[name]
+        (ln,) = ax.plot(kin.t, parts[name][col][:, j], ls, color=c, lw=2, label=name.capitalize())
+        lines.append(ln)
+    total = kin.gamma10 if which == "gamma10" else kin.gamma32
+    (ln,) = ax.plot(kin.t, total[:, j], "-", color="k", lw=1.2, label="total")
+    lines.append(ln)
+    sym = r"\gamma_{10}" if which == "gamma10" else r"\gamma_{32}"
+    ax.set_xlabel("$t$ (s)")
+    ax.set_ylabel(f"${sym}^{LEGS[j]}$ (m/s$^2$)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best")
+    return lines
+
+
+def draw_virtual_motion(robot: Robot, q, key, leg, ax=None, *, scale=0.08):
+    r"""Draw the robot at a pose with the virtual velocities of one motion of eq. (16).
+
+    Arrows (``scale`` metres per m/s): the unit input at joint :math:`A_2` of
+    the chosen leg (along :math:`e_j` for sets a and z, along
+    :math:`y_1 = \vec k\times e_j` for set y) and the resulting virtual
+    velocities of G and of the platform's vertices.
+
+    Returns
+    -------
+    dict with the robot drawing ``robot`` and the arrow sets ``input`` and ``platform``.
+
+    Notes
+    -----
+    Eq. (15)-(16).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> sorted(draw_virtual_motion(Robot(), (0.0, 0.0, 0.0), "a", "A"))
+    ['input', 'platform', 'robot']
+    """
+    from .plotting import LEG_COLORS, draw_robot, robot_points
+    if ax is None:
+        import matplotlib.pyplot as plt
+        _, ax = plt.subplots(figsize=(5.5, 5.5), layout="constrained")
+    j = _leg(leg)
+    kin = inverse_kinematics(robot, PoseTrajectory(q), [0.0])
+    vv = virtual_velocities(kin.geom, cof=kin.cof)
+    vx, vy, w = virtual_twist(vv, key, j)[0]
+    art = {"robot": draw_robot(robot, q, ax, labels=True, frames=False)}
+    P = robot_points(robot, q)
+    pts = np.vstack([P["G"][None, :], P["platform"]])
+    rel = pts - P["G"]
+    vel = np.stack([vx - w * rel[:, 1], vy + w * rel[:, 0]], axis=1)
+    k = 1.0 / scale
+    art["platform"] = ax.quiver(pts[:, 0], pts[:, 1], vel[:, 0], vel[:, 1], angles="xy",
+                                scale_units="xy", scale=k, color="0.25", width=0.006, zorder=7,
+                                label="virtual velocity of the platform")
+    e = E_RAIL[j]
+    u = e if key in ("a", "z") else np.array([-e[1], e[0]])
+    A2 = P["joints"][j]
+    art["input"] = ax.quiver([A2[0]], [A2[1]], [u[0]], [u[1]], angles="xy", scale_units="xy",
+                             scale=k, color=LEG_COLORS[j], width=0.009, zorder=8,
+                             label=f"unit input at $A_2$ of leg {LEGS[j]}")
+    tips = np.vstack([pts + scale * vel, A2 + scale * u])           # keep every arrow in view
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    pad = 0.03 * robot.l0
+    ax.set_xlim(min(x0, tips[:, 0].min() - pad), max(x1, tips[:, 0].max() + pad))
+    ax.set_ylim(min(y0, tips[:, 1].min() - pad), max(y1, tips[:, 1].max() + pad))
+    ax.legend(loc="lower left", fontsize=8)
+    ax.set_title(f"set {key}, leg {LEGS[j]}: $\\omega^v$ = {w:.3f} rad/s per m/s")
+    return art

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Robot", "LEGS"]
+__all__ = ["Robot", "LEGS", "mobility_planar", "leg_index"]
 
 #: Leg names, in the column order of every (N, 3) result array.
 LEGS = ("A", "B", "C")
@@ -189,3 +189,65 @@ class Robot:
                 kw["J3"] = None
         kw.update(changes)
         return Robot(**kw)
+
+
+# ---------------------------------------------------------------------------
+# counting
+# ---------------------------------------------------------------------------
+def mobility_planar(n_links, joint_freedoms):
+    r"""Mobility of a planar linkage by Gruebler's formula.
+
+    Parameters
+    ----------
+    n_links : int
+        Number of links, the fixed base included.
+    joint_freedoms : sequence of int
+        Freedom of each joint (1 for a revolute or a prismatic joint).
+
+    Returns
+    -------
+    int
+        :math:`M = 3(n - 1) - \sum_j (3 - f_j)`, which is
+        :math:`3(n-1) - 2j` when every joint has one freedom.
+
+    Notes
+    -----
+    Sect. 2 of the paper: seven moving bodies (three sliders, three collars,
+    the platform), three revolute and six prismatic joints. The formula only
+    counts; special geometries (the singularities of eq. 14) can change the
+    actual mobility locally.
+
+    Examples
+    --------
+    >>> mobility_planar(8, [1] * 9)     # 3-PRP: base + 7 bodies, 9 one-freedom joints
+    3
+    >>> mobility_planar(4, [1] * 4)     # a four-bar linkage
+    1
+    """
+    n = int(n_links)
+    if n < 1:
+        raise ValueError(f"n_links must be >= 1 (the base counts), got {n_links!r}")
+    f = [int(x) for x in joint_freedoms]
+    if any(x < 1 or x > 2 for x in f):
+        raise ValueError(f"a planar joint has 1 or 2 freedoms, got {joint_freedoms!r}")
+    return 3 * (n - 1) - sum(3 - x for x in f)
+
+
+def leg_index(leg):
+    """The column of a leg: 0, 1, 2 for ``"A"``, ``"B"``, ``"C"`` (or for 0, 1, 2 themselves).
+
+    Raises
+    ------
+    ValueError
+        For any other value, naming it and the legs there are.
+
+    Examples
+    --------
+    >>> leg_index("B"), leg_index(2)
+    (1, 2)
+    """
+    if isinstance(leg, str) and leg in LEGS:
+        return LEGS.index(leg)
+    if isinstance(leg, (int, np.integer)) and not isinstance(leg, bool) and 0 <= int(leg) < len(LEGS):
+        return int(leg)
+    raise ValueError(f"leg must be one of 'A', 'B', 'C' (or 0, 1, 2), got {leg!r}")

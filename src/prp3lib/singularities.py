@@ -26,12 +26,12 @@ import math
 
 import numpy as np
 
-from .geometry import leg_geometry, sin_type_i
-from .robot import Robot
+from .geometry import _cross, leg_geometry, sin_type_i
+from .robot import SQRT3, Robot
 from .velocities import type_ii_measure
 
 __all__ = ["type_i_measure", "type_ii_measure", "WorkspaceMap", "workspace_map",
-           "type_ii_locus_sum"]
+           "type_ii_locus_sum", "type_ii_measure_phi", "workspace_polygon", "workspace_area", "reach", "condition_number"]
 
 
 def type_i_measure(phi):
@@ -128,3 +128,222 @@ def workspace_map(robot: Robot, phi=0.0, *, half_width=None, n=121):
     m.type_ii = type_ii_measure(robot, geom=g).reshape(X.shape)
     m.type_i = float(sin_type_i(phi))
     return m
+
+
+# ---------------------------------------------------------------------------
+# closed forms: the type II measure as a function of phi, the exact workspace
+# polygon at constant orientation, and the conditioning of the Jacobian
+# ---------------------------------------------------------------------------
+def type_ii_measure_phi(phi):
+    r"""Closed form of the normalised type II measure, :math:`-\sqrt3\tan\frac{\phi - \pi/3}{2}`.
+
+    It equals :func:`prp3lib.velocities.type_ii_measure` at every position of G:
+    1 at :math:`\phi = 0`, zero at :math:`\phi = \pi/3`, a pole at
+    :math:`\phi = -2\pi/3`. It does not depend on :math:`l_0`.
+
+    Notes
+    -----
+    :math:`\det K` is proportional to :math:`\sqrt3 l_0/2 - \sum_i\lambda_{32}^i`
+    (see :mod:`prp3lib.singularities`), with the sum of :func:`lam32_sum`.
+
+    Examples
+    --------
+    >>> round(float(type_ii_measure_phi(0.0)), 12)
+    1.0
+    >>> round(float(type_ii_measure_phi(-np.pi / 6)), 4)    # sqrt(3)
+    1.7321
+    """
+    phi = np.asarray(phi, dtype=float)
+    return -SQRT3 * np.tan(0.5 * (phi - math.pi / 3.0))
+
+
+def _affine_joints(robot, phi):
+    """Joint values as affine functions of G at fixed phi: lam = A @ (x, y) + b, 6 rows."""
+    q = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [phi, phi, phi]])
+    g = leg_geometry(robot, q, check=False)
+    lam = np.concatenate([g.lam10, g.lam32], axis=1)        # (3 samples, 6 joints)
+    b = lam[0]
+    A = np.stack([lam[1] - b, lam[2] - b], axis=1)          # (6, 2)
+    return A, b
+
+
+def _clip(poly, a, c):
+    """Keep the part of a convex polygon where a . p <= c (Sutherland-Hodgman, one edge)."""
+    out = []
+    n = len(poly)
+    for k in range(n):
+        P, Q = poly[k], poly[(k + 1) % n]
+        fp, fq = a @ P - c, a @ Q - c
+        if fp <= 0.0:
+            out.append(P)
+        if fp * fq < 0.0:
+            out.append(P + (fp / (fp - fq)) * (Q - P))
+    return out
+
+
+def workspace_polygon(robot: Robot, phi=0.0):
+    r"""The constant-orientation workspace of G as an exact convex polygon.
+
+    Parameters
+    ----------
+    robot : Robot
+    phi : float
+        Platform orientation (rad), not a type I orientation.
+
+    Returns
+    -------
+    ndarray, shape (M, 2)
+        Vertices (m), counter-clockwise; empty (0, 2) when nothing is reachable.
+
+    Notes
+    -----
+    At fixed :math:`\phi` every joint value of eq. (10) is an affine function of
+    :math:`(x_0^G, y_0^G)`, so each stroke limit of
+    :class:`~prp3lib.robot.Robot` is a half-plane and the workspace is the
+    intersection of twelve half-planes. :func:`prp3lib.singularities.workspace_map`
+    samples the same set on a grid.
+
+    The workspace is empty for :math:`-\pi < \phi \le -\pi/3`; it shrinks to
+    a point at :math:`\phi = -\pi/3, \pi/3, \pi`, and at
+    :math:`\phi = 2\pi/3` it is the same triangle as at :math:`\phi = 0`,
+    on the other side of the singularity at :math:`\pi/3`.
+
+    Examples
+    --------
+    >>> P = workspace_polygon(Robot(), 0.0)       # at phi = 0: the platform's own triangle
+    >>> len(P), bool(np.allclose(np.sort(P[:, 1]), [-0.15, -0.15, 0.3]))
+    (3, True)
+    >>> len(workspace_polygon(Robot(), 2 * np.pi / 3)), len(workspace_polygon(Robot(), -1.2))
+    (3, 0)
+    """
+    phi = float(phi)
+    if abs(math.sin(phi - math.pi / 3.0)) < 1e-3:
+        raise ValueError(f"phi = {phi:.6g} rad is (near) a type I orientation: the workspace is degenerate")
+    A, b = _affine_joints(robot, phi)
+    big = 10.0 * robot.l0
+    poly = [np.array(p, dtype=float) for p in ((-big, -big), (big, -big), (big, big), (-big, big))]
+    lo, hi = robot.lam_min, robot.lam_max
+    for k in range(6):
+        for a, c in ((A[k], hi - b[k]), (-A[k], b[k] - lo)):
+            poly = _clip(poly, a, c)
+            if not poly:
+                return np.zeros((0, 2))
+    P = np.array(poly)
+    # drop repeated vertices (a clip through an existing vertex) and collinear ones
+    tol = 1e-12 * robot.l0
+    keep = [0] + [k for k in range(1, len(P)) if np.linalg.norm(P[k] - P[k - 1]) > tol]
+    P = P[keep]
+    if len(P) > 1 and np.linalg.norm(P[-1] - P[0]) <= tol:
+        P = P[:-1]
+    if len(P) > 3:
+        prev, nxt = np.roll(P, 1, axis=0), np.roll(P, -1, axis=0)
+        turn = _cross(P - prev, nxt - P)
+        P = P[np.abs(turn) > 1e-12 * robot.l0 ** 2]
+    return P
+
+
+def workspace_area(robot: Robot, phi=0.0):
+    r"""Area (m^2) of the constant-orientation workspace of G, from :func:`workspace_polygon`.
+
+    Notes
+    -----
+    Eq. (10) and the stroke limits; shoelace formula on the exact polygon. At
+    :math:`\phi = 0` the workspace is the platform's triangle, of area
+    :math:`\tfrac{\sqrt3}{4}l^2 = \tfrac{3\sqrt3}{4}l_0^2`.
+
+    Examples
+    --------
+    >>> round(workspace_area(Robot(), 0.0), 5), round(3 * math.sqrt(3) / 4 * 0.3**2, 5)
+    (0.11691, 0.11691)
+    """
+    P = workspace_polygon(robot, phi)
+    if len(P) < 3:
+        return 0.0
+    x, y = P[:, 0], P[:, 1]
+    return float(0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
+
+
+def reach(robot: Robot, direction, phi=0.0, start=(0.0, 0.0)):
+    r"""How far G can travel from ``start`` along ``direction`` at fixed :math:`\phi` before a joint hits a stroke end.
+
+    Parameters
+    ----------
+    robot : Robot
+    direction : sequence of 2 floats
+        Direction of travel (normalised here).
+    phi : float
+        Platform orientation (rad).
+    start : sequence of 2 floats
+        Starting position of G (m), inside the strokes.
+
+    Returns
+    -------
+    float
+        Distance (m).
+
+    Notes
+    -----
+    Eq. (10) is affine in the position of G, so each of the six joint values
+    varies linearly along the ray and the first stroke end is found exactly.
+
+    Examples
+    --------
+    >>> round(reach(Robot(), (0.0, -1.0)), 6)   # straight down from O: l0 / 2
+    0.15
+    >>> round(reach(Robot(), (0.0, 1.0)), 6)    # straight up: l0
+    0.3
+    """
+    u = np.asarray(direction, dtype=float).reshape(2)
+    nu = float(np.linalg.norm(u))
+    if not (nu > 0.0 and math.isfinite(nu)):
+        raise ValueError(f"direction must be a non-zero finite 2-vector, got {direction!r}")
+    u = u / nu
+    A, b = _affine_joints(robot, float(phi))
+    p0 = np.asarray(start, dtype=float).reshape(2)
+    lam0 = A @ p0 + b
+    slope = A @ u
+    lo, hi = robot.lam_min, robot.lam_max
+    tol = 1e-12
+    if np.any(lam0 < lo - tol) or np.any(lam0 > hi + tol):
+        raise ValueError(f"start {tuple(p0)} is outside the strokes at phi = {phi}")
+    s = np.inf
+    for l, k in zip(lam0, slope):
+        if k > tol:
+            s = min(s, (hi - l) / k)
+        elif k < -tol:
+            s = min(s, (lo - l) / k)
+    return float(max(s, 0.0))
+
+
+def condition_number(robot: Robot, q, length=None):
+    r"""Condition number of the inverse Jacobian, the rotation column divided by a length, (N,).
+
+    Parameters
+    ----------
+    robot : Robot
+    q : array_like, shape (3, N)
+        Platform poses.
+    length : float, optional
+        Characteristic length L (m) that makes the columns of
+        :math:`J^{-1}` share units (:math:`L\dot\phi` is a speed); default ``l0``.
+
+    Notes
+    -----
+    Eq. (14) collected over the legs gives :math:`J^{-1}`
+    (:func:`prp3lib.velocities.inverse_jacobian`); this is the quantity
+    mapped by :func:`prp3lib.plotting.plot_condition_map`. At the central
+    configuration the singular values are :math:`\sqrt2, \sqrt2, 1/\sqrt3`,
+    so :math:`\kappa = \sqrt6`.
+
+    Examples
+    --------
+    >>> round(float(condition_number(Robot(), np.zeros((3, 1)))[0]), 4), round(math.sqrt(6), 4)
+    (2.4495, 2.4495)
+    """
+    from .velocities import inverse_jacobian
+    L = robot.l0 if length is None else float(length)
+    if not (L > 0.0 and math.isfinite(L)):
+        raise ValueError(f"length must be a positive length, got {length!r}")
+    Jinv = inverse_jacobian(robot, np.asarray(q, dtype=float).reshape(3, -1)).copy()
+    Jinv[:, :, 2] /= L
+    return np.linalg.cond(Jinv)

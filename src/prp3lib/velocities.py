@@ -31,12 +31,12 @@ from .errors import SingularityError
 from .frames import a10, a20, a21, a30, a32, u3, u3_tilde
 from .geometry import (raise_crossing, _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32,
                        r3G as _r3G)
-from .robot import E_RAIL
+from .robot import E_RAIL, leg_index as _leg
 
 __all__ = ["TOL_TYPE_II", "solve_leg", "velocity_rhs", "v10", "v32", "omega21",
            "inverse_jacobian", "type_ii_matrix", "type_ii_measure", "check_type_ii",
            "VirtualVelocities", "virtual_velocities", "angular_velocities", "joint_velocities",
-           "connectivity_residual"]
+           "connectivity_residual", "virtual_twist"]
 
 #: A pose whose normalised type II measure is below this in magnitude is refused.
 TOL_TYPE_II = 1e-3
@@ -493,3 +493,38 @@ def connectivity_residual(robot, kin):
         rhs = np.stack([kin.qd[0], kin.qd[1], np.zeros(n)], axis=1) - kin.qd[2][:, None] * rot_term
         out[:, j, :] = (lhs - rhs)[:, :2]
     return out
+
+
+# ---------------------------------------------------------------------------
+# one virtual motion as a platform twist
+# ---------------------------------------------------------------------------
+def virtual_twist(vv, key, leg):
+    r"""The platform's virtual twist :math:`[v^{Gv}_x, v^{Gv}_y, \omega^v]` for one set and one input leg, (N, 3).
+
+    Parameters
+    ----------
+    vv : VirtualVelocities
+        From :func:`prp3lib.velocities.virtual_velocities`.
+    key : {"a", "y", "z"}
+        The set of eq. (16).
+    leg : str or int
+        The leg that receives the unit input.
+
+    Notes
+    -----
+    Eq. (15)-(16).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot
+    >>> from prp3lib.geometry import leg_geometry
+    >>> vv = virtual_velocities(leg_geometry(Robot(), np.zeros((3, 1))))
+    >>> virtual_twist(vv, "a", "A").round(4).tolist()
+    [[-0.0, 0.5774, 3.3333]]
+    """
+    if key not in ("a", "y", "z"):
+        raise ValueError(f"key must be 'a', 'y' or 'z', got {key!r}")
+    j = _leg(leg)
+    vx, vy = vv.vG[key]
+    return np.stack([vx[:, j], vy[:, j], vv.omega[key][:, j]], axis=1)

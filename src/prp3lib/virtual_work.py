@@ -30,10 +30,10 @@ from .geometry import _block_len, _blocks, _constants
 from .kinematics import Kinematics, _Block, _solve, inverse_kinematics
 from .robot import SQRT3, Robot
 from .trajectory import as_time
-from .velocities import _cofactor_block, _lever_block, virtual_velocities
-from .wrenches import wrench_tree
+from .velocities import _cofactor_block, _lever_block, inverse_jacobian, virtual_velocities
+from .wrenches import planar_wrenches, wrench_tree
 
-__all__ = ["Dynamics", "inverse_dynamics", "f10", "f21y", "f21z", "p10"]
+__all__ = ["Dynamics", "inverse_dynamics", "f10", "f21y", "f21z", "p10", "virtual_work_terms", "printed_joint_forces", "static_actuator_forces"]
 
 _RAILS = _constants(1.0)          # rail directions e_i as (3, 1) columns
 
@@ -300,3 +300,125 @@ def f21z(robot: Robot, traj, t):
     [[8.4957, 0.0, -8.4957]]
     """
     return inverse_dynamics(robot, traj, t).f21z
+
+
+# ---------------------------------------------------------------------------
+# the three terms of eq. (23)-(25), the printed forms, and statics by a second route
+# ---------------------------------------------------------------------------
+def virtual_work_terms(robot: Robot, kin: Kinematics):
+    r"""The three terms of eq. (23)-(25) for each unknown force, (N, 3) each.
+
+    For the set of virtual velocities that exposes the force (``"a"`` for
+    :math:`f_{10}`, ``"y"`` for :math:`f_{21y}`, ``"z"`` for :math:`f_{21z}`),
+
+    ``direct``
+        the accumulated force of the leg along the virtual translation:
+        :math:`u_3^T\vec F_1`, :math:`u_2^T a_{21}^T\vec F_2` or :math:`u_3^T a_{21}^T\vec F_2`;
+    ``rotation``
+        :math:`\omega^v_{21}\sum_i u_3^T\vec M_2^i` (all collars turn with the platform);
+    ``sliding``
+        :math:`v^{Av}_{32}\,u_3^T\vec F^A_3` (the platform slides along edge A).
+
+    Their sum is ``inverse_dynamics(...).f10``, ``.f21y``, ``.f21z``.
+
+    Returns
+    -------
+    dict
+        ``{"f10": {...}, "f21y": {...}, "f21z": {...}}``, inner keys
+        ``direct``, ``rotation``, ``sliding`` (N).
+
+    Notes
+    -----
+    Eq. (23)-(25), each with its own set of virtual velocities of eq. (16)
+    (the printed eq. 24-25 reuse set a; see the errata).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot, PoseTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), PoseTrajectory([0, 0, 0]), [0.0])
+    >>> T = virtual_work_terms(Robot(), kin)
+    >>> sum(T["f10"].values()).round(3).tolist()
+    [[31.859, -8.496, -23.363]]
+    """
+    w = planar_wrenches(robot, kin)
+    vv = virtual_velocities(kin.geom, cof=kin.cof, v32_legs=(0,))
+    direct = {"f10": w.F10z + w.F2z, "f21y": w.F2y, "f21z": w.F2z}
+    sets = {"f10": "a", "f21y": "y", "f21z": "z"}
+    out = {}
+    for name, key in sets.items():
+        out[name] = {
+            "direct": direct[name],
+            "rotation": vv.omega[key] * w.M2sum[:, None],
+            "sliding": vv.v32[key][:, :, 0] * w.F3z[:, None],
+        }
+    return out
+
+
+def printed_joint_forces(robot: Robot, kin: Kinematics):
+    r"""The joint forces as eq. (24)-(25) are printed, with set a's virtual velocities, (N, 3) x 2.
+
+    Only to show the size of the erratum: the correct forces use sets y and z
+    (:func:`prp3lib.virtual_work.inverse_dynamics`). Set z moves the platform
+    exactly as set a, so only :math:`f_{21y}` changes.
+
+    Returns
+    -------
+    f21y_printed, f21z_printed : ndarray (N, 3)
+
+    Notes
+    -----
+    Eq. (24)-(25) as printed (see the errata).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot, PoseTrajectory, inverse_kinematics, inverse_dynamics
+    >>> kin = inverse_kinematics(Robot(), PoseTrajectory([0, 0, 0]), [0.0])
+    >>> fy, fz = printed_joint_forces(Robot(), kin)
+    >>> dyn = inverse_dynamics(Robot(), None, [0.0], kin=kin)
+    >>> bool(np.allclose(fz, dyn.f21z)), bool(np.allclose(fy, dyn.f21y))
+    (True, False)
+    """
+    T = virtual_work_terms(robot, kin)
+    a = T["f10"]
+    common_a = a["rotation"] + a["sliding"]
+    return T["f21y"]["direct"] + common_a, T["f21z"]["direct"] + common_a
+
+
+def static_actuator_forces(robot: Robot, q):
+    r"""Actuator forces that hold the robot at rest at a pose, from the potential energy, (3,) in N.
+
+    The potential energy is :math:`V = m_3 g\, y^G + (m_1+m_2) g \sum_i y_{A_1,i}`
+    (the collars sit on the sliders; their rotation does no work against
+    gravity). With :math:`\delta y_{A_1,i} = \sin\alpha_i\,\delta\lambda_{10}^i`
+    and :math:`\delta\vec q = J\,\delta\vec\lambda_{10}`,
+    :math:`J = (J^{-1})^{-1}`, virtual work at rest gives
+
+    .. math::
+
+       f_{10}^i = \frac{\partial V}{\partial\lambda_{10}^i}
+       = m_3 g\, J_{2i} + (m_1 + m_2)\, g \sin\alpha_i .
+
+    It uses only :func:`prp3lib.velocities.inverse_jacobian`, none of the
+    wrenches of eq. (19)-(22): an independent check of eq. (23) at rest.
+
+    Parameters
+    ----------
+    robot : Robot
+    q : sequence of 3 floats
+        Pose (xG, yG, phi) in m, m, rad.
+
+    Notes
+    -----
+    Principle of virtual work at rest; compare with eq. (23) for zero
+    velocities and accelerations.
+
+    Examples
+    --------
+    >>> static_actuator_forces(Robot(), (0.0, 0.0, 0.0)).round(3).tolist()
+    [31.859, -8.496, -23.363]
+    """
+    q = np.asarray(q, dtype=float).reshape(3, 1)
+    J = np.linalg.inv(inverse_jacobian(robot, q)[0])
+    return robot.m3 * robot.g * J[1] + (robot.m1 + robot.m2) * robot.g * np.sin(robot.alpha)

@@ -32,14 +32,11 @@ import numpy as np
 from .accelerations import angular_accelerations, joint_accelerations
 from .frames import a10, a20, a21, a30, a32, skew, u2, u3
 from .geometry import r32 as _r32, r3G as _r3G
-from .robot import E_RAIL, Robot
+from .kinematics import Kinematics
+from .robot import E_RAIL, Robot, leg_index as _leg
 from .velocities import angular_velocities
 
-__all__ = ["weight_wrench", "inertia_wrench", "wrench_tree", "PlanarWrenches", "planar_wrenches"]
-
-
-def _leg(leg):
-    return "ABC".index(leg) if isinstance(leg, str) else int(leg)
+__all__ = ["weight_wrench", "inertia_wrench", "wrench_tree", "PlanarWrenches", "planar_wrenches", "body_wrenches_base", "TreeComponents", "tree_components"]
 
 
 def _frames(robot, kin, j):
@@ -239,3 +236,106 @@ def planar_wrenches(robot: Robot, kin) -> PlanarWrenches:
     w.M2sum = (3.0 * robot.J2 + robot.J3) * eps - (geom.rx[:, 0] * F3y - geom.ry[:, 0] * F3x)
     w.F3z = geom.dx[:, 0] * F3x + geom.dy[:, 0] * F3y
     return w
+
+
+# ---------------------------------------------------------------------------
+# wrenches in the base frame, and the parts of the tree accumulation
+# ---------------------------------------------------------------------------
+def body_wrenches_base(robot: Robot, kin: Kinematics, leg, kind="required"):
+    r"""Wrenches of a leg's three bodies about their first joints, in base-frame components.
+
+    Parameters
+    ----------
+    robot : Robot
+    kin : Kinematics
+    leg : str or int
+    kind : {"inertia", "weight", "required"}
+        :math:`(\vec F^{in}_k, \vec M^{in}_k)` of eq. (20), :math:`(\vec F^*_k, \vec M^*_k)`
+        of eq. (19) (the weight, :math:`y_0` up), or the required wrench
+        :math:`(\vec F_{k0}, \vec M_{k0}) = -(\text{inertia}) - (\text{weight})` of eq. (22).
+
+    Returns
+    -------
+    list of three (F, M) pairs, each (N, 3): :math:`a_{k0}^T` times the
+    body-frame vectors of :mod:`prp3lib.wrenches`. In the plane F has no z
+    component and M only a z component (counter-clockwise positive).
+
+    Notes
+    -----
+    Eq. (19), (20), (22), mapped to the base by :math:`a_{k0}^T` (eq. 3).
+
+    Examples
+    --------
+    >>> from prp3lib import PoseTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), PoseTrajectory([0, 0, 0]), [0.0])
+    >>> F, M = body_wrenches_base(Robot(), kin, "B", "weight")[0]
+    >>> (F[0].round(3) + 0.0).tolist()   # slider B's weight, y0 up
+    [0.0, -9.81, 0.0]
+    """
+    if kind not in ("inertia", "weight", "required"):
+        raise ValueError(f"kind must be 'inertia', 'weight' or 'required', got {kind!r}")
+    j = _leg(leg)
+    phi = kin.q[2]
+    al = robot.alpha[j]
+    n = phi.shape[0]
+    A = [np.broadcast_to(a10(al), (n, 3, 3)), a20(al, phi), a30(al, phi)]
+    if kind == "inertia":
+        body = inertia_wrench(robot, kin, j)
+    elif kind == "weight":
+        body = weight_wrench(robot, kin, j)
+    else:
+        body = [(-fi - fs, -mi - ms) for (fi, mi), (fs, ms)
+                in zip(inertia_wrench(robot, kin, j), weight_wrench(robot, kin, j))]
+    to0 = lambda a, v: np.einsum("nki,nk->ni", a, v)     # a_k0^T v
+    return [(to0(a, F), to0(a, M)) for a, (F, M) in zip(A, body)]
+
+
+class TreeComponents:
+    r"""Scalar components of the accumulated wrenches of eq. (21), taken from :func:`prp3lib.wrenches.wrench_tree`.
+
+    Attributes
+    ----------
+    F1z : ndarray (N, 3)
+        :math:`u_3^T\vec F_1`, the accumulated force at :math:`A_1` along the rail
+        (slider, collar and, in leg A, platform); one column a leg.
+    F2y, F2z : ndarray (N, 3)
+        :math:`u_2^T a_{21}^T\vec F_2` and :math:`u_3^T a_{21}^T\vec F_2`.
+    M2sum : ndarray (N,)
+        :math:`\sum_i u_3^T\vec M_2^i`.
+    F3z : ndarray (N,)
+        :math:`u_3^T\vec F_3^A`.
+    """
+
+    __slots__ = ("F1z", "F2y", "F2z", "M2sum", "F3z")
+
+
+def tree_components(robot: Robot, kin: Kinematics) -> TreeComponents:
+    r"""The components of eq. (21) that eq. (23)-(25) use, computed with the 3x3 matrices.
+
+    Compare with :func:`prp3lib.wrenches.planar_wrenches`: there ``F10z`` is
+    the slider's own term :math:`u_3^T\vec F_{10}` (eq. 22), so
+    ``F1z == F10z + F2z``, while ``F2y``, ``F2z``, ``M2sum`` and ``F3z`` are
+    the same quantities.
+
+    Notes
+    -----
+    Eq. (21)-(22), with the open trees of :func:`prp3lib.wrenches.wrench_tree`
+    (the platform in leg A's tree).
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, PoseTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), PoseTrajectory([0, 0, 0]), [0.0])
+    >>> tree_components(Robot(), kin).F1z.round(4).tolist()   # rest: weights along the rails
+    [[40.3546, 0.0, -14.8675]]
+    """
+    trees = [wrench_tree(robot, kin, j) for j in range(3)]
+    A21T = np.swapaxes(a21(kin.q[2]), -1, -2)
+    out = TreeComponents()
+    out.F1z = np.stack([tr[0][0] @ u3 for tr in trees], axis=1)
+    F2_in_1 = [np.einsum("nij,nj->ni", A21T, tr[1][0]) for tr in trees]
+    out.F2y = np.stack([f @ u2 for f in F2_in_1], axis=1)
+    out.F2z = np.stack([f @ u3 for f in F2_in_1], axis=1)
+    out.M2sum = sum(tr[1][1] @ u3 for tr in trees)
+    out.F3z = trees[0][2][0] @ u3
+    return out

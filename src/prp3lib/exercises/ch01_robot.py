@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from ..robot import Robot
-from ..teaching import mobility_planar
+from ..robot import mobility_planar
 from . import Exercise, register
 
 

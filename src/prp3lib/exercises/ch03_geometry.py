@@ -13,7 +13,7 @@ import numpy as np
 
 from ..geometry import leg_geometry
 from ..robot import Robot
-from ..teaching import reach
+from ..singularities import reach
 from ..trajectory import CosineTrajectory
 from . import Exercise, register
 

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from ..robot import Robot
-from ..teaching import condition_number
+from ..singularities import condition_number
 from ..trajectory import CosineTrajectory
 from ..velocities import inverse_jacobian, type_ii_matrix, type_ii_measure, v10
 from . import Exercise, register

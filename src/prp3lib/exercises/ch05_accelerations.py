@@ -24,7 +24,7 @@ def _kin(t, **amp):
 
 def _gamma10_A(t, *, coriolis=1.0, **amp):
     """gamma10 of leg A at time t, with the Coriolis term of eq. (17) scaled by ``coriolis``."""
-    from ..teaching_dynamics import acceleration_terms
+    from ..accelerations import acceleration_terms
     kin = _kin(t, **amp)
     parts = acceleration_terms(kin)
     return float(kin.gamma10[0, 0] - (1.0 - coriolis) * parts["coriolis"][0][0, 0])

@@ -29,7 +29,7 @@ def _eps0():
 
 def _M3in_z():
     from ..kinematics import inverse_kinematics
-    from ..teaching_dynamics import body_wrenches_base
+    from ..wrenches import body_wrenches_base
     from ..trajectory import CosineTrajectory
     kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=math.pi / 12.0), [0.0])
     return float(body_wrenches_base(Robot(), kin, "A", "inertia")[2][1][0, 2])

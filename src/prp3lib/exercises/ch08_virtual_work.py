@@ -50,7 +50,7 @@ def _f21y_B():
 
 
 def _f21y_B_printed():
-    from ..teaching_dynamics import printed_joint_forces
+    from ..virtual_work import printed_joint_forces
     return float(printed_joint_forces(Robot(), _vertical_kin(0.5))[0][0, 1])
 
 

@@ -20,7 +20,7 @@ def _dyn(robot, traj, duration=T_PAPER):
 def _delta_v_vertical():
     """Change of potential energy over the vertical motion, from the kinematics (J)."""
     from ..kinematics import inverse_kinematics
-    from ..validation import potential_energy
+    from ..crosschecks import potential_energy
     r = Robot()
     kin = inverse_kinematics(r, CosineTrajectory(y_amp=0.025, duration=T_PAPER), [0.0, T_PAPER])
     v = potential_energy(r, kin)

@@ -19,21 +19,21 @@ def _total_power(t=1.0):
 
 def _forward_difference(t=1.0, h=1e-3):
     from ..kinematics import inverse_kinematics
-    from ..validation import energy
+    from ..crosschecks import energy
     r, traj = Robot(), CosineTrajectory(**COMBINED)
     e = energy(r, inverse_kinematics(r, traj, [t, t + h]))
     return float((e[1] - e[0]) / h)
 
 
 def _step_ratio():
-    from ..validation import fd_step_study
+    from ..crosschecks import fd_step_study
     err = fd_step_study(Robot(), CosineTrajectory(phi_amp=math.pi / 12), np.linspace(0.1, 2.9, 29),
                         [1e-2, 5e-3], quantity="v10")
     return float(err[0, 0] / err[1, 0])
 
 
 def _missing_j2_residual(collars=3):
-    from ..validation import power_balance_residual
+    from ..crosschecks import power_balance_residual
     from ..virtual_work import inverse_dynamics
     r = Robot()
     dyn = inverse_dynamics(r, CosineTrajectory(phi_amp=math.pi / 12), np.linspace(0.0, 3.0, 301))
@@ -46,7 +46,7 @@ register(Exercise(
     reference=_total_power,
     unit="W",
     rtol=1e-5,
-    hint="Use (E(t + h) - E(t - h)) / (2 h) with E = validation.energy(robot, kin) at t = 1 s +- 1e-3 s.",
+    hint="Use (E(t + h) - E(t - h)) / (2 h) with E = crosschecks.energy(robot, kin) at t = 1 s +- 1e-3 s.",
     mistakes=[
         (_forward_difference,
          "That is a forward difference (E(t + h) - E(t)) / h: its error is O(h), "
@@ -59,7 +59,7 @@ register(Exercise(
     reference=_step_ratio,
     unit="",
     rtol=1e-2,
-    hint="Compute validation.fd_step_study(...) for h = 1e-2 and 5e-3 s and divide leg A's two errors.",
+    hint="Compute crosschecks.fd_step_study(...) for h = 1e-2 and 5e-3 s and divide leg A's two errors.",
     mistakes=[
         (lambda: 2.0,
          "A ratio of 2 is the behaviour of a first-order (one-sided) difference; the central "

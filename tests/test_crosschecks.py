@@ -1,4 +1,4 @@
-"""prp3lib.validation: the residuals are small where they should be, and large when a term is wrong.
+"""prp3lib.crosschecks: the residuals are small where they should be, and large when a term is wrong.
 
 A residual that is always ~0 proves nothing; each check here is paired with a
 deliberately broken input to show that the residual detects it.
@@ -11,7 +11,7 @@ import pytest
 
 from prp3lib import CosineTrajectory, PoseTrajectory, QuinticTrajectory, Robot
 from prp3lib import inverse_dynamics, inverse_kinematics
-from prp3lib import validation as V
+from prp3lib import crosschecks as V
 
 T = np.linspace(0.0, 3.0, 301)
 MOTIONS = {

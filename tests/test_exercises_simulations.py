@@ -11,7 +11,7 @@ import pytest
 
 from prp3lib import CosineTrajectory, Robot, inverse_dynamics, inverse_kinematics
 from prp3lib.exercises import check, reference
-from prp3lib.validation import energy, fd_step_study
+from prp3lib.crosschecks import energy, fd_step_study
 
 from _shared import assert_reference_is_correct_and_finite, assert_registered
 

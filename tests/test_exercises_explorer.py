@@ -1,7 +1,5 @@
 """The checkers of chapter 11: right answers pass, the explorer's readings pass, known mistakes get their hint."""
 
-import re
-from pathlib import Path
 
 import matplotlib
 

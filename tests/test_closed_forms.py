@@ -1,0 +1,172 @@
+"""Closed forms and second routes of the kinematics chapters against independent computations.
+
+Gruebler's count (``robot.mobility_planar``), the translation shift and the sum
+of lambda32 (``geometry``), the type II measure as a function of phi, the exact
+workspace polygon, the reach and the condition number (``singularities``), and
+the drawings of frames and lines of force (``plotting``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+
+from prp3lib import CosineTrajectory, Robot, inverse_kinematics  # noqa: E402
+from prp3lib.geometry import check_strokes, leg_geometry  # noqa: E402
+from prp3lib.singularities import workspace_map  # noqa: E402
+from prp3lib.velocities import inverse_jacobian, type_ii_measure, v10  # noqa: E402
+from prp3lib.robot import mobility_planar  # noqa: E402
+
+from prp3lib import geometry, plotting, singularities  # noqa: E402
+
+from _shared import hand_eq10, hand_velocities_1  # noqa: E402
+
+
+S3 = math.sqrt(3.0)
+L0 = 0.3
+ALPHA = np.array([math.pi / 3, math.pi, -math.pi / 3])
+
+
+HAND = {
+    # M = 3 (n - 1) - 2 j with n = 8 links (base included), j = 9 joints
+    "robot-1": 3 * (8 - 1) - 2 * 9,
+    # parallel axis: m3 l^2 / 12 + m3 (l0 / sqrt3)^2 = 3 * 0.27 / 12 + 3 * 0.03
+    "robot-2": 3.0 * (S3 * L0) ** 2 / 12 + 3.0 * (L0 / S3) ** 2,
+    # collars at l0 / sqrt3 from O, 120 degrees apart: side sqrt3 * l0 / sqrt3 = l0
+    "robot-3": L0,
+    # edge of leg C at angle alpha_C + phi - pi/3 = -7 pi / 12
+    "frames-1": [math.cos(-7 * math.pi / 12), math.sin(-7 * math.pi / 12), 0.0],
+    # theta_1 sends the normal of the plane to -x: x1 = -z0
+    "frames-2": [0.0, 0.0, -1.0],
+    # the edge is turned phi - pi/3 from the rail
+    "frames-3": math.cos(0.2 - math.pi / 3),
+    # vertical translation by y = 2 y* = 0.05 at phi = 0: (y / sqrt3) (2, -1, -1)
+    "geometry-1": [2 * 0.05 / S3, -0.05 / S3, -0.05 / S3],
+    # at phi = 0 the workspace is the platform triangle, bottom edge y = -l0 / 2
+    "geometry-2": -L0 / 2,
+    # at G = O, phi = pi/6: (l0/2 + (l0/sqrt3) sin(-pi/2)) / sin(-pi/6) for every leg
+    "geometry-3": [2 * L0 * (1 / S3 - 0.5)] * 3,
+    "velocities-1": None,        # filled lazily (finite difference)
+    # -sqrt3 tan((phi - pi/3)/2) at phi = -pi/6: -sqrt3 tan(-pi/4) = sqrt3
+    "velocities-2": S3,
+    # singular values sqrt2, sqrt2, 1/sqrt3 at the centre: kappa = sqrt6
+    "velocities-3": math.sqrt(6.0),
+}
+
+
+# ---------------------------------------------------------------------------
+# closed forms against independent routes
+# ---------------------------------------------------------------------------
+def test_mobility_planar():
+    assert mobility_planar(8, [1] * 9) == 3
+    assert mobility_planar(4, [1] * 4) == 1          # four-bar
+    assert mobility_planar(5, [1] * 6) == 0          # 3-PRP with welded revolutes
+    with pytest.raises(ValueError):
+        mobility_planar(3, [3])
+
+
+@pytest.mark.parametrize("phi", [-0.7, -0.2, 0.0, 0.4, 0.9])
+def test_translation_shift_and_lam32_sum(phi):
+    rng = np.random.default_rng(11)
+    for _ in range(5):
+        x, y = rng.uniform(-0.05, 0.05, 2)
+        dx, dy = rng.uniform(-0.03, 0.03, 2)
+        l10a, l32a = hand_eq10(x, y, phi)
+        l10b, l32b = hand_eq10(x + dx, y + dy, phi)
+        d10, d32 = geometry.translation_shift(phi, (dx, dy))
+        np.testing.assert_allclose(l10b - l10a, d10, atol=1e-13)
+        np.testing.assert_allclose(l32b - l32a, d32, atol=1e-13)
+        assert math.isclose(l32a.sum(), geometry.lam32_sum(Robot(), phi), abs_tol=1e-13)
+    with pytest.raises(ValueError):
+        geometry.translation_shift(math.pi / 3, (0.01, 0.0))
+
+
+def test_type_ii_measure_phi_matches_the_determinant():
+    rng = np.random.default_rng(5)
+    q = np.vstack([rng.uniform(-0.05, 0.05, (2, 200)), rng.uniform(-1.0, 0.95, (1, 200))])
+    np.testing.assert_allclose(type_ii_measure(Robot(), q), singularities.type_ii_measure_phi(q[2]), atol=1e-11)
+    assert abs(singularities.type_ii_measure_phi(math.pi / 3)) < 1e-15
+    assert abs(singularities.type_ii_measure_phi(-2 * math.pi / 3 + 1e-6)) > 1e5     # the pole
+
+
+@pytest.mark.parametrize("deg", [-50, -35, 0, 20, 45, 55, 90, 120, 150])
+def test_workspace_polygon_against_the_grid(deg):
+    robot = Robot()
+    phi = math.radians(deg)
+    area = singularities.workspace_area(robot, phi)
+    m = workspace_map(robot, phi, n=401)
+    h = m.x[0, 1] - m.x[0, 0]
+    assert math.isclose(area, m.inside.sum() * h * h, rel_tol=0.03, abs_tol=3 * h * h)
+    P = singularities.workspace_polygon(robot, phi)
+    # vertices are inside (within rounding) and the centroid strictly inside the strokes
+    for p in list(P) + [P.mean(axis=0)]:
+        g = leg_geometry(robot, np.array([[p[0]], [p[1]], [phi]]), check=False)
+        assert g.lam10.min() >= robot.lam_min - 1e-12 and g.lam10.max() <= robot.lam_max + 1e-12
+        assert g.lam32.min() >= robot.lam_min - 1e-12 and g.lam32.max() <= robot.lam_max + 1e-12
+
+
+def test_workspace_at_phi_zero_is_the_platform_triangle():
+    robot = Robot(l0=0.4)
+    assert math.isclose(singularities.workspace_area(robot, 0.0), 3 * S3 / 4 * 0.4 ** 2, rel_tol=1e-12)
+    # the same triangle on the other side of the singularity, and nothing below -60 degrees
+    assert math.isclose(singularities.workspace_area(Robot(), 2 * math.pi / 3),
+                        singularities.workspace_area(Robot(), 0.0), rel_tol=1e-12)
+    assert len(singularities.workspace_polygon(Robot(), 2 * math.pi / 3)) == 3
+    for deg in (-61, -90, -150, -179):
+        assert singularities.workspace_area(Robot(), math.radians(deg)) == 0.0
+    for deg in (-59.9, 59.9, 60.1, 179.9):            # pinched to (nearly) a point
+        assert singularities.workspace_area(Robot(), math.radians(deg)) < 1e-6
+    with pytest.raises(ValueError):
+        singularities.workspace_polygon(Robot(), math.pi / 3)
+
+
+@pytest.mark.parametrize("direction", [(0, -1), (0, 1), (1, 0), (-1, 0.3), (0.2, -0.7)])
+def test_reach_is_the_first_stroke_end(direction):
+    robot = Robot()
+    s = singularities.reach(robot, direction, 0.1)
+    u = np.asarray(direction, float) / np.linalg.norm(direction)
+    inside = leg_geometry(robot, np.array([[0.999 * s * u[0]], [0.999 * s * u[1]], [0.1]]))
+    assert inside.lam10.shape == (1, 3)
+    from prp3lib import WorkspaceError
+    with pytest.raises(WorkspaceError):
+        q = np.array([[1.001 * s * u[0]], [1.001 * s * u[1]], [0.1]])
+        g = leg_geometry(robot, q, check=False)
+        check_strokes(robot, g.lam10, g.lam32)
+
+
+def test_condition_number():
+    robot = Robot()
+    q = np.array([[0.03, -0.02, 0.0], [0.01, 0.04, 0.0], [0.2, -0.3, 0.0]])
+    J = inverse_jacobian(robot, q).copy()
+    J[:, :, 2] /= robot.l0
+    np.testing.assert_allclose(singularities.condition_number(robot, q), np.linalg.cond(J))
+    assert math.isclose(singularities.condition_number(robot, np.zeros((3, 1)))[0], math.sqrt(6))
+    # at fixed phi, kappa depends on |OG| only
+    ang = np.linspace(0, 2 * np.pi, 9)
+    ring = np.vstack([0.04 * np.cos(ang), 0.04 * np.sin(ang), np.full(9, 0.3)])
+    k = singularities.condition_number(robot, ring)
+    np.testing.assert_allclose(k, k[0], rtol=1e-10)
+
+
+def test_v10_reference_is_a_derivative():
+    traj = CosineTrajectory(phi_amp=math.pi / 12)
+    kin = inverse_kinematics(Robot(), traj, [1.5])
+    q, qd, _ = traj.evaluate([1.5])
+    np.testing.assert_allclose(v10(Robot(), q, qd)[0], kin.v10[0])
+    np.testing.assert_allclose(kin.v10[0], hand_velocities_1(), rtol=1e-6)
+
+
+def test_drawings_do_not_fail():
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots()
+    for q in [(0, 0, 0), (0.03, -0.02, 0.3)]:
+        assert plotting.draw_platform_frame(Robot(), q, ax)
+        for leg in "ABC":
+            assert plotting.draw_leg_frames(Robot(), q, ax, leg)
+        assert len(plotting.draw_force_lines(Robot(), q, ax)) == 3
+    plt.close(fig)
