@@ -694,7 +694,7 @@ def plot_acceleration_terms(kin: Kinematics, leg="A", ax=None, *, which="gamma10
 
     Notes
     -----
-    Eq. (17); the terms are those of :func:`acceleration_terms`.
+    Eq. (17); the terms are those of :func:`~prp3lib.accelerations.acceleration_terms`.
 
     Examples
     --------
