@@ -32,33 +32,6 @@ L0 = 0.3
 ALPHA = np.array([math.pi / 3, math.pi, -math.pi / 3])
 
 
-HAND = {
-    # M = 3 (n - 1) - 2 j with n = 8 links (base included), j = 9 joints
-    "robot-1": 3 * (8 - 1) - 2 * 9,
-    # parallel axis: m3 l^2 / 12 + m3 (l0 / sqrt3)^2 = 3 * 0.27 / 12 + 3 * 0.03
-    "robot-2": 3.0 * (S3 * L0) ** 2 / 12 + 3.0 * (L0 / S3) ** 2,
-    # collars at l0 / sqrt3 from O, 120 degrees apart: side sqrt3 * l0 / sqrt3 = l0
-    "robot-3": L0,
-    # edge of leg C at angle alpha_C + phi - pi/3 = -7 pi / 12
-    "frames-1": [math.cos(-7 * math.pi / 12), math.sin(-7 * math.pi / 12), 0.0],
-    # theta_1 sends the normal of the plane to -x: x1 = -z0
-    "frames-2": [0.0, 0.0, -1.0],
-    # the edge is turned phi - pi/3 from the rail
-    "frames-3": math.cos(0.2 - math.pi / 3),
-    # vertical translation by y = 2 y* = 0.05 at phi = 0: (y / sqrt3) (2, -1, -1)
-    "geometry-1": [2 * 0.05 / S3, -0.05 / S3, -0.05 / S3],
-    # at phi = 0 the workspace is the platform triangle, bottom edge y = -l0 / 2
-    "geometry-2": -L0 / 2,
-    # at G = O, phi = pi/6: (l0/2 + (l0/sqrt3) sin(-pi/2)) / sin(-pi/6) for every leg
-    "geometry-3": [2 * L0 * (1 / S3 - 0.5)] * 3,
-    "velocities-1": None,        # filled lazily (finite difference)
-    # -sqrt3 tan((phi - pi/3)/2) at phi = -pi/6: -sqrt3 tan(-pi/4) = sqrt3
-    "velocities-2": S3,
-    # singular values sqrt2, sqrt2, 1/sqrt3 at the centre: kappa = sqrt6
-    "velocities-3": math.sqrt(6.0),
-}
-
-
 # ---------------------------------------------------------------------------
 # closed forms against independent routes
 # ---------------------------------------------------------------------------
