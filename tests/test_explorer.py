@@ -262,16 +262,73 @@ def test_large_x_amplitude_from_the_slider_range():
     (dict(J2=-1.0), "J2 must be >= 0"),
     (dict(duration=0.0), "duration must be > 0"),
     (dict(law="bogus"), "Unknown motion law"),
+    (dict(x_amp=None), "Refused x_amp = None: not a finite real number"),
+    (dict(y_amp="0.1"), "Refused y_amp = '0.1'"),
+    (dict(phi_amp=float("nan")), "Refused phi_amp = nan"),
+    (dict(t=None), "Refused t = None"),
+    (dict(m2=True), "Refused m2 = True"),
+    (dict(x_amp=1e308), "Refused x_amp = 1e+308 m: the motion is not valid"),
+    (dict(duration=1e-320), "the motion is not valid"),
+    (dict(m1=1e308), "Refused m1 = 1e+308 kg"),
+    (dict(J3=10 ** 400), "Refused J3 = 1000"),
 ])
-def test_invalid_parameters_give_a_message(ex, params, text):
+def test_a_value_that_cannot_be_used_is_refused_and_the_last_valid_view_kept(ex, params, text):
+    ex.widget                                     # the case: with the widget built
+    dyn, png, readouts, before = ex.dyn, ex.png or ex.render_png(), dict(ex.readouts), dict(ex.params)
     ex.update(**params)
-    assert text in ex.message
-    assert ex.dyn is None
-    assert all(np.isnan(ex.readouts[k]).all() for k in FORCE_KEYS)
-    assert "\u2014" in ex.readout_html()
-    assert ex._fig_msg.get_visible()
-    ex.update(**{k: DEFAULTS[k] for k in params})
-    assert ex.message == "" and ex.dyn is not None
+    assert text in ex.message and ex.refused == ex.message
+    assert ex.params == before                     # nothing refused stays in the parameters
+    assert ex.dyn is dyn                           # the last valid view (no new solve kept)
+    assert all(np.isfinite(ex.readouts[k]).all() for k in FORCE_KEYS)
+    np.testing.assert_array_equal(ex.readouts["f10"], readouts["f10"])
+    assert ex._fig_msg.get_visible() and ex._fig_msg.get_text().split()[0] in ("Refused", "Unknown")
+    assert ex.png != png                           # the figure says it too
+    assert "&#9888;" in ex._message.value
+    # the bad value poisons nothing: the next updates work, and the message goes
+    ex.update(y_amp=0.03)
+    assert ex.message == "" and ex.params["y_amp"] == 0.03 and not ex._fig_msg.get_visible()
+    ex.update(t=2.0)
+    assert ex.readouts["t"] == pytest.approx(2.0)
+
+
+def test_a_refused_value_keeps_a_valid_value_given_with_it(ex):
+    ex.update(x_amp=None, y_amp=0.01, t=1.0)
+    assert ex.params["y_amp"] == 0.01 and ex.params["x_amp"] == 0.0 and ex.readouts["t"] == 1.0
+    ex.update(duration=1e-320, t=2.0)                  # t is kept, on the old duration
+    assert ex.params["duration"] == 3.0 and ex.readouts["t"] == pytest.approx(2.0)
+
+
+def test_huge_mass_readouts_are_never_inf(ex):
+    ex.update(m1=1e308, m2=1e308)
+    assert "not finite" in ex.message or "not valid" in ex.message
+    assert all(np.isfinite(ex.readouts[k]).all() for k in FORCE_KEYS)
+    assert "inf" not in ex.readout_html()
+
+
+@pytest.mark.parametrize("kw, error, words", [
+    (dict(dpi=0), ValueError, "dpi must be"),
+    (dict(dpi=float("nan")), ValueError, "dpi must be"),
+    (dict(dpi="80"), ValueError, "dpi must be"),
+    (dict(n=1), ValueError, "n must be >= 2"),
+    (dict(n=2.5), TypeError, "n must be an integer"),
+    (dict(robot="paper"), TypeError, "robot must be a prp3lib.Robot"),
+    (dict(x_amp=None), ValueError, "invalid initial parameter: Refused x_amp = None"),
+    (dict(m1=0.0), ValueError, "m1 must be > 0"),
+    (dict(zeta=1.0), TypeError, "unknown explorer parameter"),
+])
+def test_a_bad_construction_is_a_clear_programming_error(kw, error, words):
+    with pytest.raises(error, match=words):
+        Explorer(**kw)
+
+
+def test_the_widget_callback_survives_an_exception(ex, monkeypatch):
+    ex.widget
+
+    def broken(**params):
+        raise RuntimeError("boom")
+    monkeypatch.setattr(ex, "update", broken)
+    ex._controls["m1"].value = 2.0                  # no exception escapes the callback
+    assert "RuntimeError: boom" in ex.message and "boom" in ex._message.value
 
 
 def test_unknown_parameter_is_a_programming_error(ex):
@@ -300,9 +357,13 @@ def test_widget_sliders_drive_update():
     assert c["t"].max == 1.0 and ex.params["t"] <= 1.0
     c["m2"].value = 0.0
     assert "m2 must be &gt; 0" in ex._message.value       # HTML-escaped
-    ex.update(m2=0.75, y_amp=0.04)                         # code -> sliders
-    assert c["m2"].value == 0.75 and c["y_amp"].value == 0.04
+    assert c["m2"].value == 0.75 and ex.params["m2"] == 0.75   # refused: the slider goes back
+    ex.update(m2=0.5, y_amp=0.04)                          # code -> sliders
+    assert c["m2"].value == 0.5 and c["y_amp"].value == 0.04
     assert "feasible" in ex._message.value
+    ex.update(x_amp=0.2)                                   # beyond the slider: the slider clips,
+    c["t"].value = 0.5                                     # but moving another one keeps x* = 0.2
+    assert ex.params["x_amp"] == 0.2 and c["x_amp"].value == SLIDERS["x_amp"][1]
     bundle = ex._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
 

@@ -9,7 +9,6 @@
 * the sliders reach both the workspace border and the singularity.
 """
 
-import contextlib
 import io
 import itertools
 import math
@@ -160,16 +159,16 @@ def test_describe_error_without_time():
     assert "Type II singularity" in describe_error(SingularityError("x", kind="type II", time=1.0))
 
 
-def _make_interact():
-    with contextlib.redirect_stdout(io.StringIO()):
-        return simulation_interact()
+def _png_pixels(png):
+    from PIL import Image
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
 
 def test_interact_sliders_reach_border_and_singularity():
     import ipywidgets as widgets
-    w = _make_interact()
-    assert isinstance(w, widgets.interactive)
-    s = {name: w.kwargs_widgets[i] for i, name in enumerate(("x_amp", "y_amp", "phi_amp", "duration"))}
+    w = simulation_interact()
+    assert isinstance(w, widgets.VBox)
+    s = dict(zip(("x_amp", "y_amp", "phi_amp", "duration"), w.children[:4]))
     assert (s["x_amp"].min, s["x_amp"].max) == (-0.06, 0.06)
     assert s["x_amp"].value == 0.0 and s["y_amp"].value == 0.025 and s["duration"].value == 3.0
     assert (s["duration"].min, s["duration"].max) == (0.5, 6.0)
@@ -181,16 +180,72 @@ def test_interact_sliders_reach_border_and_singularity():
     # the border is reachable: phi* at its minimum leaves the workspace
     fig, art = simulation_figure(0.0, 0.0, phi.min, 3.0)
     assert "Outside the workspace" in texts(fig)
-    assert w.result is None        # the callback returns nothing: no duplicate figure
+
+
+def test_interact_draws_its_own_figure_and_piles_none_up():
+    """The sliders' figure is a PNG drawn by the callback: it changes, under any backend, and no
+    pyplot figure is left (matplotlib 3.11's inline backend is not captured by ``interact``)."""
+    w = simulation_interact()
+    image = w.children[4]
+    first = bytes(image.value)
+    assert first.startswith(b"\x89PNG") and plt.get_fignums() == []
+    # the PNG is the figure simulation_figure draws for the same values (an independent render)
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    ref = Figure(figsize=(7.5, 8.4), dpi=96)
+    FigureCanvasAgg(ref)
+    simulation_figure(0.0, 0.025, 0.0, 3.0, fig=ref)
+    ref.canvas.draw()
+    assert np.array_equal(_png_pixels(first), np.asarray(ref.canvas.buffer_rgba())[:, :, :3])
+    seen = {first}
+    for i, value in enumerate((0.02, -0.01, 0.3, 2.0)):
+        w.children[i].value = value
+        assert bytes(image.value) not in seen, f"the figure did not change with slider {i}"
+        seen.add(bytes(image.value))
+    assert plt.get_fignums() == []
+    width = _png_pixels(image.value).shape[1]
+    assert image.layout.width == f"{width}px"        # shown at the size it is drawn
 
 
 def test_interact_update_never_raises():
-    w = _make_interact()
-    with contextlib.redirect_stdout(io.StringIO()):
-        w.kwargs_widgets[2].value = math.pi / 6     # singular
-        w.kwargs_widgets[0].value = 0.06            # and x at its maximum
-        w.update()
-    assert w.result is None
+    w = simulation_interact()
+    w.children[2].value = math.pi / 6     # singular
+    w.children[0].value = 0.06            # and x at its maximum
+    assert bytes(w.children[4].value).startswith(b"\x89PNG")
+    assert w.children[5].value == ""      # no unexpected error
+
+
+def test_simulation_figure_leaves_no_pyplot_figure():
+    for kw in (dict(), dict(phi_amp=-0.6), dict(x_amp=None)):
+        fig, art = simulation_figure(**kw)
+        assert isinstance(fig, Figure)
+    assert plt.get_fignums() == []
+
+
+@pytest.mark.parametrize("kw, words", [
+    (dict(x_amp=1e308), "not finite"),
+    (dict(duration=1e-320), "not finite"),
+])
+def test_extreme_values_give_a_message(kw, words):
+    fig, art = simulation_figure(**kw)
+    assert art["message"] is not None and words in art["message"].get_text().replace("\n", " ")
+    assert art["p10"] == []
+
+
+def test_a_mass_whose_forces_overflow_gives_a_message():
+    try:
+        robot = Robot(m1=1e308)
+    except ValueError as exc:        # the library may refuse it itself: then it must name m1
+        assert "m1" in str(exc)
+        return
+    fig, art = simulation_figure(robot=robot)
+    assert "No finite result: p10 of leg A" in art["message"].get_text().replace("\n", " ")
+
+
+def test_describe_error_with_a_time_or_limit_that_is_not_a_number():
+    text = describe_error(WorkspaceError("leg A: slider leaves its base edge", leg="A", time="soon",
+                                         value="far", limit=("lo", None)))
+    assert text == "Outside the workspace: leg A at t = soon s. The slider leaves its base edge."
+    assert "t = 1.5 s" in describe_error(SingularityError("x", kind="type I", time=np.float64(1.5)))
 
 
 def test_row_layout_and_bad_layout():

@@ -18,13 +18,22 @@ without a browser. It works incrementally:
   ``set_xy``, :func:`~prp3lib.plotting.update_robot`); the figure is never
   rebuilt;
 * the figure is then rendered by the Agg canvas into a PNG that an
-  :class:`ipywidgets.Image` shows (:attr:`Explorer.widget`).
+  :class:`ipywidgets.Image` shows (:attr:`Explorer.widget`), at the size it
+  is drawn: 672 px wide at 96 dpi, so that one point of the figure is one
+  CSS point of the page and its smallest text (9 pt) reads at 9 pt.
 
 A motion that meets a singularity or leaves the workspace does not raise: the
 first failing sample is found, the message names the leg (or all legs, for a
 singularity) and the reason, the valid part of the path and of the curves is
-drawn, and red marks show where the motion fails. Invalid robot or motion
-parameters (a zero mass, say) give a message too.
+drawn, and red marks show where the motion fails.
+
+A value the explorer cannot use is refused, with a message, and the previous
+value is kept (its slider goes back): a value that is not a finite real
+number (``None``, ``"0.1"``, NaN), an unknown law, or one that makes the robot
+or the motion invalid (a zero mass, a duration of 0 or ``1e-320`` s, an
+amplitude of ``1e308`` m whose motion is not finite, a mass of ``1e308`` kg
+whose forces are not finite). So a bad value never stays in
+:attr:`Explorer.params` and never spoils a later update.
 
 :func:`explorer` is the notebook entry point (``prp3lib.widgets.explorer``).
 """
@@ -32,10 +41,11 @@ parameters (a zero mass, say) give a message too.
 from __future__ import annotations
 
 import html
-import io
 import math
+import struct
 import textwrap
 import time
+import zlib
 
 import numpy as np
 
@@ -77,6 +87,9 @@ _FORMATS = {"x_amp": ".4f", "y_amp": ".4f", "phi_amp": ".0f", "duration": ".1f",
             "J2": ".6f", "J3": ".4f"}
 _ROBOT_KEYS = ("m1", "m2", "m3", "J2", "J3")
 _MOTION_KEYS = ("x_amp", "y_amp", "phi_amp", "duration", "law")
+_SOLVE_KEYS = _ROBOT_KEYS + _MOTION_KEYS
+#: Units of the parameters of ``update`` (the orientation in rad, unlike its slider).
+_UNITS = dict({name: spec[4] for name, spec in SLIDERS.items()}, phi_amp="rad")
 _QUANTITIES = (("p10", "p_{10}", "W"), ("f21y", "f_{21y}", "N"), ("f21z", "f_{21z}", "N"))
 #: Readout columns: (key, HTML header, unit, format).
 _READOUTS = (("lam10", "\u03bb<sub>10</sub>", "m", "{:+.4f}"),
@@ -86,6 +99,88 @@ _READOUTS = (("lam10", "\u03bb<sub>10</sub>", "m", "{:+.4f}"),
              ("f21y", "f<sub>21y</sub>", "N", "{:+.3f}"),
              ("f21z", "f<sub>21z</sub>", "N", "{:+.3f}"))
 _RED = "#B00020"
+#: Figure size (inches) and resolution: 672 x 461 px, one figure point = one CSS point.
+FIGSIZE = (7.0, 4.8)
+DPI = 96
+_MIN_FONT = 9      # pt: the smallest text of the figure
+_FORCE_NAMES = ("f10", "p10", "f21y", "f21z")
+
+
+def format_time(value, fmt=".2f"):
+    """``value`` formatted as a time in s, or as given when it is not a number.
+
+    Errors raised outside prp3lib may carry any ``time``; a message about them
+    must not fail in turn.
+
+    Examples
+    --------
+    >>> format_time(2.954), format_time(1.0, ".3g"), format_time("soon")
+    ('2.95', '1', 'soon')
+    """
+    try:
+        return format(float(value), fmt)
+    except (TypeError, ValueError, OverflowError):
+        return str(value)
+
+
+def first_non_finite(dyn, names=_FORCE_NAMES):
+    """``(name, sample, leg index)`` of the first non-finite value among ``dyn``'s outputs, or None.
+
+    Used by the widgets to refuse, with a message, a robot whose forces
+    overflow (a mass of 1e308 kg, say) rather than to show ``inf``.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> first_non_finite(SimpleNamespace(f10=np.array([[1.0, 2.0, 3.0], [1.0, np.inf, 3.0]])), ["f10"])
+    ('f10', 1, 1)
+    """
+    for name in names:
+        bad = ~np.isfinite(np.asarray(getattr(dyn, name), dtype=float))
+        if bad.any():
+            k, i = np.argwhere(bad)[0]
+            return name, int(k), int(i)
+    return None
+
+
+def _chunk(tag, data):
+    return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
+
+
+def png_bytes(canvas):
+    r"""The Agg canvas's pixels as PNG bytes (RGBA, no filter, zlib level 1).
+
+    About twice as fast as PIL's encoder at its fastest setting for the
+    explorer's figure (its rows need no filter: most are white).
+
+    Examples
+    --------
+    >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+    >>> from matplotlib.figure import Figure
+    >>> canvas = FigureCanvasAgg(Figure(figsize=(1, 0.5), dpi=20))
+    >>> canvas.draw()
+    >>> png = png_bytes(canvas)
+    >>> png[:8], struct.unpack(">II", png[16:24])
+    (b'\x89PNG\r\n\x1a\n', (20, 10))
+    """
+    rgba = np.asarray(canvas.buffer_rgba())
+    h, w = rgba.shape[:2]
+    rows = np.empty((h, 1 + 4 * w), dtype=np.uint8)
+    rows[:, 0] = 0                                  # filter type 0 (none) on every row
+    rows[:, 1:] = rgba.reshape(h, 4 * w)
+    return (b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0))
+            + _chunk(b"IDAT", zlib.compress(rows.tobytes(), 1)) + _chunk(b"IEND", b""))
+
+
+def _real(value):
+    """``value`` as a finite float, or None if it is not a finite real number (booleans refused)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        return None
+    try:
+        v = float(value)
+    except OverflowError:          # an int beyond the float range
+        return None
+    return v if math.isfinite(v) else None
 
 
 def _describe(err, *, short=False):
@@ -108,7 +203,7 @@ def _describe(err, *, short=False):
     'Workspace exit, leg B: slider leaves its base edge at t = 1.38 s'
     """
     text = str(err).strip().rstrip(".")
-    when = f" at t = {err.time:.2f} s" if getattr(err, "time", None) is not None else ""
+    when = f" at t = {format_time(err.time)} s" if getattr(err, "time", None) is not None else ""
     if isinstance(err, SingularityError):
         kind = getattr(err, "kind", None) or "singular configuration"
         who = f"leg {err.leg}" if err.leg else "all legs"
@@ -201,26 +296,34 @@ class Explorer:
     True
     """
 
-    def __init__(self, robot=None, *, n=301, dpi=80, **params):
+    def __init__(self, robot=None, *, n=301, dpi=DPI, **params):
         if robot is None:
             robot = Robot()
         if not isinstance(robot, Robot):
             raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
-        n = int(n)
+        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)):
+            raise TypeError(f"n must be an integer number of time samples, got {type(n).__name__}")
         if n < 2:
-            raise ValueError(f"n must be >= 2, got {n}")
+            raise ValueError(f"n must be >= 2 time samples, got {n}")
+        d = _real(dpi)
+        if d is None or not 10.0 <= d <= 600.0:
+            raise ValueError(f"dpi must be a number of dots per inch in [10, 600], got {dpi!r}")
         self.base_robot = robot
-        self.n = n
-        self.dpi = float(dpi)
+        self.n = int(n)
+        self.dpi = d
         start = dict(DEFAULTS, m1=robot.m1, m2=robot.m2, m3=robot.m3, J2=robot.J2, J3=robot.J3)
         self._check_keys(params)
-        start.update(params)
+        values, refused = _accept(params, start)
+        if refused:
+            raise ValueError("invalid initial parameter: " + " ".join(refused))
+        start.update(values)
         self.params = start
         self.dyn = None
         self.kin = None
         self.error = None
         self.message = ""
         self.short_message = ""
+        self.refused = ""
         self.readouts = {}
         self.index = 0
         self.n_solves = 0
@@ -228,26 +331,32 @@ class Explorer:
         self.last_update_ms = {}
         self._key = None
         self._sol = None
+        self._sol_message = self._sol_short = ""
         self._widget = None
         self._controls = {}
         self._syncing = False
         self._build_figure()
         self.update(render=False)
+        if self._sol.invalid:           # no earlier parameters to fall back on
+            raise ValueError(f"invalid initial parameters: {self._sol.invalid}")
 
     # ------------------------------------------------------------------ figure
     def _build_figure(self):
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
+        from matplotlib.lines import Line2D
 
-        fig = Figure(figsize=(11.0, 5.6), dpi=self.dpi)
+        fig = Figure(figsize=FIGSIZE, dpi=self.dpi)
         FigureCanvasAgg(fig)
         self.figure = fig
-        ax_r = fig.add_axes((0.07, 0.09, 0.39, 0.84))
+        w_in, h_in = FIGSIZE
+        side = 0.42                                   # the robot axes: square, 0.42 of the width
+        ax_r = fig.add_axes((0.085, 0.935 - side * w_in / h_in, side, side * w_in / h_in))
         axes = {"robot": ax_r}
-        h, gap, bottom = 0.255, 0.045, 0.09
+        h, gap, bottom = 0.235, 0.035, 0.10
         for j, (key, _, _) in enumerate(_QUANTITIES):
             y0 = bottom + (2 - j) * (h + gap)
-            axes[key] = fig.add_axes((0.56, y0, 0.42, h), sharex=axes.get("p10"))
+            axes[key] = fig.add_axes((0.63, y0, 0.35, h), sharex=axes.get("p10"))
         self.axes = axes
         robot = self.base_robot
         # robot, with the planned path (dotted) and its valid part (solid)
@@ -264,19 +373,29 @@ class Explorer:
                                        label="failure")
         self._stamp = ax_r.text(0.02, 0.02, "", transform=ax_r.transAxes, va="bottom", ha="left")
         self._fig_msg = ax_r.text(0.5, 0.985, "", transform=ax_r.transAxes, ha="center", va="top",
-                                  fontsize=9, color=_RED, zorder=10, visible=False,
+                                  fontsize=_MIN_FONT, color=_RED, zorder=10, visible=False,
                                   bbox=dict(boxstyle="round", fc="#FFF4F4", ec=_RED))
-        ax_r.legend(loc="lower right", fontsize=8, framealpha=0.8)
         ax_r.text(0.5, 1.01, "Robot at time $t$", transform=ax_r.transAxes, ha="center", va="bottom",
                   fontsize=10)
-        # time histories
+        # the legends live in the figure, drawn once with the fixed parts (below the robot)
+        handles = [self._planned, self.art["path"], self._fail_pose]
+        fig.legend(handles=handles, labels=[a.get_label() for a in handles], loc="lower left",
+                   bbox_to_anchor=(0.0, 0.0), ncols=1, fontsize=_MIN_FONT, frameon=False)
+        styles = ("-", "--", "-.")
+        legs = [Line2D([], [], ls=styles[i], color=LEG_COLORS[i], lw=2) for i in range(3)]
+        fig.legend(handles=legs, labels=[f"leg {name}" for name in LEGS], loc="lower left",
+                   bbox_to_anchor=(0.32, 0.0), ncols=1, fontsize=_MIN_FONT, frameon=False)
+        # time histories; their y labels are figure texts too (fixed, drawn once)
         self.lines, self.cursors, self.fail_lines, self.dots = {}, {}, {}, {}
         for key, sym, unit in _QUANTITIES:
             ax = axes[key]
             self.lines[key] = plot_legs(np.zeros(0), np.zeros((0, 3)), ax, symbol=sym, unit=unit)
-            ax.get_legend().remove()              # one legend (per leg) for the three axes
-            if key == "p10":
-                ax.legend(loc="upper left", ncols=3, fontsize=8, framealpha=0.8)
+            ax.get_legend().remove()
+            box = ax.get_position()
+            fig.text(0.54, box.y0 + 0.5 * box.height, ax.get_ylabel(), rotation=90,
+                     ha="center", va="center", fontsize=10)
+            ax.set_ylabel("")
+            ax.tick_params(labelsize=_MIN_FONT)
             self.cursors[key] = ax.axvline(0.0, color="k", lw=1.0, alpha=0.7)
             self.fail_lines[key] = ax.axvline(0.0, color=_RED, lw=1.5, ls="--", visible=False)
             self.dots[key] = ax.scatter([0.0] * 3, [0.0] * 3, s=22, c=list(LEG_COLORS),
@@ -284,9 +403,9 @@ class Explorer:
             if key != "f21z":
                 ax.tick_params(labelbottom=False)
                 ax.set_xlabel("")
-            ax.yaxis.label.set_size(9)
-        self._time_title = axes["p10"].text(0.5, 1.04, "", transform=axes["p10"].transAxes,
-                                            ha="center", va="bottom", fontsize=10)
+        ax_r.tick_params(labelsize=_MIN_FONT)
+        self._time_title = axes["p10"].text(1.0, 1.04, "", transform=axes["p10"].transAxes,
+                                            ha="right", va="bottom", fontsize=_MIN_FONT)
         # the moving artists: skipped by canvas.draw(), drawn on top by render_png
         art = self.art
         self._animated = [self._planned, art["path"], art["platform"], *art["sliders"],
@@ -307,7 +426,11 @@ class Explorer:
                             f"known: {', '.join(DEFAULTS)}")
 
     def update(self, *, render=True, **params):
-        """Set some parameters and refresh the view; never raises for a physical problem.
+        """Set some parameters and refresh the view; never raises for a parameter's value.
+
+        A value that cannot be used (see the module's notes) is refused: the
+        previous value is kept, and :attr:`refused` and :attr:`message` say
+        which value and why, until the next update.
 
         Parameters
         ----------
@@ -322,24 +445,53 @@ class Explorer:
         -------
         Explorer
             ``self``, so that calls chain.
+
+        Raises
+        ------
+        TypeError
+            For an unknown parameter name (a programming error, not a value).
+
+        Examples
+        --------
+        >>> import matplotlib
+        >>> matplotlib.use("Agg")
+        >>> ex = Explorer()
+        >>> print(ex.update(x_amp=None).refused)
+        Refused x_amp = None: not a finite real number. Kept x_amp = 0 m.
+        >>> ex.update(m1=1e308).params["m1"], ex.refused[:49]
+        (1.0, 'Refused m1 = 1e+308 kg: the forces are not finite')
+        >>> ex.update(y_amp=0.03).message, ex.params["y_amp"]     # nothing stays behind
+        ('', 0.03)
         """
         self._check_keys(params)
         t0 = time.perf_counter()
-        self.params.update(params)
-        d, tc = self.params["duration"], self.params["t"]
-        if _positive(d) and isinstance(tc, (int, float)) and math.isfinite(tc):
-            self.params["t"] = min(max(float(tc), 0.0), float(d))    # the cursor stays on the motion
-        key = tuple(self.params[k] for k in _ROBOT_KEYS + _MOTION_KEYS)
-        solved = key != self._key
-        if solved:
-            self._sol = self._solve()
-            self._key = key
-            self._apply_solution()
-            self._bg_full = None
-        self._apply_cursor()
-        t1 = time.perf_counter()
-        if render:
-            self.png = self.render_png()
+        with np.errstate(all="ignore"):
+            values, refused = _accept(params, self.params)
+            old = dict(self.params)
+            self.params.update(values)
+            self._clamp_cursor()
+            key = tuple(self.params[k] for k in _SOLVE_KEYS)
+            solved = key != self._key
+            if solved:
+                sol = self._solve()
+                if sol.invalid and self._sol is not None:
+                    # refuse the values that make the robot or the motion invalid; keep the last valid ones
+                    changed = [k for k in _SOLVE_KEYS if self.params[k] != old[k]]
+                    refused.append(f"Refused {_assignments(changed, self.params)}: {sol.invalid}. "
+                                   f"Kept {_assignments(changed, old)}.")
+                    self.params = dict(old, **{k: v for k, v in values.items() if k not in changed})
+                    self._clamp_cursor()
+                    solved = False
+                else:
+                    self._sol, self._key = sol, key
+                    self._apply_solution()
+                    self._bg_full = None
+            self.refused = " ".join(refused)
+            self._apply_messages()
+            self._apply_cursor()
+            t1 = time.perf_counter()
+            if render:
+                self.png = self.render_png()
         t2 = time.perf_counter()
         self.last_update_ms = dict(solve=solved, compute=1e3 * (t1 - t0), render=1e3 * (t2 - t1),
                                    total=1e3 * (t2 - t0))
@@ -347,36 +499,55 @@ class Explorer:
             self._sync_widget()
         return self
 
+    def _clamp_cursor(self):
+        """Keep the time cursor on the motion: 0 <= t <= duration."""
+        d, tc = self.params["duration"], self.params["t"]
+        if d > 0:
+            self.params["t"] = min(max(tc, 0.0), d)
+
     def _solve(self):
-        """Robot, motion, kinematics and dynamics for the current parameters (errors caught)."""
+        """Robot, motion, kinematics and dynamics for the current parameters (errors caught).
+
+        A :class:`~prp3lib.errors.PRP3Error` along the motion (a singularity,
+        a stroke) is kept in ``error`` with the valid part before it; a robot
+        or a motion that is not valid, or forces that are not finite, set
+        ``invalid`` (the reason, a phrase).
+        """
         p = self.params
         sol = _Solution()
         self.n_solves += 1
         try:
             sol.robot = self.base_robot.replace(**{k: p[k] for k in _ROBOT_KEYS})
-        except (ValueError, TypeError) as exc:
-            sol.invalid = f"Invalid robot parameters: {exc}."
-        try:
-            law = LAWS[p["law"]]
-        except KeyError:
-            sol.invalid = f"Unknown motion law {p['law']!r}; choose one of {', '.join(LAWS)}."
+        except (ValueError, TypeError, ArithmeticError) as exc:
+            sol.invalid = f"the robot is not valid ({_phrase(exc)})"
             return sol
         try:
-            sol.traj = law(x_amp=p["x_amp"], y_amp=p["y_amp"], phi_amp=p["phi_amp"],
-                           duration=p["duration"])
-        except (ValueError, TypeError) as exc:
-            sol.invalid = f"Invalid motion parameters: {exc}."
+            traj = LAWS[p["law"]](x_amp=p["x_amp"], y_amp=p["y_amp"], phi_amp=p["phi_amp"],
+                                  duration=p["duration"])
+            t = np.linspace(0.0, traj.duration, self.n)
+            q = traj.evaluate(t)[0]
+            if not (np.isfinite(t).all() and t[-1] > 0.0 and np.isfinite(q).all()):
+                raise ValueError("its time samples or poses are not finite")
+        except (ValueError, TypeError, ArithmeticError) as exc:
+            sol.invalid = f"the motion is not valid ({_phrase(exc)})"
             return sol
-        geo = sol.robot if sol.robot is not None else self.base_robot  # the geometry is the same
-        sol.t = np.linspace(0.0, sol.traj.duration, self.n)
-        sol.q = sol.traj.evaluate(sol.t)[0]
+        sol.traj, sol.t, sol.q = traj, t, q
         try:
-            sol.kin = inverse_kinematics(geo, sol.traj, sol.t)
-        except PRP3Error as exc:
-            sol.error, sol.kin, sol.later = self._first_failure(geo, sol.traj, sol.t, exc)
-        sol.n_valid = sol.kin.t.shape[0] if sol.kin is not None else 0
-        if sol.robot is not None and sol.kin is not None:
-            sol.dyn = inverse_dynamics(sol.robot, sol.traj, sol.kin.t, kin=sol.kin)
+            try:
+                sol.kin = inverse_kinematics(sol.robot, traj, t)
+            except PRP3Error as exc:
+                sol.error, sol.kin, sol.later = self._first_failure(sol.robot, traj, t, exc)
+            sol.n_valid = sol.kin.t.shape[0] if sol.kin is not None else 0
+            if sol.kin is not None:
+                sol.dyn = inverse_dynamics(sol.robot, traj, sol.kin.t, kin=sol.kin)
+                bad = first_non_finite(sol.dyn)
+                if bad is not None:
+                    name, k, i = bad
+                    raise ArithmeticError(f"{name} of leg {LEGS[i]} at t = {format_time(sol.kin.t[k])} s")
+        except ArithmeticError as exc:
+            sol.invalid = f"the forces are not finite ({exc})"
+        except (PRP3Error, ValueError, TypeError) as exc:
+            sol.invalid = f"the dynamics cannot be computed ({_phrase(exc)})"
         return sol
 
     @staticmethod
@@ -416,9 +587,9 @@ class Explorer:
         sol = self._sol
         self.dyn, self.kin, self.error = sol.dyn, sol.kin, sol.error
         msgs, short = [], []
-        if sol.invalid:
-            msgs.append(sol.invalid)
-            short.append(sol.invalid)
+        if sol.invalid:                  # only at construction: later, invalid values are refused
+            msgs.append(f"Invalid parameters: {sol.invalid}.")
+            short.append(msgs[-1])
         if sol.error is not None:
             msgs.append(_describe(sol.error))
             short.append(_describe(sol.error, short=True))
@@ -426,8 +597,8 @@ class Explorer:
                 msgs.append("Further along: " + "; ".join(
                     _lower_first(_describe(e, short=True)) for e in sorted(sol.later, key=_index)) + ".")
             msgs.append("The path and the curves stop there (red marks).")
-        self.message = " ".join(msgs)
-        self.short_message = " ".join(short)
+        self._sol_message = " ".join(msgs)
+        self._sol_short = " ".join(short)
         ax_r = self.axes["robot"]
         if sol.robot is not None:
             self.art["robot"] = sol.robot
@@ -449,11 +620,6 @@ class Explorer:
             self._fail_pose.set_data([], [])
             for line in self.fail_lines.values():
                 line.set_visible(False)
-        if self.short_message:
-            self._fig_msg.set_text("\n".join(textwrap.wrap(self.short_message, 60)))
-            self._fig_msg.set_visible(True)
-        else:
-            self._fig_msg.set_visible(False)
         duration = sol.traj.duration if sol.traj is not None else self.params.get("duration", 1.0)
         if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
             duration = 1.0
@@ -476,10 +642,20 @@ class Explorer:
             self._time_title.set_color(_RED)
         else:
             i = int(np.argmax(np.abs(sol.dyn.f10).max(axis=0)))
-            self._time_title.set_text(f"{_law_name(sol.traj)} law; largest actuator force "
+            self._time_title.set_text(f"{_law_name(sol.traj)} law; largest "
                                       f"$|f_{{10}}|$ = {np.abs(sol.dyn.f10).max():.2f} N (leg {LEGS[i]})")
             self._time_title.set_color("k")
         ax_r.figure.stale = True
+
+    def _apply_messages(self):
+        """The message of this update: what was refused, then what the motion meets."""
+        self.message = " ".join(m for m in (self.refused, self._sol_message) if m)
+        self.short_message = " ".join(m for m in (self.refused, self._sol_short) if m)
+        if self.short_message:
+            self._fig_msg.set_text("\n".join(textwrap.wrap(self.short_message, 50)[:5]))
+            self._fig_msg.set_visible(True)
+        else:
+            self._fig_msg.set_visible(False)
 
     def _apply_cursor(self):
         """Move the robot, the cursors, the dots and the readouts to the time cursor."""
@@ -541,8 +717,6 @@ class Explorer:
         the moving artists (the robot, the paths, the cursors, the dots) are
         drawn on top at every call.
         """
-        from PIL import Image
-
         fig = self.figure
         canvas = fig.canvas
         size = canvas.get_width_height(physical=True)
@@ -568,11 +742,7 @@ class Explorer:
         for artist in self._animated:
             if artist.get_visible():
                 fig.draw_artist(artist)
-        w, h = size
-        img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
-        buf = io.BytesIO()
-        img.convert("RGB").save(buf, format="PNG", compress_level=1)
-        return buf.getvalue()
+        return png_bytes(canvas)
 
     def redraw(self):
         """Forget the cached backgrounds (after changing the figure by hand); returns a new PNG."""
@@ -627,14 +797,20 @@ class Explorer:
             c[name] = W.FloatSlider(value=value, min=lo, max=hi, step=step,
                                     description=f"{label} ({unit})", readout_format=fmt,
                                     continuous_update=(name == "t"), style=style, layout=layout)
-        c["t"].max = float(self.params["duration"]) if _positive(self.params["duration"]) else 1.0
+        c["t"].max = self.params["duration"]
         c["law"] = W.ToggleButtons(options=[("cosine, eq. (4)", "cosine"), ("quintic", "quintic")],
                                    value=self.params["law"], description="law", style=style)
         for name, ctl in c.items():
             ctl.observe(self._on_change, names="value")
             ctl.add_class(f"prp3-{name}")
         self._controls = c
-        self._image = W.Image(value=self.png or self.render_png(), format="png")
+        self._control_names = {id(ctl): name for name, ctl in c.items()}
+        if not self.png:
+            self.png = self.render_png()
+        w, _ = self.figure.canvas.get_width_height(physical=True)
+        # shown at the size it is drawn (max-width keeps it inside a narrow page)
+        self._image = W.Image(value=self.png, format="png",
+                              layout=W.Layout(width=f"{w}px", max_width="100%", height="auto"))
         self._image.add_class("prp3-figure")
         self._message = W.HTML(self.message_html())
         self._readout = W.HTML(self.readout_html())
@@ -653,22 +829,25 @@ class Explorer:
         return math.degrees(v) if name == "phi_amp" else float(v)
 
     def _on_change(self, change):
+        """A control moved: update that one parameter (the others keep their exact values)."""
         if self._syncing:
             return
-        c = self._controls
-        values = {name: c[name].value for name in SLIDERS}
-        values["phi_amp"] = math.radians(values["phi_amp"])
-        values["law"] = c["law"].value
-        self.update(**values)
+        name = self._control_names[id(change["owner"])]
+        value = change["new"]
+        if name == "phi_amp":
+            value = math.radians(value)
+        try:
+            self.update(**{name: value})
+        except Exception as exc:   # noqa: BLE001  a callback's last resort: a message, not a traceback
+            self.message = f"Unexpected error, the view was not updated: {type(exc).__name__}: {exc}"
+            self._message.value = self.message_html()
 
     def _sync_widget(self):
         """Copy the parameters into the controls (without callbacks) and show the new PNG."""
         c = self._controls
         self._syncing = True
         try:
-            d = self.params["duration"]
-            if _positive(d):
-                c["t"].max = float(d)
+            c["t"].max = self.params["duration"]
             for name in SLIDERS:
                 v = self._slider_value(name)
                 if c[name].value != v:
@@ -690,16 +869,51 @@ class Explorer:
         return f"Explorer({state})"
 
 
+def _accept(params, current):
+    """The usable values among ``params`` (floats, a known law) and a sentence per refused one."""
+    values, refused = {}, []
+    for name, v in params.items():
+        if name == "law":
+            if isinstance(v, str) and v in LAWS:
+                values[name] = v
+            else:
+                refused.append(f"Unknown motion law {_show(v)} refused; choose one of "
+                               f"{', '.join(map(repr, LAWS))}. Kept law = {current['law']!r}.")
+            continue
+        x = _real(v)
+        if x is None:
+            refused.append(f"Refused {name} = {_show(v)}: not a finite real number. "
+                           f"Kept {_assignments([name], current)}.")
+        else:
+            values[name] = x
+    return values, refused
+
+
+def _show(value):
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _assignments(names, params):
+    """``x_amp = 0.1 m, law = 'cosine'``: the named parameters with their values and units."""
+    parts = []
+    for name in names:
+        v = params[name]
+        parts.append(f"{name} = {v!r}" if name == "law" else f"{name} = {v:g} {_UNITS[name]}")
+    return ", ".join(parts)
+
+
+def _phrase(exc):
+    """An exception's text as a phrase inside a sentence (no final full stop)."""
+    return str(exc).strip().rstrip(".") or type(exc).__name__
+
+
 def _law_name(traj):
     """Short name of a motion law, for titles."""
     for name, cls in LAWS.items():
         if type(traj) is cls:
             return name
     return type(traj).__name__
-
-
-def _positive(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0
 
 
 def _limits(vals):

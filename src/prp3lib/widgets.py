@@ -13,14 +13,17 @@ wrong (which leg, at what time, why), not a traceback.
   static book.
 
 ipywidgets is imported only by :func:`simulation_interact`, so that this
-module (and the book's API page) needs only matplotlib.
+module (and the book's API page) needs only matplotlib. No function here
+leaves a figure open in pyplot: the figures are plain
+:class:`matplotlib.figure.Figure` objects (display one to see it), and the
+sliders show their figure as a PNG in an :class:`ipywidgets.Image`, drawn in
+their own callback, whatever matplotlib backend the notebook uses.
 """
 
 from __future__ import annotations
 
-import re
-
 import math
+import re
 
 import numpy as np
 
@@ -30,7 +33,7 @@ from .trajectory import CosineTrajectory
 from .virtual_work import inverse_dynamics
 
 # The explorer (chapter 11) lives in its own module.
-from .explorer import Explorer, explorer  # noqa: E402,F401  (re-exported)
+from .explorer import DPI, Explorer, explorer, first_non_finite, format_time, png_bytes  # noqa: F401
 
 __all__ = ["simulation_figure", "simulation_interact", "describe_error",
            "html_table", "SLIDER_RANGES"]
@@ -52,9 +55,9 @@ _MESSAGE_HEIGHT = 2.4
 
 
 def _when(err):
-    if err.time is not None:
-        return f"t = {err.time:.3g} s"
-    if err.index is not None:
+    if getattr(err, "time", None) is not None:
+        return f"t = {format_time(err.time, '.3g')} s"
+    if getattr(err, "index", None) is not None:
         return f"sample {err.index}"
     return "some time"
 
@@ -93,9 +96,13 @@ def describe_error(err):
         else:
             what, name = text, None
         detail = ""
-        if name and err.value is not None and isinstance(err.limit, tuple):
+        try:
             lo, hi = err.limit
-            detail = f" ({name} = {err.value:.4g} m, stroke [{lo:.3f}, {hi:.3f}] m)"
+            detail = f" ({name} = {float(err.value):.4g} m, stroke [{float(lo):.3f}, {float(hi):.3f}] m)"
+        except (TypeError, ValueError):      # no value or limit given, or not numbers
+            pass
+        if not name:
+            detail = ""
         leg = f"leg {err.leg}" if err.leg else "a leg"
         return f"Outside the workspace: {leg} at {_when(err)}. {what}{detail}."
     if isinstance(err, SingularityError):
@@ -117,15 +124,18 @@ def describe_error(err):
     return f"Invalid input: {str(err).rstrip('.')}."
 
 
-def _new_figure(fig, layout):
-    """(figure, created): the given figure cleared, or a new one."""
+def _new_figure(fig, layout, dpi=None):
+    """(figure, created): the given figure cleared, or a new one, not managed by pyplot."""
     import matplotlib.figure
-    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
     if isinstance(fig, matplotlib.figure.Figure):
         fig.clear()
         fig.set_layout_engine("constrained")
         return fig, False
-    return plt.figure(figsize=_FIGSIZE.get(layout, _FIGSIZE["column"]), layout="constrained"), True
+    fig = matplotlib.figure.Figure(figsize=_FIGSIZE.get(layout, _FIGSIZE["column"]), dpi=dpi,
+                                   layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig, True
 
 
 def _motion_title(x_amp, y_amp, phi_amp, duration):
@@ -167,7 +177,8 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
     n : int
         Number of time samples, >= 2.
     fig : matplotlib Figure, optional
-        Cleared and reused; a new figure otherwise.
+        Cleared and reused; otherwise a new figure, not managed by pyplot
+        (nothing piles up in ``plt.get_fignums()``; show it by displaying it).
     layout : {"column", "row"}
         Three panels stacked in a column (3 x 1, the default, readable at the
         width of a book page) or side by side (1 x 3).
@@ -190,9 +201,10 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
     >>> fig, art = simulation_figure()
-    >>> [len(art[k]) for k in ("p10", "f21y", "f21z")], art["message"] is None
-    ([3, 3, 3], True)
+    >>> [len(art[k]) for k in ("p10", "f21y", "f21z")], art["message"] is None, plt.get_fignums()
+    ([3, 3, 3], True, [])
     >>> fig, art = simulation_figure(phi_amp=-0.6)      # (and y* = 0.025 m)
     >>> print(art["message"].get_text())
     Outside the workspace: leg C at t = 2 s. The slider leaves
@@ -216,13 +228,11 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
             traj = CosineTrajectory(x_amp=x_amp, y_amp=y_amp, phi_amp=phi_amp, duration=duration)
             t = np.linspace(0.0, traj.duration, int(n))
             dyn = inverse_dynamics(robot, traj, t)
-            for name in ("p10", "f21y", "f21z"):
-                bad = ~np.isfinite(getattr(dyn, name))
-                if bad.any():
-                    k, i = np.argwhere(bad)[0]
-                    message = (f"No finite result: {name} of leg {LEGS[i]} at t = {t[k]:.3g} s "
-                               "is not a number (too close to a singularity).")
-                    break
+            bad = first_non_finite(dyn, ("p10", "f21y", "f21z"))
+            if bad is not None:
+                name, k, i = bad
+                message = (f"No finite result: {name} of leg {LEGS[i]} at t = {t[k]:.3g} s "
+                           "overflows (the masses, the amplitudes or the speeds are too large).")
     except (PRP3Error, ValueError, TypeError, ArithmeticError) as err:
         message = describe_error(err)
     if message is not None:
@@ -243,6 +253,13 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
 def simulation_interact(robot=None, n=301, *, layout="column"):
     r"""Sliders for :math:`x^*, y^*, \phi^*` and :math:`\Delta t`, wired to :func:`simulation_figure`.
 
+    Each slider, once released, draws :func:`simulation_figure` into one
+    figure of the widget's own (cleared and reused, never managed by pyplot)
+    and shows it as a PNG in an :class:`ipywidgets.Image`, at the size it is
+    drawn. The figure thus changes with the sliders under any matplotlib
+    backend (``interact``'s own capture of figures depends on the backend's
+    name, which changed with matplotlib 3.11), and no figure piles up.
+
     Parameters
     ----------
     robot : Robot, optional
@@ -253,9 +270,10 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
 
     Returns
     -------
-    ipywidgets.interactive
-        The sliders (ranges in :data:`SLIDER_RANGES`, updated on release) and
-        the output area with the figure.
+    ipywidgets.VBox
+        The four sliders (ranges in :data:`SLIDER_RANGES`, updated on
+        release), then the ``Image`` (CSS class ``prp3-figure``); the box has
+        the CSS class ``prp3-simulation``.
 
     Notes
     -----
@@ -265,13 +283,14 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
-    >>> import contextlib, io
-    >>> with contextlib.redirect_stdout(io.StringIO()):   # no kernel here: silence the output area
-    ...     w = simulation_interact()
-    >>> [c.description for c in w.children[:4]]
-    ['x* (m)', 'y* (m)', 'φ* (rad)', 'Δt (s)']
+    >>> import matplotlib.pyplot as plt
+    >>> w = simulation_interact()
+    >>> [c.description for c in w.children[:4]], type(w.children[4]).__name__
+    (['x* (m)', 'y* (m)', 'φ* (rad)', 'Δt (s)'], 'Image')
+    >>> png = w.children[4].value
+    >>> w.children[2].value = 0.3                       # φ* = 0.3 rad: a new figure
+    >>> w.children[4].value != png, plt.get_fignums()
+    (True, [])
     """
     import ipywidgets as widgets
 
@@ -284,12 +303,29 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
             value=defaults[name], min=lo, max=hi, step=step, description=labels[name],
             readout_format=formats[name], continuous_update=False,
             style={"description_width": "initial"}, layout=widgets.Layout(width="360px"))
+    fig, _ = _new_figure(None, layout, dpi=DPI)
+    width, _ = fig.canvas.get_width_height(physical=True)
+    image = widgets.Image(format="png", layout=widgets.Layout(width=f"{width}px", max_width="100%",
+                                                              height="auto"))
+    image.add_class("prp3-figure")
+    note = widgets.HTML("")
 
-    def _update(x_amp, y_amp, phi_amp, duration):
-        simulation_figure(x_amp, y_amp, phi_amp, duration, robot=robot, n=n, layout=layout)
-        # return None: the figure is shown by the inline backend, once
+    def _update(change=None):
+        try:
+            simulation_figure(**{name: s.value for name, s in sliders.items()}, robot=robot, n=n,
+                              fig=fig, layout=layout)
+            fig.canvas.draw()
+            image.value = png_bytes(fig.canvas)
+            note.value = ""
+        except Exception as exc:   # noqa: BLE001  a callback's last resort: a message, not a traceback
+            note.value = f"<span style='color:#B00020'>Unexpected error: {type(exc).__name__}: {exc}</span>"
 
-    return widgets.interactive(_update, **sliders)
+    for s in sliders.values():
+        s.observe(_update, names="value")
+    _update()
+    box = widgets.VBox([*sliders.values(), image, note])
+    box.add_class("prp3-simulation")
+    return box
 
 
 def html_table(header, rows, *, align=None):
