@@ -371,3 +371,48 @@ def test_widget_sliders_drive_update():
 def test_widgets_module_exports_explorer():
     import prp3lib.widgets as widgets
     assert widgets.explorer is explorer
+
+
+# ----------------------------------------------------------------- drawn at the size it is shown
+def _decode(png):
+    from PIL import Image
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
+
+
+def test_png_is_the_canvas_pixels(ex):
+    png = ex.update(t=0.8).png
+    assert np.array_equal(_decode(png), np.asarray(ex.figure.canvas.buffer_rgba()))
+
+
+def test_figure_is_drawn_at_page_scale_with_text_of_at_least_9_pt(ex):
+    from matplotlib.text import Text
+    assert ex.dpi == 96                              # 1 pt of the figure = 1 CSS pt of the page
+    h, w = _decode(ex.update(t=1.0).png).shape[:2]
+    assert (w, h) == (672, 460)                      # JupyterLab shows it 1:1 (see the browser test)
+    ex.update(x_amp=None, y_amp=0.0, phi_amp=math.pi / 6)   # the message and the failure marks too
+    sizes = {t.get_text(): t.get_fontsize() for t in ex.figure.findobj(Text)
+             if t.get_visible() and t.get_text().strip()}
+    assert sizes and min(sizes.values()) >= 9, {k: v for k, v in sizes.items() if v < 9}
+
+
+def test_kept_frames_give_the_same_pixels_as_a_fresh_draw(ex):
+    a = _decode(ex.update(y_amp=0.02, t=1.0).png)
+    ex.update(y_amp=-0.03, phi_amp=0.2)             # other limits: other frames
+    again = _decode(ex.update(y_amp=0.02, phi_amp=0.0, t=1.0).png)   # the first frames, kept
+    assert np.array_equal(a, again)
+    assert np.array_equal(again, _decode(ex.redraw()))   # everything drawn again from scratch
+
+
+def test_limits_round_out_and_frame_the_data(ex):
+    for key in ("p10", "f21y", "f21z"):
+        lo, hi = ex.axes[key].get_ylim()
+        vals = getattr(ex.dyn, key)
+        assert lo < vals.min() and vals.max() < hi
+        span = vals.max() - vals.min()
+        assert hi - lo < 2.0 * span + 1e-9          # not a loose frame
+    before = [ex.axes[k].get_ylim() for k in ("p10", "f21y", "f21z")]
+    frames = [len(f) for f in ex.update(t=1.0)._frames]
+    assert frames == [1, 1, 1]
+    ex.update(y_amp=0.0251)                         # a nearby motion: the same limits, frames kept
+    assert [ex.axes[k].get_ylim() for k in ("p10", "f21y", "f21z")] == before
+    assert [len(f) for f in ex._frames] == frames

@@ -99,10 +99,11 @@ _READOUTS = (("lam10", "\u03bb<sub>10</sub>", "m", "{:+.4f}"),
              ("f21y", "f<sub>21y</sub>", "N", "{:+.3f}"),
              ("f21z", "f<sub>21z</sub>", "N", "{:+.3f}"))
 _RED = "#B00020"
-#: Figure size (inches) and resolution: 672 x 461 px, one figure point = one CSS point.
+#: Figure size (inches) and resolution: 672 x 460 px, one figure point = one CSS point.
 FIGSIZE = (7.0, 4.8)
 DPI = 96
 _MIN_FONT = 9      # pt: the smallest text of the figure
+_BAND_X0 = 0.515   # figure fraction: the frames of the time axes lie right of it
 _FORCE_NAMES = ("f10", "p10", "f21y", "f21z")
 
 
@@ -406,6 +407,11 @@ class Explorer:
         ax_r.tick_params(labelsize=_MIN_FONT)
         self._time_title = axes["p10"].text(1.0, 1.04, "", transform=axes["p10"].transAxes,
                                             ha="right", va="bottom", fontsize=_MIN_FONT)
+        # the curves: drawn on the frames of the time axes after each solve (see render_png)
+        self._data_artists = [*(ln for key, _, _ in _QUANTITIES for ln in self.lines[key]),
+                              *self.fail_lines.values(), self._time_title]
+        for artist in self._data_artists:
+            artist.set_animated(True)
         # the moving artists: skipped by canvas.draw(), drawn on top by render_png
         art = self.art
         self._animated = [self._planned, art["path"], art["platform"], *art["sliders"],
@@ -416,6 +422,7 @@ class Explorer:
         for artist in self._animated:
             artist.set_animated(True)
         self._bg_base = self._bg_full = self._bg_size = None
+        self._frames, self._bands = [], []
 
     # ------------------------------------------------------------------ update
     @staticmethod
@@ -712,11 +719,21 @@ class Explorer:
     def render_png(self):
         """Draw the figure with the Agg canvas and return it as PNG bytes.
 
-        Blitting keeps it cheap: the robot's fixed parts (base, frames, axes)
-        are drawn once; the time axes are drawn again only after a new solve;
-        the moving artists (the robot, the paths, the cursors, the dots) are
-        drawn on top at every call.
+        Blitting keeps it cheap, in three layers:
+
+        * the fixed parts (the robot's base and axes, the legends, the labels)
+          are drawn once;
+        * the frame of each time axes (its ticks, tick labels and grid, in a
+          horizontal band of the figure) is drawn once per set of axis limits
+          and kept (up to 32 per axes): the limits are rounded out to a step, so
+          that a new motion often finds its frames already drawn; the curves,
+          the failure lines and the title are drawn on the frames after each
+          solve;
+        * the moving artists (the robot, the paths, the cursors, the dots,
+          the message) are drawn on top at every call.
         """
+        from matplotlib.transforms import Bbox
+
         fig = self.figure
         canvas = fig.canvas
         size = canvas.get_width_height(physical=True)
@@ -732,10 +749,27 @@ class Explorer:
             self._bg_base = canvas.copy_from_bbox(fig.bbox)
             self._bg_size = size
             self._bg_full = None
+            self._frames = [{} for _ in time_axes]
+            w, h = size
+            edges = [1.0] + [0.5 * (a.get_position().y0 + b.get_position().y1)
+                             for a, b in zip(time_axes, time_axes[1:])] + [0.0]
+            self._bands = [Bbox.from_extents(_BAND_X0 * w, edges[j + 1] * h, w, edges[j] * h)
+                           for j in range(len(time_axes))]
         if self._bg_full is None:
             canvas.restore_region(self._bg_base)
-            for ax in time_axes:
-                fig.draw_artist(ax)
+            for ax, frames, band in zip(time_axes, self._frames, self._bands):
+                key = (ax.get_xlim(), ax.get_ylim())
+                frame = frames.get(key)
+                if frame is None:
+                    fig.draw_artist(ax)                 # skips its animated curves
+                    if len(frames) >= 32:
+                        frames.pop(next(iter(frames)))
+                    frame = frames[key] = canvas.copy_from_bbox(band)
+                else:
+                    canvas.restore_region(frame)
+            for artist in self._data_artists:
+                if artist.get_visible():
+                    fig.draw_artist(artist)
             self._bg_full = canvas.copy_from_bbox(fig.bbox)
         else:
             canvas.restore_region(self._bg_full)
@@ -917,15 +951,28 @@ def _law_name(traj):
 
 
 def _limits(vals):
-    """Axis limits that frame the finite values with a margin (a default when there is none)."""
+    """Axis limits that frame the finite values with a margin, rounded out to a tick step.
+
+    The step is 1, 2, 2.5 or 5 times a power of ten, at least an eighth of
+    the span: nearby motions share their limits, and so their frames.
+
+    Examples
+    --------
+    >>> _limits([0.0, 0.93]), _limits([-12.1, 13.4]), _limits([]), _limits([2.0, 2.0])
+    ((-0.2, 1.0), (-15.0, 15.0), (-1.0, 1.0), (1.85, 2.1))
+    """
     v = np.asarray(vals, dtype=float)
     v = v[np.isfinite(v)]
     if v.size == 0:
         return -1.0, 1.0
     lo, hi = float(v.min()), float(v.max())
     span = hi - lo
-    pad = 0.08 * span if span > 1e-9 * max(1.0, abs(hi)) else max(0.05 * abs(hi), 1e-3)
-    return lo - pad, hi + pad
+    pad = 0.04 * span if span > 1e-9 * max(1.0, abs(hi)) else max(0.05 * abs(hi), 1e-3)
+    lo, hi = lo - pad, hi + pad
+    raw = (hi - lo) / 8.0
+    mag = 10.0 ** math.floor(math.log10(raw))
+    step = next(m * mag for m in (1.0, 2.0, 2.5, 5.0, 10.0) if m * mag >= raw)
+    return (round(math.floor(lo / step) * step, 12), round(math.ceil(hi / step) * step, 12))
 
 
 def explorer(robot=None, **kwargs):
