@@ -31,7 +31,7 @@ EXPLORE_PORT ?= 0
 EXPLORE_NB   := 11-explorer.md
 
 .PHONY: all help setup venv vendor book notebooks student test unit nbval test-student \
-        browser browser-explorer lab explore bench bench-explorer clean distclean
+        browser browser-lab browser-explorer lab explore bench bench-explorer clean distclean
 
 all: book
 
@@ -106,7 +106,7 @@ test: setup
 	$(MAKE) --no-print-directory book
 	$(MAKE) --no-print-directory browser
 	$(MAKE) --no-print-directory test-student
-	$(MAKE) --no-print-directory browser-explorer
+	$(MAKE) --no-print-directory browser-lab
 
 ## Unit tests and the doctests of prp3lib.
 unit: setup
@@ -127,9 +127,12 @@ test-student: student
 browser: setup
 	$(PYTEST) -v -m browser tests/test_browser.py
 
-## Real-browser test of the explorer chapter in JupyterLab (headless Chromium).
-browser-explorer: setup
-	$(PYTEST) -v -p no:cacheprovider -m browser tests/test_explorer_browser.py
+## Every live widget of the book in JupyterLab (headless Chromium): sliders moved, figures checked, saves.
+browser-lab: setup
+	$(PYTEST) -v -p no:cacheprovider -m browser tests/test_lab_browser.py
+
+## The same as browser-lab (its former name).
+browser-explorer: browser-lab
 
 # ---------------------------------------------------------------- JupyterLab
 # A fresh random token each time; --allow-root only when run as root (CI, sandboxes).
@@ -144,7 +147,7 @@ lab: setup
 	  --no-browser --ServerApp.port_retries=0 --IdentityProvider.token="$$token" \
 	  $(if $(filter 0,$(shell id -u)),--allow-root)
 
-# EXPLORE_PORT=0 picks a free port. Same server flags as tests/test_explorer_browser.py:
+# EXPLORE_PORT=0 picks a free port. Same server flags as tests/test_lab_browser.py:
 # no news, no update check, no PyPI extension manager, settings/workspaces under _build/explore.
 ## JupyterLab on 127.0.0.1 with the explorer chapter; prints its address.
 explore: setup
