@@ -95,7 +95,7 @@ def run(n=100, samples=301, warmup=5):
     kept_before = sum(len(f) for f in getattr(ex, "_frames", []))
     timed("update(), amplitudes change", amplitudes)
     kept = sum(len(f) for f in getattr(ex, "_frames", [])) - kept_before     # frames drawn for new limits
-    hits = 1.0 - kept / (3 * (n + warmup))
+    hits = 1.0 - kept / (3 * (n + warmup)) if hasattr(ex, "_frames") else None
     timed("update(), amplitudes, no frame kept", amplitudes, before=forget_frames)
     solves = ex.n_solves
     timed("update(), time cursor only", cursor)
@@ -116,7 +116,8 @@ def main(argv=None):
     print(f"explorer benchmark: {args.n} updates per case, {args.samples} time samples, "
           f"figure {w}x{h} px PNG at {ex.dpi:g} dpi ({len(ex.png) / 1024:.0f} KiB), "
           f"Python {platform.python_version()}, matplotlib {matplotlib.__version__}")
-    print(f"frames of the time axes found kept in the amplitude case: {100 * hits:.0f} %")
+    if hits is not None:
+        print(f"frames of the time axes found kept in the amplitude case: {100 * hits:.0f} %")
     print()
     print("| case | CPU median (ms) | CPU p90 | wall median (ms) | wall p90 | target (CPU median) |")
     print("|---|---:|---:|---:|---:|---|")

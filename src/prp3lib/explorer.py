@@ -650,7 +650,7 @@ class Explorer:
         else:
             i = int(np.argmax(np.abs(sol.dyn.f10).max(axis=0)))
             self._time_title.set_text(f"{_law_name(sol.traj)} law; largest "
-                                      f"$|f_{{10}}|$ = {np.abs(sol.dyn.f10).max():.2f} N (leg {LEGS[i]})")
+                                      f"|f\u2081\u2080| = {np.abs(sol.dyn.f10).max():.2f} N (leg {LEGS[i]})")
             self._time_title.set_color("k")
         ax_r.figure.stale = True
 
@@ -698,7 +698,7 @@ class Explorer:
             return
         tk = float(sol.t[shown])
         update_robot(self.art, sol.q[:, shown])
-        self._stamp.set_text(f"$t$ = {tk:.2f} s")
+        self._stamp.set_text(f"t = {tk:.2f} s")      # no mathtext: a new string at every move
         ro["t"], ro["index"] = tk, shown
         ro["lam10"] = sol.kin.lam10[shown].copy()
         ro["v10"] = sol.kin.v10[shown].copy()
