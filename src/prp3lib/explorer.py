@@ -69,7 +69,7 @@ DEFAULTS = dict(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0,
 #: Slider ranges ``name: (min, max, step, label, unit)``, in SI units except
 #: the orientation slider, which shows degrees (``update`` takes radians).
 #: The masses start at 0 on purpose: a zero mass is refused by :class:`Robot`
-#: and the explorer says so.
+#: and the explorer refuses it, says why and puts the slider back.
 SLIDERS = {
     "x_amp": (-0.1, 0.1, 0.0025, "x*", "m"),
     "y_amp": (-0.1, 0.1, 0.0025, "y*", "m"),
@@ -252,10 +252,18 @@ class Explorer:
     n : int
         Number of time samples over the motion (default 301).
     dpi : float
-        Resolution of the PNG shown by the widget.
+        Resolution of the PNG shown by the widget, in [10, 600] (default 96,
+        at which JupyterLab shows the figure at the size it is drawn).
     **params
         Initial values of the parameters of :meth:`update` (default
         :data:`DEFAULTS`, with the robot's masses and inertias).
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a bad ``robot``, ``n`` or ``dpi``, an unknown parameter, or an
+        initial value that :meth:`update` would refuse (there is no earlier
+        value to keep): construction is code, not a slider.
 
     Attributes
     ----------
@@ -271,6 +279,9 @@ class Explorer:
         The first failure along the motion (a singularity, a stroke limit).
     message : str
         Empty when all is well, else what went wrong (also drawn in the figure).
+    refused : str
+        What the last update refused and why (empty if nothing); it starts
+        :attr:`message`.
     readouts : dict
         ``t`` (s), ``index`` and, for each leg, ``lam10`` (m), ``v10`` (m/s),
         ``f10`` (N), ``p10`` (W), ``f21y``, ``f21z`` (N) as arrays of 3
