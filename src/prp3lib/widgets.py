@@ -202,9 +202,12 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> import matplotlib.pyplot as plt
+    >>> open_before = len(plt.get_fignums())
     >>> fig, art = simulation_figure()
-    >>> [len(art[k]) for k in ("p10", "f21y", "f21z")], art["message"] is None, plt.get_fignums()
-    ([3, 3, 3], True, [])
+    >>> [len(art[k]) for k in ("p10", "f21y", "f21z")], art["message"] is None
+    ([3, 3, 3], True)
+    >>> len(plt.get_fignums()) == open_before                # no pyplot figure left open
+    True
     >>> fig, art = simulation_figure(phi_amp=-0.6)      # (and y* = 0.025 m)
     >>> print(art["message"].get_text())
     Outside the workspace: leg C at t = 2 s. The slider leaves
@@ -284,13 +287,14 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
     Examples
     --------
     >>> import matplotlib.pyplot as plt
+    >>> open_before = len(plt.get_fignums())
     >>> w = simulation_interact()
     >>> [c.description for c in w.children[:4]], type(w.children[4]).__name__
     (['x* (m)', 'y* (m)', 'φ* (rad)', 'Δt (s)'], 'Image')
     >>> png = w.children[4].value
     >>> w.children[2].value = 0.3                       # φ* = 0.3 rad: a new figure
-    >>> w.children[4].value != png, plt.get_fignums()
-    (True, [])
+    >>> w.children[4].value != png, len(plt.get_fignums()) == open_before
+    (True, True)
     """
     import ipywidgets as widgets
 
