@@ -285,7 +285,8 @@ _JS_ALL_RUN = """() => {
   const w = window.jupyterapp.shell.currentWidget;
   const k = w.sessionContext.session && w.sessionContext.session.kernel;
   if (!k || k.status !== 'idle') return false;
-  return w.content.widgets.every(c => c.model.type !== 'code' || c.model.executionCount !== null);
+  return w.content.widgets.every(c => c.model.type !== 'code' || c.model.executionCount !== null
+                                      || c.model.sharedModel.getSource().trim() === '');
 }"""
 
 _JS_CELL_ERRORS = """() => Array.from(document.querySelectorAll(

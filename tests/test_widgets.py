@@ -270,3 +270,24 @@ def test_html_table():
     assert "a&lt;b" in t.data and t.data.count("<tr>") == 2
     with pytest.raises(ValueError, match="align"):
         html_table(["a", "b"], [], align=["left"])
+
+
+def test_live_figure_survives_a_failing_draw_and_recovers():
+    import ipywidgets as widgets
+    from prp3lib.widgets import live_figure
+
+    def draw(fig, k):
+        if k < 0:
+            raise ValueError(f"k must be >= 0, got {k}")
+        fig.subplots().plot([0, 1], [0, k])
+
+    slider = widgets.FloatSlider(value=1.0, min=-1.0, max=2.0)
+    box = live_figure(draw, {"k": slider}, figsize=(3.0, 2.0))
+    image, note = box.children[1], box.children[2]
+    good = bytes(image.value)
+    assert _png_pixels(good).shape[:2] == (192, 288) and note.value == ""   # 96 dpi
+    slider.value = -0.5                                 # draw raises: a message, no exception
+    assert "ValueError: k must be &gt;= 0, got -0.5" in note.value
+    slider.value = 1.0                                  # and the next change draws again
+    assert note.value == "" and np.array_equal(_png_pixels(bytes(image.value)), _png_pixels(good))
+    assert plt.get_fignums() == []

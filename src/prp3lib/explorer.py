@@ -33,7 +33,7 @@ number (``None``, ``"0.1"``, NaN), an unknown law, or one that makes the robot
 or the motion invalid (a zero mass, a duration of 0 or ``1e-320`` s, an
 amplitude of ``1e308`` m whose motion is not finite, a mass of ``1e308`` kg
 whose forces are not finite). So a bad value never stays in
-:attr:`Explorer.params` and never spoils a later update.
+``Explorer.params`` and never spoils a later update.
 
 :func:`explorer` is the notebook entry point (``prp3lib.widgets.explorer``).
 """
@@ -281,7 +281,7 @@ class Explorer:
         Empty when all is well, else what went wrong (also drawn in the figure).
     refused : str
         What the last update refused and why (empty if nothing); it starts
-        :attr:`message`.
+        ``message``.
     readouts : dict
         ``t`` (s), ``index`` and, for each leg, ``lam10`` (m), ``v10`` (m/s),
         ``f10`` (N), ``p10`` (W), ``f21y``, ``f21z`` (N) as arrays of 3
@@ -447,7 +447,7 @@ class Explorer:
         """Set some parameters and refresh the view; never raises for a parameter's value.
 
         A value that cannot be used (see the module's notes) is refused: the
-        previous value is kept, and :attr:`refused` and :attr:`message` say
+        previous value is kept, and ``refused`` and ``message`` say
         which value and why, until the next update.
 
         Parameters

@@ -7,7 +7,8 @@ wrong (which leg, at what time, why), not a traceback.
 
 * :func:`simulation_figure` draws the actuator powers and the joint forces of
   the three legs along a motion of the paper's law, eq. (4) (chapter 9);
-* :func:`simulation_interact` wires it to ipywidgets sliders;
+* :func:`simulation_interact` wires it to ipywidgets sliders, through
+  :func:`live_figure`, which any chapter can use for its own live figure;
 * :func:`describe_error` turns a library error into that short message;
 * :func:`html_table` shows a small table of results in a notebook and in the
   static book.
@@ -35,7 +36,7 @@ from .virtual_work import inverse_dynamics
 # The explorer (chapter 11) lives in its own module.
 from .explorer import DPI, Explorer, explorer, first_non_finite, format_time, png_bytes  # noqa: F401
 
-__all__ = ["simulation_figure", "simulation_interact", "describe_error",
+__all__ = ["simulation_figure", "simulation_interact", "live_figure", "describe_error",
            "html_table", "SLIDER_RANGES"]
 
 #: Slider ranges of :func:`simulation_interact`: name -> (min, max, step).
@@ -307,7 +308,67 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
             value=defaults[name], min=lo, max=hi, step=step, description=labels[name],
             readout_format=formats[name], continuous_update=False,
             style={"description_width": "initial"}, layout=widgets.Layout(width="360px"))
-    fig, _ = _new_figure(None, layout, dpi=DPI)
+
+    def draw(fig, **values):
+        simulation_figure(**values, robot=robot, n=n, fig=fig, layout=layout)
+
+    box = live_figure(draw, sliders, figsize=_FIGSIZE.get(layout, _FIGSIZE["column"]))
+    box.add_class("prp3-simulation")
+    return box
+
+
+def live_figure(draw, controls, *, figsize=(7.5, 4.5), dpi=DPI):
+    r"""Controls wired to a drawing function whose figure is shown as a PNG: a live figure for any chapter.
+
+    At every change of a control, ``draw(fig, **values)`` draws into ``fig``
+    (cleared first; one figure, reused, never managed by pyplot) and the
+    figure is shown as a PNG in an :class:`ipywidgets.Image`, at the size it
+    is drawn. The figure follows the controls under any matplotlib backend
+    (``interact`` captures figures only for the backend names it knows, and
+    matplotlib 3.11 renamed the inline backend), and no figure piles up. An
+    exception in ``draw`` becomes a message under the figure: the widget
+    never raises and the next change draws again.
+
+    Parameters
+    ----------
+    draw : callable
+        ``draw(fig, **values)``, with ``values`` the controls' values by name.
+    controls : dict of ipywidgets value widgets
+        Name -> widget (sliders, toggles); shown in this order above the figure.
+    figsize : (float, float)
+        Figure size in inches.
+    dpi : float
+        Dots per inch (default 96: one figure point is one CSS point of the page).
+
+    Returns
+    -------
+    ipywidgets.VBox
+        The controls, then the ``Image`` (CSS class ``prp3-figure``), then an
+        ``HTML`` message line (empty unless ``draw`` failed).
+
+    Notes
+    -----
+    Beyond the paper: the book's mechanism for live figures
+    (:func:`simulation_interact`, chapter 9); the explorer (chapter 11) renders
+    its own figure the same way, with blitting.
+
+    Examples
+    --------
+    >>> import ipywidgets as widgets
+    >>> def draw(fig, k):
+    ...     fig.subplots().plot([0, 1], [0, k])
+    >>> box = live_figure(draw, {"k": widgets.FloatSlider(value=1.0, min=0.0, max=2.0)})
+    >>> png = box.children[1].value
+    >>> box.children[0].value = 2.0
+    >>> box.children[1].value != png, box.children[2].value
+    (True, '')
+    """
+    import ipywidgets as widgets
+    import matplotlib.figure
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    fig = matplotlib.figure.Figure(figsize=figsize, dpi=dpi)
+    FigureCanvasAgg(fig)
     width, _ = fig.canvas.get_width_height(physical=True)
     image = widgets.Image(format="png", layout=widgets.Layout(width=f"{width}px", max_width="100%",
                                                               height="auto"))
@@ -316,20 +377,20 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
 
     def _update(change=None):
         try:
-            simulation_figure(**{name: s.value for name, s in sliders.items()}, robot=robot, n=n,
-                              fig=fig, layout=layout)
+            fig.clear()
+            draw(fig, **{name: c.value for name, c in controls.items()})
             fig.canvas.draw()
             image.value = png_bytes(fig.canvas)
             note.value = ""
         except Exception as exc:   # noqa: BLE001  a callback's last resort: a message, not a traceback
-            note.value = f"<span style='color:#B00020'>Unexpected error: {type(exc).__name__}: {exc}</span>"
+            import html
+            note.value = (f"<span style='color:#B00020'>The figure could not be drawn: "
+                          f"{html.escape(type(exc).__name__)}: {html.escape(str(exc))}</span>")
 
-    for s in sliders.values():
-        s.observe(_update, names="value")
+    for c in controls.values():
+        c.observe(_update, names="value")
     _update()
-    box = widgets.VBox([*sliders.values(), image, note])
-    box.add_class("prp3-simulation")
-    return box
+    return widgets.VBox([*controls.values(), image, note])
 
 
 def html_table(header, rows, *, align=None):
