@@ -10,7 +10,7 @@ from prp3lib import (CosineTrajectory, PRP3Error, Robot, SingularityError, Works
                      inverse_dynamics, inverse_kinematics)
 from prp3lib.dynamics import (actuator_forces, bias_forces, forward_dynamics, mass_matrix,
                               open_loop_eigenvalues, pose_mass_matrix, simulate, state_matrix)
-from prp3lib.validation import kinetic_energy          # the one import of the energy functions
+from prp3lib.crosschecks import kinetic_energy        # the one import of the energy functions
 from prp3lib.velocities import inverse_jacobian
 
 ROBOT = Robot()

@@ -27,6 +27,7 @@ __all__ = ["F_LIMIT", "plot_growth", "plot_errors", "plot_forces", "control_figu
 #: The actuator force limit assumed in the book (N), per slider.
 F_LIMIT = 40.0
 
+_FIGSIZE = (10.0, 3.8)
 _COLORS = ("#0072B2", "#E69F00", "#009E73", "#CC79A7", "#D55E00")
 
 
@@ -189,9 +190,10 @@ def control_figure(wn=20.0, mass_error=0.2, disturbance=2.0, duration=3.0, *, ro
     """
     import matplotlib.pyplot as plt
     if fig is None:
-        fig = plt.figure(figsize=(10.0, 3.8), layout="constrained")
+        fig = plt.figure(figsize=_FIGSIZE, layout="constrained")
     else:
         fig.clear()
+        fig.set_layout_engine("constrained")
     axes = fig.subplots(1, 2)
     art = {"axes": list(axes), "errors": [], "forces": [], "sims": None, "message": None}
     try:
@@ -219,12 +221,13 @@ def control_figure(wn=20.0, mass_error=0.2, disturbance=2.0, duration=3.0, *, ro
 def control_interact(robot=None):
     r"""Sliders for the bandwidth, the model's mass error and the disturbance, drawing :func:`control_figure`.
 
-    The figure is drawn by the callback itself (``display`` then
-    ``plt.close``) into an output area.
+    Built with :func:`prp3lib.widgets.live_figure`: one figure, redrawn at
+    every change and shown as a PNG.
 
     Returns
     -------
     ipywidgets.VBox
+        The three sliders, the figure's ``Image`` and a message line.
 
     Notes
     -----
@@ -232,36 +235,24 @@ def control_interact(robot=None):
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
-    >>> import contextlib, io
-    >>> with contextlib.redirect_stdout(io.StringIO()):
-    ...     box = control_interact()
-    >>> [c.description for c in box.children[0].children]
+    >>> box = control_interact()
+    >>> [c.description for c in box.children[:3]]
     ['ωn (rad/s)', 'm3 error', 'disturbance (N)']
     """
     import ipywidgets as widgets
-    import matplotlib.pyplot as plt
-    from IPython.display import display
+
+    from .widgets import live_figure
 
     def slider(desc, value, lo, hi, step, fmt):
         return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, description=desc,
                                    readout_format=fmt, continuous_update=False,
                                    style={"description_width": "initial"})
 
-    s = [slider("ωn (rad/s)", 20.0, 5.0, 60.0, 1.0, ".0f"),
-         slider("m3 error", 0.2, -0.5, 0.5, 0.05, ".2f"),
-         slider("disturbance (N)", 2.0, 0.0, 10.0, 0.5, ".1f")]
-    out = widgets.Output()
+    controls = {"wn": slider("ωn (rad/s)", 20.0, 5.0, 60.0, 1.0, ".0f"),
+                "mass_error": slider("m3 error", 0.2, -0.5, 0.5, 0.05, ".2f"),
+                "disturbance": slider("disturbance (N)", 2.0, 0.0, 10.0, 0.5, ".1f")}
 
-    def redraw(_=None):
-        with out:
-            out.clear_output(wait=True)
-            fig, _art = control_figure(s[0].value, s[1].value, s[2].value, robot=robot)
-            display(fig)
-            plt.close(fig)
+    def draw(fig, wn, mass_error, disturbance):
+        control_figure(wn, mass_error, disturbance, robot=robot, fig=fig)
 
-    for w in s:
-        w.observe(redraw, names="value")
-    redraw()
-    return widgets.VBox([widgets.HBox(s), out])
+    return live_figure(draw, controls, figsize=_FIGSIZE)
