@@ -25,12 +25,20 @@ MJ_SRC    := node_modules/mathjax
 HTML      := _build/html
 NOTEBOOKS := _build/notebooks
 STUDENT   ?= _build/student
+STUDENT_SRC := _build/student-src
+KIT       := _build/student-kit.zip
+COURSE    ?= _build/course
+ANSWERS   ?= _build/answers
+PAGES     := _build/pages
+# SEED=N: the exercises' own numbers of seed N (student, course, answers); empty: the book's numbers
+SEED      ?=
 LAB_PORT  ?= 8888
 EXPLORE_DIR  ?= _build/explore
 EXPLORE_PORT ?= 0
 EXPLORE_NB   := 11-explorer.md
 
-.PHONY: all help setup venv vendor book notebooks student test unit nbval test-student \
+.PHONY: all help setup venv vendor book notebooks student student-notebooks course answers pages \
+        test unit nbval test-student test-coursework \
         browser browser-explorer lab explore bench bench-explorer clean distclean
 
 all: book
@@ -91,26 +99,54 @@ book: setup
 
 ## Write the .ipynb of every chapter, without outputs: _build/notebooks (reader) and _build/student.
 notebooks: setup
-	$(PY) tools/editions.py reader --clean --out $(NOTEBOOKS)
-	$(PY) tools/editions.py student --clean --out $(STUDENT)
+	$(PY) tools/editions.py reader --clean --out $(NOTEBOOKS) --seed "$(SEED)"
+	$(PY) tools/editions.py student --clean --out $(STUDENT) --seed "$(SEED)"
 
-## Write the student edition (solutions removed) into _build/student.
-student: setup
-	$(PY) tools/editions.py student --clean --out $(STUDENT)
+## Write only the student notebooks into _build/student (SEED=N: numbers of seed N).
+student-notebooks: setup
+	$(PY) tools/editions.py student --clean --out $(STUDENT) --seed "$(SEED)"
+
+# The student site is a second Jupyter Book, written from the same chapters into
+# _build/student-src (tools/student_site.py) and built there.
+## Student edition (SEED=N: numbers of seed N): notebooks and HTML site in _build/student, and _build/student-kit.zip.
+student: student-notebooks
+	$(PY) tools/student_site.py --out $(STUDENT_SRC) --seed "$(SEED)"
+	PRP3_SEED="$(SEED)" $(JB) build $(STUDENT_SRC) -W -n --keep-going --all
+	rm -rf $(STUDENT)/html && cp -R $(STUDENT_SRC)/_build/html $(STUDENT)/html
+	$(PY) tools/kit.py --out $(KIT) --seed "$(SEED)"
+	@echo "Student site: $(abspath $(STUDENT)/html/index.html)"
+	@echo "Student kit:  $(abspath $(KIT))"
+
+## nbgrader course directory in _build/course (SEED=N: numbers of seed N); see book/instructors.md.
+course: setup
+	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)"
+
+## Answer key (HTML) of every exercise for SEED=N in _build/answers (instructors only).
+answers: setup
+	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)"
+
+## Assemble the published site in _build/pages: the reader site, the student site under student/.
+pages:
+	@test -f $(HTML)/index.html || { echo "run make book first"; exit 1; }
+	@test -f $(STUDENT)/html/index.html || { echo "run make student first"; exit 1; }
+	rm -rf $(PAGES) && cp -R $(HTML) $(PAGES) && cp -R $(STUDENT)/html $(PAGES)/student
+	touch $(PAGES)/.nojekyll
+	@echo "Publish with: $(BIN)/ghp-import -n -p -f -b gh-pages $(PAGES)"
 
 # ---------------------------------------------------------------- tests
-## Everything CI runs: unit tests, nbval of both editions, the book, the browser tests.
+## Everything CI runs: unit tests, nbval of both editions, both sites, the kit, nbgrader, the browser tests.
 test: setup
 	$(MAKE) --no-print-directory unit
 	$(MAKE) --no-print-directory nbval
 	$(MAKE) --no-print-directory book
 	$(MAKE) --no-print-directory browser
 	$(MAKE) --no-print-directory test-student
+	$(MAKE) --no-print-directory test-coursework
 	$(MAKE) --no-print-directory browser-explorer
 
 ## Unit tests and the doctests of prp3lib.
 unit: setup
-	$(PYTEST) -m "not browser" --doctest-modules src/prp3lib tests
+	$(PYTEST) -m "not browser and not coursework" --doctest-modules src/prp3lib tests
 
 ## Execute every chapter of the reader edition under nbval.
 nbval: setup
@@ -120,8 +156,15 @@ nbval: setup
 # nbval skips the answer/check cells (tag nbval-skip); a chapter whose later
 # cells use a variable set only in a removed solution cell fails here.
 ## Write the student edition and execute every chapter of it under nbval.
-test-student: student
-	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(STUDENT)/
+test-student: student-notebooks
+	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(STUDENT)/*.ipynb
+
+# test_student_site.py searches _build/student and the kit for every reference answer;
+# test_student_kit.py installs the kit in a fresh python3.11 venv (minutes: pip's cache
+# helps); test_nbgrader.py is the round trip; test_launch.py builds a small site.
+## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader, launch links.
+test-coursework: student
+	$(PYTEST) -v -p no:cacheprovider -m coursework tests/
 
 ## Browser test of the built book (needs `make book` first).
 browser: setup

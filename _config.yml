@@ -41,6 +41,7 @@ parse:
     - dollarmath
     - amsmath
     - colon_fence
+    - substitution   # {{ name }}: myst_substitutions filled by book/_ext/prp3_course.py (PRP3_SEED)
 
 #######################################################################################
 # Bibliography (sphinxcontrib-bibtex ships with jupyter-book). Cite with {cite}`key`.
@@ -49,17 +50,27 @@ bibtex_bibfiles:
 
 #######################################################################################
 html:
-  use_repository_button: true
+  # The repository button is shown when repository.url is set (book/_ext/prp3_course.py).
+  use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
   use_multitoc_numbering: true
   home_page_in_navbar: true
+  # The address of the published reader site (e.g. https://ORG.github.io/REPO); the
+  # notebook editions link the appendices there (plain text while it is empty).
   baseurl: ""
+  extra_footer: |
+    <p>Text and figures: <a href="https://creativecommons.org/licenses/by/4.0/">CC BY 4.0</a>;
+    code (prp3lib, the notebooks' cells, the tools): MIT licence. See LICENSE and
+    LICENSE-CODE in the repository; cite with CITATION.cff.</p>
 
-# >>> CHANGE ME: the real repository of this book. It is used by the repository
-# button and by the Binder / Colab / JupyterHub launch buttons. <<<
+# The ONE setting of the launch routes: the book's GitHub repository, e.g.
+# https://github.com/ORG/REPO. Empty: no repository button, no launch button (the
+# build says so once), and the notebooks' first cell cannot install prp3lib.
+# Set, it drives the repository button, the Binder / Colab / JupyterHub buttons
+# and that install cell (tools/bookconfig.py, book/_ext/prp3_course.py).
 repository:
-  url: https://github.com/prp3-book/prp3-book
+  url: ""
   path_to_book: ""
   branch: main
 
@@ -67,8 +78,13 @@ launch_buttons:
   notebook_interface: jupyterlab
   binderhub_url: "https://mybinder.org"
   colab_url: "https://colab.research.google.com"
-  jupyterhub_url: "https://hub.example.org"  # CHANGE ME: your JupyterHub, or "" to hide
+  jupyterhub_url: ""  # your institution's JupyterHub (with nbgitpuller), or "" for no button
   thebe: false  # thebe would load its JavaScript from a CDN: keep it off (offline book)
+
+# prp3 settings (tools/bookconfig.py): the branch the sites are published on by
+# `make pages` + ghp-import; Colab and the student site's buttons open notebooks there.
+prp3:
+  pages_branch: gh-pages
 
 #######################################################################################
 sphinx:
@@ -79,11 +95,14 @@ sphinx:
     - sphinx.ext.mathjax
   local_extensions:
     prp3_offline: book/_ext  # dedupe scripts, no thebe CDN loader (book/_ext/prp3_offline.py)
+    # statements' numbers for PRP3_SEED, launch buttons from repository.url, edition notebooks
+    prp3_course: book/_ext
   # merge the settings below into jupyter-book's (keeps repository/launch options)
   recursive_update: true
   config:
+    prp3_edition: reader      # which notebooks the pages link to (book/_ext/prp3_course.py)
     html_theme_options:
-      use_download_button: true   # download each page as .ipynb / .md source, or print to PDF
+      use_download_button: true   # .ipynb of the page's edition, .md source, or print to PDF
       use_source_button: false
     # MathJax 3 is vendored from npm (see Makefile target `vendor`) into _build/vendor,
     # which is served as _static/: pages typeset math without any network access.

@@ -89,7 +89,8 @@ def test_solutions_removed_statements_kept(book, tmp_path):
     assert "Text after the gate, kept." in text
     assert "After the inline solution, kept." in text
     assert not any("solution" in c.metadata.get("tags", []) for c in nb.cells)
-    assert nb.cells[0].source.startswith("# A chapter")
+    assert nb.cells[0].id == "prp3-setup" and nb.cells[0].metadata["tags"] == ["remove-cell"]
+    assert nb.cells[1].source.startswith("# A chapter")
     assert nb.cells[-1].source == "## Summary\n\nThe end."
     assert "mass = robot.mass" in text                       # ordinary cells are kept
     assert nb.metadata["prp3_edition"] == "student"
@@ -155,10 +156,10 @@ def test_reader_edition_keeps_every_cell_and_links_notebooks(book, tmp_path):
     assert editions.main(["reader", "--book", str(book), "--out", str(out)]) == 0
     nb = nbformat.read(out / "01-demo.ipynb", as_version=4)
     source = jupytext.read(book / "01-demo.md")
-    assert len(nb.cells) == len(source.cells)
-    assert [c.metadata.get("tags", []) for c in nb.cells] == [c.metadata.get("tags", []) for c in source.cells]
+    assert len(nb.cells) == len(source.cells) + 1          # the install cell first
+    assert [c.metadata.get("tags", []) for c in nb.cells[1:]] == [c.metadata.get("tags", []) for c in source.cells]
     assert SECRET in "\n".join(c.source for c in nb.cells)
-    assert "[frames](02-frames.ipynb#eq)" in nb.cells[0].source
+    assert "[frames](02-frames.ipynb#eq)" in nb.cells[1].source
     assert nb.metadata["prp3_edition"] == "reader"
     assert len({c.id for c in nb.cells}) == len(nb.cells)
     nbformat.validate(nb)

@@ -3,8 +3,9 @@
 
 Usage::
 
-    python tools/editions.py reader  [--book book] [--out _build/notebooks] [CHAPTER.md ...]
-    python tools/editions.py student [--book book] [--out _build/student]   [CHAPTER.md ...]
+    python tools/editions.py reader  [--book book] [--out _build/notebooks] [--seed N] [CHAPTER.md ...]
+    python tools/editions.py student [--book book] [--out _build/student]   [--seed N] [CHAPTER.md ...]
+    python tools/editions.py student --format myst --out _build/student-src/book   # the student site's sources
 
 The chapters ``book/NN-*.md`` (MyST Markdown notebooks, read with jupytext) are
 the only source of the book. This tool turns them into ``.ipynb`` files, without
@@ -27,6 +28,21 @@ The **reader** edition keeps every cell. The **student** edition has
   and the check call itself;
 * every other cell kept as it is.
 
+Both notebook editions (``--format ipynb``, the default) are made to read cleanly
+in JupyterLab, Colab or a JupyterHub:
+
+* a first code cell, tagged ``remove-cell``, installs prp3lib when it is not
+  importable (from ``repository.url`` of _config.yml: tools/bookconfig.py) and,
+  for a seed, sets the seed of the exercises' own numbers;
+* the MyST markup of the markdown cells becomes plain Markdown
+  (tools/myst2md.py): exercise statements, admonitions, figures, citations,
+  the ``{{ name }}`` substitutions of the statements (with the numbers of the seed,
+  ``--seed`` or ``PRP3_SEED``), links to the appendices (to the site, or plain text).
+
+``--format myst`` writes the student edition as MyST Markdown sources instead
+(directives and substitutions kept, for the student site's Sphinx build; the
+install cell is there too, hidden by its ``remove-cell`` tag).
+
 Local files that the kept markdown cells show (``![...](path)``, ``{image}``
 or ``{figure}`` directives) are copied along, at the same relative path.
 
@@ -44,6 +60,10 @@ from pathlib import Path
 
 import jupytext
 import nbformat
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import bookconfig  # noqa: E402
+import myst2md  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 ANSWER_SOURCE = "answer = ...  # your answer"
@@ -193,6 +213,55 @@ def reader_notebook(nb, name="notebook"):
 
 
 EDITIONS = {"reader": reader_notebook, "student": student_notebook}
+INSTALL_TAG = "remove-cell"
+
+
+def install_cell(config, seed=None, kit=False):
+    """The first cell of a notebook edition: install prp3lib when it is not importable.
+
+    From the configured repository (``config.pip_source()``), or, in the student
+    kit (``kit=True``), from the kit's wheel; for a seed it also sets the seed.
+    """
+    lines = ["# Set-up for Colab, a JupyterHub or Binder: install prp3lib if it is missing.",
+             "import importlib.util, subprocess, sys",
+             'if importlib.util.find_spec("prp3lib") is None:']
+    if kit:
+        lines += ['    import glob',
+                  '    wheels = glob.glob("prp3lib-*.whl") + glob.glob("../prp3lib-*.whl")',
+                  '    if not wheels:',
+                  '        raise ModuleNotFoundError("prp3lib is not installed: run '
+                  "`pip install -r requirements.txt` in the kit's folder\")",
+                  '    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", wheels[0]])']
+    elif config.pip_source():
+        lines.append(f'    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", '
+                     f'{config.pip_source()!r}])')
+    else:
+        lines.append('    raise ModuleNotFoundError("prp3lib is not installed: install it from the book\'s '
+                     'repository (pip install -e . in a clone)")')
+    if seed is not None:
+        lines += ["from prp3lib.exercises import set_seed", f"set_seed({int(seed)})  # your own numbers"]
+    cell = nbformat.v4.new_code_cell("\n".join(lines))
+    cell["metadata"] = {"tags": [INSTALL_TAG]}
+    cell["id"] = "prp3-setup"
+    return cell
+
+
+def finish(nb, name, config, seed=None, substitutions=None, bibfile=None, fmt="ipynb", kit=False):
+    """Add the install cell; for ``fmt="ipynb"`` also turn the MyST markup into Markdown.
+
+    Raises
+    ------
+    myst2md.MystError
+        For an unknown citation key or substitution.
+    """
+    nb.cells.insert(0, install_cell(config, seed, kit=kit))
+    if fmt == "ipynb":
+        for k, cell in enumerate(nb.cells):
+            if cell.get("cell_type") == "markdown":
+                cell["source"] = myst2md.to_markdown(cell.source, substitutions, bibfile, config.site_url,
+                                                     where=f"{name}, cell {k}")
+        link_notebooks(nb)
+    return nb
 
 
 def link_notebooks(nb):
@@ -219,8 +288,17 @@ def book_chapters(book):
     return sorted(p for p in Path(book).glob("[0-9][0-9]-*.md"))
 
 
-def write_edition(chapters, book, out, edition="student"):
+def edition_substitutions(seed):
+    """The values of the statements' ``{{ name }}`` substitutions for ``seed`` (None: PRP3_SEED or defaults)."""
+    from prp3lib.exercises import get_seed, substitutions
+    return substitutions(seed if seed is not None else get_seed())
+
+
+def write_edition(chapters, book, out, edition="student", seed=None, config=None, fmt="ipynb", kit=False):
     """Write the ``edition`` of ``chapters`` (MyST sources under ``book``) into ``out``.
+
+    ``fmt`` is "ipynb" (the notebook edition) or "myst" (MyST sources for a Sphinx
+    build of the edition). ``config`` defaults to the book's _config.yml.
 
     Returns
     -------
@@ -229,18 +307,26 @@ def write_edition(chapters, book, out, edition="student"):
     """
     make = EDITIONS[edition]
     book, out = Path(book), Path(out)
+    config = config or bookconfig.load()
     out.mkdir(parents=True, exist_ok=True)
     written, problems = [], []
+    subs = edition_substitutions(seed) if fmt == "ipynb" else {}
+    bibfile = book / "references.bib"
     for path in chapters:
         path = Path(path)
         try:
-            nb = link_notebooks(make(read_chapter(path), name=str(path)))
-        except EditionError as exc:
+            nb = finish(make(read_chapter(path), name=str(path)), str(path), config, seed, subs,
+                        bibfile if bibfile.is_file() else None, fmt, kit=kit)
+        except (EditionError, myst2md.MystError) as exc:
             problems.append(str(exc))
             continue
         nbformat.validate(nb)
-        target = out / path.with_suffix(".ipynb").name
-        nbformat.write(nb, target)
+        if fmt == "myst":
+            target = out / path.name
+            jupytext.write(nb, target, fmt="md:myst")
+        else:
+            target = out / path.with_suffix(".ipynb").name
+            nbformat.write(nb, target)
         written.append(target)
         for asset in local_assets(nb):
             src = (path.parent / asset).resolve()
@@ -261,12 +347,20 @@ def main(argv=None):
     ap.add_argument("--out", type=Path, default=None,
                     help="output folder (default _build/notebooks or _build/student)")
     ap.add_argument("--clean", action="store_true", help="empty the output folder first")
+    ap.add_argument("--seed", default=None,
+                    help="the seed of the exercises' own numbers (default: PRP3_SEED, else the book's numbers)")
+    ap.add_argument("--format", choices=("ipynb", "myst"), default="ipynb",
+                    help="notebooks (default) or MyST sources for a Sphinx build")
+    ap.add_argument("--kit", action="store_true", help="the install cell installs the kit's wheel")
     args = ap.parse_args(argv)
     out = args.out or DEFAULT_OUT[args.edition]
     chapters = args.chapters or book_chapters(args.book)
     if args.clean and out.exists():
         shutil.rmtree(out)
-    written, problems = write_edition(chapters, args.book, out, args.edition)
+    seed = args.seed if args.seed not in (None, "") else None
+    seed = None if seed is None else int(seed)
+    written, problems = write_edition(chapters, args.book, out, args.edition, seed=seed, fmt=args.format,
+                                      kit=args.kit)
     for problem in problems:
         print(f"error: {problem}", file=sys.stderr)
     print(f"{args.edition} edition: {len(written)} notebook(s) in {out}")
