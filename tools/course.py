@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+"""Write an nbgrader course directory from the book's chapters.
+
+Usage::
+
+    python tools/course.py [--out _build/course] [--seed N] [CHAPTER.md ...]
+    cd _build/course && nbgrader generate_assignment 03-geometry     # then autograde, generate_feedback, export
+
+The course directory holds ``nbgrader_config.py`` and, for every chapter,
+``source/NN-x/NN-x.ipynb``: the reader edition (tools/editions.py: Markdown that
+JupyterLab renders, the statements with the seed's numbers, the install cell,
+which also sets the seed) with nbgrader cell metadata:
+
+* the worked solution of a numeric exercise becomes ONE solution cell,
+  ``answer = ...`` in the release: its code sits between ``### BEGIN SOLUTION`` and
+  ``### END SOLUTION`` (nbgrader's ``ClearSolutions.code_stub`` puts back
+  ``answer = ...  # YOUR CODE HERE``); the markdown of the worked solution is left out;
+* the exercise's check cell becomes an autograded test cell worth ``POINTS``
+  (``assert check(label, answer).ok``), locked;
+* a written exercise (``kind="written"``) gets a manually graded markdown
+  solution cell holding the model answer (the markdown of the folded solution),
+  which the release replaces by "YOUR ANSWER HERE"; its check cell is left out;
+* every other cell is kept, read-only for nbgrader (no metadata).
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import nbformat
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import editions  # noqa: E402
+
+ROOT = editions.ROOT
+POINTS = 1
+_CHECK_CALL = re.compile(r"""check\(\s*["']([\w-]+)["']\s*,\s*answer\s*\)""")
+CONFIG = '''"""nbgrader configuration of the prp3-book course (written by tools/course.py)."""
+c = get_config()  # noqa: F821
+c.CourseDirectory.course_id = "prp3-book"
+c.CourseDirectory.db_url = "sqlite:///gradebook.db"
+# the student sees where to write: answer = ...
+c.ClearSolutions.code_stub = {"python": "answer = ...  # YOUR CODE HERE"}
+c.ClearSolutions.text_stub = "YOUR ANSWER HERE"
+c.ExecutePreprocessor.timeout = 300
+'''
+
+
+def _meta(grade_id, *, solution, grade, locked, points=None):
+    meta = {"grade": grade, "grade_id": grade_id, "locked": locked, "schema_version": 3,
+            "solution": solution, "task": False}
+    if points is not None:
+        meta["points"] = points
+    return {"nbgrader": meta}
+
+
+def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=None, config=None):
+    """The nbgrader source notebook of a chapter (``nb``: the chapter as read by editions.read_chapter)."""
+    from prp3lib.exercises import get
+    config = config or editions.bookconfig.load()
+    cells, in_gate, label, code, model = [], False, None, [], []
+    seen = set()
+
+    def flush_solution(check_label):
+        kind = get(check_label).kind if check_label else "numeric"
+        if kind == "written":
+            text = "\n\n".join(model).strip() or "(model answer)"
+            cell = nbformat.v4.new_markdown_cell(text)
+            cell.metadata = _meta(f"{check_label}-written", solution=True, grade=True, locked=False,
+                                  points=POINTS)
+            cells.append(cell)
+        elif code:
+            cell = nbformat.v4.new_code_cell("### BEGIN SOLUTION\n" + "\n\n".join(code) + "\n### END SOLUTION")
+            cell.metadata = _meta(f"{check_label}-answer", solution=True, grade=False, locked=False)
+            cells.append(cell)
+        code.clear()
+        model.clear()
+        return kind
+
+    for index, cell in enumerate(nb.cells):
+        kind = cell.get("cell_type")
+        tags = editions._tags(cell)
+        if kind == "markdown":
+            lines = cell.source.splitlines(keepends=True)
+            for line in lines:
+                m = editions._DIRECTIVE.match(line.rstrip("\n"))
+                if m and m.group("name") == "solution-start":
+                    label = m.group("arg").strip().removeprefix("ex-")
+            was = in_gate
+            kept, in_gate, found = editions._split_markdown(lines, in_gate)
+            if was or in_gate or found:
+                inside = [ln for ln in lines if ln not in kept and not editions._DIRECTIVE.match(ln.rstrip("\n"))
+                          and not re.match(r"^\s*(`{3,}|:{3,})\s*$", ln) and not re.match(r"^\s*:\w+:", ln)]
+                if "".join(inside).strip():
+                    model.append("".join(inside).strip())
+            text = "".join(kept).strip("\n") if found else (cell.source if not was else "")
+            if text.strip():
+                cells.append(nbformat.v4.new_markdown_cell(text))
+            continue
+        if kind != "code":
+            continue
+        if in_gate or "solution" in tags:
+            code.append(cell.source)
+            continue
+        if "check" in tags:
+            m = _CHECK_CALL.search(cell.source)
+            if not m:
+                raise editions.EditionError(f"{name}: check cell {index} has no check(\"label\", answer) call")
+            check_label = m.group(1)
+            if check_label in seen:
+                raise editions.EditionError(f"{name}: exercise {check_label} is checked twice")
+            seen.add(check_label)
+            if flush_solution(check_label) == "written":
+                continue
+            test = nbformat.v4.new_code_cell(
+                "from prp3lib.exercises import check\n"
+                f'feedback = check("{check_label}", answer)\n'
+                "print(feedback)\n"
+                "assert feedback.ok, feedback.message")
+            test.metadata = _meta(f"{check_label}-check", solution=False, grade=True, locked=True, points=POINTS)
+            cells.append(test)
+            continue
+        cells.append(editions._clean_code(cell))
+    out = nbformat.v4.new_notebook(cells=cells, metadata={
+        "kernelspec": {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"},
+        "language_info": {"name": "python"}, "prp3_edition": "course"})
+    editions.finish(out, name, config, seed=seed, substitutions=substitutions, bibfile=bibfile)
+    for k, c in enumerate(out.cells):
+        c["id"] = f"c{k:03d}"
+    return out
+
+
+def write_course(out, chapters=None, seed=None):
+    """Write the course directory (emptied first); returns the source notebooks written."""
+    out = Path(out)
+    if out.exists():
+        shutil.rmtree(out)
+    (out / "source").mkdir(parents=True)
+    (out / "nbgrader_config.py").write_text(CONFIG)
+    book = ROOT / "book"
+    chapters = chapters or editions.book_chapters(book)
+    subs = editions.edition_substitutions(seed)
+    written = []
+    for path in map(Path, chapters):
+        nb = course_notebook(editions.read_chapter(path), str(path), seed, subs, book / "references.bib")
+        nbformat.validate(nb)
+        target = out / "source" / path.stem / f"{path.stem}.ipynb"
+        target.parent.mkdir(parents=True)
+        nbformat.write(nb, target)
+        written.append(target)
+    return written
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("chapters", nargs="*", type=Path)
+    ap.add_argument("--out", type=Path, default=ROOT / "_build" / "course")
+    ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
+    args = ap.parse_args(argv)
+    seed = int(args.seed) if args.seed.strip() else None
+    written = write_course(args.out, args.chapters, seed)
+    print(f"nbgrader course: {len(written)} assignment(s) in {args.out}/source (seed {seed})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

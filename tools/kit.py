@@ -1,0 +1,281 @@
+#!/usr/bin/env python3
+"""Write the student kit, ``_build/student-kit.zip``, that works without the repository.
+
+Usage::
+
+    python tools/kit.py [--out _build/student-kit.zip] [--seed N] [--iterations 5000]
+
+The zip holds one folder, ``prp3-student-kit/``:
+
+* ``notebooks/``: the student edition of every chapter (tools/editions.py), whose
+  first cell installs the kit's wheel if prp3lib is missing;
+* ``prp3lib-VERSION-py3-none-any.whl``: the library without the chapters' checker
+  modules (``exercises/chNN_*.py``, which compute the reference answers) and
+  without ``reference``: its ``exercises`` package is tools/kit_checker.py, which
+  judges an answer from salted hashes on the tolerance grid (``kit_answers.json``,
+  for the kit's seed; see kit_checker's docstring for what that hides and what it
+  does not);
+* ``requirements.txt`` (the exact pins of the book for what the notebooks import,
+  and the wheel), ``README.md`` and the licences.
+"""
+from __future__ import annotations
+
+import argparse
+import base64
+import hashlib
+import io
+import json
+import math
+import re
+import secrets
+import sys
+import tomllib
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import editions  # noqa: E402
+
+ROOT = editions.ROOT
+TOOLS = Path(__file__).resolve().parent
+SRC = ROOT / "src" / "prp3lib"
+KIT_DIR = "prp3-student-kit"
+#: What the notebooks need besides prp3lib's own dependencies.
+NOTEBOOK_PACKAGES = ("ipykernel", "jupyterlab", "ipywidgets", "matplotlib")
+_CHECKERS = re.compile(r"^exercises/ch\d\d_[\w]+\.py$")
+MAX_GRID = 400          # a mistake far larger than the answer gets no hash set (too many points)
+
+
+def _grid_sets(label, value, tol, exps, digest):
+    sets = []
+    for i, (x, t, e) in enumerate(zip(value.ravel(), tol.ravel(), exps)):
+        step = 10.0 ** e
+        kmin, kmax = math.ceil((x - t) / step - 1e-9), math.floor((x + t) / step + 1e-9)
+        if kmax < kmin:
+            kmin = kmax = int(round(x / step))
+        if kmax - kmin > MAX_GRID:
+            return None
+        sets.append(sorted(digest(label, i, k) for k in range(kmin, kmax + 1)))
+    return sets
+
+
+def _kit_digest():
+    """tools/kit_checker.py's ``digest`` (the kit hashes an answer as the build did), without its imports."""
+    import ast
+    import types
+    tree = ast.parse((TOOLS / "kit_checker.py").read_text())
+    fn = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == "digest")
+    module = types.ModuleType("kit_digest")
+    module.hashlib = hashlib
+    exec(compile(ast.Module([fn], []), str(TOOLS / "kit_checker.py"), "exec"), module.__dict__)
+    return module
+
+
+def answer_data(seed=None, iterations=5000, salt=None):
+    """What the kit's checker needs to judge every exercise for ``seed``, and no reference value."""
+    from prp3lib.exercises import exercises, get, substitutions, values
+    kd = _kit_digest()
+    salt = salt or secrets.token_bytes(16)
+    digest = lambda label, i, k: kd.digest(salt, iterations, label, i, k)  # noqa: E731
+    out = {"seed": seed, "salt": salt.hex(), "iterations": iterations, "exercises": {},
+           "values": {}, "substitutions": substitutions(seed)}
+    for label in exercises():
+        ex = get(label)
+        params = values(label, seed)
+        out["values"][label] = params
+        if ex.kind == "written":
+            out["exercises"][label] = {"kind": "written"}
+            continue
+        ref = np.asarray(ex.reference(**params), dtype=float)
+        tol = ex.tolerance(ref)
+        exps = [int(math.floor(math.log10(t / 2))) if t > 0 else -15 for t in tol.ravel()]
+        mistakes = []
+        for wrong, hint in ex.mistakes:
+            try:
+                w = np.asarray(wrong(**params), dtype=float).reshape(ref.shape)
+            except Exception:
+                continue
+            sets = _grid_sets(label, w, ex.tolerance(w), exps, digest) if np.all(np.isfinite(w)) else None
+            if sets:
+                mistakes.append({"hint": hint, "sets": sets})
+        out["exercises"][label] = {
+            "kind": "numeric", "shape": list(ref.shape), "unit": ex.unit, "hint": ex.hint,
+            "rule": ex.describe_tolerance(), "exp": exps, "nonzero": bool(np.any(ref != 0)),
+            "ref": _grid_sets(label, ref, tol, exps, digest),
+            "abs": _grid_sets(label, np.abs(ref), tol, exps, digest) if ref.size > 1 else None,
+            "mistakes": mistakes}
+    return out
+
+
+def _record_hash(data):
+    return "sha256=" + base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=").decode()
+
+
+def _project():
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+
+
+def _pins():
+    pins = {}
+    for line in (ROOT / "requirements.txt").read_text().splitlines():
+        m = re.match(r"^([A-Za-z0-9_.-]+)==(\S+)", line.strip())
+        if m:
+            pins[m.group(1).lower()] = f"{m.group(1)}=={m.group(2)}"
+    return pins
+
+
+def _dist_name(requirement):
+    return re.match(r"^[A-Za-z0-9_.-]+", requirement).group(0).lower()
+
+
+def wheel_bytes(answers):
+    """The kit's wheel of prp3lib (name, bytes): no checker module, the kit's exercises package."""
+    project = _project()
+    name, version = project["name"], project["version"]
+    files = {}
+    for path in sorted(SRC.rglob("*")):
+        rel = path.relative_to(SRC).as_posix()
+        if path.is_dir() or "__pycache__" in rel or path.suffix == ".pyc":
+            continue
+        if _CHECKERS.match(rel) or rel == "exercises/__init__.py":
+            continue
+        files[f"prp3lib/{rel}"] = path.read_bytes()
+    files["prp3lib/exercises/_core.py"] = (SRC / "exercises" / "__init__.py").read_bytes()
+    files["prp3lib/exercises/__init__.py"] = (TOOLS / "kit_checker.py").read_bytes()
+    files["prp3lib/exercises/kit_answers.json"] = json.dumps(answers, indent=0).encode()
+    info = f"{name}-{version}.dist-info"
+    requires = list(project.get("dependencies", []))
+    for extra, reqs in project.get("optional-dependencies", {}).items():
+        requires += [f'{r}; extra == "{extra}"' for r in reqs]
+    meta = [f"Metadata-Version: 2.1", f"Name: {name}", f"Version: {version}",
+            f"Summary: {project.get('description', '')} (student kit: no reference answers)",
+            f"Requires-Python: {project.get('requires-python', '>=3.11')}",
+            "License: MIT (code); CC-BY-4.0 (text and figures)"]
+    meta += [f"Provides-Extra: {e}" for e in project.get("optional-dependencies", {})]
+    meta += [f"Requires-Dist: {r}" for r in requires]
+    files[f"{info}/METADATA"] = ("\n".join(meta) + "\n").encode()
+    files[f"{info}/WHEEL"] = b"Wheel-Version: 1.0\nGenerator: prp3-book tools/kit.py\nRoot-Is-Purelib: true\nTag: py3-none-any\n"
+    files[f"{info}/top_level.txt"] = b"prp3lib\n"
+    for lic in ("LICENSE", "LICENSE-CODE"):
+        if (ROOT / lic).is_file():
+            files[f"{info}/licenses/{lic}"] = (ROOT / lic).read_bytes()
+    record = [f"{p},{_record_hash(d)},{len(d)}" for p, d in files.items()] + [f"{info}/RECORD,,"]
+    files[f"{info}/RECORD"] = ("\n".join(record) + "\n").encode()
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
+        for p, d in files.items():
+            zf.writestr(zipfile.ZipInfo(p, date_time=(2026, 1, 1, 0, 0, 0)), d)
+    return f"{name}-{version}-py3-none-any.whl", buf.getvalue()
+
+
+def requirements(wheel):
+    """The kit's requirements.txt: exact pins of the book for prp3lib's and the notebooks' packages."""
+    project = _project()
+    names = [_dist_name(r) for r in project.get("dependencies", [])]
+    for reqs in project.get("optional-dependencies", {}).values():
+        names += [_dist_name(r) for r in reqs]
+    names += list(NOTEBOOK_PACKAGES)
+    pins = _pins()
+    missing = sorted({n for n in names if n not in pins})
+    if missing:
+        raise SystemExit(f"requirements.txt pins none of {missing}: the kit needs exact pins")
+    lines = ["# The student kit's environment (Python 3.11): pip install -r requirements.txt"]
+    lines += sorted({pins[n] for n in names}, key=str.lower)
+    lines.append(f"./{wheel}")
+    return "\n".join(lines) + "\n"
+
+
+README = """# {title}: student kit
+
+This folder holds the student edition of the book's chapters as Jupyter notebooks
+(`notebooks/`), the book's Python library `prp3lib` as a wheel, and what it needs.{seed_line}
+
+## Install (once)
+
+You need Python 3.11 (or later) and an internet connection to PyPI.
+
+    python3.11 -m venv .venv
+    source .venv/bin/activate          # Windows: .venv\\Scripts\\activate
+    pip install -r requirements.txt    # run it in this folder
+
+## Open
+
+    jupyter lab notebooks/
+
+Run a chapter with *Run > Run All Cells*. Its first cell installs the wheel if
+`prp3lib` is missing (for example on Colab: upload the notebook and the wheel).
+
+## Check your answers
+
+Every exercise ends with two cells:
+
+    answer = ...  # your answer
+    check("geometry-1", answer)
+
+Replace `...` with your result (a number, or a list of numbers in the order the
+statement gives) and run both cells: `check` says *Correct.* or *Not yet.*, with a hint
+(units, sign, the usual mistake). An answer rounded to three significant figures is
+accepted. Questions that ask you to explain have a text cell for your answer; your
+instructor grades those.
+
+## How the checker works, and its limits
+
+The kit does not contain the answers. For each number of each answer it holds the
+order of magnitude of a grid (its step is between a twentieth and a half of the
+tolerance) and salted, slow hashes
+(PBKDF2-SHA256) of the grid points within the tolerance; `check` hashes your rounded
+answer and looks it up. This keeps the answers out of sight, not secret: the grid
+reveals each answer's order of magnitude, and anyone can find an answer by trying all
+the grid points of that decade (a minute or so of computing) or by calling `check` in a loop;
+a whole-number answer is found at once. The point of the exercises is the work: the
+checker is there to tell you when you got it.
+
+## Licence
+
+Text and figures: CC BY 4.0 (LICENSE). Code: MIT (LICENSE-CODE).
+"""
+
+
+def write_kit(out, seed=None, iterations=5000):
+    """Write the kit's zip to ``out``; returns the wheel's name."""
+    import tempfile
+    out = Path(out)
+    answers = answer_data(seed, iterations)
+    wheel, data = wheel_bytes(answers)
+    title = editions.bookconfig.yaml.safe_load((ROOT / "_config.yml").read_text()).get("title", "prp3-book")
+    with tempfile.TemporaryDirectory() as tmp:
+        written, problems = editions.write_edition(editions.book_chapters(ROOT / "book"), ROOT / "book",
+                                                   Path(tmp), "student", seed=seed, kit=True)
+        if problems:
+            raise SystemExit("\n".join(problems))
+        out.parent.mkdir(parents=True, exist_ok=True)
+        with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zf:
+            zf.writestr(f"{KIT_DIR}/{wheel}", data)
+            zf.writestr(f"{KIT_DIR}/requirements.txt", requirements(wheel))
+            seed_line = f"\n\nYour numbers are those of seed {seed}." if seed is not None else ""
+            zf.writestr(f"{KIT_DIR}/README.md", README.format(title=title, seed_line=seed_line))
+            for lic in ("LICENSE", "LICENSE-CODE"):
+                if (ROOT / lic).is_file():
+                    zf.write(ROOT / lic, f"{KIT_DIR}/{lic}")
+            for path in sorted(Path(tmp).rglob("*")):
+                if path.is_file():
+                    zf.write(path, f"{KIT_DIR}/notebooks/{path.relative_to(tmp).as_posix()}")
+    return wheel
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", type=Path, default=ROOT / "_build" / "student-kit.zip")
+    ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
+    ap.add_argument("--iterations", type=int, default=5000, help="PBKDF2 iterations of each hash")
+    args = ap.parse_args(argv)
+    seed = int(args.seed) if args.seed.strip() else None
+    wheel = write_kit(args.out, seed, args.iterations)
+    print(f"student kit: {args.out} ({wheel}, seed {seed})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
