@@ -81,11 +81,6 @@ launch_buttons:
   jupyterhub_url: ""  # your institution's JupyterHub (with nbgitpuller), or "" for no button
   thebe: false  # thebe would load its JavaScript from a CDN: keep it off (offline book)
 
-# prp3 settings (tools/bookconfig.py): the branch the sites are published on by
-# `make pages` + ghp-import; Colab and the student site's buttons open notebooks there.
-prp3:
-  pages_branch: gh-pages
-
 #######################################################################################
 sphinx:
   extra_extensions:
@@ -101,6 +96,9 @@ sphinx:
   recursive_update: true
   config:
     prp3_edition: reader      # which notebooks the pages link to (book/_ext/prp3_course.py)
+    # the branch the sites are published on (`make pages`, then ghp-import); Colab and the
+    # student site's launch buttons open the published notebooks there
+    prp3_pages_branch: gh-pages
     html_theme_options:
       use_download_button: true   # .ipynb of the page's edition, .md source, or print to PDF
       use_source_button: false

@@ -5,7 +5,7 @@
   (default ``main``) is the branch they name.
 * ``html.baseurl`` (empty by default) is the address of the published reader site;
   the notebook editions link the appendices there, or show them as plain text.
-* ``prp3.pages_branch`` (default ``gh-pages``) is the branch the sites are published on
+* ``sphinx.config.prp3_pages_branch`` (default ``gh-pages``) is the branch the sites are published on
   (``make pages``); Colab and the student site's launch buttons open the published
   notebooks from there.
 """
@@ -48,10 +48,10 @@ def load(path=CONFIG) -> BookConfig:
     data = yaml.safe_load(Path(path).read_text()) or {}
     repo = data.get("repository") or {}
     html = data.get("html") or {}
-    prp3 = data.get("prp3") or {}
+    prp3 = ((data.get("sphinx") or {}).get("config") or {})
     url = str(repo.get("url") or "").strip()
     if url and not re.match(r"^https?://", url):
         raise ValueError(f"{path}: repository.url must be an http(s) URL or empty, got {url!r}")
     return BookConfig(repository_url=url, branch=str(repo.get("branch") or "main"),
                       site_url=str(html.get("baseurl") or "").strip().rstrip("/"),
-                      pages_branch=str(prp3.get("pages_branch") or "gh-pages"))
+                      pages_branch=str(prp3.get("prp3_pages_branch") or "gh-pages"))

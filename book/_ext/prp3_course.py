@@ -11,7 +11,7 @@
   open the chapter's MyST source on ``repository.branch`` (JupyterLab opens it as a
   notebook through jupytext, binder/ installs it), and Colab, which reads only
   .ipynb files, opens the reader notebook that the published site holds next to
-  the page (branch ``prp3.pages_branch``, written by ``make pages``). The buttons of
+  the page (branch ``prp3_pages_branch``, published from ``make pages``). The buttons of
   the student site open the student notebook of the published site,
   ``student/book/NN-x.ipynb`` on that branch; its first cell installs prp3lib.
 * **Download**: every chapter page links, at its top and in the download menu,
@@ -56,9 +56,12 @@ def _config_inited(app: Sphinx, config) -> None:
     from prp3lib.exercises import substitutions
     config.myst_substitutions = {**(config.myst_substitutions or {}), **substitutions(_seed())}
     bookconfig, _ = _tools(app)
-    cfg = bookconfig.load(_root(app) / "_config.yml")
     options = dict(config.html_theme_options or {})
-    app.prp3_config = cfg  # read by the page handler
+    cfg = bookconfig.BookConfig(repository_url=str(options.get("repository_url") or "").strip(),
+                                branch=str(options.get("repository_branch") or "main"),
+                                site_url=str(config.html_baseurl or "").strip().rstrip("/"),
+                                pages_branch=config.prp3_pages_branch)
+    app.prp3_config = cfg  # read by the page handler and the notebook writer
     if not cfg.repository_url:
         options["use_repository_button"] = False
         options["launch_buttons"] = {}
@@ -141,7 +144,7 @@ def _write_notebooks(app, exception) -> None:
     root = _root(app)
     chapters = editions.book_chapters(root / "book")
     written, problems = editions.write_edition(chapters, root / "book", Path(app.outdir) / "book",
-                                               app.config.prp3_edition, seed=_seed())
+                                               app.config.prp3_edition, seed=_seed(), config=app.prp3_config)
     for problem in problems:
         logger.warning(f"prp3: {problem}")
     logger.info(f"prp3: {len(written)} {app.config.prp3_edition} notebooks written next to the chapter pages")
@@ -150,6 +153,7 @@ def _write_notebooks(app, exception) -> None:
 def setup(app: Sphinx):
     app.add_config_value("prp3_edition", "reader", "html")
     app.add_config_value("prp3_root", "", "html")
+    app.add_config_value("prp3_pages_branch", "gh-pages", "html")
     app.connect("config-inited", _config_inited)
     app.connect("doctree-resolved", _download_link)
     app.connect("html-page-context", _page_context, priority=510)

@@ -1,0 +1,157 @@
+"""The student kit (tools/kit.py): what the wheel holds, its checker, and the kit in a fresh venv.
+
+The fast tests build a kit with few hash iterations and import its wheel in a
+subprocess that cannot see src/ (so the kit's checker, not the book's, answers).
+The fresh-venv test (marked ``coursework``) installs ``_build/student-kit.zip`` with
+python3.11 and PyPI (pip's cache makes it a few minutes at most), runs a notebook
+and calls check().
+"""
+from __future__ import annotations
+
+import importlib.util
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+KIT = ROOT / "_build" / "student-kit.zip"
+
+
+def _tool(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module")
+def kit(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("kit")
+    _tool("kit").write_kit(tmp / "kit.zip", seed=None, iterations=50)
+    with zipfile.ZipFile(tmp / "kit.zip") as zf:
+        zf.extractall(tmp)
+    folder = tmp / "prp3-student-kit"
+    wheel = next(folder.glob("prp3lib-*.whl"))
+    with zipfile.ZipFile(wheel) as whl:
+        whl.extractall(tmp / "site")
+    return folder, tmp / "site"
+
+
+def _run_kit(site, code):
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PRP3_SEED")}
+    res = subprocess.run([sys.executable, "-I", "-c", f"import sys; sys.path.insert(0, {str(site)!r})\n" + code],
+                         capture_output=True, text=True, env=env, timeout=300, cwd=site)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return res.stdout
+
+
+def test_the_wheel_has_no_answer_source(kit):
+    folder, site = kit
+    names = sorted(p.relative_to(site).as_posix() for p in site.rglob("*") if p.is_file())
+    assert "prp3lib/geometry.py" in names and "prp3lib/exercises/__init__.py" in names
+    assert not [n for n in names if re.search(r"exercises/ch\d\d_", n)]
+    for path in site.rglob("*.py"):
+        assert not re.search(r"^def reference\(", path.read_text(), re.M) or path.name == "_core.py", path
+    out = _run_kit(site, "import prp3lib.exercises as e; print(hasattr(e, 'reference'), e.__file__)")
+    assert out.startswith("False ") and str(site) in out
+    data = json.loads((site / "prp3lib" / "exercises" / "kit_answers.json").read_text())
+    for label, entry in data["exercises"].items():     # only hashes, grid decades, shapes and texts
+        if entry["kind"] == "written":
+            continue
+        assert all(isinstance(e, int) for e in entry["exp"]), label
+        sets = entry["ref"] + (entry["abs"] or []) + [s for m in entry["mistakes"] for s in m["sets"]]
+        assert all(re.fullmatch(r"[0-9a-f]{16}", h) for s in sets for h in s), label
+        assert sorted(entry) == ["abs", "exp", "hint", "kind", "mistakes", "nonzero", "ref", "rule", "shape",
+                                 "unit"], label
+    req = (folder / "requirements.txt").read_text()
+    assert re.search(r"^numpy==[\d.]+$", req, re.M) and req.rstrip().endswith(".whl")
+    assert (folder / "README.md").read_text().count("pip install -r requirements.txt") >= 1
+    notebooks = sorted(p.name for p in (folder / "notebooks").glob("*.ipynb"))
+    assert notebooks == sorted(p.with_suffix(".ipynb").name for p in (ROOT / "book").glob("[0-9][0-9]-*.md"))
+
+
+def _cases():
+    """Answers and what the book's checker says of them (the kit must say the same)."""
+    from prp3lib.exercises import check, exercises, get, reference
+    cases = []
+    for label in exercises():
+        if get(label).kind != "numeric":
+            continue
+        ref = np.asarray(reference(label), dtype=float)
+        three = np.array([float(f"{x:.3g}") for x in ref.ravel()]).reshape(ref.shape)
+        for answer in (ref, three, ref * 1.03 + (ref == 0) * 1.0, -ref, ref * 1000.0):
+            fb = check(label, answer.tolist())
+            cases.append((label, answer.tolist(), fb.ok, fb.message))
+    return cases
+
+
+def test_the_kit_checker_judges_as_the_book(kit):
+    _, site = kit
+    cases = _cases()
+    out = _run_kit(site, "import json\nfrom prp3lib.exercises import check\n"
+                         f"cases = json.loads({json.dumps(json.dumps(cases))})\n"
+                         "print(json.dumps([[check(l, a).ok, check(l, a).message] for l, a, _, _ in cases]))")
+    got = json.loads(out)
+    assert len(got) == len(cases) > 100
+    wrong = [(c[0], c[1], c[2], g[0], c[3], g[1]) for c, g in zip(cases, got) if c[2] != g[0]]
+    assert not wrong, wrong[:5]
+    # the reference is accepted for every exercise, and most 3 %-off answers are refused
+    assert all(c[2] is True for c in cases[0::5])
+    assert sum(c[2] is False for c in cases[2::5]) >= 0.8 * len(cases[2::5])
+    # the hints agree on the sign flips and unit slips
+    same = sum(1 for c, g in zip(cases, got) if c[3] == g[1])
+    assert same >= 0.9 * len(cases), same
+
+
+def test_the_kit_refuses_malformed_answers(kit):
+    _, site = kit
+    out = _run_kit(site, "from prp3lib.exercises import check\n"
+                         "for a in ('0.1', True, 1j, float('nan'), 10**400, None, [1, 2]):\n"
+                         "    fb = check('geometry-2', a); print(fb.ok, fb.message)\n"
+                         "print(check('nope', 1).ok)")
+    lines = out.strip().splitlines()
+    assert [line.split(" ", 1)[0] for line in lines] == ["False"] * 8
+    assert "text" in lines[0] and "True/False" in lines[1] and "complex" in lines[2]
+
+
+@pytest.mark.coursework
+def test_the_kit_works_alone_in_a_fresh_venv(tmp_path):
+    """python3.11 -m venv, pip install -r requirements.txt, run a notebook, check right and wrong."""
+    if not KIT.is_file():
+        pytest.fail("no _build/student-kit.zip: run `make student` first")
+    python = shutil.which("python3.11")
+    assert python, "python3.11 is needed for the kit's test"
+    with zipfile.ZipFile(KIT) as zf:
+        zf.extractall(tmp_path)
+    folder = tmp_path / "prp3-student-kit"
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PRP3_SEED", "VIRTUAL_ENV")}
+    env["MPLBACKEND"] = "Agg"
+
+    def run(*cmd, timeout=900):
+        res = subprocess.run(cmd, cwd=folder, env=env, capture_output=True, text=True, timeout=timeout)
+        assert res.returncode == 0, " ".join(map(str, cmd)) + "\n" + res.stdout[-2000:] + res.stderr[-3000:]
+        return res.stdout
+
+    run(python, "-m", "venv", str(tmp_path / "venv"))
+    bin_ = tmp_path / "venv" / "bin"
+    env["PATH"] = f"{bin_}{os.pathsep}{env.get('PATH', '')}"
+    run(str(bin_ / "pip"), "install", "--disable-pip-version-check", "-q", "-r", "requirements.txt")
+    run(str(bin_ / "jupyter"), "nbconvert", "--to", "notebook", "--execute", "--output-dir", str(tmp_path / "out"),
+        "notebooks/01-robot.ipynb")
+    assert (tmp_path / "out" / "01-robot.ipynb").is_file()
+    from prp3lib.exercises import reference
+    right = float(reference("robot-2"))
+    out = run(str(bin_ / "python"), "-c",
+              "import prp3lib, prp3lib.exercises as e\n"
+              "assert 'site-packages' in prp3lib.__file__, prp3lib.__file__\n"
+              "assert not hasattr(e, 'reference')\n"
+              f"print(e.check('robot-2', {right!r}).ok, e.check('robot-2', {right * 1.05!r}).ok)")
+    assert out.split() == ["True", "False"]
