@@ -30,3 +30,7 @@ parts:
       - file: book/errata
       - file: book/api
       - file: book/bibliography
+  # reader edition only: tools/student_site.py leaves this part out of the student site
+  - caption: For instructors
+    chapters:
+      - file: book/instructors

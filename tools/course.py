@@ -99,6 +99,9 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
             text = "".join(kept).strip("\n") if found else (cell.source if not was else "")
             if text.strip():
                 cells.append(nbformat.v4.new_markdown_cell(text))
+            if (was or found) and not in_gate and label and editions._is_written(label):
+                flush_solution(label)           # a written answer is graded by hand, check cell or not
+                seen.add(label)
             continue
         if kind != "code":
             continue
@@ -111,6 +114,8 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
                 raise editions.EditionError(f"{name}: check cell {index} has no check(\"label\", answer) call")
             check_label = m.group(1)
             if check_label in seen:
+                if editions._is_written(check_label):
+                    continue                     # its manually graded cell is already there
                 raise editions.EditionError(f"{name}: exercise {check_label} is checked twice")
             seen.add(check_label)
             if flush_solution(check_label) == "written":

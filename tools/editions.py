@@ -26,6 +26,8 @@ The **reader** edition keeps every cell. The **student** edition has
 * every cell tagged ``check`` replaced by two code cells, both tagged
   ``nbval-skip`` (nbval does not run them): ``answer = ...  # your answer``
   and the check call itself;
+* after the removed solution of a written exercise (``kind="written"`` in
+  prp3lib.exercises), a markdown cell tagged ``answer`` for the student's text;
 * every other cell kept as it is.
 
 Both notebook editions (``--format ipynb``, the default) are made to read cleanly
@@ -67,6 +69,7 @@ import myst2md  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 ANSWER_SOURCE = "answer = ...  # your answer"
+WRITTEN_SOURCE = "**Your answer** (written; your instructor grades it): *double-click here and write it.*"
 SKIP_TAG = "nbval-skip"
 #: Where each edition goes by default.
 DEFAULT_OUT = {"reader": ROOT / "_build" / "notebooks", "student": ROOT / "_build" / "student"}
@@ -118,6 +121,25 @@ def _split_markdown(lines, in_solution):
             kept.append(line)
         i += 1
     return kept, in_solution, found
+
+
+def _gate_labels(lines):
+    """The exercise labels of the ``{solution-start} ex-LABEL`` directives among ``lines``."""
+    out = []
+    for line in lines:
+        m = _DIRECTIVE.match(line.rstrip("\n"))
+        if m and m.group("name") == "solution-start":
+            out.append(m.group("arg").strip().removeprefix("ex-"))
+    return out
+
+
+def _is_written(label):
+    """Is ``label`` a written exercise (graded by hand)? Unknown labels are not."""
+    try:
+        from prp3lib.exercises import get
+        return get(label).kind == "written"
+    except (ImportError, KeyError):
+        return False
 
 
 def _tags(cell):
@@ -173,6 +195,12 @@ def student_notebook(nb, name="notebook"):
                 new = copy.deepcopy(cell)
                 new["source"] = text
                 cells.append(new)
+            labels = _gate_labels(lines)
+            if labels and _is_written(labels[-1]):
+                answer = nbformat.v4.new_markdown_cell(WRITTEN_SOURCE)
+                answer["metadata"] = {"tags": ["answer"]}
+                answer["id"] = f"{cell.get('id') or index}-written"[:64]
+                cells.append(answer)
             continue
         if in_solution:
             continue

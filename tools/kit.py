@@ -149,10 +149,11 @@ def wheel_bytes(answers):
     requires = list(project.get("dependencies", []))
     for extra, reqs in project.get("optional-dependencies", {}).items():
         requires += [f'{r}; extra == "{extra}"' for r in reqs]
-    meta = [f"Metadata-Version: 2.1", f"Name: {name}", f"Version: {version}",
+    meta = ["Metadata-Version: 2.4", f"Name: {name}", f"Version: {version}",
             f"Summary: {project.get('description', '')} (student kit: no reference answers)",
             f"Requires-Python: {project.get('requires-python', '>=3.11')}",
-            "License: MIT (code); CC-BY-4.0 (text and figures)"]
+            f"License-Expression: {project.get('license', 'MIT')}"]
+    meta += [f"License-File: {lic}" for lic in project.get("license-files", []) if (ROOT / lic).is_file()]
     meta += [f"Provides-Extra: {e}" for e in project.get("optional-dependencies", {})]
     meta += [f"Requires-Dist: {r}" for r in requires]
     files[f"{info}/METADATA"] = ("\n".join(meta) + "\n").encode()
