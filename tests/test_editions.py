@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -163,3 +164,22 @@ def test_reader_edition_keeps_every_cell_and_links_notebooks(book, tmp_path):
     assert nb.metadata["prp3_edition"] == "reader"
     assert len({c.id for c in nb.cells}) == len(nb.cells)
     nbformat.validate(nb)
+
+
+_MYST_LEFT = re.compile(r"^\s*(:{3,}|`{3,})\{[\w:-]+\}|\{[\w:-]+\}`|\{\{|\]\([\w-]+\.md[#)]", re.M)
+
+
+@pytest.mark.parametrize("edition", ["reader", "student"])
+def test_book_notebooks_read_as_plain_markdown(edition, tmp_path):
+    """Every chapter of the book (any book/NN-*.md): no MyST directive, role, substitution or .md link left."""
+    chapters = editions.book_chapters(ROOT / "book")
+    assert len(chapters) >= 11
+    written, problems = editions.write_edition(chapters, ROOT / "book", tmp_path, edition)
+    assert problems == [] and len(written) == len(chapters)
+    for path in written:
+        nb = nbformat.read(path, as_version=4)
+        assert nb.cells[0].id == "prp3-setup" and "find_spec(\"prp3lib\")" in nb.cells[0].source
+        for k, cell in enumerate(nb.cells):
+            if cell.cell_type == "markdown":
+                m = _MYST_LEFT.search(cell.source)
+                assert not m, f"{path.name} cell {k}: {m.group(0)!r} in {cell.source[:200]!r}"
