@@ -8,7 +8,9 @@ The rules, checked on the MyST sources ``book/NN-*.md``:
 * at least one self-check: a code cell with an ``assert``;
 * every exercise runs statement -> ``solution-start`` -> ``solution`` code
   cells (markdown may sit between them) -> ``solution-end`` -> a ``check``
-  cell that calls ``check("<label>", answer)``;
+  cell that calls ``check("<label>", answer)``; a written exercise (kind
+  "written") has, between its statement and its ``solution-start``, one
+  Markdown cell for the student's answer (``*Your answer:*``), and only it;
 * every exercise label has a registered checker, and every registered checker
   a label in the book.
 
@@ -22,12 +24,13 @@ import jupytext
 import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 
-from prp3lib.exercises import exercises
+from prp3lib.exercises import exercises, get
 
 from _shared import chapter_cells, chapter_sources
 
 LABEL = re.compile(r"^:label: ex-(\S+)\s*$", re.M)
 SOLUTION_END = "```{solution-end}\n```"
+ANSWER_CELL = "*Your answer:*"
 
 
 def _where(name, index, cells):
@@ -71,6 +74,12 @@ def _exercise_problems(name, cells, i, label):
     if label not in exercises():
         return [f"{where}: exercise ex-{label} has no registered checker"]
     start = f"```{{solution-start}} ex-{label}\n:class: dropdown\n```"
+    if get(label).kind == "written":
+        if i + 1 >= len(cells) or cells[i + 1].cell_type != "markdown" \
+                or not cells[i + 1].source.startswith(ANSWER_CELL):
+            return [f"{where}: ex-{label}: a written exercise needs an answer cell ({ANSWER_CELL}) "
+                    "right after its statement"]
+        i += 1
     if i + 1 >= len(cells) or cells[i + 1].source != start:
         return [f"{where}: ex-{label}: the next cell must be its folded solution-start"]
     try:

@@ -1,10 +1,11 @@
 r"""Exercises of chapters 1-4 (robot, frames, geometry, velocities) and their checkers.
 
-For every exercise: a right answer derived here by hand (or by a route that
-does not use the function the checker's reference uses) is accepted, wrong
-answers are refused, and each registered "known mistake" is recognised with
-its own hint. The worked solutions of the notebooks are executed and must pass
-their checkers.
+For every numeric exercise a right answer is derived here by hand (or by a
+route that does not use the function the checker's reference uses): rounded to
+three significant figures it is accepted, 3 % off it is refused, and each
+registered mistake gets its own hint, at the book's numbers and at two seeds
+(tests/_exercise_checks.py). The worked solutions of the chapters are executed
+and must pass their checkers.
 """
 
 from __future__ import annotations
@@ -18,121 +19,112 @@ import pytest
 
 matplotlib.use("Agg")
 
-from prp3lib import CosineTrajectory  # noqa: E402
-from prp3lib import exercises as ex_pkg  # noqa: E402
-from prp3lib.exercises import check, exercises, reference  # noqa: E402
+from prp3lib.exercises import check  # noqa: E402
 
-from _shared import chapter_cells, hand_eq10, hand_velocities_1, run_worked_solutions  # noqa: E402
+from _exercise_checks import assert_chapter_mix, assert_contract, assert_written  # noqa: E402
+from _shared import chapter_cells, hand_base, hand_eq10, run_worked_solutions  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ["01-robot", "02-frames", "03-geometry", "04-velocities"]
 S3 = math.sqrt(3.0)
 L0 = 0.3
-ALPHA = np.array([math.pi / 3, math.pi, -math.pi / 3])
+SHARES = np.array([2.0, -1.0, -1.0]) / S3
 
 
-# ---------------------------------------------------------------------------
-# independent routes (nothing from prp3lib.geometry / velocities)
-# ---------------------------------------------------------------------------
-# ---------------------------------------------------------------------------
-# registry
-# ---------------------------------------------------------------------------
-LABELS = ["robot-1", "robot-2", "robot-3", "frames-1", "frames-2", "frames-3",
-          "geometry-1", "geometry-2", "geometry-3", "velocities-1", "velocities-2", "velocities-3"]
+def _collar_side(phi, l0=L0):
+    """|A2_A - A2_B| at G = O from the printed eq. (10): A2 = A0 + (lam10 + l0/sqrt3) e."""
+    A0, e = hand_base(l0)
+    lam10, _ = hand_eq10(0.0, 0.0, phi, l0)
+    A2 = A0 + (lam10 + l0 / S3)[:, None] * e
+    return float(np.linalg.norm(A2[0] - A2[1]))
 
 
-def test_all_labels_registered():
-    assert set(LABELS) <= set(exercises())
+def _y(y_amp, t):
+    return y_amp * (1 - math.cos(math.pi * t / 3))
 
 
-# hand values, derived in the comments
+def _kappa_hand(phi):
+    """kappa at G = O from a finite-difference Jacobian of the printed eq. (10)."""
+    h = 1e-7
+    cols = []
+    for k in range(3):
+        d = np.zeros(3)
+        d[k] = h
+        cols.append((hand_eq10(*(np.array([0, 0, phi]) + d))[0]
+                     - hand_eq10(*(np.array([0, 0, phi]) - d))[0]) / (2 * h))
+    Jinv = np.column_stack(cols)
+    Jinv[:, 2] /= L0
+    return np.linalg.cond(Jinv)
+
+
 HAND = {
-    # M = 3 (n - 1) - 2 j with n = 8 links (base included), j = 9 joints
-    "robot-1": 3 * (8 - 1) - 2 * 9,
-    # parallel axis: m3 l^2 / 12 + m3 (l0 / sqrt3)^2 = 3 * 0.27 / 12 + 3 * 0.03
-    "robot-2": 3.0 * (S3 * L0) ** 2 / 12 + 3.0 * (L0 / S3) ** 2,
-    # collars at l0 / sqrt3 from O, 120 degrees apart: side sqrt3 * l0 / sqrt3 = l0
-    "robot-3": L0,
-    # edge of leg C at angle alpha_C + phi - pi/3 = -7 pi / 12
-    "frames-1": [math.cos(-7 * math.pi / 12), math.sin(-7 * math.pi / 12), 0.0],
-    # theta_1 sends the normal of the plane to -x: x1 = -z0
-    "frames-2": [0.0, 0.0, -1.0],
-    # the edge is turned phi - pi/3 from the rail
-    "frames-3": math.cos(0.2 - math.pi / 3),
-    # vertical translation by y = 2 y* = 0.05 at phi = 0: (y / sqrt3) (2, -1, -1)
-    "geometry-1": [2 * 0.05 / S3, -0.05 / S3, -0.05 / S3],
+    # M = 3 (n - 1) - 2 j with n = 8 - k links and j = 9 - k joints: M = 3 - k
+    "robot-1": lambda locked: 3 - locked,
+    # m3 (sqrt3 l0)^2 / 12 + m3 (l0 / sqrt3)^2 = 7 m3 l0^2 / 12
+    "robot-2": lambda m3: 7.0 * m3 * L0 ** 2 / 12.0,
+    # the side falls with phi on [-pi/6, pi/6]: the largest at -pi/6
+    "robot-3": lambda: _collar_side(-math.pi / 6),
+    # the edge of leg C makes alpha_C + phi - pi/3 with x0
+    "frames-1": lambda phi_deg: [math.cos(-2 * math.pi / 3 + math.radians(phi_deg)),
+                                 math.sin(-2 * math.pi / 3 + math.radians(phi_deg)), 0.0],
+    # theta_alpha y0 = (sin a, cos a, 0), theta_1: (x, y, z) -> (-z, y, x)... gives (0, cos a, sin a)
+    "frames-2": lambda: [0.0, 0.5, S3 / 2],
+    # cos(phi - pi/3) = 1
+    "frames-3": lambda: math.pi / 3,
+    "geometry-1": lambda y_amp, t: _y(y_amp, t) * SHARES,
     # at phi = 0 the workspace is the platform triangle, bottom edge y = -l0 / 2
-    "geometry-2": -L0 / 2,
-    # at G = O, phi = pi/6: (l0/2 + (l0/sqrt3) sin(-pi/2)) / sin(-pi/6) for every leg
-    "geometry-3": [2 * L0 * (1 / S3 - 0.5)] * 3,
-    "velocities-1": None,        # filled lazily (finite difference)
-    # -sqrt3 tan((phi - pi/3)/2) at phi = -pi/6: -sqrt3 tan(-pi/4) = sqrt3
-    "velocities-2": S3,
-    # singular values sqrt2, sqrt2, 1/sqrt3 at the centre: kappa = sqrt6
-    "velocities-3": math.sqrt(6.0),
+    "geometry-2": lambda: -L0 / 2,
+    "geometry-3": lambda x: hand_eq10(x, 0.0, math.pi / 12)[1],
+    "velocities-1": lambda y_amp, t: y_amp * math.pi / 3 * math.sin(math.pi * t / 3) * SHARES,
+    "velocities-2": lambda phi_deg: -S3 * math.tan((math.radians(phi_deg) - math.pi / 3) / 2),
+    # kappa grows with phi: the largest at the end of the rotation, phi = pi/6
+    "velocities-3": lambda: _kappa_hand(math.pi / 6),
 }
+WRITTEN = ["robot-4", "frames-4", "geometry-4", "velocities-4"]
 
 
-def _hand(label):
-    return hand_velocities_1() if label == "velocities-1" else HAND[label]
+@pytest.mark.parametrize("label", sorted(HAND))
+def test_checker_contract(label):
+    rtol = 1e-5 if label == "velocities-3" else 1e-6          # finite-difference route
+    assert_contract(label, HAND[label], rtol=rtol)
 
 
-@pytest.mark.parametrize("label", LABELS)
-def test_hand_value_is_accepted(label):
-    fb = check(label, _hand(label))
-    assert fb.ok, (label, fb.message)
-    np.testing.assert_allclose(reference(label), _hand(label), rtol=1e-6, atol=1e-9)
+@pytest.mark.parametrize("label", WRITTEN)
+def test_written_exercises(label):
+    assert_written(label)
 
 
-def test_eq10_as_printed_matches_the_geometry_references():
-    q = CosineTrajectory(y_amp=0.025).evaluate([3.0])[0][:, 0]
-    np.testing.assert_allclose(reference("geometry-1"), hand_eq10(*q)[0], atol=1e-14)
-    q = CosineTrajectory(phi_amp=math.pi / 12).evaluate([3.0])[0][:, 0]
-    np.testing.assert_allclose(reference("geometry-3"), hand_eq10(*q)[1], atol=1e-14)
+def test_every_chapter_has_each_kind():
+    assert_chapter_mix("robot", pencil=["robot-1", "robot-2"], study=["robot-3"], written=["robot-4"])
+    assert_chapter_mix("frames", pencil=["frames-1", "frames-2"], study=["frames-3"], written=["frames-4"])
+    assert_chapter_mix("geometry", pencil=["geometry-1"], study=["geometry-2"], written=["geometry-4"])
+    assert_chapter_mix("velocities", pencil=["velocities-1", "velocities-2"], study=["velocities-3"],
+                       written=["velocities-4"])
 
 
-def _perturbed(value):
-    v = np.asarray(value, dtype=float)
-    return v * 1.1 + 0.01
+def test_the_collar_side_is_largest_at_the_start_of_the_range():
+    sides = [_collar_side(p) for p in np.linspace(-math.pi / 6, math.pi / 6, 25)]
+    assert np.all(np.diff(sides) < 0)
 
 
-@pytest.mark.parametrize("label", LABELS)
-def test_wrong_answers_are_refused(label):
-    ref = reference(label)
-    assert not check(label, _perturbed(ref)).ok
-    assert not check(label, None).ok
-    assert not check(label, np.full(ref.size + 1, 1.0)).ok         # wrong shape
-    assert not check(label, np.full(ref.shape, np.nan)).ok
-
-
-@pytest.mark.parametrize("label", LABELS)
-def test_each_known_mistake_gets_its_own_hint(label):
-    ex = ex_pkg._REGISTRY[label]
-    assert ex.unit and ex.hint
-    assert 1 <= len(ex.mistakes)
-    ref = reference(label)
-    for wrong, why in ex.mistakes:
-        value = np.asarray(wrong(), dtype=float)
-        assert value.shape == ref.shape or value.size == ref.size, (label, why)
-        fb = check(label, value)
-        assert not fb.ok, (label, why)
-        assert fb.message == why, (label, fb.message, why)
+def test_geometry_3_no_longer_accepts_lambda10():
+    """At G = O lambda10 = lambda32 for every leg; at the exercise's poses they differ."""
+    lam10, lam32 = hand_eq10(0.0, 0.0, math.pi / 12)
+    np.testing.assert_allclose(lam10, lam32, atol=1e-15)
+    for x in (0.025, 0.035, 0.045):
+        lam10, lam32 = hand_eq10(x, 0.0, math.pi / 12)
+        assert np.abs(lam10 - lam32).max() > 0.02
 
 
 def test_typical_slips_are_named():
-    # degrees instead of radians, and a sign slip, for scalar answers
-    assert "degrees" in check("frames-3", math.cos(math.radians(0.2) - math.pi / 3)).message
     assert "sign" in check("geometry-2", L0 / 2).message.lower()
-    assert "l0/sqrt(3)" in check("geometry-1", np.array(HAND["geometry-1"]) + L0 / S3).message
-    assert "millimetres" in check("geometry-1", 1e3 * np.array(HAND["geometry-1"])).message
-    assert "base" in check("robot-1", 0).message
+    assert "millimetres" in check("geometry-1", 1e3 * HAND["geometry-1"](0.02, 2.0)).message
+    assert "sign" in check("velocities-1", -HAND["velocities-1"](0.02, 1.0)).message.lower()
 
 
-# ---------------------------------------------------------------------------
-# the notebooks: structure, and the worked solutions pass their checkers
-# ---------------------------------------------------------------------------
 @pytest.mark.parametrize("name", NOTEBOOKS)
-def test_worked_solutions_pass(name, monkeypatch, tmp_path):
+def test_worked_solutions_pass(name, monkeypatch):
     monkeypatch.chdir(ROOT / "book")
     results = run_worked_solutions(chapter_cells(name), f"{name}.md")
-    assert results and all(fb.ok for fb in results.values()), results
+    assert results and all(fb.ok is not False for fb in results.values()), results
+    assert sum(fb.ok is True for fb in results.values()) >= 3

@@ -3,76 +3,85 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("robot-1", 3).ok, check("robot-1", 0).ok
+>>> check("robot-1", 1).ok, check("robot-1", 3).ok      # two sliders welded to the base
 (True, False)
->>> check("robot-3", 0.3).ok
-True
 """
 
 import math
 
 import numpy as np
 
-from ..robot import Robot
-from ..robot import mobility_planar
-from . import Exercise, register
+from ..robot import Robot, mobility_planar
+from . import Exercise, Param, register
+
+#: The rotation range of the collar-triangle study (rad).
+PHI_RANGE = (-math.pi / 6, math.pi / 6)
 
 
-def _collar_side():
+def _collar_side(phi):
+    """Side |A1 B1| of the triangle of the collars (joints A2) at G = O, orientation phi (m)."""
     from ..plotting import robot_points
-    J = robot_points(Robot(), (0.0, 0.0, 0.0))["joints"]
+    J = robot_points(Robot(), (0.0, 0.0, phi))["joints"]
     return float(np.linalg.norm(J[0] - J[1]))
+
+
+def _plate(m3, edge):
+    """Inertia of a uniform equilateral plate of mass m3 and edge ``edge`` about its centre."""
+    return m3 * edge ** 2 / 12.0
 
 
 register(Exercise(
     label="robot-1",
-    reference=lambda: mobility_planar(8, [1] * 9),
+    reference=lambda locked: mobility_planar(8 - locked, [1] * (9 - locked)),
     unit="degrees of freedom",
-    rtol=1e-9,
+    params={"locked": Param(1, 3, 2, 1)},
     hint="Gruebler for a planar linkage: M = 3(n - 1) - 2 j, where n counts every link, "
-         "the fixed base included, and j the one-freedom joints (revolute and prismatic).",
+         "the fixed base included, and j the one-freedom joints. A slider welded to the base "
+         "becomes part of the base: one link and one joint fewer.",
     mistakes=[
-        (lambda: mobility_planar(7, [1] * 9),
-         "You left the fixed base out of n: the base is a link too, n = 7 moving bodies + 1."),
-        (lambda: 3 * 7 - 2 * 6,
-         "Count all nine joints: three revolute AND six prismatic (two per leg)."),
-        (lambda: 3 * 7 - 2 * 3,
-         "Prismatic joints remove two freedoms as well: count all nine joints."),
-        (lambda: 6 * 7 - 5 * 9,
-         "That is the spatial (Kutzbach) formula; the robot is planar: 3 freedoms per body."),
+        (lambda locked: 3,
+         "That is the count of the robot with every actuator free; welding a slider to the base "
+         "removes a link and a joint."),
+        (lambda locked: 3 * (6 - locked) - 2 * (9 - locked),
+         "You left the fixed base out of n: the base is a link too."),
+        (lambda locked: 3 * (7 - locked) - 2 * 9,
+         "A welded slider is no longer joined to the base by a prismatic joint: remove that joint too."),
+        (lambda locked: 3 * 7 - 2 * (9 - locked),
+         "A slider welded to the base is no longer a moving link: remove it from n as well."),
     ],
 ))
 
 register(Exercise(
     label="robot-2",
-    reference=lambda: Robot().J3_A3,
+    reference=lambda m3: Robot(m3=m3).J3_A3,
     unit="kg m^2",
-    rtol=1e-4,
-    hint="Parallel-axis theorem: J_A3 = J_G + m3 |GA3|^2, with |GA3| = l0 / sqrt(3) "
-         "and J_G = m3 l^2 / 12 for the uniform plate of edge l = sqrt(3) l0.",
+    params={"m3": Param(1.0, 6.0, 4.0, 0.5)},
+    hint="Parallel-axis theorem: the inertia about A3 is the inertia about G plus m3 times the "
+         "squared distance |GA3|; the plate's edge is sqrt(3) l0 and G is its centre.",
     mistakes=[
-        (lambda: Robot().J3,
-         "That is the inertia about G. The paper takes J3 about A3: add m3 |GA3|^2."),
-        (lambda: Robot().J3 + Robot().m3 * Robot().l0 ** 2,
+        (lambda m3: _plate(m3, math.sqrt(3) * Robot().l0),
+         "That is the inertia about G. The question asks for it about A3: add m3 |GA3|^2."),
+        (lambda m3: _plate(m3, math.sqrt(3) * Robot().l0) + m3 * Robot().l0 ** 2,
          "|GA3| is l0 / sqrt(3), not l0 (l0 is the distance from O to a base vertex)."),
-        (lambda: Robot().m3 * Robot().l0 ** 2 / 12 + Robot().m3 * Robot().l0 ** 2 / 3,
+        (lambda m3: _plate(m3, Robot().l0) + m3 * Robot().l0 ** 2 / 3,
          "The plate formula m l^2 / 12 uses the edge l = sqrt(3) l0, not l0."),
+        (lambda m3: Robot().J3_A3,
+         "That is the paper's 3 kg platform; use the mass of the statement."),
     ],
 ))
 
 register(Exercise(
     label="robot-3",
-    reference=_collar_side,
+    reference=lambda: max(_collar_side(PHI_RANGE[0]), _collar_side(PHI_RANGE[1])),
     unit="m",
-    rtol=1e-4,
-    hint="At the central configuration each collar A1 sits l0/sqrt(3) from its base vertex "
-         "along the rail; use robot_points(robot, (0, 0, 0))['joints'] and np.linalg.norm.",
+    hint="Draw the robot at several orientations with G = O and measure the distance between "
+         "two collars each time; look where in the range the side is largest.",
     mistakes=[
-        (lambda: Robot().l / 2,
-         "The collars are not at the midpoints of the base edges: they are a third of the way along."),
-        (lambda: Robot().l0 / math.sqrt(3),
-         "That is the distance of a collar from O (the circumradius of the collar triangle), not the side."),
-        (lambda: Robot().l,
-         "That is the edge of the base (and platform) triangle."),
+        (lambda: _collar_side(0.0),
+         "That is the side at the central configuration; the side changes with phi."),
+        (lambda: min(_collar_side(PHI_RANGE[0]), _collar_side(PHI_RANGE[1])),
+         "That is the smallest side of the range; the question asks for the largest."),
     ],
 ))
+
+register(Exercise(label="robot-4", kind="written"))

@@ -1,72 +1,85 @@
-"""Checkers for the exercises of chapter 2, frames and rotation matrices (book/02-frames.md).
+"""Checkers for the exercises of chapter 2, frames and rotations (book/02-frames.md).
 
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("frames-2", [0.0, 0.0, -1.0]).ok, check("frames-2", [0.0, 0.0, 1.0]).ok
+>>> check("frames-2", [0, 0.5, 0.866]).ok, check("frames-2", [0, -0.5, -0.866]).ok
 (True, False)
 """
 
 import math
 
+import numpy as np
 
-from ..frames import a10, a20, a30, u1, u3
+from ..frames import a10, a20, a30, theta_alpha, u1, u2, u3
 from ..robot import ALPHA
-from . import Exercise, register
+from . import Exercise, Param, register
 
-PHI_1 = math.pi / 12        # frames-1
-PHI_3 = 0.2                 # frames-3
+
+def _edge(phi_deg, leg=2):
+    """The platform edge z3 of a leg (default C) in base coordinates at phi (degrees)."""
+    return a30(ALPHA[leg], math.radians(phi_deg)).T @ u3
+
+
+def _direction(angle):
+    return np.array([math.cos(angle), math.sin(angle), 0.0])
+
 
 register(Exercise(
     label="frames-1",
-    reference=lambda: a30(ALPHA[2], PHI_1).T @ u3,
-    unit="(dimensionless)",
-    rtol=1e-4, atol=1e-9,
-    hint="The axes of T3 are the rows of a30 in base coordinates; z3 in the base is a30^T u3 "
-         "(alpha_C = -pi/3, phi = pi/12 in radians).",
+    reference=_edge,
+    unit="(unit vector)",
+    params={"phi_deg": Param(-30, 30, 15, 5)},
+    hint="The edge of a leg is turned from its rail by phi - pi/3 (theta_phi, then theta_2), and "
+         "the rail of leg C makes alpha_C = -pi/3 with x0: add the angles, take cos and sin.",
     mistakes=[
-        (lambda: a30(ALPHA[2], PHI_1) @ u3,
-         "a30 @ u3 is the third column: the base's z0 written in T3 coordinates. Use the transpose."),
-        (lambda: a30(ALPHA[2], 15.0).T @ u3,
-         "phi must be in radians: pi/12, not 15."),
-        (lambda: a20(ALPHA[2], PHI_1).T @ u1,
-         "That is x2 of the collar; the edge is turned a further -pi/3 by theta_2 (a32)."),
-        (lambda: a10(ALPHA[2]).T @ u3,
+        (lambda phi_deg: a30(ALPHA[2], math.radians(phi_deg)) @ u3,
+         "That is a column of a30: the base's z0 seen from T3, not z3 seen from the base."),
+        (lambda phi_deg: _direction(ALPHA[2] + math.radians(phi_deg) + math.pi / 3),
+         "theta_2 turns the edge by -pi/3 from the rail, not +pi/3."),
+        (lambda phi_deg: _direction(ALPHA[2] - math.pi / 3),
+         "You left out the platform's rotation phi: the edge turns with the platform."),
+        (lambda phi_deg: a20(ALPHA[2], math.radians(phi_deg)).T @ u1,
+         "That is x2 of the collar; the edge is turned a further -pi/3 by theta_2."),
+        (lambda phi_deg: a10(ALPHA[2]).T @ u3,
          "That is the rail direction z1 of leg C; the question asks for the platform edge z3."),
     ],
 ))
 
 register(Exercise(
     label="frames-2",
-    reference=lambda: a10(ALPHA[0]).T @ u1,
-    unit="(dimensionless)",
-    rtol=1e-6, atol=1e-9,
-    hint="x1 in the base is the first row of a10 = theta_1 theta_alpha, that is a10^T u1.",
+    reference=lambda: a10(ALPHA[0]) @ u2,
+    unit="(unit vector)",
+    hint="Components in T1 of a base vector: multiply by a10 = theta_1 theta_alpha (base to T1); "
+         "do it in two steps, theta_alpha first, with alpha_A = pi/3.",
     mistakes=[
-        (lambda: -(a10(ALPHA[0]).T @ u1),
-         "Check the sign: the first row of theta_1 is (0, 0, -1), so the first row of a10 is "
-         "minus the third row of theta_alpha, (0, 0, -1)."),
+        (lambda: a10(ALPHA[0]).T @ u2,
+         "That is y1 written in the base (a10 transposed): the question asks for y0 written in T1."),
+        (lambda: a10(ALPHA[1]) @ u2,
+         "That is leg B (alpha_B = pi); the question is about leg A."),
         (lambda: a10(ALPHA[0]) @ u1,
-         "a10 @ u1 is a column: the base's x0 written in T1 coordinates. Use the transpose."),
-        (lambda: a10(ALPHA[0]).T @ u3,
-         "That is z1, the rail direction; the question asks for x1."),
+         "That is x0 in T1; the question asks for y0."),
+        (lambda: theta_alpha(ALPHA[0]) @ u2,
+         "You applied theta_alpha only; theta_1 then exchanges the axes (x -> z, z -> -x)."),
     ],
 ))
 
 register(Exercise(
     label="frames-3",
-    reference=lambda: float((a10(ALPHA[1]).T @ u3) @ (a30(ALPHA[1], PHI_3).T @ u3)),
-    unit="(dimensionless)",
-    rtol=1e-4,
-    hint="Dot the rail direction a10^T u3 with the edge direction a30^T u3 (leg B, alpha_B = pi, phi = 0.2 rad).",
+    reference=lambda: math.pi / 3,
+    unit="rad",
+    hint="Plot the dot product of rail and edge (and their 2-D cross product) against phi for the "
+         "three legs; parallel means a cross product of zero with the dot product at +1.",
     mistakes=[
-        (lambda: math.sin(PHI_3 - math.pi / 3),
-         "That is the sine of the angle (the 2-D cross product, the determinant of chapter 3), not the cosine."),
-        (lambda: math.cos(PHI_3),
-         "The edge is turned by phi - pi/3 from the rail, not by phi: theta_2 adds -pi/3."),
-        (lambda: math.cos(math.radians(PHI_3) - math.pi / 3),
-         "phi = 0.2 is in radians, not degrees."),
-        (lambda: 0.5,
-         "cos(pi/3) is the value at phi = 0 only; use phi = 0.2 rad."),
+        (lambda: -2 * math.pi / 3,
+         "At -2 pi/3 the rail and the edge are antiparallel (dot product -1), and the angle is "
+         "outside (0, pi)."),
+        (lambda: math.pi / 6,
+         "At pi/6 the rail and the edge still make an angle of pi/6: read where the cross "
+         "product vanishes."),
+        (lambda: 5 * math.pi / 6,
+         "At 5 pi/6 the rail and the edge are perpendicular (dot product 0)."),
     ],
 ))
+
+register(Exercise(label="frames-4", kind="written"))

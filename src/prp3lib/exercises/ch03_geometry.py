@@ -14,40 +14,40 @@ import numpy as np
 from ..geometry import leg_geometry
 from ..robot import Robot
 from ..singularities import reach
-from ..trajectory import CosineTrajectory
-from . import Exercise, register
+from . import Exercise, Param, register
+from ._motions import vertical
 
-VERTICAL = CosineTrajectory(y_amp=0.025)
-ROTATION = CosineTrajectory(phi_amp=math.pi / 12)
-
-
-def _joints(traj, t, which):
-    q = traj.evaluate([t])[0]
-    g = leg_geometry(Robot(), q, check=False)
-    return getattr(g, which)[0]
+S3 = math.sqrt(3.0)
+PHI_3 = math.pi / 12            # geometry-3: the pose (x, 0, pi/12)
 
 
-def _pose(x, y, phi, which):
-    g = leg_geometry(Robot(), np.array([[x], [y], [phi]]), check=False)
+def _height(y_amp, t):
+    """y of G at time t of the vertical motion, eq. (4)."""
+    return float(vertical(y_amp).evaluate([t])[0][1, 0])
+
+
+def _joints(q, which):
+    g = leg_geometry(Robot(), np.reshape(np.asarray(q, dtype=float), (3, 1)), check=False)
     return getattr(g, which)[0]
 
 
 register(Exercise(
     label="geometry-1",
-    reference=lambda: _joints(VERTICAL, 3.0, "lam10"),
+    reference=lambda y_amp, t: _joints((0.0, _height(y_amp, t), 0.0), "lam10"),
     unit="m",
-    rtol=1e-4, atol=1e-9,
-    hint="At t = 3 s the vertical motion ends at y = 2 y* = 0.05 m (G on the y0 axis, phi = 0); "
-         "solve eq. (10), e.g. with prp3lib.geometry.lam10(robot, q), q of shape (3, 1).",
+    params={"y_amp": Param(0.010, 0.040, 0.020, 0.010), "t": Param(2.0, 3.0, 2.0, 0.5)},
+    hint="First the height of G from the cosine law of eq. (4) at that time; then, with phi = 0 and "
+         "x = 0, each rail equation of eq. (10) gives lambda10 from the rail angle alone.",
     mistakes=[
-        (lambda: _joints(VERTICAL, 1.5, "lam10"),
-         "That is t = 1.5 s (y = y*). The law 1 - cos(pi t / 3) reaches 2 y* at t = 3 s."),
-        (lambda: _joints(VERTICAL, 3.0, "lam10") + Robot().l0 / math.sqrt(3),
-         "You added l0/sqrt(3): lam10 is counted from the central position, a third of the way along the rail."),
-        (lambda: _joints(VERTICAL, 3.0, "lam32"),
-         "Those are the collar displacements lam32; the question asks for the sliders, lam10."),
-        (lambda: 1e3 * _joints(VERTICAL, 3.0, "lam10"),
-         "Answer in metres, not millimetres."),
+        (lambda y_amp, t: _joints((0.0, y_amp, 0.0), "lam10"),
+         "You used the amplitude y* as the height of G: the law is y = y* (1 - cos(pi t / 3))."),
+        (lambda y_amp, t: _joints((0.0, _height(y_amp, t), 0.0), "lam10") + Robot().l0 / S3,
+         "You added l0/sqrt(3): lambda10 is counted from the slider's central position, a third "
+         "of the way along the rail."),
+        (lambda y_amp, t: _joints((0.0, _height(y_amp, t), 0.0), "lam32"),
+         "Those are the collar displacements lambda32; the question asks for the sliders, lambda10."),
+        (lambda y_amp, t: _height(y_amp, t) / S3 * np.array([1.0, -2.0, -2.0]) / 2 * 2,
+         "Leg A's rail is the steep one (alpha_A = pi/3): it takes the larger share, 2 y / sqrt(3)."),
     ],
 ))
 
@@ -55,35 +55,36 @@ register(Exercise(
     label="geometry-2",
     reference=lambda: -reach(Robot(), (0.0, -1.0), 0.0),
     unit="m",
-    rtol=1e-4,
-    hint="Along x = 0, phi = 0 every joint value is linear in y (eq. 10); find where the first one "
-         "reaches a stroke end -l0/sqrt(3) or 2 l0/sqrt(3). prp3lib.geometry.check_strokes tells you "
-         "when you are outside.",
+    hint="Along x = 0, phi = 0 every joint value is linear in y (eq. 10): plot the six joint "
+         "values against y with the stroke limits and find the first crossing on the way down.",
     mistakes=[
         (lambda: -Robot().l0,
          "y = -l0 is the base vertex A0; a joint reaches its stroke end well before that."),
-        (lambda: -Robot().l0 / math.sqrt(3),
-         "-l0/sqrt(3) is a stroke limit of lam, not a position of G: lam10_A = 2 y / sqrt(3) there."),
-        (lambda: Robot().l0,
+        (lambda: -Robot().l0 / S3,
+         "-l0/sqrt(3) is a stroke limit of lambda, not a position of G."),
+        (lambda: reach(Robot(), (0.0, 1.0), 0.0),
          "That is the highest point (moving up); the question asks how far down G can go."),
     ],
 ))
 
 register(Exercise(
     label="geometry-3",
-    reference=lambda: _joints(ROTATION, 3.0, "lam32"),
+    reference=lambda x: _joints((x, 0.0, PHI_3), "lam32"),
     unit="m",
-    rtol=1e-4, atol=1e-9,
-    hint="At t = 3 s the rotation motion ends at phi = 2 phi* = pi/6 with G = O; "
-         "use prp3lib.geometry.lam32 (angles in radians).",
+    params={"x": Param(0.025, 0.045, 0.035, 0.005)},
+    hint="Eq. (10) for each leg is a 2x2 linear system in (lambda10, lambda32): the platform "
+         "point on the edge must coincide with the point on the rail.",
     mistakes=[
-        (lambda: _joints(ROTATION, 1.5, "lam32"),
-         "That is t = 1.5 s (phi = pi/12). The motion reaches 2 phi* = pi/6 at t = 3 s."),
-        (lambda: _pose(0.0, 0.0, 30.0, "lam32"),
-         "phi must be in radians (pi/6), not degrees."),
-        (lambda: -_joints(ROTATION, 3.0, "lam32"),
-         "Check the sign: lam32 is positive along the platform edge direction d_i."),
-        (lambda: _joints(ROTATION, 3.0, "lam32") + Robot().l0 / math.sqrt(3),
-         "You added l0/sqrt(3): lam32 is counted from A3, the collar's place at the central configuration."),
+        (lambda x: _joints((x, 0.0, PHI_3), "lam10"),
+         "Those are the slider displacements lambda10; the question asks for the collars, lambda32."),
+        (lambda x: _joints((0.0, 0.0, PHI_3), "lam32"),
+         "That is the pose with G = O; the platform is shifted along x0 here."),
+        (lambda x: _joints((x, 0.0, 15.0), "lam32"),
+         "phi must be in radians (pi/12), not degrees."),
+        (lambda x: _joints((x, 0.0, PHI_3), "lam32") + Robot().l0 / S3,
+         "You added l0/sqrt(3): lambda32 is counted from A3, the collar's place at the central "
+         "configuration."),
     ],
 ))
+
+register(Exercise(label="geometry-4", kind="written"))

@@ -3,7 +3,7 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("velocities-2", 3 ** 0.5).ok, check("velocities-2", 1.0).ok
+>>> check("velocities-2", 1.45).ok, check("velocities-2", 1.0).ok
 (True, False)
 """
 
@@ -13,73 +13,79 @@ import numpy as np
 
 from ..robot import Robot
 from ..singularities import condition_number
-from ..trajectory import CosineTrajectory
 from ..velocities import inverse_jacobian, type_ii_matrix, type_ii_measure, v10
-from . import Exercise, register
+from . import Exercise, Param, register
+from ._motions import rotation, samples, vertical
 
-ROTATION = CosineTrajectory(phi_amp=math.pi / 12)
-POSE_2 = np.array([[0.05], [-0.03], [-math.pi / 6]])
-
-
-def _state(t):
-    q, qd, _ = ROTATION.evaluate([t])
-    return q, qd
+S3 = math.sqrt(3.0)
+SHARES = np.array([2.0, -1.0, -1.0]) / S3      # lambda10 per m of y at x = 0, phi = 0
 
 
-def _v10_rot(t=1.5, scale_qd=1.0):
-    q, qd = _state(t)
-    return v10(Robot(), q, scale_qd * qd)[0]
+def _v10_vertical(y_amp, t):
+    q, qd, _ = vertical(y_amp).evaluate([t])
+    return v10(Robot(), q, qd)[0]
+
+
+def _pose(phi_deg):
+    return np.array([[0.05], [-0.03], [math.radians(phi_deg)]])
+
+
+def _kappas(length=None):
+    q = rotation().evaluate(samples())[0]
+    return condition_number(Robot(), q, length)
 
 
 register(Exercise(
     label="velocities-1",
-    reference=lambda: _v10_rot(),
+    reference=_v10_vertical,
     unit="m/s",
-    rtol=1e-4, atol=1e-12,
-    hint="At t = 1.5 s: phi = phi* (1 - cos(pi/2)) = pi/12 and phi-dot = phi* (pi/3) sin(pi/2); "
-         "G stays at O. Use prp3lib.velocities.v10(robot, q, qd) with (3, 1) arrays.",
+    params={"y_amp": Param(0.010, 0.040, 0.020, 0.010), "t": Param(0.5, 2.5, 1.0, 0.5)},
+    hint="Differentiate the slider displacements of the vertical translation (chapter 3: linear "
+         "in y) with respect to time, and the cosine law of eq. (4) with the chain rule.",
     mistakes=[
-        (lambda: _v10_rot(scale_qd=3.0 / math.pi),
-         "phi-dot is phi* (pi/3) sin(pi t / 3): you forgot the factor pi/3 of the chain rule."),
-        (lambda: _v10_rot(scale_qd=180.0 / math.pi),
-         "Angular velocity in rad/s, not deg/s."),
-        (lambda: -_v10_rot(),
-         "Check the sign: v10 is positive when the slider moves along its rail direction e_i."),
-        (lambda: np.zeros(3),
-         "At t = 1.5 s the platform turns at its fastest; the velocities are zero only at t = 0 and 3 s."),
+        (lambda y_amp, t: y_amp * math.sin(math.pi * t / 3) * SHARES,
+         "You forgot the factor pi/3 of the chain rule: d/dt cos(pi t / 3) = -(pi/3) sin(pi t / 3)."),
+        (lambda y_amp, t: y_amp * (1 - math.cos(math.pi * t / 3)) * SHARES,
+         "Those are the displacements lambda10 (from y); the question asks for their rates."),
+        (lambda y_amp, t: y_amp * math.pi / 3 * math.sin(math.pi * t / 3) * np.array([1.0, -2.0, -2.0]) / S3,
+         "Leg A's rail is the steep one (alpha_A = pi/3): it takes the larger share, 2 / sqrt(3)."),
     ],
 ))
 
 register(Exercise(
     label="velocities-2",
-    reference=lambda: float(type_ii_measure(Robot(), POSE_2)[0]),
+    reference=lambda phi_deg: float(type_ii_measure(Robot(), _pose(phi_deg))[0]),
     unit="(dimensionless)",
-    rtol=1e-4,
-    hint="Use prp3lib.velocities.type_ii_measure(robot, q) with q = [[0.05], [-0.03], [-pi/6]]; "
-         "then compare with the same phi at G = O.",
+    params={"phi_deg": Param(-40, 40, -20, 5)},
+    hint="The text's closed form at G = O holds at every position of G: the type II measure "
+         "depends on phi only. Mind the half angle and the radians.",
     mistakes=[
-        (lambda: math.sin(-math.pi / 6 - math.pi / 3),
+        (lambda phi_deg: math.sin(math.radians(phi_deg) - math.pi / 3),
          "That is the type I measure sin(phi - pi/3); the question asks for the type II one."),
-        (lambda: float(np.linalg.det(type_ii_matrix(Robot(), POSE_2)[0])),
-         "That is det K itself (in m); normalise by its central value 3 l0 / 4."),
-        (lambda: 1.0,
-         "1 is the value at phi = 0; here phi = -pi/6."),
+        (lambda phi_deg: -S3 * math.tan(math.radians(phi_deg) - math.pi / 3),
+         "The closed form takes the tangent of the half angle (phi - pi/3) / 2."),
+        (lambda phi_deg: float(np.linalg.det(type_ii_matrix(Robot(), _pose(phi_deg))[0])),
+         "That is det K itself (in m); normalise by its central value."),
+        (lambda phi_deg: 1.0,
+         "1 is the value at phi = 0 only."),
     ],
 ))
 
 register(Exercise(
     label="velocities-3",
-    reference=lambda: float(condition_number(Robot(), np.zeros((3, 1)))[0]),
+    reference=lambda: float(_kappas().max()),
     unit="(dimensionless)",
-    rtol=1e-4,
-    hint="Build J^-1 at q = 0 with prp3lib.velocities.inverse_jacobian, divide its third (rotation) "
-         "column by l0 and take np.linalg.cond.",
+    hint="Compute the condition number of the inverse Jacobian at every sample of the rotation, "
+         "with its rotation column divided by l0 so that the columns share units; plot it.",
     mistakes=[
-        (lambda: float(np.linalg.cond(inverse_jacobian(Robot(), np.zeros((3, 1)))[0])),
-         "Scale the rotation column by 1/l0 first, so that the three columns share units."),
-        (lambda: float(condition_number(Robot(), np.zeros((3, 1)), length=1.0 / Robot().l0)[0]),
-         "Divide the rotation column by l0 (= multiply by 1/l0), not multiply by l0."),
-        (lambda: math.log10(math.sqrt(6.0)),
-         "That is log10 of kappa, the quantity of the colour map; give kappa itself."),
+        (lambda: float(max(np.linalg.cond(inverse_jacobian(Robot(), rotation().evaluate([t])[0])[0])
+                           for t in (0.0, 3.0))),
+         "Divide the rotation column by l0 first, so that the three columns share units."),
+        (lambda: math.sqrt(6.0),
+         "sqrt(6) is the value at the central configuration, the smallest of the motion."),
+        (lambda: float(_kappas(length=1.0 / Robot().l0).max()),
+         "Divide the rotation column by l0 (multiply by 1/l0), not multiply by l0."),
     ],
 ))
+
+register(Exercise(label="velocities-4", kind="written"))
