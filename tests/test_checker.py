@@ -265,3 +265,22 @@ def test_every_shipped_exercise_is_sound():
             for wrong, hint in ex.mistakes:
                 w = np.asarray(wrong(**p), dtype=float).reshape(ref.shape)
                 assert not ex.accepts(w, ref), (label, seed, hint)
+
+
+def test_a_static_substitution_block_in_the_config_matches_the_defaults():
+    """While _config.yml carries a static myst_substitutions block, it must be the seed-None numbers,
+    and every substitution a statement uses must be defined."""
+    import re
+    from pathlib import Path
+    import yaml
+    root = Path(__file__).resolve().parent.parent
+    parse = yaml.safe_load((root / "_config.yml").read_text())["parse"]
+    static = parse.get("myst_substitutions")
+    if static is not None:
+        assert "substitution" in parse["myst_enable_extensions"]
+        assert {k: str(v) for k, v in static.items()} == substitutions(None)
+    used = set()
+    for path in sorted((root / "book").glob("[0-9][0-9]-*.md")):
+        used |= set(re.findall(r"\{\{\s*([a-z0-9_]+)\s*\}\}", path.read_text()))
+    assert used <= set(substitutions(None)), sorted(used - set(substitutions(None)))
+    assert len(used) >= 11

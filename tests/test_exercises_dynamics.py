@@ -1,41 +1,46 @@
 """Checkers of the exercises of chapters 5-8 (accelerations, virtual velocities, wrenches, virtual work).
 
-For every exercise a right answer is derived here *without* the code that
-the checker uses as reference: by hand (central configuration, closed forms),
-from a loop closure solved here with numpy and differentiated by finite
-differences, or by the independent Newton-Euler solver. Wrong answers (each
-registered mistake and an arbitrary wrong value) must be refused, with the
-targeted hint for the registered mistakes.
+For every numeric exercise a right answer is derived here *without* the code
+that the checker uses as reference: by hand (central configuration, closed
+forms), from a loop closure solved here with numpy and differentiated by finite
+differences, or by the independent Newton-Euler solver. The contract of
+tests/_exercise_checks.py (3 s.f. accepted, 3 % off refused, each mistake
+named, two seeds for parameterised exercises) is checked for each.
 """
 
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
+import matplotlib
 import numpy as np
 import pytest
 
-from prp3lib.exercises import check, exercises, reference
-from prp3lib.robot import Robot
+matplotlib.use("Agg")
 
+from prp3lib.exercises import check  # noqa: E402
+from prp3lib.newton_euler import newton_euler  # noqa: E402
+from prp3lib.robot import Robot  # noqa: E402
+from prp3lib.trajectory import CosineTrajectory  # noqa: E402
+
+from _exercise_checks import assert_chapter_mix, assert_contract, assert_written  # noqa: E402
+from _shared import chapter_cells, run_worked_solutions  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
 S3 = math.sqrt(3.0)
 R = Robot()
+M1, M2, M3, G, L0 = R.m1, R.m2, R.m3, R.g, R.l0
 ALPHA = np.array([math.pi / 3.0, math.pi, -math.pi / 3.0])
-LABELS = (
-    [f"accelerations-{k}" for k in (1, 2, 3)]
-    + [f"virtual-velocities-{k}" for k in (1, 2, 3)]
-    + [f"wrenches-{k}" for k in (1, 2, 3)]
-    + [f"virtual-work-{k}" for k in (1, 2, 3)]
-)
+T = np.linspace(0.0, 3.0, 301)
 
 
 # ---------------------------------------------------------------------------
 # A hand-written loop closure (no prp3lib), used for finite differences
 # ---------------------------------------------------------------------------
-def _legs(q):
+def _legs(q, l0=L0):
     """lam10, lam32 (3,), e (3,2), d (3,2), r = A1 - G (3,2) at the pose q, solved here."""
     x, y, phi = q
-    l0 = R.l0
     A0 = np.array([[0.0, -l0], [S3 / 2 * l0, l0 / 2], [-S3 / 2 * l0, l0 / 2]])
     e = np.stack([np.cos(ALPHA), np.sin(ALPHA)], axis=1)
     d = np.stack([np.cos(ALPHA + phi - math.pi / 3), np.sin(ALPHA + phi - math.pi / 3)], axis=1)
@@ -49,131 +54,134 @@ def _legs(q):
     return lam10, lam32, e, d, r
 
 
-def _cosine(amp, t, T=3.0):
-    return np.asarray(amp, float) * (1.0 - math.cos(math.pi * t / T))
+def _coriolis_peak_time(phi_amp_deg, h=1e-6):
+    """argmax over the 301 samples of |gamma10^A share of -2 v32 phi' k x d|, v32 by finite differences."""
+    amp, w = math.radians(phi_amp_deg), math.pi / 3
+    share = []
+    for t in T:
+        pose = lambda s: (0.0, 0.0, amp * (1 - math.cos(w * s)))      # noqa: E731
+        v32 = (_legs(pose(t + h))[1] - _legs(pose(t - h))[1]) / (2 * h)
+        phid = amp * w * math.sin(w * t)
+        _, _, e, d, _ = _legs(pose(t))
+        b = -2 * v32[0] * phid * np.array([-d[0, 1], d[0, 0]])
+        share.append(np.linalg.solve(np.column_stack([e[0], d[0]]), b)[0])
+    return float(T[int(np.argmax(np.abs(share)))])
 
 
-def _gamma10_fd(amp, t, h=1e-3):
-    """Second central difference of the hand-solved lam10 along the cosine law."""
-    lam = [_legs(_cosine(amp, t + k * h))[0] for k in (-1, 0, 1)]
-    return (lam[0] - 2 * lam[1] + lam[2]) / (h * h)
+def _virtual_G_velocity(q, leg, key):
+    """v_G of a set ('a' or 'y') for a unit input at ``leg``, from K built here."""
+    _, _, e, d, r = _legs(q)
+    n = np.stack([-d[:, 1], d[:, 0]], axis=1)
+    K = np.column_stack([n, np.einsum("ij,ij->i", r, d)])
+    u = e[leg] if key == "a" else np.array([-e[leg, 1], e[leg, 0]])
+    rhs = np.zeros(3)
+    rhs[leg] = n[leg] @ u
+    return np.linalg.solve(K, rhs)[:2]
 
 
-# ---------------------------------------------------------------------------
-# Right answers, derived independently
-# ---------------------------------------------------------------------------
-def _right(label):
-    m1, m2, m3, g, l0 = R.m1, R.m2, R.m3, R.g, R.l0
-    if label == "accelerations-1":
-        return 2.0 / S3 * 0.025 * (math.pi / 3) ** 2           # solve the y row: gamma10 sin60 = a_y
-    if label == "accelerations-2":
-        return _gamma10_fd((0.0, 0.0, math.pi / 12), 1.5)[0]
-    if label == "accelerations-3":
-        return l0 / 3.0 * (math.pi / 12) * (math.pi / 3) ** 2  # tangential term only
-    if label == "virtual-velocities-1":
-        return 1.0 / l0
-    if label == "virtual-velocities-2":
-        # K [vG; w] = (n_j . y1_j) e_j with K built here, leg B (j = 1)
-        _, _, e, d, r = _legs((0.01, 0.02, 0.1))
-        n = np.stack([-d[:, 1], d[:, 0]], axis=1)
-        K = np.column_stack([n, np.einsum("ij,ij->i", r, d)])
-        y1 = np.array([-e[1, 1], e[1, 0]])
-        rhs = np.zeros(3)
-        rhs[1] = n[1] @ y1
-        return np.linalg.solve(K, rhs)[:2]
-    if label == "virtual-velocities-3":
-        phi = 0.1
-        return math.cos(phi - math.pi / 3) / (-math.sin(phi - math.pi / 3))
-    if label == "wrenches-1":
-        return (m1 + m2 + m3) * g * math.sin(math.pi / 3)
-    if label == "wrenches-2":
-        return -R.J3 * (math.pi / 12) * (math.pi / 3) ** 2     # G fixed: moment about G
-    if label == "wrenches-3":
-        return -m3 * g * l0 / (2 * S3)                         # (G - A2^A)_x = -l0 / (2 sqrt3)
-    if label == "virtual-work-1":
-        return np.array([S3 / 2 * g * (m1 + m2 + 2 * m3 / 3), -S3 / 6 * m3 * g,
-                         -S3 / 2 * g * (m1 + m2 + m3 / 3)])
-    if label == "virtual-work-2":
-        from prp3lib.newton_euler import newton_euler
-        from prp3lib.trajectory import CosineTrajectory
-        return newton_euler(R, CosineTrajectory(y_amp=0.025), [0.5]).f21y[0, 1]
-    if label == "virtual-work-3":
-        # f . dlam = dV with V(q) = m3 g yG + (m1 + m2) g sum_i y_A1,i; dlam = Jinv dq by
-        # finite differences of the hand loop closure: f = Jinv^-T grad_q V
-        q0 = np.array([0.01, 0.02, math.radians(6.0)])
-        h = 1e-6
-
-        def V(q):
-            _, _, _, _, r = _legs(q)
-            return m3 * g * q[1] + (m1 + m2) * g * np.sum(r[:, 1] + q[1])
-
-        Jinv = np.empty((3, 3))
-        gradV = np.empty(3)
-        for k in range(3):
-            dq = np.zeros(3)
-            dq[k] = h
-            Jinv[:, k] = (_legs(q0 + dq)[0] - _legs(q0 - dq)[0]) / (2 * h)
-            gradV[k] = (V(q0 + dq) - V(q0 - dq)) / (2 * h)
-        return np.linalg.solve(Jinv.T, gradV)
-    raise KeyError(label)
+def _statics_central(m3):
+    return np.array([S3 / 2 * G * (M1 + M2 + 2 * m3 / 3), -S3 / 6 * m3 * G,
+                     -S3 / 2 * G * (M1 + M2 + m3 / 3)])
 
 
-def test_all_labels_registered():
-    known = set(exercises())
-    assert set(LABELS) <= known
+def _statics_fd(q0, h=1e-6):
+    """f = Jinv^-T grad_q V, V = m3 g yG + (m1 + m2) g sum y_A1, by finite differences of the loop closure."""
+    def V(q):
+        return M3 * G * q[1] + (M1 + M2) * G * np.sum(_legs(q)[4][:, 1] + q[1])
+    Jinv, gradV = np.empty((3, 3)), np.empty(3)
+    for k in range(3):
+        dq = np.zeros(3)
+        dq[k] = h
+        Jinv[:, k] = (_legs(q0 + dq)[0] - _legs(q0 - dq)[0]) / (2 * h)
+        gradV[k] = (V(q0 + dq) - V(q0 - dq)) / (2 * h)
+    return np.linalg.solve(Jinv.T, gradV)
 
 
-@pytest.mark.parametrize("label", LABELS)
-def test_reference_matches_independent_value(label):
-    np.testing.assert_allclose(reference(label), _right(label), rtol=1e-6, atol=1e-9)
+def _F1_lift_peak(duration):
+    """F1 . e_A of leg A at t = 0 of the lift, where the upward acceleration is largest."""
+    ydd = 0.025 * (math.pi / duration) ** 2
+    return ((M1 + M2) * (2 / S3 * ydd + G * S3 / 2) + M3 * (ydd + G) * S3 / 2)
 
 
-@pytest.mark.parametrize("label", LABELS)
-def test_right_answer_accepted(label):
-    fb = check(label, _right(label))
-    assert fb.ok, fb.message
-    assert "Correct" in repr(fb)
+def _inertial_part_newton_euler():
+    """max |f10^A - static| along the vertical motion: Newton-Euler minus the statics of the potential energy."""
+    traj = CosineTrajectory(y_amp=0.025)
+    f10 = newton_euler(R, traj, T).f10
+    static = np.array([_statics_fd(q)[0] for q in traj.evaluate(T)[0].T])
+    return float(np.abs(f10[:, 0] - static).max())
 
 
-@pytest.mark.parametrize("label", LABELS)
-def test_wrong_answer_refused(label):
-    wrong = np.asarray(_right(label), float) * 1.37 + 0.11
-    fb = check(label, wrong)
-    assert not fb.ok
-    assert fb.message
+HAND = {
+    "accelerations-1": lambda y_amp: 2.0 / S3 * y_amp * (math.pi / 3) ** 2,
+    "accelerations-2": _coriolis_peak_time,
+    "accelerations-3": lambda: L0 / 3.0 * (math.pi / 12) * (math.pi / 3) ** 2,
+    "virtual-velocities-1": lambda l0: 1.0 / l0,
+    "virtual-velocities-2": lambda phi_deg: _virtual_G_velocity((0.0, 0.0, math.radians(phi_deg)), 1, "y"),
+    "virtual-velocities-3": lambda: math.cos(0.1 - math.pi / 3) / (-math.sin(0.1 - math.pi / 3)),
+    "wrenches-1": lambda m3: (M1 + M2 + m3) * G * math.sin(math.pi / 3),
+    "wrenches-2": lambda: -M3 * (S3 * L0) ** 2 / 12 * (math.pi / 12) * (math.pi / 3) ** 2,
+    "wrenches-3": lambda: -M3 * G * L0 / (2 * S3),
+    "wrenches-4": _F1_lift_peak,
+    "virtual-work-1": _statics_central,
+    "virtual-work-2": _inertial_part_newton_euler,
+    "virtual-work-3": lambda: _statics_fd(np.array([0.01, 0.02, math.radians(6.0)])),
+}
+WRITTEN = ["accelerations-4", "virtual-velocities-4", "wrenches-5", "virtual-work-4"]
+TOLERANCE = {"virtual-work-3": 1e-5, "virtual-work-2": 1e-4}
 
 
-@pytest.mark.parametrize("label", LABELS)
-def test_registered_mistakes_get_their_hint(label):
-    from prp3lib.exercises import _REGISTRY
-    ex = _REGISTRY[label]
-    assert ex.mistakes, f"{label}: no known mistake registered"
-    assert ex.unit is not None and ex.hint
-    for wrong, why in ex.mistakes:
-        value = np.asarray(wrong(), float)
-        assert not np.allclose(value, reference(label), rtol=ex.rtol, atol=0.0), why
-        fb = check(label, value)
-        assert not fb.ok
-        assert fb.message == why
+@pytest.mark.parametrize("label", sorted(HAND))
+def test_checker_contract(label):
+    assert_contract(label, HAND[label], rtol=TOLERANCE.get(label, 1e-6), atol=1e-9)
 
 
-def test_none_and_malformed_answers():
-    assert not check("accelerations-1", None).ok
-    assert not check("accelerations-1", ...).ok
-    assert "shape" in check("virtual-work-1", [1.0, 2.0]).message
-    assert not check("wrenches-1", "forty").ok
+@pytest.mark.parametrize("label", WRITTEN)
+def test_written_exercises(label):
+    assert_written(label)
+
+
+def test_every_chapter_has_each_kind():
+    assert_chapter_mix("accelerations", pencil=["accelerations-1", "accelerations-3"],
+                       study=["accelerations-2"], written=["accelerations-4"])
+    assert_chapter_mix("virtual-velocities", pencil=["virtual-velocities-1", "virtual-velocities-3"],
+                       study=["virtual-velocities-2"], written=["virtual-velocities-4"])
+    assert_chapter_mix("wrenches", pencil=["wrenches-1", "wrenches-2", "wrenches-3"],
+                       study=["wrenches-4"], written=["wrenches-5"])
+    assert_chapter_mix("virtual-work", pencil=["virtual-work-1"], study=["virtual-work-2"],
+                       written=["virtual-work-4"])
+
+
+def test_the_coriolis_peak_is_one_sample_not_a_neighbour():
+    """accelerations-2 is quantised by the sample spacing: the neighbouring samples are refused."""
+    t_peak = _coriolis_peak_time(15)
+    assert check("accelerations-2", t_peak).ok
+    assert not check("accelerations-2", t_peak + 0.01).ok and not check("accelerations-2", t_peak - 0.01).ok
+
+
+def test_the_lift_peak_is_at_the_start_and_above_the_static_value():
+    assert _F1_lift_peak(2.0) - (M1 + M2 + M3) * G * S3 / 2 > 0.2      # more than the 3 s.f. tolerance
+    assert "at rest" in check("wrenches-4", (M1 + M2 + M3) * G * S3 / 2).message
 
 
 def test_sign_and_degree_slips_are_named():
-    # the generic checks of prp3lib.exercises.check
-    ref = _right("accelerations-2")
-    assert "sign" in check("accelerations-2", -ref).message.lower()
-    ref3 = _right("accelerations-3")
-    assert "radians" in check("accelerations-3", ref3 * 180 / math.pi).message
+    ref = HAND["accelerations-3"]()
+    assert "sign" in check("accelerations-3", -ref).message.lower()
+    assert "radians" in check("accelerations-3", ref * 180 / math.pi).message
+    assert "sign" in check("virtual-work-3", -HAND["virtual-work-3"]()).message.lower()
 
 
-def test_printed_eq24_mistake_is_far_from_right_answer():
-    """The erratum of eq. (24) matters: at t = 0.5 s it changes f21y of leg B by more than 1 N."""
-    from prp3lib.exercises import _REGISTRY
-    printed = _REGISTRY["virtual-work-2"].mistakes[0][0]()
-    assert abs(printed - _right("virtual-work-2")) > 1.0
+@pytest.mark.parametrize("name", ["05-accelerations", "06-virtual-velocities", "07-wrenches",
+                                  "08-virtual-work"])
+def test_worked_solutions_pass(name, monkeypatch):
+    monkeypatch.chdir(ROOT / "book")
+    results = run_worked_solutions(chapter_cells(name), f"{name}.md")
+    assert results and all(fb.ok is not False for fb in results.values()), results
+    assert sum(fb.ok is True for fb in results.values()) >= 3
+
+
+def test_virtual_velocities_2_avoids_the_pose_where_sets_y_and_a_coincide():
+    """At phi = 15 deg the factor cos(phi - pi/3) / -sin(phi - pi/3) is 1: set y's twist is set a's."""
+    from prp3lib.exercises import get
+    q = (0.0, 0.0, math.pi / 12)
+    np.testing.assert_allclose(_virtual_G_velocity(q, 1, "y"), _virtual_G_velocity(q, 1, "a"), atol=1e-12)
+    assert 15 not in get("virtual-velocities-2").params["phi_deg"].grid()

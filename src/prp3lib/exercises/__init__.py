@@ -29,15 +29,17 @@ below half of it, so that the neighbouring value is refused.
 
 Examples
 --------
->>> fb = check("robot-1", 3)        # Gruebler's count of chapter 1
+>>> fb = check("geometry-2", -0.15)     # how far down G can go, chapter 3
 >>> fb.ok
 True
->>> check("robot-1", 0).ok
+>>> check("geometry-2", -0.14).ok
 False
->>> check("robot-1", "3").message[:30]
-"The answer '3' is text (a str)"
->>> check("ROBOT-1", 3).message
-"No exercise 'ROBOT-1'. Did you mean 'robot-1'?"
+>>> check("geometry-2", "-0.15").message[:34]
+"The answer '-0.15' is text (a str)"
+>>> check("GEOMETRY-2", -0.15).message
+"No exercise 'GEOMETRY-2'. Did you mean 'geometry-2'?"
+>>> values("robot-1"), values("robot-1", seed=3) == values("robot-1", seed=3)
+({'locked': 2}, True)
 """
 
 from __future__ import annotations
@@ -358,8 +360,10 @@ def values(label, seed=None) -> dict:
 
     Examples
     --------
-    >>> values("robot-1")
+    >>> values("geometry-2")
     {}
+    >>> values("geometry-1")
+    {'y_amp': 0.02, 't': 2.0}
     """
     ex = get(label)
     seed = _parse_seed(seed) if seed is not None else get_seed()
@@ -457,7 +461,7 @@ def check(label, answer) -> Feedback:
 
     Examples
     --------
-    >>> check("robot-1", 3.0).ok, check("robot-1", 3 + 0j).ok, check("robot-1", 10**400).ok
+    >>> check("geometry-2", -0.15).ok, check("geometry-2", -0.15 + 0j).ok, check("geometry-2", 10**400).ok
     (True, False, False)
     """
     _load_all()

@@ -1,85 +1,95 @@
-"""Answer checkers for chapter 5, Accelerations (eq. 17-18).
+"""Answer checkers for chapter 5, Accelerations (eq. 17-18), book/05-accelerations.md.
 
-Labels ``accelerations-1`` ... ``accelerations-3`` (book labels ``ex-accelerations-N``).
-The references are computed by prp3lib with the default :class:`~prp3lib.robot.Robot`.
+Examples
+--------
+>>> from prp3lib.exercises import check
+>>> check("accelerations-2", 1.58).ok, check("accelerations-2", 1.5).ok
+(True, False)
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from ..robot import Robot
-from ..trajectory import CosineTrajectory
-from . import Exercise, register
+from . import Exercise, Param, register
+from ._motions import kin, rotation, samples, vertical
 
-#: The paper's two motions (eq. 4 with the data after Fig. 4-5).
-VERTICAL = dict(y_amp=0.025)
-ROTATION = dict(phi_amp=math.pi / 12.0)
-
-
-def _kin(t, **amp):
-    from ..kinematics import inverse_kinematics
-    return inverse_kinematics(Robot(), CosineTrajectory(**amp), [t])
+S3 = math.sqrt(3.0)
+STEP = 0.01                      # s, the sample spacing of the study (301 samples on 3 s)
 
 
-def _gamma10_A(t, *, coriolis=1.0, **amp):
-    """gamma10 of leg A at time t, with the Coriolis term of eq. (17) scaled by ``coriolis``."""
+def _gamma10_A(traj, t):
+    return float(kin(traj, [t]).gamma10[0, 0])
+
+
+def _peak_time(phi_amp_deg, series="coriolis"):
+    """The sample time at which |a share of gamma10^A| (or gamma10^A itself) is largest."""
     from ..accelerations import acceleration_terms
-    kin = _kin(t, **amp)
-    parts = acceleration_terms(kin)
-    return float(kin.gamma10[0, 0] - (1.0 - coriolis) * parts["coriolis"][0][0, 0])
+    t = samples()
+    k = kin(rotation(math.radians(phi_amp_deg)), t)
+    values = k.gamma10[:, 0] if series == "total" else acceleration_terms(k)[series][0][:, 0]
+    return float(t[int(np.argmax(np.abs(values)))])
 
 
-def _ay0():
+def _ydd0(y_amp):
     """Vertical acceleration of G at t = 0 of the vertical motion, y* (pi/3)^2."""
-    return VERTICAL["y_amp"] * (math.pi / 3.0) ** 2
+    return y_amp * (math.pi / 3.0) ** 2
 
 
 register(Exercise(
     label="accelerations-1",
-    reference=lambda: _gamma10_A(0.0, **VERTICAL),
+    reference=lambda y_amp: _gamma10_A(vertical(y_amp), 0.0),
     unit="m/s^2",
-    rtol=1e-3,
+    params={"y_amp": Param(0.010, 0.040, 0.030, 0.010)},
     hint=("At t = 0 the robot is at rest in the central configuration, where edge A is "
-          "horizontal (d_A = x0). Write gamma10 e_A + gamma32 d_A = a_G and keep the y component."),
+          "horizontal: write gamma10 e_A + gamma32 d_A = a_G and keep the component that "
+          "d_A does not have."),
     mistakes=[
-        (lambda: _ay0() * math.sin(math.pi / 3.0),
+        (lambda y_amp: _ydd0(y_amp) * math.sin(math.pi / 3.0),
          "You projected a_G on the rail (a_G . e_A). The collar can also slide along the platform "
          "edge, so solve the 2x2 system of eq. (17) instead of projecting."),
-        (lambda: VERTICAL["y_amp"] * 2.0 / math.sqrt(3.0),
-         "That uses the amplitude y* instead of the acceleration of G: differentiate eq. (4) twice, "
-         "y''(0) = y* (pi/3)^2."),
+        (lambda y_amp: y_amp * 2.0 / S3,
+         "That uses the amplitude y* instead of the acceleration of G: differentiate eq. (4) twice."),
+        (lambda y_amp: _ydd0(y_amp),
+         "That is the acceleration of G; the slider moves along its rail, at 60 degrees to y0."),
     ],
 ))
 
 register(Exercise(
     label="accelerations-2",
-    reference=lambda: _gamma10_A(1.5, **ROTATION),
-    unit="m/s^2",
-    rtol=1e-3,
-    hint=("Use inverse_kinematics with CosineTrajectory(phi_amp=np.pi / 12) at t = 1.5 s and read "
-          "gamma10[0, 0] (leg A is column 0)."),
+    reference=_peak_time,
+    unit="s",
+    resolution=STEP,
+    params={"phi_amp_deg": Param(10, 20, 15, 5)},
+    hint=("Split gamma10 of leg A into the four terms of eq. (17) over the whole motion, plot "
+          "them, and read when the Coriolis share is largest in size: it needs both the "
+          "collar's slip and the edge's turning rate."),
     mistakes=[
-        (lambda: _gamma10_A(1.5, coriolis=0.0, **ROTATION),
-         "This is gamma10 without the Coriolis term -2 v32 phi' k x d of eq. (17): at t = 1.5 s the "
-         "collar slides fastest along the turning edge, and the term even changes the sign."),
-        (lambda: _gamma10_A(1.5, coriolis=0.5, **ROTATION),
-         "You kept only half of the Coriolis term: the edge turns while the collar slides along it "
-         "(one v32 phi' k x d), and the slide itself is carried round (a second one): factor 2."),
+        (lambda phi_amp_deg: 1.5,
+         "At 1.5 s the platform turns fastest, but the collar's slip v32 is still growing: "
+         "the product v32 phi' peaks later."),
+        (lambda phi_amp_deg: _peak_time(phi_amp_deg, "centripetal"),
+         "That is when the centripetal share is largest; the question asks for the Coriolis one."),
+        (lambda phi_amp_deg: _peak_time(phi_amp_deg, "total"),
+         "That is when the whole gamma10^A is largest; the question asks for its Coriolis share."),
     ],
 ))
 
 register(Exercise(
     label="accelerations-3",
-    reference=lambda: _gamma10_A(0.0, **ROTATION),
+    reference=lambda: _gamma10_A(rotation(), 0.0),
     unit="m/s^2",
-    rtol=1e-3,
-    hint=("At t = 0 phi' = 0 and v32 = 0, so only the tangential term phi'' k x (A1 - G) is left; "
-          "at the central configuration A1 - G of leg A is (l0 / (2 sqrt3), -l0 / 2)."),
+    hint=("At t = 0 the robot is at rest, so only the tangential term phi'' k x (A1 - G) is left "
+          "on the right of eq. (17); solve the 2x2 system as in the first exercise."),
     mistakes=[
         (lambda: 15.0 * (math.pi / 3.0) ** 2 * Robot().l0 / 3.0,
          "phi* = 15 degrees must be entered in radians, pi/12."),
-        (lambda: ROTATION["phi_amp"] * Robot().l0 / 3.0,
+        (lambda: (math.pi / 12) * Robot().l0 / 3.0,
          "That uses phi* instead of phi''(0) = phi* (pi/3)^2."),
     ],
 ))
+
+register(Exercise(label="accelerations-4", kind="written"))

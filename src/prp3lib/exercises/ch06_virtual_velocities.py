@@ -1,6 +1,6 @@
 """Answer checkers for chapter 6, Virtual velocities (eq. 15-16).
 
-Labels ``virtual-velocities-1`` ... ``virtual-velocities-3``.
+Labels ``virtual-velocities-1`` ... ``virtual-velocities-4``.
 """
 
 from __future__ import annotations
@@ -10,17 +10,21 @@ import math
 import numpy as np
 
 from ..robot import Robot
-from . import Exercise, register
+from . import Exercise, Param, register
 
-#: The pose used in exercises 2 and 3: (xG, yG, phi) in m, m, rad.
+#: The pose of the chapter used in exercise 3: (xG, yG, phi) in m, m, rad.
 POSE = (0.01, 0.02, 0.1)
 
 
-def _vv(q):
+def _pose(phi_deg):
+    return (0.0, 0.0, math.radians(phi_deg))
+
+
+def _vv(q, robot=None):
     from ..kinematics import inverse_kinematics
     from ..trajectory import PoseTrajectory
     from ..velocities import virtual_velocities
-    kin = inverse_kinematics(Robot(), PoseTrajectory(q), [0.0])
+    kin = inverse_kinematics(robot or Robot(), PoseTrajectory(q), [0.0])
     return virtual_velocities(kin.geom, cof=kin.cof)
 
 
@@ -36,45 +40,50 @@ def _ratio(leg, q=POSE):
 
 register(Exercise(
     label="virtual-velocities-1",
-    reference=lambda: float(_vv((0.0, 0.0, 0.0)).omega["a"][0, 0]),
+    reference=lambda l0: float(_vv((0.0, 0.0, 0.0), Robot(l0=l0)).omega["a"][0, 0]),
     unit="rad/s per m/s",
-    rtol=1e-4,
+    params={"l0": Param(0.20, 0.40, 0.25, 0.05)},
     hint=("Add the three rows of K [vG; omega] = [n_i . u_i]: the normals n_i always add up to "
           "zero, and at the central configuration every (A1 - G) . d_i has the same value."),
     mistakes=[
-        (lambda: 1.0 / Robot().l,
-         "That is 1 / l (and also set y's omega at this pose): the lever arm (A1 - G) . d_i is "
-         "l0 / (2 sqrt3), and the right side n_A . e_A is sqrt3 / 2."),
+        (lambda l0: 1.0 / (math.sqrt(3) * l0),
+         "That is 1 / l (l the platform's edge): the lever arm (A1 - G) . d_i is l0 / (2 sqrt3), "
+         "and the right side n_A . e_A is sqrt3 / 2."),
+        (lambda l0: l0,
+         "omega is the inverse of a length here: a unit slider speed over a lever arm."),
+        (lambda l0: 1.0 / (3 * l0),
+         "You kept only one row of K, or divided by 3 twice: the sum of the three rows gives "
+         "3 (r . d) omega = sqrt3 / 2."),
     ],
 ))
 
 register(Exercise(
     label="virtual-velocities-2",
-    reference=lambda: _vG("y", 1),
+    reference=lambda phi_deg: _vG("y", 1, _pose(phi_deg)),
     unit="m/s",
-    rtol=1e-3,
-    hint=("vv = virtual_velocities(kin.geom); the components of G's virtual velocity for set y are "
-          "vv.vG['y'][0] and vv.vG['y'][1], column 1 for leg B."),
+    params={"phi_deg": Param(-20, 20, 10, 10)},      # not 15: there sets y and a coincide
+    hint=("Compute the virtual twists of the three sets for an input at leg B, draw G's virtual "
+          "velocities as arrows, and compare the directions: set y pushes the joint B2 across "
+          "its rail."),
     mistakes=[
-        (lambda: _vG("a", 1),
-         "These are set a's velocities (a unit slider speed). Set y translates A2 across the rail; "
-         "the printed eq. (24) makes the same slip (see the errata)."),
-        (lambda: _vG("y", 0),
-         "That is leg A (column 0); leg B is column 1."),
-        (lambda: _vG("y", 1, (POSE[0], POSE[1], math.radians(POSE[2]))),
-         "phi = 0.1 is already in radians; do not convert it."),
+        (lambda phi_deg: _vG("a", 1, _pose(phi_deg)),
+         "These are set a's velocities (a unit slider speed); sets a and z give the same twist. "
+         "Set y translates B2 across the rail."),
+        (lambda phi_deg: _vG("y", 0, _pose(phi_deg)),
+         "That is leg A; the input is at leg B."),
     ],
 ))
 
 register(Exercise(
     label="virtual-velocities-3",
     reference=lambda: _ratio(2),
-    unit="",
-    rtol=1e-4,
-    hint=("Both twists solve K x = (n_j . u_j) e_j with the same K; only the right side differs: "
-          "n_j . y1 = cos(phi - pi/3), n_j . e_j = -sin(phi - pi/3)."),
+    unit="(dimensionless)",
+    hint=("Both twists solve K x = (right side) with the same K; only the right side differs, "
+          "and it is the component of the input direction along the edge normal."),
     mistakes=[
         (lambda: 1.0 / _ratio(2),
          "That is omega_a / omega_y, the inverse ratio."),
     ],
 ))
+
+register(Exercise(label="virtual-velocities-4", kind="written"))

@@ -1,6 +1,6 @@
 """Answer checkers for chapter 7, Weight and inertia wrenches (eq. 19-22).
 
-Labels ``wrenches-1`` ... ``wrenches-3``.
+Labels ``wrenches-1`` ... ``wrenches-5``.
 """
 
 from __future__ import annotations
@@ -8,18 +8,26 @@ from __future__ import annotations
 import math
 
 from ..robot import Robot
-from . import Exercise, register
+from . import Exercise, Param, register
+from ._motions import at_rest, kin, samples, vertical
 
 
-def _rest():
-    from ..kinematics import inverse_kinematics
-    from ..trajectory import PoseTrajectory
-    return inverse_kinematics(Robot(), PoseTrajectory([0.0, 0.0, 0.0]), [0.0])
+def _rest(robot=None):
+    return at_rest(robot=robot)
 
 
-def _F1z_A():
+def _F1z_A(m3=None):
+    """Component along rail A (z1) of leg A's accumulated force F1 at rest (N)."""
     from ..wrenches import wrench_tree
-    return float(wrench_tree(Robot(), _rest(), "A")[0][0][0, 2])
+    robot = Robot() if m3 is None else Robot(m3=m3)
+    return float(wrench_tree(robot, _rest(robot), "A")[0][0][0, 2])
+
+
+def _F1z_A_motion(duration):
+    """F1 . z1 of leg A along the vertical motion of 3 s replaced by ``duration`` (N), (N,)."""
+    from ..wrenches import wrench_tree
+    k = kin(vertical(0.025, duration), samples(duration))
+    return wrench_tree(Robot(), k, "A")[0][0][:, 2]
 
 
 def _eps0():
@@ -51,17 +59,18 @@ register(Exercise(
     label="wrenches-1",
     reference=_F1z_A,
     unit="N",
-    rtol=1e-4,
+    params={"m3": Param(3.5, 6.0, 4.0, 0.5)},
     hint=("At rest every required force is the body's weight turned upwards, m g y0; leg A's tree "
           "carries slider A, collar A and the platform. Take the component along z1 = e_A."),
     mistakes=[
-        (lambda: -_F1z_A(),
-         "Sign of the weight: with y0 up the weight is -m g y0, so the required force is +m g y0 "
-         "(the printed eq. 19 has the opposite sign; see the errata)."),
-        (lambda: _g_sin(Robot().m1 + Robot().m2),
+        (lambda m3: -_F1z_A(m3),
+         "Sign of the weight: with y0 up the weight is -m g y0, so the required force is +m g y0."),
+        (lambda m3: _g_sin(Robot().m1 + Robot().m2),
          "You left out the platform: in the paper's cut, the platform belongs to leg A's open tree."),
-        (lambda: _g_sin(Robot().m1),
-         "That is the slider alone; F1 accumulates the whole tree above A1 (eq. 21)."),
+        (lambda m3: _g_sin(Robot().m1 + Robot().m2 + m3) / math.sin(math.pi / 3) * math.cos(math.pi / 3),
+         "Rail A makes pi/3 with x0: the component of y0 along it is sin(pi/3), not cos(pi/3)."),
+        (lambda m3: _F1z_A(),
+         "That is the paper's 3 kg platform; use the mass of the statement."),
     ],
 ))
 
@@ -69,9 +78,8 @@ register(Exercise(
     label="wrenches-2",
     reference=_M3in_z,
     unit="N m",
-    rtol=1e-3,
-    hint=("In eq. (20) about A3: M = -(m3 rC x a_A3 + J_A3 eps). With G fixed, a_A3 = eps k x (A3 - G); "
-          "the two terms combine into the moment about G."),
+    hint=("In eq. (20) the moment about A3 has two parts, the transfer term of the mass centre and "
+          "the inertia about A3; with G fixed, A3 accelerates, and the two parts combine."),
     mistakes=[
         (lambda: -Robot().J3_A3 * _eps0(),
          "You dropped the term -m3 rC x gamma of eq. (20): A3 accelerates even though G does not."),
@@ -88,7 +96,6 @@ register(Exercise(
     label="wrenches-3",
     reference=_M2sum,
     unit="N m",
-    rtol=1e-4,
     hint=("At rest only the platform's weight has a moment about a joint A2, and only in leg A's "
           "tree: the moment about A2 of leg A of m3 g y0 applied at G."),
     mistakes=[
@@ -96,3 +103,23 @@ register(Exercise(
          "The platform is counted once, in leg A's tree; legs B and C end at their collars."),
     ],
 ))
+
+register(Exercise(
+    label="wrenches-4",
+    reference=lambda duration: float(_F1z_A_motion(duration).max()),
+    unit="N",
+    params={"duration": Param(1.0, 2.0, 1.5, 0.5)},
+    hint=("Accumulate the required wrenches of leg A's tree at every sample of the faster lift and "
+          "plot the component of F1 along the rail; compare it with its value at rest."),
+    mistakes=[
+        (lambda duration: _F1z_A(),
+         "That is the value at rest (the weights alone); the lift adds the inertia forces, "
+         "largest when the acceleration is."),
+        (lambda duration: float(_F1z_A_motion(duration).min()),
+         "That is the smallest value, at the end of the motion (the deceleration)."),
+        (lambda duration: float(_F1z_A_motion(duration).max()) - _F1z_A(),
+         "That is the inertial part only; the question asks for the whole component."),
+    ],
+))
+
+register(Exercise(label="wrenches-5", kind="written"))

@@ -1,6 +1,6 @@
 """Answer checkers for chapter 8, Virtual work (eq. 23-25).
 
-Labels ``virtual-work-1`` ... ``virtual-work-3``.
+Labels ``virtual-work-1`` ... ``virtual-work-4``.
 """
 
 from __future__ import annotations
@@ -10,54 +10,33 @@ import math
 import numpy as np
 
 from ..robot import Robot
-from . import Exercise, register
+from . import Exercise, Param, register
+from ._motions import at_rest, samples, vertical
 
 #: The pose of exercise 3: xG, yG in m, phi in degrees (as stated in the book).
 POSE3_DEG = (0.01, 0.02, 6.0)
 
 
-def _dyn(traj, t, check=True):
-    from ..kinematics import inverse_kinematics
+def _rest_f10(q, robot=None):
     from ..virtual_work import inverse_dynamics
-    r = Robot()
-    kin = inverse_kinematics(r, traj, [t], check=check)
-    return inverse_dynamics(r, traj, [t], kin=kin)
+    return inverse_dynamics(robot or Robot(), None, [0.0], kin=at_rest(q, robot)).f10[0]
 
 
-def _rest_f10(q):
-    from ..trajectory import PoseTrajectory
-    return _dyn(PoseTrajectory(q), 0.0, check=False).f10[0]
-
-
-def _central_parts():
+def _central_parts(m3=3.0):
     """(platform part, slider+collar part) of f10 at the central configuration."""
-    r = Robot()
+    r = Robot(m3=m3)
     from ..velocities import inverse_jacobian
     J = np.linalg.inv(inverse_jacobian(r, np.zeros((3, 1)))[0])
     return r.m3 * r.g * J[1], (r.m1 + r.m2) * r.g * np.sin(r.alpha)
 
 
-def _vertical_kin(t):
-    from ..kinematics import inverse_kinematics
-    from ..trajectory import CosineTrajectory
-    return inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), [t])
-
-
-def _f21y_B():
-    from ..virtual_work import inverse_dynamics
-    kin = _vertical_kin(0.5)
-    return float(inverse_dynamics(Robot(), None, [0.5], kin=kin).f21y[0, 1])
-
-
-def _f21y_B_printed():
-    from ..virtual_work import printed_joint_forces
-    return float(printed_joint_forces(Robot(), _vertical_kin(0.5))[0][0, 1])
-
-
-def _f21z_B():
-    from ..virtual_work import inverse_dynamics
-    kin = _vertical_kin(0.5)
-    return float(inverse_dynamics(Robot(), None, [0.5], kin=kin).f21z[0, 1])
+def _inertial_part(leg=0):
+    """f10 minus its static value, at every sample of the vertical motion (N), (N,)."""
+    from ..virtual_work import inverse_dynamics, static_actuator_forces
+    r, t = Robot(), samples()
+    dyn = inverse_dynamics(r, vertical(), t)
+    static = np.array([static_actuator_forces(r, q) for q in dyn.kin.q.T])
+    return dyn.f10[:, leg] - static[:, leg]
 
 
 def _pose3(rad=True):
@@ -74,36 +53,37 @@ def _static_parts(q):
 
 register(Exercise(
     label="virtual-work-1",
-    reference=lambda: _rest_f10((0.0, 0.0, 0.0)),
+    reference=lambda m3: _rest_f10((0.0, 0.0, 0.0), Robot(m3=m3)),
     unit="N",
-    rtol=1e-4,
-    hint=("Three numbers, legs A, B, C. At rest f10 = m3 g J[1, i] + (m1 + m2) g sin(alpha_i); at "
-          "the central configuration J[1] = (1, -1/2, -1/2) / sqrt3."),
+    params={"m3": Param(3.5, 6.0, 5.0, 0.5)},
+    hint=("Three numbers, legs A, B, C. At rest the virtual work of the actuators balances that "
+          "of the weights: the platform's share goes through the y_G row of the Jacobian, and "
+          "each slider and collar hangs on its own rail."),
     mistakes=[
-        (lambda: -_rest_f10((0.0, 0.0, 0.0)),
+        (lambda m3: -_rest_f10((0.0, 0.0, 0.0), Robot(m3=m3)),
          "All signs are reversed: the weight is -m g y0 with y0 up, and f10 is the force of the "
          "actuator on the slider along e_i."),
-        (lambda: _central_parts()[0],
+        (lambda m3: _central_parts(m3)[0],
          "Only the platform's weight: the sliders and collars are lifted too, (m1 + m2) g sin(alpha_i)."),
-        (lambda: _central_parts()[1],
+        (lambda m3: _central_parts(m3)[1],
          "Only the sliders and collars: the platform's weight reaches the actuators through the "
          "collars (the term m3 g J[1, i])."),
+        (lambda m3: _rest_f10((0.0, 0.0, 0.0)),
+         "Those are the forces for the paper's 3 kg platform; use the mass of the statement."),
     ],
 ))
 
 register(Exercise(
     label="virtual-work-2",
-    reference=_f21y_B,
+    reference=lambda: float(np.abs(_inertial_part()).max()),
     unit="N",
-    rtol=1e-3,
-    hint=("inverse_dynamics(robot, CosineTrajectory(y_amp=0.025), [0.5]).f21y[0, 1]; it is the "
-          "force of slider B on collar B along y1 = k x e_B."),
+    hint=("Along the motion, subtract from each actuator force the static force that would hold "
+          "the robot at rest at the same pose; plot what is left and find its largest size."),
     mistakes=[
-        (_f21y_B_printed,
-         "This is eq. (24) as printed, with set a's virtual velocities. f21y needs set y's "
-         "(a fictitious translation of A2 across the rail); see the errata."),
-        (_f21z_B,
-         "That is f21z, the component along the rail; f21y is across it."),
+        (lambda: float(abs(_inertial_part()[-1])),
+         "That is the value at the end of the motion; look over the whole motion."),
+        (lambda: float(np.abs(_inertial_part(1)).max()),
+         "That is leg B; the question is about leg A."),
     ],
 ))
 
@@ -111,9 +91,8 @@ register(Exercise(
     label="virtual-work-3",
     reference=lambda: _rest_f10(_pose3()),
     unit="N",
-    rtol=1e-4,
-    hint=("J = np.linalg.inv(inverse_jacobian(robot, q)[0]) with q a (3, 1) array in m, m, rad; "
-          "then f = m3 g J[1] + (m1 + m2) g sin(alpha)."),
+    hint=("The statics formula needs the y_G row of the Jacobian J, the inverse of J^-1 at the "
+          "pose (angles in radians)."),
     mistakes=[
         (lambda: _rest_f10(_pose3(rad=False)),
          "phi = 6 degrees was used as 6 rad: convert with np.radians(6)."),
@@ -124,3 +103,5 @@ register(Exercise(
          "Only the platform's weight: add (m1 + m2) g sin(alpha_i) for the slider and collar of each leg."),
     ],
 ))
+
+register(Exercise(label="virtual-work-4", kind="written"))

@@ -6,7 +6,8 @@ import numpy as np
 
 from ..robot import Robot
 from ..trajectory import CosineTrajectory
-from . import Exercise, register
+from . import Exercise, Param, register
+from ._motions import kin, vertical
 
 T_PAPER = 3.0
 N = 301
@@ -17,13 +18,11 @@ def _dyn(robot, traj, duration=T_PAPER):
     return inverse_dynamics(robot, traj, np.linspace(0.0, duration, N))
 
 
-def _delta_v_vertical():
-    """Change of potential energy over the vertical motion, from the kinematics (J)."""
-    from ..kinematics import inverse_kinematics
+def _delta_v_vertical(y_amp):
+    """Change of potential energy over the vertical motion of amplitude y_amp, from the kinematics (J)."""
     from ..crosschecks import potential_energy
     r = Robot()
-    kin = inverse_kinematics(r, CosineTrajectory(y_amp=0.025, duration=T_PAPER), [0.0, T_PAPER])
-    v = potential_energy(r, kin)
+    v = potential_energy(r, kin(vertical(y_amp), [0.0, T_PAPER], r))
     return float(v[-1] - v[0])
 
 
@@ -40,15 +39,18 @@ register(Exercise(
     label="simulations-1",
     reference=_delta_v_vertical,
     unit="J",
-    rtol=1e-4,
-    hint=("Integrate the sum of the three powers over [0, 3] s (np.trapezoid), or add up "
-          "m g dy for each body: the sliders and collars do not all rise by 5 cm."),
+    params={"y_amp": Param(0.010, 0.040, 0.020, 0.010)},
+    hint=("The motion starts and ends at rest and the joints do no work: the actuators' work is "
+          "the change of potential energy. Find how high each body rises (G by 2 y*, each slider "
+          "by its displacement times the sine of its rail angle)."),
     mistakes=[
-        (lambda: Robot().mass * Robot().g * 0.05,
-         "That is m_total g (5 cm): it assumes that all seven bodies rise by 5 cm. Slider B runs on "
-         "a horizontal rail and does not rise at all; slider C rises by half as much."),
-        (lambda: Robot().m3 * Robot().g * 0.05,
+        (lambda y_amp: Robot().mass * Robot().g * 2 * y_amp,
+         "That assumes that all seven bodies rise by 2 y*. Slider B runs on a horizontal rail and "
+         "does not rise at all; slider C rises by half as much as A."),
+        (lambda y_amp: Robot().m3 * Robot().g * 2 * y_amp,
          "That is the platform's share only; sliders A and C and their collars rise too."),
+        (lambda y_amp: _delta_v_vertical(y_amp) / 2,
+         "G rises by 2 y* (the cosine law ends at twice its amplitude), not by y*."),
     ],
 ))
 
@@ -56,8 +58,8 @@ register(Exercise(
     label="simulations-2",
     reference=lambda: _peak_pA(0.5),
     unit="W",
-    rtol=1e-3,
-    hint="Simulate again with CosineTrajectory(y_amp=0.025, duration=0.5) on [0, 0.5] s.",
+    hint=("Simulate the faster motion itself on its own time span: the speeds scale as 1/dt, "
+          "the inertia forces as 1/dt^2, the weights not at all."),
     mistakes=[
         (lambda: 6.0 * _peak_pA(3.0),
          "Scaling the 3 s peak by 6 counts the faster velocities (1/dt) but not the inertial "
@@ -71,10 +73,12 @@ register(Exercise(
     label="simulations-3",
     reference=lambda: _peak_f10_rotation(0.0),
     unit="N",
-    rtol=1e-3,
-    hint="Use Robot(g=0.0) and the rotation CosineTrajectory(phi_amp=np.pi/12); give max |f10| per leg (A, B, C).",
+    hint=("Run the rotation with gravity switched off and take, for each leg, the largest size of "
+          "its actuator force over the motion (A, B, C)."),
     mistakes=[
         (lambda: _peak_f10_rotation(Robot().g),
-         "Those are the peaks with gravity: switch it off with Robot(g=0.0)."),
+         "Those are the peaks with gravity: switch it off."),
     ],
 ))
+
+register(Exercise(label="simulations-4", kind="written"))

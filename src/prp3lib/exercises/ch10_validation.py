@@ -6,7 +6,8 @@ import numpy as np
 
 from ..robot import Robot
 from ..trajectory import CosineTrajectory
-from . import Exercise, register
+from . import Exercise, Param, register
+from ._motions import kin, vertical
 
 #: The general motion of the exercises: a translation and a rotation together.
 COMBINED = dict(x_amp=0.02, y_amp=0.025, phi_amp=math.pi / 12, duration=3.0)
@@ -17,12 +18,23 @@ def _total_power(t=1.0):
     return float(inverse_dynamics(Robot(), CosineTrajectory(**COMBINED), [t]).p10.sum())
 
 
-def _forward_difference(t=1.0, h=1e-3):
-    from ..kinematics import inverse_kinematics
+def _difference(kind, t=1.0, h=1e-3):
+    """A finite difference of the energy at t: "forward" (E(t+h) - E(t)) / h or "central" (W)."""
     from ..crosschecks import energy
-    r, traj = Robot(), CosineTrajectory(**COMBINED)
-    e = energy(r, inverse_kinematics(r, traj, [t, t + h]))
-    return float((e[1] - e[0]) / h)
+    r = Robot()
+    times = [t, t + h] if kind == "forward" else [t - h, t + h]
+    e = energy(r, kin(CosineTrajectory(**COMBINED), times, r))
+    return float((e[1] - e[0]) / (times[1] - times[0]))
+
+
+def _kinetic_vertical(y_amp, t):
+    from ..crosschecks import kinetic_energy
+    r = Robot()
+    return float(kinetic_energy(r, kin(vertical(y_amp), [t], r))[0])
+
+
+def _ydot(y_amp, t):
+    return y_amp * math.pi / 3 * math.sin(math.pi * t / 3)
 
 
 def _step_ratio():
@@ -43,23 +55,25 @@ def _missing_j2_residual(collars=3):
 
 register(Exercise(
     label="validation-1",
-    reference=_total_power,
+    reference=lambda: _difference("forward") - _total_power(),
     unit="W",
-    rtol=1e-5,
-    hint="Use (E(t + h) - E(t - h)) / (2 h) with E = crosschecks.energy(robot, kin) at t = 1 s +- 1e-3 s.",
+    hint=("Form both differences of the energy with the same step and subtract from each the "
+          "actuators' power from virtual work at the same instant; the forward one is first order."),
     mistakes=[
-        (_forward_difference,
-         "That is a forward difference (E(t + h) - E(t)) / h: its error is O(h), "
-         "too large here. Use the central difference."),
+        (lambda: _difference("central") - _total_power(),
+         "That is the error of the central difference; the question asks for the forward one."),
+        (lambda: _difference("forward"),
+         "That is the forward difference itself; give its error, the difference minus the power."),
+        (lambda: _total_power() - _difference("forward"),
+         "Check the order of the subtraction: forward difference minus power."),
     ],
 ))
 
 register(Exercise(
     label="validation-2",
     reference=_step_ratio,
-    unit="",
-    rtol=1e-2,
-    hint="Compute crosschecks.fd_step_study(...) for h = 1e-2 and 5e-3 s and divide leg A's two errors.",
+    unit="(dimensionless)",
+    hint="Run the step study for the two steps and divide leg A's larger error by its smaller one.",
     mistakes=[
         (lambda: 2.0,
          "A ratio of 2 is the behaviour of a first-order (one-sided) difference; the central "
@@ -72,10 +86,29 @@ register(Exercise(
     label="validation-3",
     reference=_missing_j2_residual,
     unit="W",
-    rtol=1e-3,
-    hint="The residual of the balance without the term is max |3 J2 phi' phi''| over the motion.",
+    hint="Leaving a term out of E leaves its rate out of dE/dt: the residual grows by that rate.",
     mistakes=[
         (lambda: _missing_j2_residual(collars=1),
          "That is one collar's term; the robot has three collars, all turning with the platform."),
     ],
 ))
+
+register(Exercise(
+    label="validation-4",
+    reference=_kinetic_vertical,
+    unit="J",
+    params={"y_amp": Param(0.010, 0.040, 0.020, 0.010), "t": Param(0.5, 2.5, 1.5, 0.5)},
+    hint=("In a translation nothing turns: add (1/2) m v^2 of the seven bodies, with the slider "
+          "speeds of chapter 4 (each collar moves with its slider)."),
+    mistakes=[
+        (lambda y_amp, t: 0.5 * Robot().m3 * _ydot(y_amp, t) ** 2,
+         "That is the platform alone; the sliders and collars move too."),
+        (lambda y_amp, t: 0.5 * Robot().mass * _ydot(y_amp, t) ** 2,
+         "Not every body moves at the speed of G: the sliders run along their rails at "
+         "(2, -1, -1) ydot / sqrt(3)."),
+        (lambda y_amp, t: _kinetic_vertical(y_amp, t) * (3 / math.pi) ** 2,
+         "You forgot the factor pi/3 of the chain rule in ydot."),
+    ],
+))
+
+register(Exercise(label="validation-5", kind="written"))

@@ -1,70 +1,99 @@
-"""Checkers for the exercises of chapter 11 (the explorer)."""
+"""Checkers for the exercises of chapter 11 (the explorer), book/11-explorer.md.
+
+Examples
+--------
+>>> from prp3lib.exercises import check
+>>> check("explorer-1", -0.075).ok, check("explorer-1", -0.0775).ok
+(True, False)
+"""
+
+import math
 
 import numpy as np
 
 from ..errors import PRP3Error
 from ..robot import Robot
-from ..trajectory import CosineTrajectory
-from . import Exercise, register
+from ..singularities import reach
+from . import Exercise, Param, register
+from ._motions import N_SAMPLES, vertical
 
 T_MOTION = 3.0
-N = 301              # the explorer's time samples
+#: The step of the explorer's y* and x* sliders (m), prp3lib.explorer.SLIDERS.
+SLIDER_STEP = 0.0025
 
 
 def _feasible(y_amp, robot=None):
     from ..kinematics import inverse_kinematics
     try:
-        inverse_kinematics(robot or Robot(), CosineTrajectory(y_amp=y_amp, duration=T_MOTION),
-                           np.linspace(0.0, T_MOTION, N))
+        inverse_kinematics(robot or Robot(), vertical(y_amp, T_MOTION), np.linspace(0.0, T_MOTION, N_SAMPLES))
     except PRP3Error:
         return False
     return True
 
 
-def lowest_feasible_y_amp(robot=None, *, start=-0.3, iterations=60):
-    """The most negative amplitude y* of a vertical motion that stays in the workspace (m), by bisection."""
-    lo, hi = start, 0.0               # lo infeasible, hi feasible
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        if _feasible(mid, robot):
-            hi = mid
-        else:
-            lo = mid
-    return hi
+def lowest_feasible_y_amp(robot=None, *, step=SLIDER_STEP, limit=-0.1):
+    """The most negative slider value y* (a multiple of ``step``) whose vertical motion stays feasible (m)."""
+    k = 0
+    while -(k + 1) * step >= limit - 1e-12 and _feasible(round(-(k + 1) * step, 10), robot):
+        k += 1
+    return round(-k * step, 10)
 
 
 def _f10_at(robot, t=1.5, y_amp=0.025):
     from ..virtual_work import inverse_dynamics
-    return inverse_dynamics(robot, CosineTrajectory(y_amp=y_amp, duration=T_MOTION), [t]).f10[0]
+    return inverse_dynamics(robot, vertical(y_amp, T_MOTION), [t]).f10[0]
 
 
 register(Exercise(
     label="explorer-1",
     reference=lowest_feasible_y_amp,
     unit="m",
-    rtol=0.0,
-    atol=0.0026,          # one step of the explorer's y* slider (0.0025 m)
+    resolution=SLIDER_STEP,
     hint=("Keep x* = 0, phi* = 0 and the cosine law; lower y* step by step until the message "
-          "reports a workspace exit, and give the last value without a message. At the limit, slider "
-          "A reaches the vertex A0 just as collar B reaches the end of its platform edge."),
+          "reports a workspace exit, and give the last value without a message."),
     mistakes=[
-        (lambda: -0.15, "That is where G ends up (2 y*): the law of eq. (4) ends at twice the "
-                        "amplitude. Give the amplitude y*."),
-        (lambda: 0.15, "That is the upward limit; the exercise asks for the downward one (y* < 0)."),
+        (lambda: lowest_feasible_y_amp() - SLIDER_STEP,
+         "At that value the explorer reports a workspace exit: give the last value without a message."),
+        (lambda: 2 * lowest_feasible_y_amp(),
+         "That is where G ends up (2 y*): the law of eq. (4) ends at twice the amplitude. "
+         "Give the amplitude y*."),
+        (lambda: -lowest_feasible_y_amp(),
+         "That is upwards; the exercise asks how far down (y* < 0)."),
     ],
 ))
 
 register(Exercise(
     label="explorer-2",
-    reference=lambda: _f10_at(Robot(m3=6.0)),
+    reference=lambda m3: _f10_at(Robot(m3=m3)),
     unit="N",
-    rtol=1e-3,
-    hint=("Set m3 = 6 kg (the other sliders at their defaults: y* = 0.025 m, 3 s), put the time "
-          "cursor at t = 1.5 s and read f10 of legs A, B and C in the table; answer the three values."),
+    params={"m3": Param(4.0, 8.0, 6.0, 0.5)},
+    hint=("Set the platform mass of the statement (the other sliders at their defaults: "
+          "y* = 0.025 m, 3 s), put the time cursor at t = 1.5 s and read f10 of legs A, B and C."),
     mistakes=[
-        (lambda: _f10_at(Robot()), "Those are the forces of the default robot (m3 = 3 kg): "
-                                   "set the platform mass to 6 kg first."),
-        (lambda: 2.0 * _f10_at(Robot()), "Doubling the platform does not double the forces: the "
-                                         "sliders and collars keep their masses."),
+        (lambda m3: _f10_at(Robot()), "Those are the forces of the default robot (m3 = 3 kg): "
+                                      "set the platform mass first."),
+        (lambda m3: m3 / 3.0 * _f10_at(Robot()), "Scaling the default forces by the mass ratio "
+                                                 "scales the sliders' and collars' shares too; they "
+                                                 "keep their masses."),
     ],
 ))
+
+register(Exercise(
+    label="explorer-3",
+    reference=lambda: reach(Robot(), (1.0, 0.0), 0.0) / 2,
+    unit="m",
+    hint=("At phi = 0 the workspace of G is the platform's own triangle (chapter 3); the motion "
+          "ends at twice its amplitude. Find where the line y = 0 leaves the triangle."),
+    mistakes=[
+        (lambda: reach(Robot(), (1.0, 0.0), 0.0),
+         "That is where G ends up (2 x*), on the edge of the workspace; give the amplitude x*."),
+        (lambda: 0.085,
+         "That is the last feasible value of the slider (steps of 0.0025 m); the exact limit lies "
+         "between two steps."),
+        (lambda: Robot().l0 / 4,
+         "You used the perpendicular distance l0/2 from O to an edge of the triangle; along x0 "
+         "the edge is farther."),
+    ],
+))
+
+register(Exercise(label="explorer-4", kind="written"))
