@@ -65,6 +65,7 @@ parse:
     virtual_velocities_2__phi_deg: "10"
     virtual_work_1__m3: "5.0"
     wrenches_1__m3: "4.0"
+    wrenches_3__m3: "5.0"
     wrenches_4__duration: "1.5"
 
 #######################################################################################

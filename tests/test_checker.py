@@ -248,23 +248,30 @@ def test_substitutions_name_and_format(demo):
 
 
 # ---------------------------------------------------------------- the shipped exercises
+def _every_parameter_set(ex):
+    import itertools
+    names = list(ex.params)
+    for combo in itertools.product(*(ex.params[n].grid() for n in names)):
+        yield dict(zip(names, combo))
+
+
 def test_every_shipped_exercise_is_sound():
-    """A reference is finite and accepted; no registered mistake is accepted as right
-    (two quantities that coincide would both pass); every exercise has a hint."""
+    """At every value its parameters can take: the reference is finite and accepted, and no
+    registered mistake is accepted as right (two quantities that coincide would both pass);
+    every exercise has a hint."""
     for label in exercises():
         ex = get(label)
         if ex.kind == "written":
             assert check(label, "anything").ok is None
             continue
         assert ex.hint, label
-        for seed in (None, 1, 2):
-            p = values(label, seed)
+        for p in _every_parameter_set(ex):
             ref = np.asarray(ex.reference(**p), dtype=float)
             assert np.all(np.isfinite(ref)), label
             assert ex.accepts(ref, ref), label
             for wrong, hint in ex.mistakes:
                 w = np.asarray(wrong(**p), dtype=float).reshape(ref.shape)
-                assert not ex.accepts(w, ref), (label, seed, hint)
+                assert not ex.accepts(w, ref), (label, p, hint)
 
 
 def test_a_static_substitution_block_in_the_config_matches_the_defaults():

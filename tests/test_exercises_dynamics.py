@@ -120,7 +120,7 @@ HAND = {
     "virtual-velocities-3": lambda: math.cos(0.1 - math.pi / 3) / (-math.sin(0.1 - math.pi / 3)),
     "wrenches-1": lambda m3: (M1 + M2 + m3) * G * math.sin(math.pi / 3),
     "wrenches-2": lambda: -M3 * (S3 * L0) ** 2 / 12 * (math.pi / 12) * (math.pi / 3) ** 2,
-    "wrenches-3": lambda: -M3 * G * L0 / (2 * S3),
+    "wrenches-3": lambda m3: -m3 * G * L0 / (2 * S3),
     "wrenches-4": _F1_lift_peak,
     "virtual-work-1": _statics_central,
     "virtual-work-2": _inertial_part_newton_euler,

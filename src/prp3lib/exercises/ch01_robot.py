@@ -55,7 +55,7 @@ register(Exercise(
     label="robot-2",
     reference=lambda m3: Robot(m3=m3).J3_A3,
     unit="kg m^2",
-    params={"m3": Param(1.0, 6.0, 4.0, 0.5)},
+    params={"m3": Param(3.5, 6.0, 4.0, 0.5)},
     hint="Parallel-axis theorem: the inertia about A3 is the inertia about G plus m3 times the "
          "squared distance |GA3|; the plate's edge is sqrt(3) l0 and G is its centre.",
     mistakes=[

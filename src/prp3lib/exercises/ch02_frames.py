@@ -29,7 +29,7 @@ register(Exercise(
     label="frames-1",
     reference=_edge,
     unit="(unit vector)",
-    params={"phi_deg": Param(-30, 30, 15, 5)},
+    params={"phi_deg": Param(5, 40, 15, 5)},      # not 0: there phi plays no part
     hint="The edge of a leg is turned from its rail by phi - pi/3 (theta_phi, then theta_2), and "
          "the rail of leg C makes alpha_C = -pi/3 with x0: add the angles, take cos and sin.",
     mistakes=[

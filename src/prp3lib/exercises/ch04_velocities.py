@@ -56,7 +56,7 @@ register(Exercise(
     label="velocities-2",
     reference=lambda phi_deg: float(type_ii_measure(Robot(), _pose(phi_deg))[0]),
     unit="(dimensionless)",
-    params={"phi_deg": Param(-40, 40, -20, 5)},
+    params={"phi_deg": Param(-40, -5, -20, 5)},
     hint="The text's closed form at G = O holds at every position of G: the type II measure "
          "depends on phi only. Mind the half angle and the radians.",
     mistakes=[

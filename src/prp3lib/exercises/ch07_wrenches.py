@@ -43,11 +43,12 @@ def _M3in_z():
     return float(body_wrenches_base(Robot(), kin, "A", "inertia")[2][1][0, 2])
 
 
-def _M2sum():
+def _M2sum(m3=3.0):
     from ..wrenches import wrench_tree
     from ..frames import u3
-    kin = _rest()
-    return float(sum(wrench_tree(Robot(), kin, j)[1][1] @ u3 for j in range(3))[0])
+    robot = Robot(m3=m3)
+    kin = _rest(robot)
+    return float(sum(wrench_tree(robot, kin, j)[1][1] @ u3 for j in range(3))[0])
 
 
 def _g_sin(m):
@@ -84,8 +85,7 @@ register(Exercise(
         (lambda: -Robot().J3_A3 * _eps0(),
          "You dropped the term -m3 rC x gamma of eq. (20): A3 accelerates even though G does not."),
         (lambda: (Robot().m3 * Robot().l0 ** 2 / 3.0 - Robot().J3) * _eps0(),
-         "You used J3 about G where eq. (20) needs the inertia about A3, J3 + m3 l0^2 / 3 "
-         "(robot.J3_A3)."),
+         "You used J3 about G where eq. (20) needs the inertia about A3, J3 + m3 l0^2 / 3."),
         (lambda: -Robot().m3 * Robot().J3 * _eps0(),
          "m3 multiplies only the rC x gamma term of the moment, not J eps (an erratum of the printed "
          "eq. 20)."),
@@ -96,11 +96,14 @@ register(Exercise(
     label="wrenches-3",
     reference=_M2sum,
     unit="N m",
+    params={"m3": Param(3.5, 6.0, 5.0, 0.5)},
     hint=("At rest only the platform's weight has a moment about a joint A2, and only in leg A's "
           "tree: the moment about A2 of leg A of m3 g y0 applied at G."),
     mistakes=[
-        (lambda: 3.0 * _M2sum(),
+        (lambda m3: 3.0 * _M2sum(m3),
          "The platform is counted once, in leg A's tree; legs B and C end at their collars."),
+        (lambda m3: _M2sum(),
+         "That is the paper's 3 kg platform; use the mass of the statement."),
     ],
 ))
 

@@ -95,7 +95,7 @@ register(Exercise(
           "pose (angles in radians)."),
     mistakes=[
         (lambda: _rest_f10(_pose3(rad=False)),
-         "phi = 6 degrees was used as 6 rad: convert with np.radians(6)."),
+         "phi = 6 degrees was used as 6 rad: convert it to radians."),
         (lambda: (lambda J, a, b: a * J[:, 1] + b)(*_static_parts(_pose3())),
          "You used the column J[:, 1]; the virtual work f . dlam = m3 g dyG needs the row J[1] "
          "(dyG = J[1] . dlam)."),
