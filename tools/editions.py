@@ -26,8 +26,9 @@ The **reader** edition keeps every cell. The **student** edition has
 * every cell tagged ``check`` replaced by two code cells, both tagged
   ``nbval-skip`` (nbval does not run them): ``answer = ...  # your answer``
   and the check call itself;
-* after the removed solution of a written exercise (``kind="written"`` in
-  prp3lib.exercises), a markdown cell tagged ``answer`` for the student's text;
+* before the removed solution of a written exercise (``kind="written"`` in
+  prp3lib.exercises), a markdown cell tagged ``answer`` for the student's text,
+  unless the chapter has one there already (a cell that starts "*Your answer");
 * every other cell kept as it is.
 
 Both notebook editions (``--format ipynb``, the default) are made to read cleanly
@@ -69,6 +70,8 @@ import myst2md  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 ANSWER_SOURCE = "answer = ...  # your answer"
+#: A markdown cell of the chapter that is already the place of a written answer ("*Your answer:*").
+_YOUR_ANSWER = re.compile(r"^\s*\*{1,2}Your answer", re.I)
 WRITTEN_SOURCE = "**Your answer** (written; your instructor grades it): *double-click here and write it.*"
 SKIP_TAG = "nbval-skip"
 #: Where each edition goes by default.
@@ -196,7 +199,8 @@ def student_notebook(nb, name="notebook"):
                 new["source"] = text
                 cells.append(new)
             labels = _gate_labels(lines)
-            if labels and _is_written(labels[-1]):
+            has_cell = bool(cells) and _YOUR_ANSWER.match(cells[-1].get("source", ""))
+            if labels and _is_written(labels[-1]) and not has_cell:
                 answer = nbformat.v4.new_markdown_cell(WRITTEN_SOURCE)
                 answer["metadata"] = {"tags": ["answer"]}
                 answer["id"] = f"{cell.get('id') or index}-written"[:64]
@@ -380,7 +384,7 @@ def main(argv=None):
     ap.add_argument("--format", choices=("ipynb", "myst"), default="ipynb",
                     help="notebooks (default) or MyST sources for a Sphinx build")
     ap.add_argument("--kit", action="store_true", help="the install cell installs the kit's wheel")
-    args = ap.parse_args(argv)
+    args = ap.parse_intermixed_args(argv)   # chapters may follow the options
     out = args.out or DEFAULT_OUT[args.edition]
     chapters = args.chapters or book_chapters(args.book)
     if args.clean and out.exists():
