@@ -89,6 +89,8 @@ def test_round_trip(tmp_path):
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
         alice = gb.find_submission(name, "alice")
         bob = gb.find_submission(name, "bob")
+        print(f"gradebook {name}: alice {alice.score}/{alice.max_score}, bob {bob.score}/{bob.max_score} "
+              f"({len(numeric)} autograded checks, {len(written)} written answers graded by hand)")
         assert alice.max_score == len(numeric) + len(written)
         assert alice.score == len(numeric)
         assert bob.score == len(numeric) - 2
