@@ -148,7 +148,10 @@ def test_the_kit_works_alone_in_a_fresh_venv(tmp_path):
         "notebooks/01-robot.ipynb")
     assert (tmp_path / "out" / "01-robot.ipynb").is_file()
     from prp3lib.exercises import reference
-    right = float(reference("robot-2"))
+    wheel = next(folder.glob("prp3lib-*.whl"))
+    with zipfile.ZipFile(wheel) as whl:
+        seed = json.loads(whl.read("prp3lib/exercises/kit_answers.json"))["seed"]   # make student SEED=...
+    right = float(reference("robot-2", seed))
     out = run(str(bin_ / "python"), "-c",
               "import prp3lib, prp3lib.exercises as e\n"
               "assert 'site-packages' in prp3lib.__file__, prp3lib.__file__\n"
