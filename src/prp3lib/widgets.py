@@ -7,20 +7,24 @@ wrong (which leg, at what time, why), not a traceback.
 
 * :func:`simulation_figure` draws the actuator powers and the joint forces of
   the three legs along a motion of the paper's law, eq. (4) (chapter 9);
-* :func:`simulation_interact` wires it to ipywidgets sliders;
+* :func:`simulation_interact` wires it to ipywidgets sliders, through
+  :func:`live_figure`, which any chapter can use for its own live figure;
 * :func:`describe_error` turns a library error into that short message;
 * :func:`html_table` shows a small table of results in a notebook and in the
   static book.
 
 ipywidgets is imported only by :func:`simulation_interact`, so that this
-module (and the book's API page) needs only matplotlib.
+module (and the book's API page) needs only matplotlib. No function here
+leaves a figure open in pyplot: the figures are plain
+:class:`matplotlib.figure.Figure` objects (display one to see it), and the
+sliders show their figure as a PNG in an :class:`ipywidgets.Image`, drawn in
+their own callback, whatever matplotlib backend the notebook uses.
 """
 
 from __future__ import annotations
 
-import re
-
 import math
+import re
 
 import numpy as np
 
@@ -30,9 +34,9 @@ from .trajectory import CosineTrajectory
 from .virtual_work import inverse_dynamics
 
 # The explorer (chapter 11) lives in its own module.
-from .explorer import Explorer, explorer  # noqa: E402,F401  (re-exported)
+from .explorer import DPI, Explorer, explorer, first_non_finite, format_time, png_bytes  # noqa: F401
 
-__all__ = ["simulation_figure", "simulation_interact", "describe_error",
+__all__ = ["simulation_figure", "simulation_interact", "live_figure", "describe_error",
            "html_table", "SLIDER_RANGES"]
 
 #: Slider ranges of :func:`simulation_interact`: name -> (min, max, step).
@@ -52,9 +56,9 @@ _MESSAGE_HEIGHT = 2.4
 
 
 def _when(err):
-    if err.time is not None:
-        return f"t = {err.time:.3g} s"
-    if err.index is not None:
+    if getattr(err, "time", None) is not None:
+        return f"t = {format_time(err.time, '.3g')} s"
+    if getattr(err, "index", None) is not None:
         return f"sample {err.index}"
     return "some time"
 
@@ -93,9 +97,13 @@ def describe_error(err):
         else:
             what, name = text, None
         detail = ""
-        if name and err.value is not None and isinstance(err.limit, tuple):
+        try:
             lo, hi = err.limit
-            detail = f" ({name} = {err.value:.4g} m, stroke [{lo:.3f}, {hi:.3f}] m)"
+            detail = f" ({name} = {float(err.value):.4g} m, stroke [{float(lo):.3f}, {float(hi):.3f}] m)"
+        except (TypeError, ValueError):      # no value or limit given, or not numbers
+            pass
+        if not name:
+            detail = ""
         leg = f"leg {err.leg}" if err.leg else "a leg"
         return f"Outside the workspace: {leg} at {_when(err)}. {what}{detail}."
     if isinstance(err, SingularityError):
@@ -117,15 +125,18 @@ def describe_error(err):
     return f"Invalid input: {str(err).rstrip('.')}."
 
 
-def _new_figure(fig, layout):
-    """(figure, created): the given figure cleared, or a new one."""
+def _new_figure(fig, layout, dpi=None):
+    """(figure, created): the given figure cleared, or a new one, not managed by pyplot."""
     import matplotlib.figure
-    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
     if isinstance(fig, matplotlib.figure.Figure):
         fig.clear()
         fig.set_layout_engine("constrained")
         return fig, False
-    return plt.figure(figsize=_FIGSIZE.get(layout, _FIGSIZE["column"]), layout="constrained"), True
+    fig = matplotlib.figure.Figure(figsize=_FIGSIZE.get(layout, _FIGSIZE["column"]), dpi=dpi,
+                                   layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig, True
 
 
 def _motion_title(x_amp, y_amp, phi_amp, duration):
@@ -167,7 +178,8 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
     n : int
         Number of time samples, >= 2.
     fig : matplotlib Figure, optional
-        Cleared and reused; a new figure otherwise.
+        Cleared and reused; otherwise a new figure, not managed by pyplot
+        (nothing piles up in ``plt.get_fignums()``; show it by displaying it).
     layout : {"column", "row"}
         Three panels stacked in a column (3 x 1, the default, readable at the
         width of a book page) or side by side (1 x 3).
@@ -190,9 +202,13 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> open_before = len(plt.get_fignums())
     >>> fig, art = simulation_figure()
     >>> [len(art[k]) for k in ("p10", "f21y", "f21z")], art["message"] is None
     ([3, 3, 3], True)
+    >>> len(plt.get_fignums()) == open_before                # no pyplot figure left open
+    True
     >>> fig, art = simulation_figure(phi_amp=-0.6)      # (and y* = 0.025 m)
     >>> print(art["message"].get_text())
     Outside the workspace: leg C at t = 2 s. The slider leaves
@@ -216,13 +232,11 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
             traj = CosineTrajectory(x_amp=x_amp, y_amp=y_amp, phi_amp=phi_amp, duration=duration)
             t = np.linspace(0.0, traj.duration, int(n))
             dyn = inverse_dynamics(robot, traj, t)
-            for name in ("p10", "f21y", "f21z"):
-                bad = ~np.isfinite(getattr(dyn, name))
-                if bad.any():
-                    k, i = np.argwhere(bad)[0]
-                    message = (f"No finite result: {name} of leg {LEGS[i]} at t = {t[k]:.3g} s "
-                               "is not a number (too close to a singularity).")
-                    break
+            bad = first_non_finite(dyn, ("p10", "f21y", "f21z"))
+            if bad is not None:
+                name, k, i = bad
+                message = (f"No finite result: {name} of leg {LEGS[i]} at t = {t[k]:.3g} s "
+                           "overflows (the masses, the amplitudes or the speeds are too large).")
     except (PRP3Error, ValueError, TypeError, ArithmeticError) as err:
         message = describe_error(err)
     if message is not None:
@@ -243,6 +257,13 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
 def simulation_interact(robot=None, n=301, *, layout="column"):
     r"""Sliders for :math:`x^*, y^*, \phi^*` and :math:`\Delta t`, wired to :func:`simulation_figure`.
 
+    Each slider, once released, draws :func:`simulation_figure` into one
+    figure of the widget's own (cleared and reused, never managed by pyplot)
+    and shows it as a PNG in an :class:`ipywidgets.Image`, at the size it is
+    drawn. The figure thus changes with the sliders under any matplotlib
+    backend (``interact``'s own capture of figures depends on the backend's
+    name, which changed with matplotlib 3.11), and no figure piles up.
+
     Parameters
     ----------
     robot : Robot, optional
@@ -253,9 +274,10 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
 
     Returns
     -------
-    ipywidgets.interactive
-        The sliders (ranges in :data:`SLIDER_RANGES`, updated on release) and
-        the output area with the figure.
+    ipywidgets.VBox
+        The four sliders (ranges in :data:`SLIDER_RANGES`, updated on
+        release), then the ``Image`` (CSS class ``prp3-figure``); the box has
+        the CSS class ``prp3-simulation``.
 
     Notes
     -----
@@ -265,13 +287,15 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
-    >>> import contextlib, io
-    >>> with contextlib.redirect_stdout(io.StringIO()):   # no kernel here: silence the output area
-    ...     w = simulation_interact()
-    >>> [c.description for c in w.children[:4]]
-    ['x* (m)', 'y* (m)', 'φ* (rad)', 'Δt (s)']
+    >>> import matplotlib.pyplot as plt
+    >>> open_before = len(plt.get_fignums())
+    >>> w = simulation_interact()
+    >>> [c.description for c in w.children[:4]], type(w.children[4]).__name__
+    (['x* (m)', 'y* (m)', 'φ* (rad)', 'Δt (s)'], 'Image')
+    >>> png = w.children[4].value
+    >>> w.children[2].value = 0.3                       # φ* = 0.3 rad: a new figure
+    >>> w.children[4].value != png, len(plt.get_fignums()) == open_before
+    (True, True)
     """
     import ipywidgets as widgets
 
@@ -285,11 +309,88 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
             readout_format=formats[name], continuous_update=False,
             style={"description_width": "initial"}, layout=widgets.Layout(width="360px"))
 
-    def _update(x_amp, y_amp, phi_amp, duration):
-        simulation_figure(x_amp, y_amp, phi_amp, duration, robot=robot, n=n, layout=layout)
-        # return None: the figure is shown by the inline backend, once
+    def draw(fig, **values):
+        simulation_figure(**values, robot=robot, n=n, fig=fig, layout=layout)
 
-    return widgets.interactive(_update, **sliders)
+    box = live_figure(draw, sliders, figsize=_FIGSIZE.get(layout, _FIGSIZE["column"]))
+    box.add_class("prp3-simulation")
+    return box
+
+
+def live_figure(draw, controls, *, figsize=(7.5, 4.5), dpi=DPI):
+    r"""Controls wired to a drawing function whose figure is shown as a PNG: a live figure for any chapter.
+
+    At every change of a control, ``draw(fig, **values)`` draws into ``fig``
+    (cleared first; one figure, reused, never managed by pyplot) and the
+    figure is shown as a PNG in an :class:`ipywidgets.Image`, at the size it
+    is drawn. The figure follows the controls under any matplotlib backend
+    (``interact`` captures figures only for the backend names it knows, and
+    matplotlib 3.11 renamed the inline backend), and no figure piles up. An
+    exception in ``draw`` becomes a message under the figure: the widget
+    never raises and the next change draws again.
+
+    Parameters
+    ----------
+    draw : callable
+        ``draw(fig, **values)``, with ``values`` the controls' values by name.
+    controls : dict of ipywidgets value widgets
+        Name -> widget (sliders, toggles); shown in this order above the figure.
+    figsize : (float, float)
+        Figure size in inches.
+    dpi : float
+        Dots per inch (default 96: one figure point is one CSS point of the page).
+
+    Returns
+    -------
+    ipywidgets.VBox
+        The controls, then the ``Image`` (CSS class ``prp3-figure``), then an
+        ``HTML`` message line (empty unless ``draw`` failed).
+
+    Notes
+    -----
+    Beyond the paper: the book's mechanism for live figures
+    (:func:`simulation_interact`, chapter 9); the explorer (chapter 11) renders
+    its own figure the same way, with blitting.
+
+    Examples
+    --------
+    >>> import ipywidgets as widgets
+    >>> def draw(fig, k):
+    ...     fig.subplots().plot([0, 1], [0, k])
+    >>> box = live_figure(draw, {"k": widgets.FloatSlider(value=1.0, min=0.0, max=2.0)})
+    >>> png = box.children[1].value
+    >>> box.children[0].value = 2.0
+    >>> box.children[1].value != png, box.children[2].value
+    (True, '')
+    """
+    import ipywidgets as widgets
+    import matplotlib.figure
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    fig = matplotlib.figure.Figure(figsize=figsize, dpi=dpi)
+    FigureCanvasAgg(fig)
+    width, _ = fig.canvas.get_width_height(physical=True)
+    image = widgets.Image(format="png", layout=widgets.Layout(width=f"{width}px", max_width="100%",
+                                                              height="auto"))
+    image.add_class("prp3-figure")
+    note = widgets.HTML("")
+
+    def _update(change=None):
+        try:
+            fig.clear()
+            draw(fig, **{name: c.value for name, c in controls.items()})
+            fig.canvas.draw()
+            image.value = png_bytes(fig.canvas)
+            note.value = ""
+        except Exception as exc:   # noqa: BLE001  a callback's last resort: a message, not a traceback
+            import html
+            note.value = (f"<span style='color:#B00020'>The figure could not be drawn: "
+                          f"{html.escape(type(exc).__name__)}: {html.escape(str(exc))}</span>")
+
+    for c in controls.values():
+        c.observe(_update, names="value")
+    _update()
+    return widgets.VBox([*controls.values(), image, note])
 
 
 def html_table(header, rows, *, align=None):
