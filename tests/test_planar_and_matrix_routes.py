@@ -262,7 +262,7 @@ def test_statics_by_virtual_power(pose):
 @pytest.mark.parametrize("block", [1, 7, 64])
 def test_results_do_not_depend_on_the_block_size(block, monkeypatch):
     """The kernels work on blocks of samples; several blocks and a short last one change nothing."""
-    import prp3lib.geometry as geometry
+    import prp3lib._kernel as _kernel
     from prp3lib.accelerations import gamma10
     from prp3lib.velocities import type_ii_measure, v32
     robot, traj = Robot(l0=0.33, m2=0.9), MOTIONS["quintic"]
@@ -271,7 +271,7 @@ def test_results_do_not_depend_on_the_block_size(block, monkeypatch):
     ref_d = inverse_dynamics(robot, traj, t)
     ref_m = inverse_dynamics(robot, traj, t, kin=ref_k, method="planar")
     ref_cof = [np.array(c) for c in ref_k.cof]
-    monkeypatch.setattr(geometry, "BLOCK", block)
+    monkeypatch.setattr(_kernel, "BLOCK", block)
     kin = inverse_kinematics(robot, traj, t)
     dyn = inverse_dynamics(robot, traj, t)
     reuse = inverse_dynamics(robot, traj, t, kin=ref_k)

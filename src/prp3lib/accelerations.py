@@ -20,7 +20,8 @@ import numpy as np
 from typing import TYPE_CHECKING
 
 from .frames import a10, a20, a21, a30, a32, u3
-from .geometry import _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32
+from . import _kernel
+from .geometry import _inv_D, leg_geometry, r32 as _r32
 from .robot import E_RAIL, Robot, leg_index as _leg
 from .velocities import _leg_velocities, angular_velocities
 
@@ -52,36 +53,6 @@ def acceleration_rhs(geom, qd, qdd, v32_):
     return bx, by
 
 
-def _acceleration_block(K, ax, ay, eps, w2, w_2, invD, dx, dy, rx, ry, v32_, g10, g32,
-                        bx, by, cor, T):
-    """Eq. (17) for one block, all legs at once: (n,) inputs (``w2 = w^2``, ``w_2 = 2 w``),
-    leg-major (3, n) arrays, scratch ``bx, by, cor, T``.
-
-    The same arithmetic as ``solve_leg(geom, *acceleration_rhs(geom, qd, qdd, v32))``.
-    """
-    np.multiply(w_2, v32_, out=cor)                 # Coriolis, 2 w v32
-    np.multiply(eps, ry, out=bx)                    # bx = ax - eps ry - w^2 rx + cor dy
-    np.subtract(ax, bx, out=bx)
-    np.multiply(w2, rx, out=T)
-    bx -= T
-    np.multiply(cor, dy, out=T)
-    bx += T
-    np.multiply(eps, rx, out=by)                    # by = ay + eps rx - w^2 ry - cor dx
-    by += ay
-    np.multiply(w2, ry, out=T)
-    by -= T
-    np.multiply(cor, dx, out=T)
-    by -= T
-    np.multiply(bx, dy, out=g10)
-    np.multiply(by, dx, out=T)
-    g10 -= T
-    g10 *= invD
-    np.multiply(by, K.e0, out=g32)
-    np.multiply(bx, K.e1, out=T)
-    g32 -= T
-    g32 *= invD
-
-
 def _leg_accelerations(geom, qd, qdd, v32_):
     """gamma10 and gamma32 of eq. (17) as leg-major (3, N) arrays; ``v32_`` is (3, N)."""
     ax, ay, eps = np.asarray(qdd, dtype=float)
@@ -90,16 +61,16 @@ def _leg_accelerations(geom, qd, qdd, v32_):
     dx, dy, rx, ry = geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T
     n = w.shape[0]
     g10, g32 = np.empty((2, 3, n))
-    m = _block_len(n)
+    m = _kernel.block_len(n)
     w2, w_2 = np.empty((2, m))
     bx, by, cor, T = np.empty((4, 3, m))
-    K = _constants(1.0)                             # rails only: independent of l0
-    for b in _blocks(n):
+    K = _kernel.RAILS                               # rails only: independent of l0
+    for b in _kernel.blocks(n):
         k = b.stop - b.start
         wb = w[b]
         np.multiply(wb, wb, out=w2[:k])
         np.multiply(wb, 2.0, out=w_2[:k])
-        _acceleration_block(K, ax[b], ay[b], eps[b], w2[:k], w_2[:k], invD[b], dx[:, b], dy[:, b],
+        _kernel.accelerations(K, ax[b], ay[b], eps[b], w2[:k], w_2[:k], invD[b], dx[:, b], dy[:, b],
                             rx[:, b], ry[:, b], v32_[:, b], g10[:, b], g32[:, b],
                             bx[:, :k], by[:, :k], cor[:, :k], T[:, :k])
     return g10, g32

@@ -20,12 +20,11 @@ All functions here work on component arrays: the pose ``q`` has shape
 
 from __future__ import annotations
 
-import functools
 import math
-import types
 
 import numpy as np
 
+from . import _kernel
 from .errors import SingularityError, WorkspaceError
 from .frames import a10, a20, a30, u3
 from .robot import E_RAIL, LEGS, SQRT3, Robot
@@ -141,81 +140,9 @@ def _raise_type_i(t, D, tol):
             value=float(D[k]), limit=tol)
 
 
-#: Samples per block of the vectorised kernels. The temporaries of one block are
-#: allocated once per call, stay in the cache and are reused from block to block.
-BLOCK = 8192
-
-
-def _block_len(n):
-    """Length of the scratch arrays for a motion of n samples."""
-    return min(n, BLOCK)
-
-
-def _blocks(n):
-    """Slices of ``range(n)`` in blocks of :data:`BLOCK` samples."""
-    return [slice(k0, min(n, k0 + BLOCK)) for k0 in range(0, n, BLOCK)]
-
-
-@functools.lru_cache(maxsize=64)
-def _constants(l0):
-    """Per-leg constants of eq. (10) for edge parameter ``l0``, as read-only (3, 1) columns.
-
-    ``cb, sb``: cos, sin of the edge angle alpha - pi/3 at phi = 0; ``e0, e1``: the
-    rail e; ``A0x, A0y``: the base vertex; ``px, py``: G -> A3 at phi = 0.
-    """
-    robot = Robot(l0=l0)
-    beta = robot.alpha - math.pi / 3.0
-    e, A0, p = robot.e, robot.r00, robot.rG3
-    cols = dict(cb=np.cos(beta), sb=np.sin(beta), e0=e[:, 0], e1=e[:, 1], A0x=A0[:, 0],
-                A0y=A0[:, 1], px=p[:, 0], py=p[:, 1])
-    for k, v in cols.items():
-        v = np.ascontiguousarray(v, dtype=float).reshape(3, 1)
-        v.setflags(write=False)
-        cols[k] = v
-    return types.SimpleNamespace(**cols)
-
-
 def _leg_constants(robot):
-    """The per-leg constants of :func:`_constants` for a robot."""
-    return _constants(robot.l0)
-
-
-def _geometry_block(K, l0, x, y, c, s, invD, dx, dy, rx, ry, lam10_, lam32_, wx, wy, X, Y, T):
-    """Eq. (10) for one block of n samples, all legs at once.
-
-    (n,) inputs ``x, y, c, s, invD`` (``invD = 1 / sin(phi - pi/3)``); leg-major
-    (3, n) outputs ``dx ... lam32_`` and scratch ``wx, wy, X, Y, T``; ``K`` from
-    :func:`_leg_constants`.
-    """
-    np.multiply(c, K.cb, out=dx)                    # d = R d0
-    np.multiply(s, K.sb, out=T)
-    dx -= T
-    np.multiply(s, K.cb, out=dy)
-    np.multiply(c, K.sb, out=T)
-    dy += T
-    np.multiply(c, K.px, out=wx)                    # w = A3 - A0 = R p + (G - A0)
-    np.multiply(s, K.py, out=T)
-    wx -= T
-    np.subtract(x, K.A0x, out=X)
-    wx += X
-    np.multiply(s, K.px, out=wy)
-    np.multiply(c, K.py, out=T)
-    wy += T
-    np.subtract(y, K.A0y, out=Y)
-    wy += Y
-    np.multiply(wx, dy, out=lam10_)                 # (l0/sqrt3 + lam10) D = w x d
-    np.multiply(wy, dx, out=T)
-    lam10_ -= T
-    lam10_ *= invD
-    np.multiply(wy, K.e0, out=lam32_)               # lam32 D = e x w
-    np.multiply(wx, K.e1, out=T)
-    lam32_ -= T
-    lam32_ *= invD
-    np.multiply(lam10_, K.e0, out=rx)               # r = A1 - G = A0 + (l0/sqrt3 + lam10) e - G
-    rx -= X
-    np.multiply(lam10_, K.e1, out=ry)
-    ry -= Y
-    lam10_ -= l0 / SQRT3
+    """The per-leg constants of eq. (10) for a robot (see :func:`prp3lib._kernel.constants`)."""
+    return _kernel.constants(robot.l0)
 
 
 def _pose_trig(robot, q, t, check, out=None):
@@ -229,14 +156,7 @@ def _pose_trig(robot, q, t, check, out=None):
     if check and n and not math.isfinite(np.add.reduce(q, axis=None)):
         _raise_non_finite(q, t)
     c, s, D = np.empty((3, n)) if out is None else out
-    np.cos(phi, out=c)
-    np.sin(phi, out=s)
-    tmp = np.empty(_block_len(n))
-    for b in _blocks(n):                            # D = 0.5 s - (sqrt3/2) c
-        k = b.stop - b.start
-        np.multiply(s[b], 0.5, out=D[b])
-        np.multiply(c[b], 0.5 * SQRT3, out=tmp[:k])
-        D[b] -= tmp[:k]
+    _kernel.trig(phi, c, s, D, np.empty(_kernel.block_len(n)))
     if check:
         _raise_type_i(t, D, TOL_TYPE_I)
     return q, x, y, c, s, D
@@ -289,13 +209,13 @@ def leg_geometry(robot: Robot, q, t=None, *, check=True):
     n = D.shape[0]
     g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n)
     K, l0 = _leg_constants(robot), robot.l0
-    m = _block_len(n)
+    m = _kernel.block_len(n)
     invD = np.empty(m)
     wx, wy, X, Y, T = np.empty((5, 3, m))
-    for b in _blocks(n):
+    for b in _kernel.blocks(n):
         k = b.stop - b.start
         iD = np.divide(1.0, D[b], out=invD[:k])
-        _geometry_block(K, l0, x[b], y[b], c[b], s[b], iD, dx[:, b], dy[:, b], rx[:, b], ry[:, b],
+        _kernel.positions(K, l0, x[b], y[b], c[b], s[b], iD, dx[:, b], dy[:, b], rx[:, b], ry[:, b],
                         l10[:, b], l32[:, b], wx[:, :k], wy[:, :k], X[:, :k], Y[:, :k], T[:, :k])
     if check:
         _check_geometry(robot, g, t)

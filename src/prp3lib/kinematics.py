@@ -10,13 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .accelerations import _acceleration_block, eps21 as _eps21
-from .geometry import (_block_len, _blocks, _check_geometry, _geometry_block, _leg_constants,
-                       _new_geometry, _pose_trig, phi21 as _phi21)
+from . import _kernel
+from .accelerations import eps21 as _eps21
+from .geometry import _check_geometry, _new_geometry, _pose_trig, phi21 as _phi21
 from .robot import Robot
 from .trajectory import evaluate_motion
-from .velocities import (_cofactor_block, _cofactors, _det_scale, _lever_block, _velocity_block,
-                         check_type_ii, omega21 as _omega21)
+from .velocities import _cofactors, _det_scale, check_type_ii, omega21 as _omega21
 
 __all__ = ["Kinematics", "inverse_kinematics"]
 
@@ -104,25 +103,11 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     return _solve(robot, traj, t, check)[0]
 
 
-class _Block:
-    """The kinematic quantities of one block of samples, handed to a per-block consumer.
+def _solve(robot, traj, t, check, with_forces=False):
+    """Inverse kinematics (and, ``with_forces``, the forces) in one pass; returns ``(kin, forces)``.
 
-    (n,) rows: ``x, y, c, s, D, invD, det`` and the pose derivatives ``qd``,
-    ``qdd`` (3, n); leg-major (3, n): ``dx, dy, rx, ry, m`` (lever arms
-    (A1 - G) . d), ``cx, cy, cm`` (cofactors of K, all rows), ``v10, v32,
-    gamma10, gamma32``. ``sl`` is the slice of the block in the whole motion.
-    """
-
-    __slots__ = ("sl", "x", "y", "c", "s", "D", "invD", "det", "qd", "qdd", "dx", "dy", "rx",
-                 "ry", "m", "cx", "cy", "cm", "v10", "v32", "gamma10", "gamma32")
-
-
-def _solve(robot, traj, t, check, consumer=None):
-    """Inverse kinematics block by block; returns ``(kin, consumer)``.
-
-    ``consumer(robot, n)`` (the dynamics), if given, makes a callable that is
-    handed each :class:`_Block` after its kinematics, with three free (3, n)
-    scratch arrays.
+    The arithmetic is :func:`prp3lib._kernel.solve`, which goes through eq.
+    (10), (14), (17), (15)-(16) and (19)-(25) once per block of samples.
     """
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
@@ -131,45 +116,10 @@ def _solve(robot, traj, t, check, consumer=None):
     # one allocation for every result: fewer, larger pages to fault in
     block = np.empty((34, n))
     q, x, y, c, s, D = _pose_trig(robot, q, t, check, out=block[:3])
+    forces = _kernel.solve(robot, q, qd, qdd, block, with_forces)
     det = block[3]
-    out = block[4:].reshape(10, 3, n)
-    g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n, list(out[:6]))
-    v10_, v32_, g10_, g32_ = out[6:]
-    if consumer is not None:
-        consumer = consumer(robot, n)
-    legs = (0, 1, 2) if consumer is not None else (0,)
-    K, l0 = _leg_constants(robot), robot.l0
-    vx, vy, w = qd
-    ax, ay, eps = qdd
-    k = _block_len(n)
-    invD_, w2_, w_2_ = np.empty((3, k))
-    S0, S1, S2, S3, S4, m_, cx_, cy_, cm_ = np.empty((9, 3, k))
-    blk = _Block()
-    for b in _blocks(n):
-        k = b.stop - b.start
-        invD, w2, w_2 = invD_[:k], w2_[:k], w_2_[:k]
-        s0, s1, s2, s3, T = S0[:, :k], S1[:, :k], S2[:, :k], S3[:, :k], S4[:, :k]
-        np.divide(1.0, D[b], out=invD)
-        bdx, bdy, brx, bry = dx[:, b], dy[:, b], rx[:, b], ry[:, b]
-        _geometry_block(K, l0, x[b], y[b], c[b], s[b], invD, bdx, bdy, brx, bry,
-                        l10[:, b], l32[:, b], s0, s1, s2, s3, T)
-        m, cx, cy, cm = m_[:, :k], cx_[:, :k], cy_[:, :k], cm_[:, :k]
-        _lever_block(bdx, bdy, brx, bry, m, T)
-        _cofactor_block(bdx, bdy, m, cx, cy, cm, det[b], T[0], legs)
-        wb = w[b]
-        _velocity_block(K, vx[b], vy[b], wb, invD, bdx, bdy, brx, bry, v10_[:, b], v32_[:, b],
-                        s0, s1, T)
-        np.multiply(wb, wb, out=w2)
-        np.multiply(wb, 2.0, out=w_2)
-        _acceleration_block(K, ax[b], ay[b], eps[b], w2, w_2, invD, bdx, bdy, brx, bry,
-                            v32_[:, b], g10_[:, b], g32_[:, b], s0, s1, s2, T)
-        if consumer is not None:
-            blk.sl, blk.x, blk.y, blk.c, blk.s, blk.D, blk.invD = b, x[b], y[b], c[b], s[b], D[b], invD
-            blk.det, blk.qd, blk.qdd = det[b], qd[:, b], qdd[:, b]
-            blk.dx, blk.dy, blk.rx, blk.ry, blk.m, blk.cx, blk.cy, blk.cm = \
-                bdx, bdy, brx, bry, m, cx, cy, cm
-            blk.v10, blk.v32, blk.gamma10, blk.gamma32 = v10_[:, b], v32_[:, b], g10_[:, b], g32_[:, b]
-            consumer(blk, s0, s1, T)
+    g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n, list(block[4:22].reshape(6, 3, n)))
+    v10_, v32_, g10_, g32_ = block[22:].reshape(4, 3, n)
     mu = np.divide(det, _det_scale(robot), out=det)
     if check:
         _check_geometry(robot, g, t)
@@ -180,4 +130,4 @@ def _solve(robot, traj, t, check, consumer=None):
     kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, _phi21(q)
     kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, _omega21(qd)
     kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, _eps21(qdd)
-    return kin, consumer
+    return kin, forces

@@ -29,8 +29,8 @@ import numpy as np
 
 from .errors import SingularityError
 from .frames import a10, a20, a21, a30, a32, u3, u3_tilde
-from .geometry import (raise_crossing, _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32,
-                       r3G as _r3G)
+from . import _kernel
+from .geometry import raise_crossing, _inv_D, leg_geometry, r32 as _r32, r3G as _r3G
 from .robot import E_RAIL, leg_index as _leg
 
 __all__ = ["TOL_TYPE_II", "solve_leg", "velocity_rhs", "v10", "v32", "omega21",
@@ -91,26 +91,6 @@ def _geom(robot, q, t=None, check=True):
     return leg_geometry(robot, q, t, check=check)
 
 
-def _velocity_block(K, vx, vy, w, invD, dx, dy, rx, ry, v10_, v32_, bx, by, T):
-    """Eq. (14) for one block, all legs at once: (n,) inputs, leg-major (3, n) arrays.
-
-    The same arithmetic as ``solve_leg(geom, *velocity_rhs(geom, qd))``; ``K``
-    from :func:`prp3lib.geometry._leg_constants`; scratch ``bx, by, T``.
-    """
-    np.multiply(w, ry, out=bx)                      # vG + w k x (A1 - G), the platform
-    np.subtract(vx, bx, out=bx)                     # point at A2
-    np.multiply(w, rx, out=by)
-    by += vy
-    np.multiply(bx, dy, out=v10_)
-    np.multiply(by, dx, out=T)
-    v10_ -= T
-    v10_ *= invD
-    np.multiply(by, K.e0, out=v32_)
-    np.multiply(bx, K.e1, out=T)
-    v32_ -= T
-    v32_ *= invD
-
-
 def _leg_velocities(geom, qd):
     """v10 and v32 of eq. (14) as leg-major (3, N) arrays."""
     vx, vy, w = np.asarray(qd, dtype=float)
@@ -118,11 +98,11 @@ def _leg_velocities(geom, qd):
     dx, dy, rx, ry = geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T
     n = w.shape[0]
     v10_, v32_ = np.empty((2, 3, n))
-    bx, by, T = np.empty((3, 3, _block_len(n)))
-    K = _constants(1.0)                             # rails only: independent of l0
-    for b in _blocks(n):
+    bx, by, T = np.empty((3, 3, _kernel.block_len(n)))
+    K = _kernel.RAILS                               # rails only: independent of l0
+    for b in _kernel.blocks(n):
         k = b.stop - b.start
-        _velocity_block(K, vx[b], vy[b], w[b], invD[b], dx[:, b], dy[:, b], rx[:, b], ry[:, b],
+        _kernel.velocities(K, vx[b], vy[b], w[b], invD[b], dx[:, b], dy[:, b], rx[:, b], ry[:, b],
                         v10_[:, b], v32_[:, b], bx[:, :k], by[:, :k], T[:, :k])
     return v10_, v32_
 
@@ -213,37 +193,6 @@ def type_ii_matrix(robot, q):
     return np.stack(_K_rows(g), axis=2)
 
 
-def _lever_block(dx, dy, rx, ry, m, T):
-    """m_i = (A1_i - G) . d_i, the last column of K, for one block (leg-major, scratch T)."""
-    np.multiply(rx, dx, out=m)
-    np.multiply(ry, dy, out=T)
-    m += T
-
-
-def _cofactor_block(dx, dy, m, cx, cy, cm, det, tmp, legs=(0, 1, 2)):
-    """Cofactor rows ``legs`` of K and det K for one block (leg-major (3, n) arrays).
-
-    Row i of K is ``(kx, ky, km) = (-dy_i, dx_i, m_i)``; its cofactors use rows
-    i+1 and i+2 (cyclically). Row 0 is always computed (det K expands along it).
-    """
-    for j in sorted(set(legs) | {0}):
-        j1, j2 = (j + 1) % 3, (j + 2) % 3
-        np.multiply(dx[j1], m[j2], out=cx[j])       # ky1 km2 - km1 ky2
-        np.multiply(m[j1], dx[j2], out=tmp)
-        cx[j] -= tmp
-        np.multiply(dy[j1], m[j2], out=cy[j])       # km1 kx2 - kx1 km2
-        np.multiply(m[j1], dy[j2], out=tmp)
-        cy[j] -= tmp
-        np.multiply(dx[j1], dy[j2], out=cm[j])      # kx1 ky2 - ky1 kx2
-        np.multiply(dy[j1], dx[j2], out=tmp)
-        cm[j] -= tmp
-    np.multiply(dx[0], cy[0], out=det)              # kx0 cx0 + ky0 cy0 + km0 cm0
-    np.multiply(dy[0], cx[0], out=tmp)
-    det -= tmp
-    np.multiply(m[0], cm[0], out=tmp)
-    det += tmp
-
-
 def _cofactors(geom):
     """Columns of adj(K) (cofactor rows of K) and det K, component arrays (N, 3) and (N,).
 
@@ -254,12 +203,11 @@ def _cofactors(geom):
     n = dx.shape[1]
     cx, cy, cm = np.empty((3, 3, n))
     det = np.empty(n)
-    m, T = np.empty((2, 3, _block_len(n)))
-    for b in _blocks(n):
+    m, T = np.empty((2, 3, _kernel.block_len(n)))
+    for b in _kernel.blocks(n):
         k = b.stop - b.start
-        mb = m[:, :k]
-        _lever_block(dx[:, b], dy[:, b], rx[:, b], ry[:, b], mb, T[:, :k])
-        _cofactor_block(dx[:, b], dy[:, b], mb, cx[:, b], cy[:, b], cm[:, b], det[b], T[0, :k])
+        _kernel.cofactors(dx[:, b], dy[:, b], rx[:, b], ry[:, b], m[:, :k], cx[:, b], cy[:, b],
+                          cm[:, b], det[b], T[:, :k])
     return cx.T, cy.T, cm.T, det
 
 

@@ -25,18 +25,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _kernel
 from .frames import u2, u3
-from .geometry import _block_len, _blocks, _constants
-from .kinematics import Kinematics, _Block, _solve, inverse_kinematics
-from .robot import SQRT3, Robot
+from .kinematics import Kinematics, _solve, inverse_kinematics
+from .robot import Robot
 from .trajectory import as_time
-from .velocities import _cofactor_block, _lever_block, inverse_jacobian, virtual_velocities
+from .velocities import inverse_jacobian, virtual_velocities
 from .wrenches import planar_wrenches, wrench_tree
 
 __all__ = ["Dynamics", "inverse_dynamics", "f10", "f21y", "f21z", "p10", "virtual_work_terms", "printed_joint_forces", "static_actuator_forces"]
-
-_RAILS = _constants(1.0)          # rail directions e_i as (3, 1) columns
-
 
 class Dynamics:
     """Result of :func:`inverse_dynamics`; every array is (N, 3), columns legs A, B, C.
@@ -59,122 +56,12 @@ class Dynamics:
         return f"Dynamics(N={self.kin.t.shape[0]}, legs=A,B,C)"
 
 
-class _PlanarForces:
-    """Eq. (19)-(25) in component form, block by block, into leg-major (3, N) outputs.
-
-    Per block (see :func:`prp3lib.wrenches.planar_wrenches` and
-    :func:`prp3lib.velocities.virtual_velocities` for the same terms one by one):
-    the platform's required force ``F3 = m3 (a_G + g y0)``, its moment about
-    A2 of leg A ``M2sum = (3 J2 + J3) phi'' - (A1_A - G) x F3`` and its force along
-    edge A ``F3z = d_A . F3``. The virtual twists of set a and y at leg j are
-    ``gain * (cx_j, cy_j, cm_j) / det K`` with gains ``-sin(phi - pi/3)`` and
-    ``cos(phi - pi/3)``, so both sets share ``Q_j = cm_j M2sum + P_j F3z`` with
-    ``P_j = (cx_j, cy_j) . d_A + cm_j (A1_A - G) x d_A`` (leg A's virtual collar
-    velocity before the gain). Leg A's collar also carries the platform, less
-    the part of F3 along edge A, along which it slides: ``(U, V) = F3 - F3z d_A``.
-    """
-
-    def __init__(self, robot, n):
-        self.m1, self.m2, self.m3, self.g = robot.m1, robot.m2, robot.m3, robot.g
-        self.Jsum = 3.0 * robot.J2 + robot.J3
-        self.ge1 = robot.g * _RAILS.e1                 # (3, 1) columns
-        self.m2ge0 = robot.m2 * robot.g * _RAILS.e0
-        self.e00, self.e01 = float(_RAILS.e0[0, 0]), float(_RAILS.e1[0, 0])
-        self.f10, self.p10, self.f21y, self.f21z = np.empty((4, 3, n))
-        self._s1 = np.empty((10, _block_len(n)))
-
-    def __call__(self, blk, Q, base, T):
-        """Forces of one block; ``Q, base, T`` are (3, n) scratch arrays."""
-        b = blk.sl
-        k = b.stop - b.start
-        F3x, F3y, M2, F3z, mom, gA, gY, U, V, tmp = self._s1[:, :k]
-        ax, ay, eps = blk.qdd
-        m1, m2, m3 = self.m1, self.m2, self.m3
-        dx0, dy0, rx0, ry0 = blk.dx[0], blk.dy[0], blk.rx[0], blk.ry[0]
-        # platform: required force and its moment about A2 of leg A
-        np.multiply(ax, m3, out=F3x)
-        np.add(ay, self.g, out=F3y)
-        F3y *= m3
-        np.multiply(eps, self.Jsum, out=M2)
-        np.multiply(rx0, F3y, out=tmp)
-        M2 -= tmp
-        np.multiply(ry0, F3x, out=tmp)
-        M2 += tmp
-        np.multiply(dx0, F3x, out=F3z)
-        np.multiply(dy0, F3y, out=tmp)
-        F3z += tmp
-        np.multiply(rx0, dy0, out=mom)                 # (A1_A - G) x d_A
-        np.multiply(ry0, dx0, out=tmp)
-        mom -= tmp
-        # gains of the virtual sets a and y over det K
-        np.divide(blk.D, blk.det, out=gA)
-        np.negative(gA, out=gA)
-        np.multiply(blk.c, 0.5, out=gY)                # cos(phi - pi/3)
-        np.multiply(blk.s, 0.5 * SQRT3, out=tmp)
-        gY += tmp
-        gY /= blk.det
-        # Q_j = cm_j M2sum + P_j F3z, all legs
-        np.multiply(blk.cx, dx0, out=Q)
-        np.multiply(blk.cy, dy0, out=T)
-        Q += T
-        np.multiply(blk.cm, mom, out=T)
-        Q += T
-        Q *= F3z
-        np.multiply(blk.cm, M2, out=T)
-        Q += T
-        f10, p10 = self.f10[:, b], self.p10[:, b]
-        f21y, f21z = self.f21y[:, b], self.f21z[:, b]
-        # slider and collar translate with gamma10 e: required force m (gamma10 + g e_y) along e
-        np.add(blk.gamma10, self.ge1, out=base)
-        np.multiply(base, m2, out=f21z)
-        np.multiply(gA, Q, out=T)
-        f21z += T
-        np.multiply(gY, Q, out=f21y)
-        f21y += self.m2ge0
-        # leg A's collar carries the platform: F3 less its part along edge A,
-        # (U, V) = F3 - (d_A . F3) d_A
-        np.multiply(dx0, F3z, out=U)
-        np.subtract(F3x, U, out=U)
-        np.multiply(dy0, F3z, out=V)
-        np.subtract(F3y, V, out=V)
-        e00, e01 = self.e00, self.e01
-        np.multiply(U, e00, out=tmp)
-        f21z[0] += tmp
-        np.multiply(V, e01, out=tmp)
-        f21z[0] += tmp
-        np.multiply(V, e00, out=tmp)
-        f21y[0] += tmp
-        np.multiply(U, e01, out=tmp)
-        f21y[0] -= tmp
-        np.multiply(base, m1, out=f10)
-        f10 += f21z
-        np.multiply(f10, blk.v10, out=p10)
-
-
 def _forces_planar(robot, kin):
-    """Eq. (23)-(25) with component arrays for a given Kinematics; a :class:`_PlanarForces`."""
+    """Eq. (23)-(25) with component arrays for a given Kinematics (stages 4-5 of :mod:`prp3lib._kernel`)."""
     geom = kin.geom
-    n = kin.t.shape[0]
-    out = _PlanarForces(robot, n)
-    dx, dy, rx, ry = geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T
-    k = _block_len(n)
-    m_, cx_, cy_, cm_, T_, Q_, base_ = np.empty((7, 3, k))
-    det_ = np.empty(k)
-    blk = _Block()
-    D, c, s = np.asarray(geom.D), np.asarray(geom.c), np.asarray(geom.s)
-    gam, v10 = np.asarray(kin.gamma10).T, np.asarray(kin.v10).T
-    qdd = np.asarray(kin.qdd, dtype=float)
-    for b in _blocks(n):
-        k = b.stop - b.start
-        m, cx, cy, cm, T, det = m_[:, :k], cx_[:, :k], cy_[:, :k], cm_[:, :k], T_[:, :k], det_[:k]
-        bdx, bdy, brx, bry = dx[:, b], dy[:, b], rx[:, b], ry[:, b]
-        _lever_block(bdx, bdy, brx, bry, m, T)
-        _cofactor_block(bdx, bdy, m, cx, cy, cm, det, T[0])
-        blk.sl, blk.D, blk.c, blk.s, blk.det, blk.qdd = b, D[b], c[b], s[b], det, qdd[:, b]
-        blk.dx, blk.dy, blk.rx, blk.ry, blk.cx, blk.cy, blk.cm = bdx, bdy, brx, bry, cx, cy, cm
-        blk.gamma10, blk.v10 = gam[:, b], v10[:, b]
-        out(blk, Q_[:, :k], base_[:, :k], T)
-    return out
+    return _kernel.forces_of(robot, np.asarray(geom.c), np.asarray(geom.s), np.asarray(geom.D),
+                             np.asarray(kin.qdd, dtype=float), geom.dx.T, geom.dy.T, geom.rx.T,
+                             geom.ry.T, np.asarray(kin.gamma10).T, np.asarray(kin.v10).T)
 
 
 def _forces_matrix(robot, kin):
@@ -240,7 +127,7 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     d = Dynamics()
     if method == "planar":
         if kin is None:               # kinematics and dynamics in one pass over the samples
-            kin, out = _solve(robot, traj, t, True, consumer=_PlanarForces)
+            kin, out = _solve(robot, traj, t, True, with_forces=True)
         else:
             out = _forces_planar(robot, kin)
         d.f10, d.p10, d.f21y, d.f21z = out.f10.T, out.p10.T, out.f21y.T, out.f21z.T
