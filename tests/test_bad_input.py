@@ -212,15 +212,26 @@ def test_type_i_singularity_on_the_cosine_law():
     phi = np.pi / 6 * (1.0 - np.cos(np.pi * T / 3.0))
     k = int(np.argmax(np.abs(np.sin(phi - np.pi / 3)) < 1e-3))
     assert T[k] == pytest.approx(2.95)
+    # the type II measure -sqrt3 tan((phi - pi/3)/2) enters its band one sample earlier:
+    # that is the first failure, the one reported (issue 8, item 2)
+    k2 = int(np.argmax(np.abs(S3 * np.tan((phi - np.pi / 3) / 2)) < 1e-3))
+    assert k2 == k - 1
     with pytest.raises(SingularityError) as info:
         inverse_kinematics(Robot(), traj, T)
+    assert info.value.kind == "type II" and info.value.index == k2
+    assert "type I singularity" in str(info.value)          # the robot's det K vanishes with it
+    inverse_kinematics(Robot(), traj, T[:k2])                # every earlier sample passes
+    # without the sample in the type II band only, the type I one is first, both named
+    with pytest.raises(SingularityError) as info:
+        inverse_kinematics(Robot(), traj, np.delete(T, k2))
     err = info.value
     assert err.kind == "type I"
     assert isinstance(err, PRP3Error)
-    assert err.index == k and err.time == pytest.approx(2.95) and 2.9 < err.time <= 3.0
+    assert err.index == k2 and err.time == pytest.approx(2.95) and 2.9 < err.time <= 3.0
     assert err.limit == TOL_TYPE_I and abs(err.value) < TOL_TYPE_I
-    assert f"type I singularity at t = 2.95 s (sample {k})" in str(err)
+    assert f"type I singularity at t = 2.95 s (sample {k2})" in str(err)
     assert "|sin(phi - pi/3)|" in str(err)
+    assert [e.kind for e in err.also] == ["type II"] and "at the same sample also: type II" in str(err)
 
 
 def test_type_i_singularity_exactly():

@@ -27,8 +27,17 @@ def test_type_i_stepped_over_is_caught():
 
 
 def test_fine_sampling_finds_the_singularity_itself():
-    with pytest.raises(SingularityError, match="type I singularity at t = 2.30"):
-        inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.6), np.linspace(2.29, 2.31, 2001))
+    t = np.linspace(2.29, 2.31, 2001)
+    phi = CosineTrajectory(phi_amp=0.6).evaluate(t)[0][2]
+    k1 = int(np.argmax(np.abs(np.sin(phi - math.pi / 3)) < 1e-3))        # type I band
+    k2 = int(np.argmax(np.abs(3 ** 0.5 * np.tan((phi - math.pi / 3) / 2)) < 1e-3))  # type II band
+    assert k2 < k1                     # det K enters its (wider) band first: reported first
+    with pytest.raises(SingularityError, match="type II singularity at t = 2.30") as info:
+        inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.6), t)
+    assert info.value.index == k2
+    with pytest.raises(SingularityError, match="type I singularity at t = 2.30") as info:
+        inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.6), t[k1:])
+    assert info.value.index == 0 and info.value.kind == "type I"
 
 
 def test_no_crossing_no_error():

@@ -303,7 +303,7 @@ def solve(robot, q, qd, qdd, out, with_forces):
     robot : Robot
     q, qd, qdd : ndarray (3, N)
         Pose rows and their derivatives (checked finite by the caller).
-    out : ndarray (34, N)
+    out : ndarray (34, N) or more rows
         Filled with rows ``c, s, D, det K`` and the leg-major (3, N) blocks
         ``dx, dy, rx, ry, lam10, lam32, v10, v32, gamma10, gamma32``.
     with_forces : bool
@@ -318,7 +318,7 @@ def solve(robot, q, qd, qdd, out, with_forces):
     vx, vy, w = qd
     ax, ay, eps = qdd
     c, s, D, det = out[:4]
-    dx, dy, rx, ry, l10, l32, v10, v32, g10, g32 = out[4:].reshape(10, 3, n)
+    dx, dy, rx, ry, l10, l32, v10, v32, g10, g32 = out[4:34].reshape(10, 3, n)
     K, l0 = constants(robot.l0), robot.l0
     forces = Forces(robot, n) if with_forces else None
     legs = (0, 1, 2) if with_forces else (0,)

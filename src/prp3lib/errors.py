@@ -32,6 +32,8 @@ class PRP3Error(Exception):
         The offending value.
     limit : float or tuple or None
         The limit it violates.
+    also : tuple of PRP3Error
+        The other checks that fail at the same sample (the message names them too).
 
     Examples
     --------
@@ -40,8 +42,10 @@ class PRP3Error(Exception):
     ('B', 1.5)
     """
 
-    def __init__(self, message, *, leg=None, time=None, index=None, value=None, limit=None):
+    def __init__(self, message, *, leg=None, time=None, index=None, value=None, limit=None,
+                 also=()):
         super().__init__(message)
+        self.also = tuple(also)
         self.leg = leg
         self.time = time
         self.index = index

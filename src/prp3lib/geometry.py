@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 from . import _kernel
-from .errors import SingularityError, WorkspaceError
+from .errors import PRP3Error, SingularityError, WorkspaceError
 from .frames import a10, a20, a30, u3
 from .robot import E_RAIL, LEGS, SQRT3, Robot
 
@@ -95,14 +95,34 @@ def _raise_non_finite(q, t):
         raise ValueError(f"pose is not finite: {('xG', 'yG', 'phi')[r]} = {q[r, k]}{_when(t, k)}")
 
 
+def _crossing_error(t, measure, kind, name):
+    """The :class:`SingularityError` of the first change of sign of ``measure`` between samples, or None."""
+    if t is None or measure.shape[0] < 2:
+        return None
+    neg = np.signbit(measure)
+    flips = neg[1:] != neg[:-1]
+    if not flips.any():
+        return None
+    k = int(np.argmax(flips))
+    return SingularityError(
+        f"{kind} singularity crossed between t = {t[k]:.6g} s and t = {t[k + 1]:.6g} s "
+        f"(samples {k} and {k + 1}): {name} changes sign from {measure[k]:.3g} to "
+        f"{measure[k + 1]:.3g}; no sample is within the tolerance, so sample the motion "
+        "more finely to see where",
+        kind=kind, time=float(t[k + 1]), index=k + 1, value=float(measure[k + 1]), limit=0.0)
+
+
 def raise_crossing(t, measure, kind, name):
     """Raise :class:`SingularityError` if ``measure`` changes sign between two samples of a motion.
 
     A motion can step over a singularity without any sample falling within the
     tolerance; the measure is continuous in time, so a change of sign between
-    consecutive samples means that it vanished in between. The error's
-    ``index`` and ``time`` are those of the first sample past the crossing.
-    Nothing is checked without times (a grid of poses is not a motion).
+    consecutive samples means that it vanished in between (an even number of
+    zeros between two samples leaves no change of sign: the motions of the
+    library are checked by their orientation instead, see
+    :func:`orientation_crossing_error`). The error's ``index`` and ``time`` are
+    those of the first sample past the crossing. Nothing is checked without
+    times (a grid of poses is not a motion).
 
     Examples
     --------
@@ -111,33 +131,124 @@ def raise_crossing(t, measure, kind, name):
     ...
     prp3lib.errors.SingularityError: type I singularity crossed between t = 1 s and t = 2 s (samples 1 and 2): sin(phi - pi/3) changes sign from -0.1 to 0.3; no sample is within the tolerance, so sample the motion more finely to see where
     """
-    if t is None or measure.shape[0] < 2:
-        return
-    neg = np.signbit(measure)
-    flips = neg[1:] != neg[:-1]
-    if flips.any():
-        k = int(np.argmax(flips))
-        raise SingularityError(
-            f"{kind} singularity crossed between t = {t[k]:.6g} s and t = {t[k + 1]:.6g} s "
-            f"(samples {k} and {k + 1}): {name} changes sign from {measure[k]:.3g} to "
-            f"{measure[k + 1]:.3g}; no sample is within the tolerance, so sample the motion "
-            "more finely to see where",
-            kind=kind, time=float(t[k + 1]), index=k + 1, value=float(measure[k + 1]), limit=0.0)
+    err = _crossing_error(t, measure, kind, name)
+    if err is not None:
+        raise err
+
+
+#: The type I orientations are phi = PHI_TYPE_I + k pi (k integer).
+PHI_TYPE_I = math.pi / 3.0
+
+
+def orientation_crossing_error(t, lo, hi, D, tol=TOL_TYPE_I):
+    r"""The :class:`SingularityError` of the first step whose orientation range contains a type I orientation.
+
+    Parameters
+    ----------
+    t : ndarray (N,)
+        Times.
+    lo, hi : ndarray (N - 1,)
+        Lower and upper bounds of the orientation :math:`\phi` over each step
+        ``[t[k], t[k+1]]``.
+    D : ndarray (N,)
+        :math:`\sin(\phi - \pi/3)` at the samples; a step with an end within
+        ``tol`` is left to the tolerance test of that sample.
+
+    Returns
+    -------
+    SingularityError or None
+        Indexed at the sample ``k + 1`` that ends the first such step.
+
+    Notes
+    -----
+    The type I orientations of Sect. 2, :math:`\phi = \pi/3 + k\pi`: an
+    interval ``[lo, hi]`` contains one if the largest of them not above
+    ``hi`` is at least ``lo``. Whatever the number of passages within a
+    step, it is found if the bounds hold.
+
+    Examples
+    --------
+    >>> err = orientation_crossing_error(np.array([0.0, 3.0]), np.array([0.0]), np.array([2 * np.pi]),
+    ...                                  np.sin(np.array([0.0, 2 * np.pi]) - np.pi / 3))
+    >>> err.kind, err.index, round(err.value, 4)
+    ('type I', 1, 1.0472)
+    """
+    if t is None or lo.shape[0] == 0:
+        return None
+    with np.errstate(invalid="ignore"):
+        kk = np.floor((hi - PHI_TYPE_I) / math.pi)
+        crossed = PHI_TYPE_I + kk * math.pi >= lo
+    if not crossed.any():
+        return None
+    near = np.abs(D) < tol
+    crossed &= ~(near[1:] | near[:-1])
+    if not crossed.any():
+        return None
+    k = int(np.argmax(crossed))
+    k_lo, k_hi = int(math.ceil((lo[k] - PHI_TYPE_I) / math.pi)), int(kk[k])
+    phi_s = PHI_TYPE_I + k_lo * math.pi
+    which = (f"phi = pi/3 + {k_lo} pi = {phi_s:.6g} rad" if k_lo == k_hi else
+             f"{k_hi - k_lo + 1} of them, phi = pi/3 + k pi for k = {k_lo} to {k_hi}")
+    return SingularityError(
+        f"type I singularity crossed between t = {t[k]:.6g} s and t = {t[k + 1]:.6g} s "
+        f"(samples {k} and {k + 1}): the orientation ranges over [{lo[k]:.6g}, {hi[k]:.6g}] rad "
+        f"there and so passes a type I orientation ({which}), where every rail is parallel "
+        "to its platform edge; no sample is within the tolerance, so sample the motion more "
+        "finely to see where",
+        kind="type I", time=float(t[k + 1]), index=k + 1, value=phi_s, limit=tol)
+
+
+def _type_i_error(t, D, tol):
+    """The :class:`SingularityError` of the first sample with ``|D| < tol`` (or a NaN), or None."""
+    if D.size == 0 or np.abs(D).min() >= tol:          # one pass when nothing is wrong
+        return None
+    k = int(np.argmax(~(np.abs(D) >= tol)))
+    return SingularityError(
+        f"type I singularity{_when(t, k)}: |sin(phi - pi/3)| = {abs(D[k]):.3g} < {tol:g}; "
+        "every slider rail is parallel to its platform edge, so the legs' "
+        "inverse geometry of eq. (10) has no unique solution",
+        kind="type I", time=None if t is None else float(t[k]), index=k,
+        value=float(D[k]), limit=tol)
+
+
+def _indexed_value_error(message, index, time):
+    err = ValueError(message)
+    err.index, err.time = index, time
+    return err
+
+
+def first_failure(errors):
+    """The error of the earliest sample among ``errors`` (None entries ignored), naming the others there.
+
+    The error returned is the first in the order given of those at the
+    earliest sample; the others at that sample are kept in its ``also``
+    attribute and their messages appended to its own.
+
+    Examples
+    --------
+    >>> from prp3lib.errors import PRP3Error
+    >>> e = first_failure([PRP3Error("late", index=5), None, PRP3Error("early", index=2)])
+    >>> str(e), e.index
+    ('early', 2)
+    """
+    errors = [e for e in errors if e is not None]
+    if not errors:
+        return None
+    k = min(e.index for e in errors)
+    at = [e for e in errors if e.index == k]
+    first = at[0]
+    if len(at) > 1:
+        first.args = (first.args[0] + "; at the same sample also: "
+                      + "; ".join(str(e) for e in at[1:]),)
+        if isinstance(first, PRP3Error):
+            first.also = tuple(at[1:])
+    return first
 
 
 def _raise_type_i(t, D, tol):
-    if D.size == 0 or np.abs(D).min() >= tol:          # one pass when nothing is wrong
-        raise_crossing(t, D, "type I", "sin(phi - pi/3)")
-        return
-    bad = np.abs(D) < tol
-    if bad.any():
-        k = int(np.argmax(bad))
-        raise SingularityError(
-            f"type I singularity{_when(t, k)}: |sin(phi - pi/3)| = {abs(D[k]):.3g} < {tol:g}; "
-            "every slider rail is parallel to its platform edge, so the legs' "
-            "inverse geometry of eq. (10) has no unique solution",
-            kind="type I", time=None if t is None else float(t[k]), index=k,
-            value=float(D[k]), limit=tol)
+    err = first_failure([_type_i_error(t, D, tol), _crossing_error(t, D, "type I", "sin(phi - pi/3)")])
+    if err is not None:
+        raise err
 
 
 def _leg_constants(robot):
@@ -146,7 +257,7 @@ def _leg_constants(robot):
 
 
 def _pose_trig(robot, q, t, check, out=None):
-    """Checked pose rows and cos, sin, D = sin(phi - pi/3) of the whole motion.
+    """Pose rows (checked finite) and cos, sin, D = sin(phi - pi/3) of the whole motion.
 
     ``out``, if given, is a (3, N) array to hold (c, s, D).
     """
@@ -157,8 +268,6 @@ def _pose_trig(robot, q, t, check, out=None):
         _raise_non_finite(q, t)
     c, s, D = np.empty((3, n)) if out is None else out
     _kernel.trig(phi, c, s, D, np.empty(_kernel.block_len(n)))
-    if check:
-        _raise_type_i(t, D, TOL_TYPE_I)
     return q, x, y, c, s, D
 
 
@@ -171,12 +280,29 @@ def _new_geometry(c, s, D, n, bufs=None):
     return g, bufs
 
 
-def _check_geometry(robot, g, t):
-    """Stroke check of a geometry made here: one pass over each array when all is well."""
+def step_bounds(phi):
+    """Bounds (lo, hi) of the orientation over each step between samples, from its ends: (N - 1,) each."""
+    return np.minimum(phi[:-1], phi[1:]), np.maximum(phi[:-1], phi[1:])
+
+
+def geometry_errors(robot, g, t, bounds):
+    """The first failure of each check of a geometry: (type I, type I crossing, strokes).
+
+    ``bounds`` are the orientation bounds (lo, hi) over each step between
+    samples (:func:`step_bounds` of the samples' orientations, or a law's
+    own); no crossing is looked for without times or bounds. Each entry is an
+    error or None; see :func:`first_failure`.
+    """
+    D = g.D
+    cross = None
+    if t is not None and bounds is not None:
+        cross = orientation_crossing_error(t, bounds[0], bounds[1], D)
+    stroke = None
     lo, hi = robot.lam_min, robot.lam_max
     l10, l32 = g.lam10.T, g.lam32.T
     if l10.size and not (lo <= l10.min() and l10.max() <= hi and lo <= l32.min() and l32.max() <= hi):
-        check_strokes(robot, g.lam10, g.lam32, t)
+        stroke = _stroke_error(robot, g.lam10, g.lam32, t)
+    return _type_i_error(t, D, TOL_TYPE_I), cross, stroke
 
 
 def leg_geometry(robot: Robot, q, t=None, *, check=True):
@@ -212,13 +338,17 @@ def leg_geometry(robot: Robot, q, t=None, *, check=True):
     m = _kernel.block_len(n)
     invD = np.empty(m)
     wx, wy, X, Y, T = np.empty((5, 3, m))
-    for b in _kernel.blocks(n):
-        k = b.stop - b.start
-        iD = np.divide(1.0, D[b], out=invD[:k])
-        _kernel.positions(K, l0, x[b], y[b], c[b], s[b], iD, dx[:, b], dy[:, b], rx[:, b], ry[:, b],
-                        l10[:, b], l32[:, b], wx[:, :k], wy[:, :k], X[:, :k], Y[:, :k], T[:, :k])
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):   # checked below
+        for b in _kernel.blocks(n):
+            k = b.stop - b.start
+            iD = np.divide(1.0, D[b], out=invD[:k])
+            _kernel.positions(K, l0, x[b], y[b], c[b], s[b], iD, dx[:, b], dy[:, b], rx[:, b],
+                              ry[:, b], l10[:, b], l32[:, b], wx[:, :k], wy[:, :k], X[:, :k],
+                              Y[:, :k], T[:, :k])
     if check:
-        _check_geometry(robot, g, t)
+        err = first_failure(geometry_errors(robot, g, t, None if t is None or n < 2 else step_bounds(q[2])))
+        if err is not None:
+            raise err
     return g
 
 
@@ -235,22 +365,44 @@ def check_strokes(robot: Robot, lam10, lam32, t=None):
     ...
     prp3lib.errors.WorkspaceError: leg B: slider leaves its base edge at t = 0.5 s (sample 0): lam10 = 0.4 m, stroke [-0.1732, 0.3464] m
     """
+    err = _stroke_error(robot, lam10, lam32, t)
+    if err is not None:
+        raise err
+
+
+def _stroke_error(robot, lam10, lam32, t=None):
+    """The error of the first sample at which a stroke is left (naming every leg out there), or None.
+
+    A :class:`WorkspaceError`, or a :class:`ValueError` for a value that is not finite.
+    """
     lo, hi = robot.lam_min, robot.lam_max
-    for name, arr, what in (("lam10", lam10, "slider leaves its base edge"),
-                            ("lam32", lam32, "collar leaves its platform edge")):
-        arr = np.asarray(arr)
+    arrs = (("lam10", np.asarray(lam10), "slider leaves its base edge"),
+            ("lam32", np.asarray(lam32), "collar leaves its platform edge"))
+    bads = []
+    for name, arr, what in arrs:
         if arr.size == 0 or (lo <= arr.min() and arr.max() <= hi):
             continue
-        bad = ~((arr >= lo) & (arr <= hi))
-        if bad.any():
-            k, j = np.argwhere(bad)[0]
-            if not math.isfinite(arr[k, j]):
-                raise ValueError(f"leg {LEGS[j]}: {name} is not finite{_when(t, k)}: {arr[k, j]}")
-            raise WorkspaceError(
-                f"leg {LEGS[j]}: {what}{_when(t, k)}: {name} = {arr[k, j]:.4g} m, "
-                f"stroke [{lo:.4f}, {hi:.4f}] m",
-                leg=LEGS[j], time=None if t is None else float(t[k]), index=int(k),
-                value=float(arr[k, j]), limit=(lo, hi))
+        bads.append((name, arr, what, ~((arr >= lo) & (arr <= hi))))
+    if not bads:
+        return None
+    k = min(int(np.argmax(bad.any(axis=1))) for *_, bad in bads if bad.any())
+    first = None
+    found = []
+    for name, arr, what, bad in bads:
+        for j in np.flatnonzero(bad[k]):
+            v = arr[k, j]
+            if not math.isfinite(v):
+                err = _indexed_value_error(f"leg {LEGS[j]}: {name} is not finite{_when(t, k)}: {v}",
+                                           k, None if t is None else float(t[k]))
+            else:
+                err = WorkspaceError(
+                    f"leg {LEGS[j]}: {what}{_when(t, k)}: {name} = {v:.4g} m, "
+                    f"stroke [{lo:.4f}, {hi:.4f}] m",
+                    leg=LEGS[j], time=None if t is None else float(t[k]), index=int(k),
+                    value=float(v), limit=(lo, hi))
+            found.append(err)
+    first = first_failure(found)
+    return first
 
 
 def phi21(q):

@@ -12,12 +12,17 @@ import numpy as np
 
 from . import _kernel
 from .accelerations import eps21 as _eps21
-from .geometry import _check_geometry, _new_geometry, _pose_trig, phi21 as _phi21
-from .robot import Robot
-from .trajectory import evaluate_motion
-from .velocities import _cofactors, _det_scale, check_type_ii, omega21 as _omega21
+from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
+                       _pose_trig, phi21 as _phi21)
+from .robot import LEGS, Robot
+from .trajectory import _all_finite, evaluate_motion
+from .velocities import _cofactors, _det_scale, omega21 as _omega21, type_ii_errors
 
-__all__ = ["Kinematics", "inverse_kinematics"]
+__all__ = ["Kinematics", "inverse_kinematics", "check_motion", "REFINE"]
+
+#: Extra samples per step where a user trajectory (one without ``phi_bounds``)
+#: comes within reach of a singular orientation (see :func:`inverse_kinematics`).
+REFINE = 16
 
 
 class Kinematics:
@@ -45,11 +50,16 @@ class Kinematics:
     -----
     The (N, 3) arrays are transposed views of leg-major (3, N) buffers (a
     leg's column is contiguous); ``phi21``, ``omega21`` and ``eps21`` are
-    read-only broadcasts of one (N,) row.
+    read-only broadcasts of one (N,) row. Every array is read-only and owned
+    by the result (``t`` and the pose rows are copies of what was given), so
+    that :func:`prp3lib.virtual_work.inverse_dynamics` can trust a reused
+    result: it compares ``t``, ``q``, ``qd``, ``qdd`` with its own inputs.
+    ``checked`` is False for a result of ``check=False``.
     """
 
     __slots__ = ("robot", "t", "q", "qd", "qdd", "lam10", "phi21", "lam32", "v10", "omega21",
-                 "v32", "gamma10", "eps21", "gamma32", "geom", "_cof", "type_ii")
+                 "v32", "gamma10", "eps21", "gamma32", "geom", "_cof", "type_ii", "checked",
+                 "_bounds")
 
     @property
     def cof(self):
@@ -82,8 +92,22 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
         Times (s).
     check : bool
         Raise :class:`~prp3lib.errors.SingularityError` near type I or type II
-        singularities and :class:`~prp3lib.errors.WorkspaceError` outside the
-        strokes (default). ``False`` skips the checks, for maps that probe them.
+        singularities or where the motion passes one between two samples, and
+        :class:`~prp3lib.errors.WorkspaceError` outside the strokes (default);
+        the error is that of the earliest sample at which any check fails
+        (:func:`check_motion`). ``False`` skips the checks, for maps that
+        probe them.
+
+    Raises
+    ------
+    SingularityError, WorkspaceError
+        See ``check``.
+    ValueError
+        For a pose, time or result that is not finite (a robot or a motion
+        beyond the range of float64), naming the quantity, leg and time.
+    TypeError
+        For a robot that is not a :class:`~prp3lib.robot.Robot` or a
+        trajectory that does not follow the protocol.
 
     Returns
     -------
@@ -92,6 +116,23 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     Notes
     -----
     Eq. (7)-(10) for positions, (14) for velocities, (17) for accelerations.
+
+    What the crossing test guarantees: the type I orientations are
+    :math:`\phi = \pi/3 + k\pi`, and for this robot :math:`\det K` depends on
+    :math:`\phi` alone and vanishes only at :math:`\phi = \pi/3 + 2k\pi` (a
+    type I orientation too), so a passage through either singularity between
+    two samples is a passage of :math:`\phi` through a type I orientation. For
+    a trajectory with a ``phi_bounds`` method (the laws of
+    :mod:`prp3lib.trajectory`) every such passage is found, however many
+    there are within one step. For another trajectory a passage is found if
+    the orientation of the two samples lie on its two sides (any odd or even
+    number of passages that changes which two type I orientations enclose
+    :math:`\phi`), and, in a step where the orientation comes within the
+    reach :math:`h\max|\dot\phi| + h^2\max|\ddot\phi|/2` of a type I
+    orientation (h the step, the maxima over its two ends), if one of
+    :data:`REFINE` extra samples of the step lies past it. An excursion that
+    goes out and back within one step farther than that reach, or between
+    the extra samples, is not seen: sample such a motion more finely.
 
     Examples
     --------
@@ -107,27 +148,129 @@ def _solve(robot, traj, t, check, with_forces=False):
     """Inverse kinematics (and, ``with_forces``, the forces) in one pass; returns ``(kin, forces)``.
 
     The arithmetic is :func:`prp3lib._kernel.solve`, which goes through eq.
-    (10), (14), (17), (15)-(16) and (19)-(25) once per block of samples.
+    (10), (14), (17), (15)-(16) and (19)-(25) once per block of samples; the
+    checks of :func:`check_motion` and of finiteness follow.
     """
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
     t, q, qd, qdd = evaluate_motion(traj, t)
     n = q.shape[1]
     # one allocation for every result: fewer, larger pages to fault in
-    block = np.empty((34, n))
-    q, x, y, c, s, D = _pose_trig(robot, q, t, check, out=block[:3])
+    block = np.empty((43, n))
+    q = _own(q, block[34:37])
+    qd, qdd, t = _own(qd, block[37:40]), _own(qdd, block[40:43]), _own(t, np.empty(n))
+    q, x, y, c, s, D = _pose_trig(robot, q, t, True, out=block[:3])
     forces = _kernel.solve(robot, q, qd, qdd, block, with_forces)
     det = block[3]
     g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n, list(block[4:22].reshape(6, 3, n)))
-    v10_, v32_, g10_, g32_ = block[22:].reshape(4, 3, n)
+    v10_, v32_, g10_, g32_ = block[22:34].reshape(4, 3, n)
     mu = np.divide(det, _det_scale(robot), out=det)
-    if check:
-        _check_geometry(robot, g, t)
-        check_type_ii(robot, g, t, measure=mu)
     kin = Kinematics()
     kin.robot, kin.t, kin.q, kin.qd, kin.qdd, kin.geom, kin._cof, kin.type_ii = \
         robot, t, q, qd, qdd, g, None, mu
     kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, _phi21(q)
     kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, _omega21(qd)
     kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, _eps21(qdd)
+    kin.checked, kin._bounds = False, None
+    if check:
+        check_motion(kin, traj)
+    _check_finite(kin, [("kinematics", block[:34])] if forces is None else
+                  [("kinematics", block[:34]), ("forces", forces.out)])
+    block.setflags(write=False)
+    t.setflags(write=False)
     return kin, forces
+
+
+def _own(v, out):
+    """A copy of ``v`` in ``out`` (the result keeps no array of the caller's)."""
+    np.copyto(out, v)
+    return out
+
+
+def check_motion(kin, traj=None):
+    """Raise the error of the earliest sample at which any check of a kinematics fails.
+
+    The checks, at each sample: type I (``|sin(phi - pi/3)| <`` :data:`~prp3lib.geometry.TOL_TYPE_I`),
+    type II (``|type_ii| <`` :data:`~prp3lib.velocities.TOL_TYPE_II`), a
+    passage through a singular orientation since the previous sample (see
+    :func:`inverse_kinematics` for what is guaranteed), and the strokes.
+    The error raised is that of the earliest failing sample (at a tie: type
+    I, crossings, type II, strokes); the others failing there are named in its
+    message and kept in its ``also``. Marks ``kin.checked`` when all pass.
+
+    Parameters
+    ----------
+    kin : Kinematics
+    traj : trajectory, optional
+        The motion ``kin`` was computed from, for the orientation between samples.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot, CosineTrajectory
+    >>> traj = CosineTrajectory(x_amp=0.1, phi_amp=np.pi / 6)
+    >>> kin = inverse_kinematics(Robot(), traj, np.linspace(0, 3, 301), check=False)
+    >>> check_motion(kin, traj)
+    Traceback (most recent call last):
+    ...
+    prp3lib.errors.WorkspaceError: leg C: collar leaves its platform edge at t = 1.64 s (sample 164): lam32 = -0.1771 m, stroke [-0.1732, 0.3464] m
+    """
+    t, g = kin.t, kin.geom
+    bounds = _orientation_bounds(traj, t, kin.q, kin.qd, kin.qdd) if t.shape[0] > 1 else None
+    gi, cross, stroke = geometry_errors(kin.robot, g, t, bounds)
+    ii, ii_cross = type_ii_errors(kin.type_ii, t)
+    err = first_failure([gi, cross, ii, ii_cross, stroke])
+    if err is not None:
+        raise err
+    kin.checked = True
+
+
+def _orientation_bounds(traj, t, q, qd, qdd):
+    """Bounds of phi over each step: the law's own (``phi_bounds``), or the samples' refined near a singular orientation."""
+    phi = q[2]
+    own = getattr(traj, "phi_bounds", None)
+    if callable(own):
+        lo, hi = own(t, phi)
+        return np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    lo, hi = step_bounds(phi)
+    h = np.abs(np.diff(t))
+    w, eps = np.abs(qd[2]), np.abs(qdd[2])
+    reach = h * np.maximum(w[:-1], w[1:]) + 0.5 * h * h * np.maximum(eps[:-1], eps[1:])
+    below = PHI_TYPE_I + np.floor((lo - PHI_TYPE_I) / np.pi) * np.pi   # the type I orientation <= lo
+    near = (np.minimum(lo - below, below + np.pi - hi) <= reach) & (below + np.pi > hi)
+    if traj is None or not near.any():
+        return lo, hi
+    k = np.flatnonzero(near)
+    frac = np.arange(1, REFINE + 1) / (REFINE + 1.0)
+    tt = (t[k][:, None] + frac[None, :] * (t[k + 1] - t[k])[:, None]).ravel()
+    _, qq, _, _ = evaluate_motion(traj, tt)
+    sub = qq[2].reshape(k.shape[0], REFINE)
+    lo, hi = lo.copy(), hi.copy()
+    lo[k] = np.minimum(lo[k], sub.min(axis=1))
+    hi[k] = np.maximum(hi[k], sub.max(axis=1))
+    return lo, hi
+
+
+#: Names of the rows of the kinematics buffer, for the finiteness message.
+_KIN_ROWS = (("cos(phi)", None), ("sin(phi)", None), ("sin(phi - pi/3)", None), ("type_ii", None)) + \
+    tuple((name, j) for name in ("dx", "dy", "rx", "ry", "lam10", "lam32", "v10", "v32",
+                                 "gamma10", "gamma32") for j in range(3))
+_FORCE_ROWS = tuple((name, j) for name in ("f10", "p10", "f21y", "f21z") for j in range(3))
+
+
+def _check_finite(kin, buffers):
+    """ValueError naming the first output that is not finite (a robot or motion beyond float64)."""
+    for what, buf in buffers:
+        if buf.size == 0 or _all_finite(buf):
+            continue
+        rows = buf.reshape(-1, buf.shape[-1])
+        bad = ~np.isfinite(rows)
+        k = int(np.argmax(bad.any(axis=0)))
+        r = int(np.argmax(bad[:, k]))
+        name, j = (_KIN_ROWS if what == "kinematics" else _FORCE_ROWS)[r]
+        leg = f" of leg {LEGS[j]}" if j is not None else ""
+        raise ValueError(
+            f"{name}{leg} is not finite at t = {kin.t[k]:.6g} s (sample {k}): {rows[r, k]}; "
+            f"the robot ({kin.robot}) or the motion (max |q| = {np.abs(kin.q).max():.3g}, "
+            f"|qd| = {np.abs(kin.qd).max():.3g}, |qdd| = {np.abs(kin.qdd).max():.3g}) is beyond "
+            "the range of float64 arithmetic")

@@ -9,6 +9,13 @@ each of shape ``(3, len(t))``: rows are the platform pose
 (m/s, m/s, rad/s); and its second (m/s^2, m/s^2, rad/s^2). The library checks
 the shapes and that every value is finite. An optional ``duration`` attribute
 is used only for plots.
+
+An optional method ``phi_bounds(t, phi)`` returns, for the times ``t`` and
+the orientations ``phi`` at them, two (N - 1,) arrays: the least and the
+largest orientation over each step ``[t[k], t[k+1]]``. With it the library
+finds every passage through a singular orientation between two samples,
+however many there are (the laws of this module have it); without it, see
+:func:`prp3lib.kinematics.inverse_kinematics` for what is guaranteed.
 """
 
 from __future__ import annotations
@@ -38,38 +45,70 @@ def _is_real_scalar(v):
     return isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
 
 
+def _real_array(v, what):
+    """``v`` as a float64 array, refusing what is not a real number (TypeError) or masked (ValueError).
+
+    Booleans, strings, bytes, complex numbers, dates and objects are refused,
+    not converted; a masked array is refused if a value is masked (its mask
+    would be lost); an integer too large for a float raises ValueError.
+    """
+    if isinstance(v, np.ma.MaskedArray):
+        if np.ma.getmaskarray(v).any():
+            k = int(np.argmax(np.ma.getmaskarray(v).ravel()))
+            raise ValueError(f"{what} has masked values (the first at flat index {k}); "
+                             "fill or drop them first")
+        v = np.ma.getdata(v)
+    if isinstance(v, (str, bytes)):
+        raise TypeError(f"{what} must be an array of real numbers, got a string {v!r}")
+    if isinstance(v, (list, tuple)):
+        for e in v:
+            if isinstance(e, (bool, np.bool_)):
+                raise TypeError(f"{what} must be an array of real numbers, got a boolean {e!r}")
+    try:
+        raw = np.asarray(v)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{what} must be an array of real numbers: {exc}") from None
+    kind = raw.dtype.kind
+    if kind == "O":
+        for e in raw.flat:
+            if not _is_real_scalar(e):
+                raise TypeError(f"{what} must be an array of real numbers, got an element {e!r}")
+    elif kind not in "iuf":
+        raise TypeError(f"{what} must be an array of real numbers, got dtype {raw.dtype}")
+    try:
+        return raw.astype(np.float64, copy=False)
+    except OverflowError:
+        raise ValueError(f"{what} has a value too large for a float (above 1.8e308)") from None
+
+
 def as_time(t):
     """Check a time array: 1-D, finite, real; returns a float64 array.
 
-    Strings (even ``"1.5"``), booleans, dates, ``None`` and complex numbers are
-    refused with :class:`TypeError`.
+    A single number (a Python or numpy scalar, or a 0-d array) is one time.
+    Strings (even ``"1.5"``), booleans (also inside a list), dates, ``None``
+    and complex numbers are refused with :class:`TypeError`; a masked array
+    with masked values and a value beyond the float range with
+    :class:`ValueError`.
 
     Examples
     --------
     >>> as_time([0.0, 1.0]).dtype
     dtype('float64')
+    >>> as_time(np.array(1.5)).tolist()
+    [1.5]
     >>> as_time([[0.0]])
     Traceback (most recent call last):
     ...
     ValueError: t must be a 1-D array of times, got shape (1, 1)
     """
-    if isinstance(t, (int, float, np.integer, np.floating)) and not isinstance(t, bool):
+    if isinstance(t, (int, float, np.integer, np.floating)) and not isinstance(t, (bool, np.bool_)):
         t = [t]
-    if isinstance(t, np.ndarray) and t.dtype == np.float64:
+    if type(t) is np.ndarray and t.dtype == np.float64:
         arr = t
     else:
-        try:
-            raw = np.asarray(t)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"t must be an array of real numbers: {exc}") from None
-        kind = raw.dtype.kind
-        if kind == "O":
-            for v in raw.flat:
-                if not _is_real_scalar(v):
-                    raise TypeError(f"t must be an array of real numbers, got an element {v!r}")
-        elif kind not in "iuf":
-            raise TypeError(f"t must be an array of real numbers, got dtype {raw.dtype}")
-        arr = raw.astype(np.float64, copy=False)
+        arr = _real_array(t, "t")
+    if arr.ndim == 0:
+        arr = arr.reshape(1)
     if arr.ndim != 1:
         raise ValueError(f"t must be a 1-D array of times, got shape {arr.shape}")
     if not _all_finite(arr):
@@ -79,9 +118,12 @@ def as_time(t):
 
 
 def _check_amplitude(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    value = float(value)
+    try:
+        value = float(value)
+    except OverflowError:
+        raise ValueError(f"{name} is too large for a float (above 1.8e308), got {value:.3g}") from None
     if not math.isfinite(value):
         raise ValueError(f"{name} must be finite, got {value}")
     return value
@@ -122,6 +164,23 @@ class _RestToRest:
             shape *= self.phi_amp
         return out[0], out[1], out[2]
 
+    def phi_bounds(self, t, phi):
+        """Least and largest orientation over each step between the samples ``t``, (N - 1,) each.
+
+        ``phi`` are the orientations at ``t``. The law is monotone between its
+        turning points (the ends of each period for the cosine law), so the
+        bounds are the ends' values and those of any turning point inside.
+        """
+        lo, hi = np.minimum(phi[:-1], phi[1:]), np.maximum(phi[:-1], phi[1:])
+        for at, value in self._turning_points(t):
+            np.minimum(lo, np.where(at, value, lo), out=lo)
+            np.maximum(hi, np.where(at, value, hi), out=hi)
+        return lo, hi
+
+    def _turning_points(self, t):
+        """Pairs (mask over the steps, orientation) of the law's turning points inside the steps."""
+        return ()
+
     def __repr__(self):
         return (f"{type(self).__name__}(x_amp={self.x_amp!r}, y_amp={self.y_amp!r}, "
                 f"phi_amp={self.phi_amp!r}, duration={self.duration!r})")
@@ -159,6 +218,20 @@ class CosineTrajectory(_RestToRest):
     >>> float(qdd[1, 0].round(6))  # y* (pi/3)^2
     0.027416
     """
+
+    def _turning_points(self, t):
+        """The law turns at t = m duration: phi = 0 for m even, 2 phi* for m odd."""
+        if t.shape[0] < 2:
+            return ()
+        u = t / self.duration
+        a, b = np.minimum(u[:-1], u[1:]), np.maximum(u[:-1], u[1:])
+        m_lo, m_hi = np.ceil(a), np.floor(b)
+        inside = m_hi >= m_lo
+        if not inside.any():
+            return ()
+        several = m_hi > m_lo                        # both parities inside
+        odd_lo = np.mod(m_lo, 2.0) == 1.0
+        return ((inside & (several | ~odd_lo), 0.0), (inside & (several | odd_lo), 2.0 * self.phi_amp))
 
     def _shape_into(self, t, s, sd, sdd):
         """The law 1 - cos(w t) and its two derivatives, written into s, sd, sdd."""
@@ -216,11 +289,11 @@ class PoseTrajectory:
     def __init__(self, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0)):
         vals = []
         for name, v in (("q", q), ("qd", qd), ("qdd", qdd)):
-            v = np.asarray(v, dtype=float)
+            v = _real_array(v, f"PoseTrajectory: {name}")
             if v.size != 3:
                 raise ValueError(f"PoseTrajectory: {name} must have 3 components (xG, yG, phi), "
                                  f"got {v.size}")
-            vals.append(v.reshape(3, 1))
+            vals.append(v.reshape(3, 1).copy())          # a copy: the caller's array is not kept
         self.q, self.qd, self.qdd = vals
         for name, v in (("q", self.q), ("qd", self.qd), ("qdd", self.qdd)):
             if not np.isfinite(v).all():
@@ -230,6 +303,11 @@ class PoseTrajectory:
         """Broadcast the fixed state over ``t``; returns (q, qd, qdd), each (3, len(t))."""
         n = as_time(t).shape[0]
         return tuple(np.repeat(v, n, axis=1) for v in (self.q, self.qd, self.qdd))
+
+    def phi_bounds(self, t, phi):
+        """The orientation over each step: the fixed one, (N - 1,) twice."""
+        lo = np.full(max(np.shape(t)[0] - 1, 0), float(self.q[2, 0]))
+        return lo, lo.copy()
 
 
 def evaluate_motion(traj, t):
@@ -257,7 +335,8 @@ def evaluate_motion(traj, t):
         raise TypeError("trajectory.evaluate(t) must return three arrays (q, qd, qdd)") from None
     res = []
     for name, v in (("pose", q), ("velocity", qd), ("acceleration", qdd)):
-        v = np.asarray(v, dtype=float)
+        if not (type(v) is np.ndarray and v.dtype == np.float64):
+            v = _real_array(v, f"trajectory {name}")
         if v.shape != (3, t.shape[0]):
             raise ValueError(f"trajectory {name} must have shape (3, {t.shape[0]}), got {v.shape}")
         if not _all_finite(v):

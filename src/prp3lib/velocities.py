@@ -30,7 +30,7 @@ import numpy as np
 from .errors import SingularityError
 from .frames import a10, a20, a21, a30, a32, u3, u3_tilde
 from . import _kernel
-from .geometry import raise_crossing, _inv_D, leg_geometry, r32 as _r32, r3G as _r3G
+from .geometry import _crossing_error, first_failure, _inv_D, leg_geometry, r32 as _r32, r3G as _r3G
 from .robot import E_RAIL, leg_index as _leg
 
 __all__ = ["TOL_TYPE_II", "solve_leg", "velocity_rhs", "v10", "v32", "omega21",
@@ -245,19 +245,32 @@ def check_type_ii(robot, geom, t=None, tol=TOL_TYPE_II, measure=None):
     >>> check_type_ii(Robot(), leg_geometry(Robot(), np.zeros((3, 1))))
     """
     mu = type_ii_measure(robot, geom=geom) if measure is None else measure
+    err = first_failure(type_ii_errors(mu, t, tol))
+    if err is not None:
+        raise err
+
+
+def type_ii_errors(mu, t=None, tol=TOL_TYPE_II):
+    """The first failure of the type II checks: ``|mu| < tol`` at a sample, a change of sign between two.
+
+    Returns a list of two errors or None (see :func:`prp3lib.geometry.first_failure`).
+    A change of sign is also where det K passes through a pole, at a type I
+    orientation; the type I test names it at the same sample.
+    """
     if mu.size == 0 or np.abs(mu).min() >= tol:      # one pass when nothing is wrong
-        raise_crossing(t, mu, "type II", "the normalised det K")
-        return
-    bad = np.abs(mu) < tol
-    if bad.any():
-        k = int(np.argmax(bad))
-        when = f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
-        raise SingularityError(
-            f"type II singularity{when}: normalised det K = {mu[k]:.3g}, |.| < {tol:g}; "
-            "the lines through the three collars normal to the platform edges are "
-            "(nearly) concurrent, so the platform's force system cannot be solved",
-            kind="type II", time=None if t is None else float(t[k]), index=k,
-            value=float(mu[k]), limit=tol)
+        return [None, _crossing_error(t, mu, "type II", "the normalised det K")]
+    k = int(np.argmax(~(np.abs(mu) >= tol)))
+    when = f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
+    return [SingularityError(
+        f"type II singularity{when}: normalised det K = {mu[k]:.3g}, |.| < {tol:g}; "
+        "the lines through the three collars normal to the platform edges are "
+        "(nearly) concurrent, so the platform's force system cannot be solved (for this "
+        "robot det K vanishes only at a type I singularity, phi = pi/3 + 2k pi, which the "
+        "motion approaches here)",
+        kind="type II", time=None if t is None else float(t[k]), index=k,
+        value=float(mu[k]), limit=tol),
+        _crossing_error(t[:k + 1] if t is not None else None, mu[:k + 1], "type II",
+                        "the normalised det K")]
 
 
 class VirtualVelocities:

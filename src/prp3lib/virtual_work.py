@@ -27,9 +27,9 @@ import numpy as np
 
 from . import _kernel
 from .frames import u2, u3
-from .kinematics import Kinematics, _solve, inverse_kinematics
+from .kinematics import Kinematics, _check_finite, _solve, check_motion, inverse_kinematics
 from .robot import Robot
-from .trajectory import as_time
+from .trajectory import as_time, evaluate_motion
 from .velocities import inverse_jacobian, virtual_velocities
 from .wrenches import planar_wrenches, wrench_tree
 
@@ -93,7 +93,12 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
         Times (s).
     kin : Kinematics, optional
         A result of :func:`~prp3lib.kinematics.inverse_kinematics` for the
-        same robot, motion and times, to avoid solving it again.
+        same robot, motion and times, to avoid solving it again. It is
+        checked: against the robot, against ``t`` (if given) and against
+        ``traj`` (if given: the motion is evaluated at ``kin.t`` and must give
+        the poses, rates and accelerations ``kin`` was computed from); a
+        result of ``check=False`` is checked as :func:`inverse_kinematics`
+        checks.
     method : {"planar", "matrix"}
         ``"planar"`` (default, fast) evaluates eq. (19)-(25) with component
         arrays; ``"matrix"`` with the paper's 3x3 matrix recursions. They agree
@@ -102,6 +107,16 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     Returns
     -------
     Dynamics
+
+    Raises
+    ------
+    SingularityError, WorkspaceError
+        As :func:`~prp3lib.kinematics.inverse_kinematics`, for the earliest failing sample.
+    ValueError
+        For a ``kin`` of another robot, times or motion, and for a result
+        that is not finite (naming the force, leg and time).
+    TypeError
+        For a ``kin`` that is not a Kinematics, or a robot that is not a Robot.
 
     Notes
     -----
@@ -117,14 +132,12 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     """
     if method not in ("planar", "matrix"):
         raise ValueError(f"method must be 'planar' or 'matrix', got {method!r}")
-    if kin is not None and kin.robot is not robot and kin.robot != robot:
-        raise ValueError("kin was computed for another robot")
-    if kin is not None and t is not None:
-        t_ = as_time(t)
-        if t_.shape != kin.t.shape or not np.array_equal(t_, kin.t):
-            raise ValueError(f"kin was computed at other times than t ({kin.t.shape[0]} samples "
-                             f"from {kin.t[:1]} s, t has {t_.shape[0]} from {t_[:1]} s)")
+    if not isinstance(robot, Robot):
+        raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    if kin is not None:
+        _check_reused(robot, traj, t, kin)
     d = Dynamics()
+    kin_given = kin is not None
     if method == "planar":
         if kin is None:               # kinematics and dynamics in one pass over the samples
             kin, out = _solve(robot, traj, t, True, with_forces=True)
@@ -136,8 +149,44 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
             kin = inverse_kinematics(robot, traj, t)
         d.f10, d.f21y, d.f21z = _forces_matrix(robot, kin)
         d.p10 = d.f10 * kin.v10
+    if method == "matrix":
+        _check_finite(kin, [("forces", np.stack([d.f10.T, d.p10.T, d.f21y.T, d.f21z.T]))])
+    elif kin_given:               # (the one-pass route has checked its forces)
+        _check_finite(kin, [("forces", out.out)])
     d.kin = kin
     return d
+
+
+def _check_reused(robot, traj, t, kin):
+    """Refuse a Kinematics that does not belong to this robot, these times and this motion.
+
+    The motion is evaluated at ``kin.t`` and compared with the poses, rates
+    and accelerations ``kin`` was computed from (3 x 3 numbers a sample,
+    to 1e-12 relative); a result of ``check=False`` is checked now.
+    """
+    if not isinstance(kin, Kinematics):
+        raise TypeError("kin must be a prp3lib.kinematics.Kinematics (a result of "
+                        f"inverse_kinematics), got {type(kin).__name__}")
+    if kin.robot is not robot and kin.robot != robot:
+        raise ValueError(f"kin was computed for another robot ({kin.robot}, not {robot})")
+    if t is not None:
+        t_ = as_time(t)
+        if t_.shape != kin.t.shape or not np.array_equal(t_, kin.t):
+            raise ValueError(f"kin was computed at other times than t ({kin.t.shape[0]} samples "
+                             f"from {kin.t[:1]} s, t has {t_.shape[0]} from {t_[:1]} s)")
+    if traj is not None:
+        _, q, qd, qdd = evaluate_motion(traj, kin.t)
+        for name, mine, theirs in (("pose", q, kin.q), ("velocity", qd, kin.qd),
+                                   ("acceleration", qdd, kin.qdd)):
+            diff = np.abs(mine - theirs)
+            if diff.size and not diff.max() <= 1e-12 * max(1.0, float(np.abs(theirs).max())):
+                r, k = np.unravel_index(int(np.argmax(diff)), diff.shape)
+                raise ValueError(
+                    f"kin was computed for another motion: its {name} {('xG', 'yG', 'phi')[r]} "
+                    f"at t = {kin.t[k]:.6g} s (sample {k}) is {theirs[r, k]:.6g}, the trajectory "
+                    f"gives {mine[r, k]:.6g}")
+    if not getattr(kin, "checked", False):
+        check_motion(kin, traj)
 
 
 def f10(robot: Robot, traj, t):
