@@ -311,7 +311,18 @@ def solve(robot, q, qd, qdd, out, with_forces):
 
     Returns
     -------
-    Forces or None
+    forces : Forces or None
+    total : float
+        A sum that is finite only if every output is (or inf when huge
+        finite values overflow it): the caller's finiteness check, which
+        looks at each array only when it is not. It adds the outputs that
+        depend on every other: ``lam32``, ``gamma32`` and, with the forces,
+        ``p10 = f10 v10`` and ``f21y`` (``f10`` holds ``f21z`` and
+        ``gamma10``; every intermediate, ``det K`` too, enters them), or
+        without them ``v10``, ``gamma10`` and ``det K``. IEEE arithmetic
+        carries a NaN or an infinity from any input to these (an infinity
+        times zero or less another is a NaN; the only divisions are by
+        ``D`` and ``det K``, finite and nonzero where the checks pass).
     """
     n = q.shape[1]
     x, y, phi = q
@@ -326,6 +337,7 @@ def solve(robot, q, qd, qdd, out, with_forces):
     invD_, w2_, w_2_ = np.empty((3, k))
     S0, S1, S2, S3, S4, m_, cx_, cy_, cm_ = np.empty((9, 3, k))
     trig(phi, c, s, D, invD_)
+    total = 0.0
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # checked afterwards
         for b in blocks(n):
             k = b.stop - b.start
@@ -352,7 +364,16 @@ def solve(robot, q, qd, qdd, out, with_forces):
             if forces is not None:
                 forces.block(b, c[b], s[b], D[b], det[b], ax[b], ay[b], eps[b], bdx[0], bdy[0],
                              brx[0], bry[0], cx, cy, cm, g10[:, b], v10[:, b], s0, s1, T)
-    return forces
+            # the finiteness sum, while the block is in the cache (see Returns)
+            total += np.add.reduce(out[19:22, b], axis=None)          # lam32
+            total += np.add.reduce(out[31:34, b], axis=None)          # gamma32
+            if forces is not None:
+                total += np.add.reduce(forces.out[1:3, :, b], axis=None)   # p10, f21y
+            else:
+                total += np.add.reduce(out[22:25, b], axis=None)      # v10
+                total += np.add.reduce(out[28:31, b], axis=None)      # gamma10
+                total += np.add.reduce(out[3, b])                     # det K
+    return forces, total
 
 
 def forces_of(robot, c, s, D, qdd, dx, dy, rx, ry, gamma10, v10):

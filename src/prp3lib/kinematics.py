@@ -8,6 +8,8 @@ the kinematics again.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from . import _kernel
@@ -15,7 +17,8 @@ from .accelerations import eps21 as _eps21
 from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
                        _pose_trig, phi21 as _phi21)
 from .robot import LEGS, Robot
-from .trajectory import _all_finite, evaluate_motion
+from .trajectory import (CosineTrajectory, PoseTrajectory, QuinticTrajectory, _all_finite,
+                         evaluate_motion)
 from .velocities import _cofactors, _det_scale, omega21 as _omega21, type_ii_errors
 
 __all__ = ["Kinematics", "inverse_kinematics", "check_motion", "REFINE"]
@@ -153,14 +156,17 @@ def _solve(robot, traj, t, check, with_forces=False):
     """
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    t_in = t
     t, q, qd, qdd = evaluate_motion(traj, t)
+    if t is t_in:                    # the caller's own array: keep a copy
+        t = t.copy()
+    if type(traj) not in _FRESH:     # a trajectory of the user's may return arrays it keeps
+        q, qd, qdd = (np.array(v) for v in (q, qd, qdd))
     n = q.shape[1]
     # one allocation for every result: fewer, larger pages to fault in
-    block = np.empty((43, n))
-    q = _own(q, block[34:37])
-    qd, qdd, t = _own(qd, block[37:40]), _own(qdd, block[40:43]), _own(t, np.empty(n))
+    block = np.empty((34, n))
     q, x, y, c, s, D = _pose_trig(robot, q, t, True, out=block[:3])
-    forces = _kernel.solve(robot, q, qd, qdd, block, with_forces)
+    forces, total = _kernel.solve(robot, q, qd, qdd, block, with_forces)
     det = block[3]
     g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n, list(block[4:22].reshape(6, 3, n)))
     v10_, v32_, g10_, g32_ = block[22:34].reshape(4, 3, n)
@@ -174,17 +180,16 @@ def _solve(robot, traj, t, check, with_forces=False):
     kin.checked, kin._bounds = False, None
     if check:
         check_motion(kin, traj)
-    _check_finite(kin, [("kinematics", block[:34])] if forces is None else
-                  [("kinematics", block[:34]), ("forces", forces.out)])
-    block.setflags(write=False)
-    t.setflags(write=False)
+    if not math.isfinite(total):     # the kernel's sum of every output: one look when all is well
+        _check_finite(kin, [("kinematics", block)] if forces is None else
+                      [("kinematics", block), ("forces", forces.out)])
+    for v in (block, t, q, qd, qdd):
+        v.setflags(write=False)
     return kin, forces
 
 
-def _own(v, out):
-    """A copy of ``v`` in ``out`` (the result keeps no array of the caller's)."""
-    np.copyto(out, v)
-    return out
+#: The library's laws: each call of their ``evaluate`` returns new arrays.
+_FRESH = (CosineTrajectory, QuinticTrajectory, PoseTrajectory)
 
 
 def check_motion(kin, traj=None):
@@ -217,6 +222,7 @@ def check_motion(kin, traj=None):
     """
     t, g = kin.t, kin.geom
     bounds = _orientation_bounds(traj, t, kin.q, kin.qd, kin.qdd) if t.shape[0] > 1 else None
+    # (None: no crossing possible, or none to look for)
     gi, cross, stroke = geometry_errors(kin.robot, g, t, bounds)
     ii, ii_cross = type_ii_errors(kin.type_ii, t)
     err = first_failure([gi, cross, ii, ii_cross, stroke])
@@ -230,6 +236,12 @@ def _orientation_bounds(traj, t, q, qd, qdd):
     phi = q[2]
     own = getattr(traj, "phi_bounds", None)
     if callable(own):
+        # first the whole motion at once: the law's range between the first and last times
+        i, j = int(np.argmin(t)), int(np.argmax(t))
+        glo, ghi = own(t[[i, j]], phi[[i, j]])
+        glo, ghi = min(float(glo[0]), float(phi.min())), max(float(ghi[0]), float(phi.max()))
+        if PHI_TYPE_I + math.floor((ghi - PHI_TYPE_I) / math.pi) * math.pi < glo:
+            return None                  # no type I orientation anywhere in reach
         lo, hi = own(t, phi)
         return np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     lo, hi = step_bounds(phi)
