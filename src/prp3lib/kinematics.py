@@ -18,10 +18,11 @@ from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, 
                        _pose_trig, phi21 as _phi21)
 from .robot import LEGS, Robot
 from .trajectory import (CosineTrajectory, PoseTrajectory, QuinticTrajectory, _all_finite,
-                         evaluate_motion)
+                         as_time, evaluate_motion)
 from .velocities import _cofactors, _det_scale, omega21 as _omega21, type_ii_errors
 
-__all__ = ["Kinematics", "inverse_kinematics", "check_motion", "REFINE"]
+__all__ = ["Kinematics", "inverse_kinematics", "check_motion", "motion_error", "check_reused",
+           "REFINE"]
 
 #: Extra samples per step where a user trajectory (one without ``phi_bounds``)
 #: comes within reach of a singular orientation (see :func:`inverse_kinematics`).
@@ -220,15 +221,74 @@ def check_motion(kin, traj=None):
     ...
     prp3lib.errors.WorkspaceError: leg C: collar leaves its platform edge at t = 1.64 s (sample 164): lam32 = -0.1771 m, stroke [-0.1732, 0.3464] m
     """
-    t, g = kin.t, kin.geom
-    bounds = _orientation_bounds(traj, t, kin.q, kin.qd, kin.qdd) if t.shape[0] > 1 else None
-    # (None: no crossing possible, or none to look for)
-    gi, cross, stroke = geometry_errors(kin.robot, g, t, bounds)
-    ii, ii_cross = type_ii_errors(kin.type_ii, t)
-    err = first_failure([gi, cross, ii, ii_cross, stroke])
+    err = motion_error(kin.robot, kin.t, kin.q, kin.qd, kin.qdd, kin.geom, kin.type_ii, traj)
     if err is not None:
         raise err
     kin.checked = True
+
+
+def motion_error(robot, t, q, qd, qdd, geom, type_ii, traj=None):
+    """The error :func:`check_motion` raises, from the arrays themselves (None if all pass).
+
+    ``geom`` needs ``D`` (N,), ``lam10`` and ``lam32`` (N, 3); ``type_ii`` is the
+    normalised det K (N,). :mod:`prp3lib.newton_euler` checks its own
+    measures with it, so that both routes refuse the same motions.
+    """
+    bounds = _orientation_bounds(traj, t, q, qd, qdd) if t.shape[0] > 1 else None
+    # (bounds None: no crossing possible, or none to look for)
+    gi, cross, stroke = geometry_errors(robot, geom, t, bounds)
+    ii, ii_cross = type_ii_errors(type_ii, t)
+    return first_failure([gi, cross, ii, ii_cross, stroke])
+
+
+def check_reused(robot, traj, t, kin):
+    """Refuse a Kinematics that does not belong to this robot, these times and this motion.
+
+    The motion is evaluated at ``kin.t`` and compared with the poses, rates
+    and accelerations ``kin`` was computed from (9 numbers a sample, to
+    1e-12 relative); a result of ``check=False`` is checked now
+    (:func:`check_motion`).
+
+    Raises
+    ------
+    TypeError
+        If ``kin`` is not a :class:`Kinematics`.
+    ValueError
+        If it belongs to another robot, other times or another motion.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot, CosineTrajectory
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), [0.0, 1.5])
+    >>> check_reused(Robot(), CosineTrajectory(y_amp=0.02), None, kin)
+    Traceback (most recent call last):
+    ...
+    ValueError: kin was computed for another motion: its pose yG at t = 1.5 s (sample 1) is 0.025, the trajectory gives 0.02
+    """
+    if not isinstance(kin, Kinematics):
+        raise TypeError("kin must be a prp3lib.kinematics.Kinematics (a result of "
+                        f"inverse_kinematics), got {type(kin).__name__}")
+    if kin.robot is not robot and kin.robot != robot:
+        raise ValueError(f"kin was computed for another robot ({kin.robot}, not {robot})")
+    if t is not None:
+        t_ = as_time(t)
+        if t_.shape != kin.t.shape or not np.array_equal(t_, kin.t):
+            raise ValueError(f"kin was computed at other times than t ({kin.t.shape[0]} samples "
+                             f"from {kin.t[:1]} s, t has {t_.shape[0]} from {t_[:1]} s)")
+    if traj is not None:
+        _, q, qd, qdd = evaluate_motion(traj, kin.t)
+        for name, mine, theirs in (("pose", q, kin.q), ("velocity", qd, kin.qd),
+                                   ("acceleration", qdd, kin.qdd)):
+            diff = np.abs(mine - theirs)
+            if diff.size and not diff.max() <= 1e-12 * max(1.0, float(np.abs(theirs).max())):
+                r, k = np.unravel_index(int(np.argmax(diff)), diff.shape)
+                raise ValueError(
+                    f"kin was computed for another motion: its {name} {('xG', 'yG', 'phi')[r]} "
+                    f"at t = {kin.t[k]:.6g} s (sample {k}) is {theirs[r, k]:.6g}, the trajectory "
+                    f"gives {mine[r, k]:.6g}")
+    if not getattr(kin, "checked", False):
+        check_motion(kin, traj)
 
 
 def _orientation_bounds(traj, t, q, qd, qdd):

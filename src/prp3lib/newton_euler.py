@@ -16,7 +16,13 @@ are right:
   written with *all* 21 joint reactions as unknowns and the linear system is
   solved at every time sample.
 
-Nothing from :mod:`prp3lib.virtual_work` is imported.
+Nothing from :mod:`prp3lib.virtual_work` is imported. The motion is refused
+where the main route refuses it, by the same checks and tolerances
+(:func:`prp3lib.kinematics.motion_error`) applied to this module's own
+measures: :math:`\sin(\phi - \pi/3)`, the determinant of the platform's
+3x3 force system and the joint displacements computed here. The samples are
+processed in blocks of :data:`BLOCK`, so that memory grows with N only by the
+results (about 0.6 kB a sample).
 
 Model
 -----
@@ -67,8 +73,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import SingularityError
-from .robot import LEGS
+import types
+
+from .geometry import TOL_TYPE_I, _type_i_error
+from .kinematics import Kinematics, _check_finite, check_reused, motion_error
+from .robot import Robot
 from .trajectory import evaluate_motion
 
 __all__ = ["newton_euler", "leg_kinematics", "NewtonEulerResult", "LegKinematics"]
@@ -76,8 +85,8 @@ __all__ = ["newton_euler", "leg_kinematics", "NewtonEulerResult", "LegKinematics
 #: Order of the seven unknowns of a leg in the 21-vector of reactions.
 UNKNOWNS = ("f10", "n10", "m10", "f21y", "f21z", "f32", "m32")
 
-_TYPE_I_TOL = 1e-9
-_TYPE_II_TOL = 1e-9
+#: Samples per block of the 21 x 21 solves (their matrices take 3.5 kB a sample).
+BLOCK = 4096
 
 
 def _cross(a, b):
@@ -142,7 +151,7 @@ def leg_kinematics(robot, q, qd, qdd, t=None):
     ------
     SingularityError
         At a type I singularity (a rail parallel to its platform edge,
-        :math:`\sin(\phi - \pi/3) = 0`).
+        :math:`|\sin(\phi - \pi/3)|` below :data:`prp3lib.geometry.TOL_TYPE_I`).
 
     Notes
     -----
@@ -171,9 +180,10 @@ def leg_kinematics(robot, q, qd, qdd, t=None):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     qdd = np.asarray(qdd, dtype=float)
+    for name, v in (("q", q), ("qd", qd), ("qdd", qdd)):
+        if v.ndim != 2 or v.shape[0] != 3 or v.shape != q.shape:
+            raise ValueError(f"leg_kinematics: {name} must have shape (3, N) like q, got {v.shape}")
     n = q.shape[1]
-    if t is None:
-        t = np.arange(n, dtype=float)
     phi, om, eps = q[2][:, None], qd[2][:, None], qdd[2][:, None]          # (N, 1)
     G = q[:2].T[:, None, :]                                                 # (N, 1, 2)
     vG = qd[:2].T[:, None, :]
@@ -190,15 +200,9 @@ def leg_kinematics(robot, q, qd, qdd, t=None):
     A0 = robot.r00[None, :, :]
 
     det = _cross(e, d)                                                      # (N, 3)
-    bad = np.abs(det) < _TYPE_I_TOL
-    if bad.any():
-        k, i = np.argwhere(bad)[0]
-        raise SingularityError(
-            f"type I singularity: rail of leg {LEGS[i]} parallel to its platform edge "
-            f"(phi = {float(phi[k, 0])!r} rad, sin(phi - pi/3) = {float(det[k, i]):.3g}) "
-            f"at t = {float(t[k])} s",
-            kind="type I", leg=LEGS[i], time=float(t[k]), index=int(k),
-            value=float(phi[k, 0]), limit=_TYPE_I_TOL)
+    err = _type_i_error(t, det[:, 0], TOL_TYPE_I)      # the main route's test and tolerance
+    if err is not None:
+        raise err
 
     def solve2(b):
         return _cross(b, d) / det, _cross(e, b) / det
@@ -266,9 +270,11 @@ def newton_euler(robot, traj, t, kin=None):
     t : array_like, shape (N,)
         Times (s).
     kin : object, optional
-        Leg kinematics with attributes ``lam10``, ``v10``, ``gamma10`` of shape
-        (N, 3) to use instead of this module's own (:func:`leg_kinematics`).
-        The geometry (A1, the edge directions) is always computed here.
+        Leg kinematics with attributes ``v10``, ``gamma10`` of shape
+        (N, 3) to use instead of this module's own (:func:`leg_kinematics`);
+        a :class:`~prp3lib.kinematics.Kinematics` is checked against the
+        robot, times and motion as :func:`~prp3lib.virtual_work.inverse_dynamics`
+        checks it. The geometry (A1, the edge directions) is always computed here.
 
     Returns
     -------
@@ -278,9 +284,16 @@ def newton_euler(robot, traj, t, kin=None):
 
     Raises
     ------
-    SingularityError
-        At a type I singularity (from :func:`leg_kinematics`) or a type II
-        singularity (the platform's 3x3 force system degenerate).
+    SingularityError, WorkspaceError
+        Where :func:`prp3lib.virtual_work.inverse_dynamics` raises them: the
+        same checks and tolerances (:func:`prp3lib.kinematics.motion_error`)
+        on this route's own measures, the earliest failing sample reported.
+    ValueError
+        For a result that is not finite, or a ``kin`` of other times, robot or motion.
+    TypeError
+        For a robot that is not a Robot, a trajectory without ``evaluate``,
+        times that are not real numbers (``None`` included), or a ``kin``
+        without ``v10`` and ``gamma10``.
 
     Notes
     -----
@@ -293,8 +306,7 @@ def newton_euler(robot, traj, t, kin=None):
     slider and collar :math:`\gamma_{10} e_i` (both translate with
     :math:`A_1`; the collar also turns with :math:`\ddot\phi`), platform
     :math:`a_G` and :math:`\ddot\phi`. The joints are frictionless. The
-    stroke limits are not checked here (the forces of the model are defined
-    beyond them).
+    solves run in blocks of :data:`BLOCK` samples.
 
     Examples
     --------
@@ -317,9 +329,16 @@ def newton_euler(robot, traj, t, kin=None):
     >>> float(np.abs(res.p10).max())   # at rest no power
     0.0
     """
+    if not isinstance(robot, Robot):
+        raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
     t, q, qd, qdd = evaluate_motion(traj, t)
     n = t.shape[0]
-    own = leg_kinematics(robot, q, qd, qdd, t)
+    if isinstance(kin, Kinematics):
+        check_reused(robot, traj, t, kin)
+    elif kin is not None and not all(hasattr(kin, k) for k in ("v10", "gamma10")):
+        raise TypeError("kin must be a Kinematics, a LegKinematics or an object with arrays "
+                        f"v10 and gamma10 of shape (N, 3), got {type(kin).__name__}")
+    own = _blockwise_leg_kinematics(robot, q, qd, qdd, t)
     if kin is None:
         kin = own
         gamma10 = own.gamma10
@@ -331,64 +350,117 @@ def newton_euler(robot, traj, t, kin=None):
             if v.shape != (n, 3):
                 raise ValueError(f"kin.{name} must have shape ({n}, 3), got {v.shape}")
 
-    m1, m2, m3, J2, J3, g = robot.m1, robot.m2, robot.m3, robot.J2, robot.J3, robot.g
+    # the main route's checks on this route's own measures: the first failing sample
+    G = q[:2].T                                                             # (N, 2)
+    mu = np.empty(n)
+    for b in _blocks(n):
+        nd = _perp(own.d[b])
+        P = np.stack([nd[..., 0], nd[..., 1], _cross(own.A1[b] - G[b, None, :], nd)], axis=1)
+        mu[b] = np.linalg.det(P) / (0.75 * robot.l0)    # det K / det K at the centre
+    D = _cross(np.stack([np.cos(robot.alpha), np.sin(robot.alpha)], axis=-1)[0], own.d[:, 0])
+    geom = types.SimpleNamespace(D=D, lam10=own.lam10, lam32=own.lam32)
+    err = motion_error(robot, t, q, qd, qdd, geom, mu, traj)
+    if err is not None:
+        raise err
+
+    out = {name: np.empty((n, 3)) for name in UNKNOWNS}
+    residual = np.empty(n)
+    template = _template(robot)
+    for b in _blocks(n):
+        x, residual[b] = _solve_block(robot, template, q[:, b], qdd[:, b], own.d[b], own.A1[b],
+                                      gamma10[b])
+        X = x.reshape(-1, 3, 7)
+        for k, name in enumerate(UNKNOWNS):
+            out[name][b] = X[:, :, k]
+    res = NewtonEulerResult(t=t, p10=out["f10"] * v10, kin=kin, residual=residual, **out)
+    _check_result_finite(res, q, qd, qdd, robot)
+    return res
+
+
+def _blocks(n):
+    return [slice(k0, min(n, k0 + BLOCK)) for k0 in range(0, n, BLOCK)]
+
+
+def _blockwise_leg_kinematics(robot, q, qd, qdd, t):
+    """:func:`leg_kinematics` block by block into whole-motion arrays (bounded temporaries)."""
+    n = q.shape[1]
+    if n <= BLOCK:
+        return leg_kinematics(robot, q, qd, qdd, t)
+    names = ("lam10", "v10", "gamma10", "lam32", "v32", "gamma32")
+    arrs = {k: np.empty((n, 3)) for k in names}
+    arrs["A1"], arrs["d"] = np.empty((n, 3, 2)), np.empty((n, 3, 2))
+    for b in _blocks(n):
+        part = leg_kinematics(robot, q[:, b], qd[:, b], qdd[:, b], t[b])
+        for k, v in arrs.items():
+            v[b] = getattr(part, k)
+    return LegKinematics(**arrs)
+
+
+def _template(robot):
+    """The constant entries of the 21 x 21 balance matrix (rails, unit moments)."""
     alpha = robot.alpha
     e = np.stack([np.cos(alpha), np.sin(alpha)], axis=-1)                   # (3, 2)
-    y1 = _perp(e)                                                           # (3, 2)
-    nd = _perp(own.d)                                                       # (N, 3, 2)
-    G = q[:2].T                                                             # (N, 2)
-    rA = own.A1 - G[:, None, :]                                             # (N, 3, 2)
-    eps = qdd[2]                                                            # (N,)
+    y1 = _perp(e)
+    A = np.zeros((21, 21))
+    for i in range(3):
+        c, rs = 7 * i, 6 * i          # first unknown of the leg; slider rows, collar rows rs+3..
+        rc = rs + 3
+        for j in range(2):
+            A[rs + j, c + 0] = e[i, j]
+            A[rs + j, c + 1] = y1[i, j]
+            A[rs + j, c + 3] = -y1[i, j]
+            A[rs + j, c + 4] = -e[i, j]
+            A[rc + j, c + 3] = y1[i, j]
+            A[rc + j, c + 4] = e[i, j]
+        A[rs + 2, c + 2] = 1.0             # slider moment about A1: m10 = 0
+        A[rc + 2, c + 6] = -1.0            # collar moment about A2: -m32 = J2 eps
+        A[20, c + 6] = 1.0
+    return A, e
 
-    # Type II: the platform's 3x3 system [n_i; r_i x n_i] (columns i).
-    P = np.empty((n, 3, 3))
-    P[:, 0, :] = nd[..., 0]
-    P[:, 1, :] = nd[..., 1]
-    P[:, 2, :] = _cross(rA, nd)
-    detP = np.linalg.det(P) / robot.l0
-    bad = np.abs(detP) < _TYPE_II_TOL
-    if bad.any():
-        k = int(np.argmax(bad))
-        raise SingularityError(
-            f"type II singularity: the normals to the platform edges through the collars "
-            f"are concurrent or parallel (det = {float(detP[k]):.3g}) at t = {float(t[k])} s",
-            kind="type II", time=float(t[k]), index=k, value=float(detP[k]), limit=_TYPE_II_TOL)
 
-    A = np.zeros((n, 21, 21))
+def _solve_block(robot, template, q, qdd, d, A1, gamma10):
+    """The 21 balance equations of one block of samples, solved; returns (x (n, 21), residual (n,))."""
+    A0, e = template
+    n = q.shape[1]
+    m1, m2, m3, J2, J3, g = robot.m1, robot.m2, robot.m3, robot.J2, robot.J3, robot.g
+    nd = _perp(d)                                                           # (n, 3, 2)
+    rA = A1 - q[:2].T[:, None, :]                                           # (n, 3, 2)
+    eps = qdd[2]
+    A = np.repeat(A0[None], n, axis=0)
     b = np.zeros((n, 21))
     for i in range(3):
-        c = 7 * i          # first unknown of the leg
-        rs = 6 * i         # slider rows (x, y, moment); collar rows rs+3..rs+5
+        c, rs = 7 * i, 6 * i
         rc = rs + 3
         # slider: f10 e + n10 y1 - (f21y y1 + f21z e) - m1 g y0 = m1 gamma10 e
-        for j in range(2):
-            A[:, rs + j, c + 0] = e[i, j]
-            A[:, rs + j, c + 1] = y1[i, j]
-            A[:, rs + j, c + 3] = -y1[i, j]
-            A[:, rs + j, c + 4] = -e[i, j]
-            b[:, rs + j] = m1 * gamma10[:, i] * e[i, j]
-        b[:, rs + 1] += m1 * g
-        A[:, rs + 2, c + 2] = 1.0          # slider moment about A1: m10 = 0
         # collar: f21y y1 + f21z e - f32 n - m2 g y0 = m2 gamma10 e
         for j in range(2):
-            A[:, rc + j, c + 3] = y1[i, j]
-            A[:, rc + j, c + 4] = e[i, j]
+            b[:, rs + j] = m1 * gamma10[:, i] * e[i, j]
             A[:, rc + j, c + 5] = -nd[:, i, j]
             b[:, rc + j] = m2 * gamma10[:, i] * e[i, j]
+        b[:, rs + 1] += m1 * g
         b[:, rc + 1] += m2 * g
-        A[:, rc + 2, c + 6] = -1.0         # collar moment about A2: -m32 = J2 eps
         b[:, rc + 2] = J2 * eps
         # platform: sum f32 n - m3 g y0 = m3 aG ; sum (rA x f32 n + m32) = J3 eps
         A[:, 18, c + 5] = nd[:, i, 0]
         A[:, 19, c + 5] = nd[:, i, 1]
         A[:, 20, c + 5] = _cross(rA[:, i], nd[:, i])
-        A[:, 20, c + 6] = 1.0
     b[:, 18] = m3 * qdd[0]
     b[:, 19] = m3 * qdd[1] + m3 * g
     b[:, 20] = J3 * eps
-
-    x = np.linalg.solve(A, b[..., None])[..., 0]                            # (N, 21)
+    x = np.linalg.solve(A, b[..., None])[..., 0]                            # (n, 21)
     residual = np.abs(np.einsum("nij,nj->ni", A, x) - b).max(axis=1)
-    X = x.reshape(n, 3, 7)
-    f = {name: np.ascontiguousarray(X[:, :, k]) for k, name in enumerate(UNKNOWNS)}
-    return NewtonEulerResult(t=t, p10=f["f10"] * v10, kin=kin, residual=residual, **f)
+    return x, residual
+
+
+def _check_result_finite(res, q, qd, qdd, robot):
+    """The main route's finiteness check, on the reactions of this one."""
+    kin = types.SimpleNamespace(t=res.t, q=q, qd=qd, qdd=qdd, robot=robot)
+    buf = np.stack([getattr(res, k).T for k in ("f10", "p10", "f21y", "f21z")])
+    _check_finite(kin, [("forces", buf)])
+    for name in ("n10", "m10", "f32", "m32"):
+        v = getattr(res, name)
+        if not np.isfinite(v).all():
+            k, j = np.argwhere(~np.isfinite(v))[0]
+            raise ValueError(f"newton_euler: {name} of leg {'ABC'[j]} is not finite at "
+                             f"t = {res.t[k]:.6g} s (sample {k}); the robot or the motion is "
+                             "beyond the range of float64 arithmetic")

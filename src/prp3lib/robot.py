@@ -54,9 +54,13 @@ E_RAIL = np.array([[0.5, 0.5 * SQRT3], [-1.0, 0.0], [0.5, -0.5 * SQRT3]])
 
 
 def _check_positive(name, value, allow_zero=False):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise TypeError(f"Robot: {name} must be a real number, got {type(value).__name__}")
-    value = float(value)
+    try:
+        value = float(value)
+    except OverflowError:
+        raise ValueError(f"Robot: {name} is too large for a float (above 1.8e308), "
+                         f"got an integer of {len(str(abs(int(value))))} digits") from None
     if not math.isfinite(value):
         raise ValueError(f"Robot: {name} must be finite, got {value}")
     if allow_zero:
@@ -118,10 +122,37 @@ class Robot:
         m2 = _check_positive("m2", m2)
         m3 = _check_positive("m3", m3)
         J2 = _check_positive("J2", J2, allow_zero=True)
-        J3 = m3 * 3.0 * l0 * l0 / 12.0 if J3 is None else _check_positive("J3", J3, allow_zero=True)
+        J3_plate = J3 is None
+        J3 = m3 * 3.0 * l0 * l0 / 12.0 if J3_plate else _check_positive("J3", J3, allow_zero=True)
         g = _check_positive("g", g, allow_zero=True)
         for name, value in dict(l0=l0, m1=m1, m2=m2, m3=m3, J2=J2, J3=J3, g=g).items():
             object.__setattr__(self, name, value)
+        self._check_derived(J3_plate)
+
+    def _check_derived(self, J3_plate):
+        """Refuse parameters whose derived constants are not finite, or vanish, in float64.
+
+        The constants the models multiply by: the edge, ``l0**2``, ``1/l0``
+        (the type II measure), the inertias, the total mass and the weights.
+        """
+        l0, m1, m2, m3, J2, J3, g = self.l0, self.m1, self.m2, self.m3, self.J2, self.J3, self.g
+        derived = (("l = sqrt(3) l0", self.l, True), ("l0**2", l0 * l0, True),
+                   ("1 / l0", 1.0 / l0, True), ("J3 (about G)", J3, J3_plate),
+                   ("J3 + m3 l0**2 / 3 (about A3)", self.J3_A3, True),
+                   ("3 J2 + J3", 3.0 * J2 + J3, J2 > 0.0 or J3_plate),
+                   ("the moving mass 3 (m1 + m2) + m3", self.mass, True),
+                   ("the total weight", self.mass * g, g > 0.0),
+                   ("the platform's weight m3 g", m3 * g, g > 0.0),
+                   ("the slider's weight m1 g", m1 * g, g > 0.0),
+                   ("the collar's weight m2 g", m2 * g, g > 0.0),
+                   ("m3 l0**2", m3 * l0 * l0, True))
+        for what, value, positive in derived:
+            if not math.isfinite(value):
+                raise ValueError(f"Robot: {what} is not finite ({value}) for {self}; "
+                                 "the parameters are beyond the range of float64 arithmetic")
+            if positive and value == 0.0:
+                raise ValueError(f"Robot: {what} underflows to 0 for {self}; "
+                                 "the parameters are beyond the range of float64 arithmetic")
 
     # --- derived geometry -------------------------------------------------
     @property

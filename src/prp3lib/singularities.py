@@ -112,7 +112,8 @@ def workspace_map(robot: Robot, phi=0.0, *, half_width=None, n=121):
     hw = robot.l0 if half_width is None else float(half_width)
     if not (hw > 0 and math.isfinite(hw)):
         raise ValueError(f"half_width must be a positive length, got {half_width!r}")
-    xs = np.linspace(-hw, hw, n)
+    with np.errstate(over="ignore", invalid="ignore"):         # checked below
+        xs = np.linspace(-hw, hw, n)
     X, Y = np.meshgrid(xs, xs)
     q = np.stack([X.ravel(), Y.ravel(), np.full(X.size, phi)])
     from .geometry import _raise_type_i
@@ -127,6 +128,10 @@ def workspace_map(robot: Robot, phi=0.0, *, half_width=None, n=121):
     m.inside = m.margin >= 0.0
     m.type_ii = type_ii_measure(robot, geom=g).reshape(X.shape)
     m.type_i = float(sin_type_i(phi))
+    for name, arr in (("grid", xs), ("stroke margin", m.margin), ("type II measure", m.type_ii)):
+        if not np.isfinite(arr).all():
+            raise ValueError(f"workspace_map: half_width = {hw:g} m gives a {name} that is not "
+                             "finite (beyond the range of float64); choose a smaller half_width")
     return m
 
 

@@ -123,7 +123,8 @@ def _check_amplitude(name, value):
     try:
         value = float(value)
     except OverflowError:
-        raise ValueError(f"{name} is too large for a float (above 1.8e308), got {value:.3g}") from None
+        raise ValueError(f"{name} is too large for a float (above 1.8e308), "
+                         f"got an integer of {len(str(abs(int(value))))} digits") from None
     if not math.isfinite(value):
         raise ValueError(f"{name} must be finite, got {value}")
     return value

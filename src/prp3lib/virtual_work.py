@@ -27,9 +27,8 @@ import numpy as np
 
 from . import _kernel
 from .frames import u2, u3
-from .kinematics import Kinematics, _check_finite, _solve, check_motion, inverse_kinematics
+from .kinematics import Kinematics, _check_finite, _solve, check_reused, inverse_kinematics
 from .robot import Robot
-from .trajectory import as_time, evaluate_motion
 from .velocities import inverse_jacobian, virtual_velocities
 from .wrenches import planar_wrenches, wrench_tree
 
@@ -135,7 +134,7 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
     if kin is not None:
-        _check_reused(robot, traj, t, kin)
+        check_reused(robot, traj, t, kin)
     d = Dynamics()
     kin_given = kin is not None
     if method == "planar":
@@ -155,38 +154,6 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
         _check_finite(kin, [("forces", out.out)])
     d.kin = kin
     return d
-
-
-def _check_reused(robot, traj, t, kin):
-    """Refuse a Kinematics that does not belong to this robot, these times and this motion.
-
-    The motion is evaluated at ``kin.t`` and compared with the poses, rates
-    and accelerations ``kin`` was computed from (3 x 3 numbers a sample,
-    to 1e-12 relative); a result of ``check=False`` is checked now.
-    """
-    if not isinstance(kin, Kinematics):
-        raise TypeError("kin must be a prp3lib.kinematics.Kinematics (a result of "
-                        f"inverse_kinematics), got {type(kin).__name__}")
-    if kin.robot is not robot and kin.robot != robot:
-        raise ValueError(f"kin was computed for another robot ({kin.robot}, not {robot})")
-    if t is not None:
-        t_ = as_time(t)
-        if t_.shape != kin.t.shape or not np.array_equal(t_, kin.t):
-            raise ValueError(f"kin was computed at other times than t ({kin.t.shape[0]} samples "
-                             f"from {kin.t[:1]} s, t has {t_.shape[0]} from {t_[:1]} s)")
-    if traj is not None:
-        _, q, qd, qdd = evaluate_motion(traj, kin.t)
-        for name, mine, theirs in (("pose", q, kin.q), ("velocity", qd, kin.qd),
-                                   ("acceleration", qdd, kin.qdd)):
-            diff = np.abs(mine - theirs)
-            if diff.size and not diff.max() <= 1e-12 * max(1.0, float(np.abs(theirs).max())):
-                r, k = np.unravel_index(int(np.argmax(diff)), diff.shape)
-                raise ValueError(
-                    f"kin was computed for another motion: its {name} {('xG', 'yG', 'phi')[r]} "
-                    f"at t = {kin.t[k]:.6g} s (sample {k}) is {theirs[r, k]:.6g}, the trajectory "
-                    f"gives {mine[r, k]:.6g}")
-    if not getattr(kin, "checked", False):
-        check_motion(kin, traj)
 
 
 def f10(robot: Robot, traj, t):
