@@ -19,6 +19,7 @@ import numpy as np
 
 from typing import TYPE_CHECKING
 
+from ._args import checked as _checked
 from .frames import a10, a20, a21, a30, a32, u3
 from . import _kernel
 from .geometry import _inv_D, leg_geometry, r32 as _r32
@@ -32,6 +33,7 @@ __all__ = ["acceleration_rhs", "gamma10", "gamma32", "eps21",
            "angular_accelerations", "joint_accelerations", "ACCELERATION_TERMS", "acceleration_terms", "joint_accelerations_base", "platform_point_acceleration"]
 
 
+@_checked
 def acceleration_rhs(geom, qd, qdd, v32_):
     r"""Right side of eq. (17) as two (N, 3) component arrays (m/s^2).
 
@@ -83,6 +85,7 @@ def _accels(robot, q, qd, qdd):
     return a.T, b.T
 
 
+@_checked
 def gamma10(robot, q, qd, qdd):
     r"""Slider accelerations :math:`\gamma_{10}^i = \ddot\lambda_{10}^i` (m/s^2), eq. (17); (N, 3).
 
@@ -100,6 +103,7 @@ def gamma10(robot, q, qd, qdd):
     return _accels(robot, q, qd, qdd)[0]
 
 
+@_checked
 def gamma32(robot, q, qd, qdd):
     r"""Collar sliding accelerations :math:`\gamma_{32}^i = \ddot\lambda_{32}^i` (m/s^2), eq. (17); (N, 3).
 
@@ -113,6 +117,7 @@ def gamma32(robot, q, qd, qdd):
     return _accels(robot, q, qd, qdd)[1]
 
 
+@_checked
 def eps21(qdd):
     r"""Collar angular accelerations :math:`\varepsilon_{21}^i = \ddot\phi`, eq. (18); (N, 3).
 
@@ -125,6 +130,7 @@ def eps21(qdd):
     return np.broadcast_to(e[:, None], (e.shape[0], 3))
 
 
+@_checked
 def angular_accelerations(robot, kin, leg):
     r"""Angular accelerations :math:`\vec\varepsilon_{k0}` of a leg's bodies, recursion (18).
 
@@ -164,6 +170,7 @@ def angular_accelerations(robot, kin, leg):
     return out
 
 
+@_checked
 def joint_accelerations(robot, kin, leg):
     r"""Accelerations :math:`\vec\gamma_{k0}` of the joints :math:`A_1, A_2, A_3`, recursion (18).
 
@@ -219,6 +226,7 @@ def _solve_ab(geom, bx, by):
     return (bx * geom.dy - by * geom.dx) * invD, (e[:, 0] * by - e[:, 1] * bx) * invD
 
 
+@_checked
 def acceleration_terms(kin: Kinematics):
     r"""The slider and collar accelerations split into the four terms of eq. (17).
 
@@ -276,6 +284,7 @@ def acceleration_terms(kin: Kinematics):
     return {k: _solve_ab(g, *rhs[k]) for k in ACCELERATION_TERMS}
 
 
+@_checked
 def joint_accelerations_base(robot: Robot, kin: Kinematics, leg):
     r"""Accelerations of the joints :math:`A_1, A_2, A_3` of a leg from the recursion (18), in the base frame.
 
@@ -306,6 +315,7 @@ def joint_accelerations_base(robot: Robot, kin: Kinematics, leg):
     return [np.einsum("nki,nk->ni", a, g) for a, g in zip(A, joint_accelerations(robot, kin, j))]
 
 
+@_checked
 def platform_point_acceleration(robot: Robot, kin: Kinematics, leg):
     r"""Acceleration of the platform point :math:`A_3` of a leg as a point of a rigid body, (N, 2).
 

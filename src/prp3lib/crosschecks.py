@@ -31,9 +31,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._args import checked as _checked
 from .kinematics import inverse_kinematics
 from .robot import E_RAIL, SQRT3, Robot
-from .trajectory import as_time, evaluate_motion
+from .trajectory import _real_array, as_time, evaluate_motion
 from .virtual_work import inverse_dynamics
 
 __all__ = ["heights", "kinetic_energy", "potential_energy", "energy", "energy_rate",
@@ -46,9 +47,18 @@ __all__ = ["heights", "kinetic_energy", "potential_energy", "energy", "energy_ra
 FORCES = ("f10", "p10", "f21y", "f21z")
 
 
-def _check_robot(robot):
+def _check_robot(robot, result=None):
+    """TypeError for a robot that is not a Robot; ValueError if ``result`` was computed for another."""
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    if result is None:
+        return
+    own = getattr(result, "robot", None)
+    if own is None:
+        own = getattr(getattr(result, "kin", None), "robot", None)
+    if isinstance(own, Robot) and own is not robot and own != robot:
+        raise ValueError(f"the {type(result).__name__} was computed for another robot ({own}), "
+                         f"not {robot}: a residual needs the robot of the result")
 
 
 def _check_step(h):
@@ -60,6 +70,7 @@ def _check_step(h):
     return h
 
 
+@_checked
 def heights(robot: Robot, kin):
     r"""Heights (m) of the joints :math:`A_1, B_1, C_1` and of the platform centre G.
 
@@ -94,12 +105,13 @@ def heights(robot: Robot, kin):
     >>> (h[-1] - h[0]).round(6).tolist()
     [0.05, 0.0, 0.025, 0.05]
     """
-    _check_robot(robot)
+    _check_robot(robot, kin)
     s = robot.l0 / SQRT3 + np.asarray(kin.lam10, dtype=float)
     y = robot.r00[:, 1] + s * E_RAIL[:, 1]
     return np.column_stack([y, kin.q[1]])
 
 
+@_checked
 def kinetic_energy(robot: Robot, kin):
     r"""Kinetic energy of the seven moving bodies (J) along the motion, (N,).
 
@@ -120,7 +132,7 @@ def kinetic_energy(robot: Robot, kin):
     >>> round(float(kinetic_energy(Robot(), kin)[0]), 6)   # 1.75 (0.02) / 2 + 3 (0.01) / 2, by hand
     0.0325
     """
-    _check_robot(robot)
+    _check_robot(robot, kin)
     mleg = robot.m1 + robot.m2
     w = kin.qd[2]
     return (0.5 * mleg * (np.asarray(kin.v10) ** 2).sum(axis=1)
@@ -128,6 +140,7 @@ def kinetic_energy(robot: Robot, kin):
             + 0.5 * robot.m3 * (kin.qd[0] ** 2 + kin.qd[1] ** 2))
 
 
+@_checked
 def potential_energy(robot: Robot, kin):
     r"""Potential energy of the seven bodies in the weight field (J), (N,).
 
@@ -151,6 +164,7 @@ def potential_energy(robot: Robot, kin):
     return robot.g * ((robot.m1 + robot.m2) * h[:, :3].sum(axis=1) + robot.m3 * h[:, 3])
 
 
+@_checked
 def energy(robot: Robot, kin):
     r"""Total mechanical energy :math:`E = T + V` of the robot (J), (N,).
 
@@ -168,6 +182,7 @@ def energy(robot: Robot, kin):
     return kinetic_energy(robot, kin) + potential_energy(robot, kin)
 
 
+@_checked
 def energy_rate(robot: Robot, kin):
     r"""Time derivative :math:`\dot E` of the total energy (W), from velocities and accelerations, (N,).
 
@@ -187,7 +202,7 @@ def energy_rate(robot: Robot, kin):
     >>> round(float(energy_rate(Robot(), kin)[0]), 5)   # g (1.75 (0.1 + 0.05) + 3 (0.1)), by hand
     5.51813
     """
-    _check_robot(robot)
+    _check_robot(robot, kin)
     mleg = robot.m1 + robot.m2
     v, gam = np.asarray(kin.v10), np.asarray(kin.gamma10)
     w, eps = kin.qd[2], kin.qdd[2]
@@ -196,6 +211,7 @@ def energy_rate(robot: Robot, kin):
     return legs + (3.0 * robot.J2 + robot.J3) * w * eps + plat
 
 
+@_checked
 def power_balance_residual(robot: Robot, dyn):
     r"""Power balance :math:`\sum_i p_{10}^i - \dot E` (W), (N,).
 
@@ -222,9 +238,14 @@ def power_balance_residual(robot: Robot, dyn):
     >>> float(np.abs(power_balance_residual(Robot(), dyn)).max()) < 1e-12
     True
     """
+    _check_robot(robot, dyn)
+    if not hasattr(dyn, "kin"):
+        raise TypeError("power_balance_residual: dyn must be a Dynamics (a result of "
+                        f"prp3lib.inverse_dynamics), got {type(dyn).__name__}")
     return np.asarray(dyn.p10).sum(axis=1) - energy_rate(robot, dyn.kin)
 
 
+@_checked
 def energy_fd_residual(robot: Robot, traj, t, h=1e-4):
     r"""Power balance with :math:`\dot E` by a central difference of :math:`E(t)` (W), (N,).
 
@@ -261,6 +282,7 @@ def energy_fd_residual(robot: Robot, traj, t, h=1e-4):
     return p - (e_plus - e_minus) / (2.0 * h)
 
 
+@_checked
 def work_done(dyn):
     r"""Work delivered by the three actuators, :math:`W = \int \sum_i p_{10}^i\,dt` (J).
 
@@ -305,6 +327,7 @@ def _central(f, t, h):
     return {k: (plus[k] - minus[k]) / (2.0 * h) for k in plus}
 
 
+@_checked
 def fd_velocity_residual(robot: Robot, traj, t, h=1e-5):
     r"""Central differences of the joint positions minus the joint velocities, (N, 3) each.
 
@@ -347,6 +370,7 @@ def fd_velocity_residual(robot: Robot, traj, t, h=1e-5):
     return {"v10": fd["v10"] - k.v10, "v32": fd["v32"] - k.v32, "omega21": fd["omega21"] - k.omega21}
 
 
+@_checked
 def fd_acceleration_residual(robot: Robot, traj, t, h=1e-5):
     r"""Central differences of the joint velocities minus the joint accelerations, (N, 3) each.
 
@@ -386,6 +410,7 @@ def fd_acceleration_residual(robot: Robot, traj, t, h=1e-5):
             "eps21": fd["eps21"] - k.eps21}
 
 
+@_checked
 def fd_step_study(robot: Robot, traj, t, steps, quantity="v10"):
     r"""Largest finite-difference residual per leg for each step ``h``, (len(steps), 3).
 
@@ -428,6 +453,7 @@ def fd_step_study(robot: Robot, traj, t, steps, quantity="v10"):
     return np.array([np.abs(fn(robot, traj, t, h)[quantity]).max(axis=0) for h in steps])
 
 
+@_checked
 def newton_euler_residual(robot: Robot, traj, t, *, dyn=None):
     r"""Virtual work minus Newton-Euler: differences of ``f10, p10, f21y, f21z``, (N, 3) each.
 
@@ -462,14 +488,20 @@ def newton_euler_residual(robot: Robot, traj, t, *, dyn=None):
     True
     """
     from .newton_euler import newton_euler
-    _check_robot(robot)
+    _check_robot(robot, dyn)
     t = as_time(t)
     if dyn is None:
         dyn = inverse_dynamics(robot, traj, t)
+    elif not (hasattr(dyn, "kin") and all(hasattr(dyn, k) for k in FORCES)):
+        raise TypeError("newton_euler_residual: dyn must be a Dynamics (a result of "
+                        f"prp3lib.inverse_dynamics), got {type(dyn).__name__}")
+    elif np.shape(dyn.t) != t.shape or not np.array_equal(dyn.t, t):
+        raise ValueError("newton_euler_residual: dyn was computed at other times than t")
     ne = newton_euler(robot, traj, t)
     return {k: np.asarray(getattr(dyn, k)) - np.asarray(getattr(ne, k)) for k in FORCES}
 
 
+@_checked
 def route_residual(robot: Robot, traj, t):
     r"""Planar route minus matrix route of :func:`~prp3lib.virtual_work.inverse_dynamics`, (N, 3) each.
 
@@ -539,6 +571,7 @@ class QuasiStatic:
         return f"QuasiStatic({self.traj!r})"
 
 
+@_checked
 def peak_values(dyn):
     r"""Largest magnitudes over the motion, per leg: ``{"p10": (3,), "f21y": (3,), "f21z": (3,), "f10": (3,)}``.
 
@@ -569,10 +602,18 @@ def max_abs(residuals):
     2.0
     """
     if isinstance(residuals, dict):
-        return {k: float(np.abs(np.asarray(v)).max()) for k, v in residuals.items()}
-    return float(np.abs(np.asarray(residuals)).max())
+        return {k: _max_abs(v, f"residual {k!r}") for k, v in residuals.items()}
+    return _max_abs(residuals, "residual")
 
 
+def _max_abs(v, what):
+    arr = _real_array(v, f"max_abs: {what}")
+    if arr.size == 0:
+        raise ValueError(f"max_abs: {what} is empty, it has no largest magnitude")
+    return float(np.abs(arr).max())
+
+
+@_checked
 def with_floor(residual, floor):
     r"""Magnitudes of a residual raised to at least ``floor``, for a readable log plot.
 

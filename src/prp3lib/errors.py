@@ -34,6 +34,8 @@ class PRP3Error(Exception):
         The limit it violates.
     also : tuple of PRP3Error
         The other checks that fail at the same sample (the message names them too).
+    later : tuple of Exception
+        The first failures of the other checks later along the motion, by sample.
 
     Examples
     --------
@@ -46,6 +48,7 @@ class PRP3Error(Exception):
                  also=()):
         super().__init__(message)
         self.also = tuple(also)
+        self.later = ()
         self.leg = leg
         self.time = time
         self.index = index

@@ -45,6 +45,9 @@ def skew(v):
     True
     """
     v = np.asarray(v, dtype=float)
+    if v.ndim == 0 or v.shape[-1] != 3:
+        raise ValueError(f"skew: v must be a 3-vector (or an array of them along the last axis), "
+                         f"got shape {v.shape}")
     out = np.zeros(v.shape[:-1] + (3, 3))
     out[..., 0, 1], out[..., 0, 2] = -v[..., 2], v[..., 1]
     out[..., 1, 0], out[..., 1, 2] = v[..., 2], -v[..., 0]

@@ -24,6 +24,7 @@ import math
 
 import numpy as np
 
+from ._args import checked as _checked
 from . import _kernel
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .frames import a10, a20, a30, u3
@@ -71,6 +72,7 @@ def _inv_D(geom):
     return inv
 
 
+@_checked
 def sin_type_i(phi):
     r"""The type I measure :math:`\sin(\phi - \pi/3)`: zero when every rail is parallel to its edge.
 
@@ -112,6 +114,7 @@ def _crossing_error(t, measure, kind, name):
         kind=kind, time=float(t[k + 1]), index=k + 1, value=float(measure[k + 1]), limit=0.0)
 
 
+@_checked
 def raise_crossing(t, measure, kind, name):
     """Raise :class:`SingularityError` if ``measure`` changes sign between two samples of a motion.
 
@@ -222,7 +225,9 @@ def first_failure(errors):
 
     The error returned is the first in the order given of those at the
     earliest sample; the others at that sample are kept in its ``also``
-    attribute and their messages appended to its own.
+    attribute and their messages appended to its own; the first failures of
+    the other checks, later along the motion, in its ``later`` attribute
+    (sorted by sample).
 
     Examples
     --------
@@ -237,6 +242,7 @@ def first_failure(errors):
     k = min(e.index for e in errors)
     at = [e for e in errors if e.index == k]
     first = at[0]
+    first.later = tuple(sorted((e for e in errors if e.index != k), key=lambda e: e.index))
     if len(at) > 1:
         first.args = (first.args[0] + "; at the same sample also: "
                       + "; ".join(str(e) for e in at[1:]),)
@@ -305,6 +311,7 @@ def geometry_errors(robot, g, t, bounds):
     return _type_i_error(t, D, TOL_TYPE_I), cross, stroke
 
 
+@_checked
 def leg_geometry(robot: Robot, q, t=None, *, check=True):
     r"""Solve eq. (10) for all legs and samples; returns a :class:`LegGeometry`.
 
@@ -352,6 +359,7 @@ def leg_geometry(robot: Robot, q, t=None, *, check=True):
     return g
 
 
+@_checked
 def check_strokes(robot: Robot, lam10, lam32, t=None):
     """Raise :class:`WorkspaceError` if a slider leaves its base edge or a collar its platform edge.
 
@@ -405,6 +413,7 @@ def _stroke_error(robot, lam10, lam32, t=None):
     return first
 
 
+@_checked
 def phi21(q):
     r"""Collar angles :math:`\varphi_{21}^i = \phi`, eq. (7); (N, 3), equal columns.
 
@@ -417,6 +426,7 @@ def phi21(q):
     return np.broadcast_to(phi[:, None], (phi.shape[0], 3))
 
 
+@_checked
 def lam10(robot: Robot, q):
     r"""Slider displacements :math:`\lambda_{10}^i` (m), eq. (10); (N, 3).
 
@@ -432,6 +442,7 @@ def lam10(robot: Robot, q):
     return leg_geometry(robot, q).lam10
 
 
+@_checked
 def lam32(robot: Robot, q):
     r"""Collar displacements along the platform edges :math:`\lambda_{32}^i` (m), eq. (10); (N, 3).
 
@@ -443,6 +454,7 @@ def lam32(robot: Robot, q):
     return leg_geometry(robot, q).lam32
 
 
+@_checked
 def r10(robot: Robot, lam10_i, leg):
     r"""Position of :math:`A_1` in the base, :math:`\vec r_{00} + (l_0/\sqrt3 + \lambda_{10}) a_{10}^T u_3`, eq. (9).
 
@@ -457,6 +469,7 @@ def r10(robot: Robot, lam10_i, leg):
     return A0 + (robot.l0 / SQRT3 + lam) * (a10(robot.alpha[j]).T @ u3)
 
 
+@_checked
 def r32(lam32_i):
     r""":math:`\vec r_{32} = \lambda_{32}\, a_{32}^T u_3`, eq. (9), in the collar frame.
 
@@ -469,6 +482,7 @@ def r32(lam32_i):
     return np.asarray(lam32_i, dtype=float)[..., None] * (a32().T @ u3)
 
 
+@_checked
 def r3G(robot: Robot):
     r""":math:`\vec r_3^{G} = \tfrac12 l_0 [0, 1, -1/\sqrt3]^T`, the vector A3 -> G in the platform frame, eq. (9).
 
@@ -480,6 +494,7 @@ def r3G(robot: Robot):
     return 0.5 * robot.l0 * np.array([0.0, 1.0, -1.0 / SQRT3])
 
 
+@_checked
 def loop_closure_residual(robot: Robot, q, lam10_, lam32_):
     r"""Residual of the vector loop of eq. (8) written with the 3x3 matrices, (N, 3 legs, 3) in m.
 
@@ -521,6 +536,7 @@ def _cross(a, b):
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
 
 
+@_checked
 def translation_shift(phi, delta):
     r"""Change of the joint values when the platform is translated by :math:`\Delta` at fixed :math:`\phi`.
 
@@ -565,6 +581,7 @@ def translation_shift(phi, delta):
     return dlam10, dlam32
 
 
+@_checked
 def lam32_sum(robot: Robot, phi):
     r"""Closed form of :math:`\sum_i \lambda_{32}^i` (m), the same at every position of G.
 

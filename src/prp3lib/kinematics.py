@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from . import _kernel
+from ._args import checked as _checked
 from .accelerations import eps21 as _eps21
 from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
                        _pose_trig, phi21 as _phi21)
@@ -193,6 +194,7 @@ def _solve(robot, traj, t, check, with_forces=False):
 _FRESH = (CosineTrajectory, QuinticTrajectory, PoseTrajectory)
 
 
+@_checked
 def check_motion(kin, traj=None):
     """Raise the error of the earliest sample at which any check of a kinematics fails.
 

@@ -75,6 +75,7 @@ import numpy as np
 
 import types
 
+from ._args import checked as _checked
 from .geometry import TOL_TYPE_I, _type_i_error
 from .kinematics import Kinematics, _check_finite, check_reused, motion_error
 from .robot import Robot
@@ -127,6 +128,7 @@ class LegKinematics:
     d: np.ndarray
 
 
+@_checked
 def leg_kinematics(robot, q, qd, qdd, t=None):
     r"""Leg coordinates, rates and accelerations from the platform motion.
 

@@ -255,6 +255,16 @@ def mobility_planar(n_links, joint_freedoms):
     >>> mobility_planar(4, [1] * 4)     # a four-bar linkage
     1
     """
+    if isinstance(n_links, (bool, np.bool_)) or not isinstance(n_links, (int, np.integer)):
+        raise TypeError(f"n_links must be an integer, got {type(n_links).__name__}")
+    try:
+        freedoms = list(joint_freedoms)
+    except TypeError:
+        raise TypeError("joint_freedoms must be a sequence of integers, got "
+                        f"{type(joint_freedoms).__name__}") from None
+    if not all(isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_))
+               for x in freedoms):
+        raise TypeError(f"joint_freedoms must be a sequence of integers, got {joint_freedoms!r}")
     n = int(n_links)
     if n < 1:
         raise ValueError(f"n_links must be >= 1 (the base counts), got {n_links!r}")

@@ -26,6 +26,7 @@ import math
 
 import numpy as np
 
+from ._args import checked as _checked
 from .geometry import _cross, leg_geometry, sin_type_i
 from .robot import SQRT3, Robot
 from .velocities import type_ii_measure
@@ -34,6 +35,7 @@ __all__ = ["type_i_measure", "type_ii_measure", "WorkspaceMap", "workspace_map",
            "type_ii_locus_sum", "type_ii_measure_phi", "workspace_polygon", "workspace_area", "reach", "condition_number"]
 
 
+@_checked
 def type_i_measure(phi):
     r"""Type I measure :math:`\sin(\phi - \pi/3)`; zero at :math:`\phi = \pi/3 + k\pi`.
 
@@ -45,6 +47,7 @@ def type_i_measure(phi):
     return sin_type_i(phi)
 
 
+@_checked
 def type_ii_locus_sum(robot: Robot):
     r"""The value of :math:`\sum_i\lambda_{32}^i` on the type II locus, :math:`\sqrt3\,l_0/2` (m).
 
@@ -78,6 +81,7 @@ class WorkspaceMap:
     __slots__ = ("x", "y", "phi", "inside", "type_ii", "type_i", "margin")
 
 
+@_checked
 def workspace_map(robot: Robot, phi=0.0, *, half_width=None, n=121):
     r"""Workspace and type II measure over a square grid at a fixed orientation.
 
@@ -139,6 +143,7 @@ def workspace_map(robot: Robot, phi=0.0, *, half_width=None, n=121):
 # closed forms: the type II measure as a function of phi, the exact workspace
 # polygon at constant orientation, and the conditioning of the Jacobian
 # ---------------------------------------------------------------------------
+@_checked
 def type_ii_measure_phi(phi):
     r"""Closed form of the normalised type II measure, :math:`-\sqrt3\tan\frac{\phi - \pi/3}{2}`.
 
@@ -186,6 +191,7 @@ def _clip(poly, a, c):
     return out
 
 
+@_checked
 def workspace_polygon(robot: Robot, phi=0.0):
     r"""The constant-orientation workspace of G as an exact convex polygon.
 
@@ -247,6 +253,7 @@ def workspace_polygon(robot: Robot, phi=0.0):
     return P
 
 
+@_checked
 def workspace_area(robot: Robot, phi=0.0):
     r"""Area (m^2) of the constant-orientation workspace of G, from :func:`workspace_polygon`.
 
@@ -268,6 +275,7 @@ def workspace_area(robot: Robot, phi=0.0):
     return float(0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
 
 
+@_checked
 def reach(robot: Robot, direction, phi=0.0, start=(0.0, 0.0)):
     r"""How far G can travel from ``start`` along ``direction`` at fixed :math:`\phi` before a joint hits a stroke end.
 
@@ -320,6 +328,7 @@ def reach(robot: Robot, direction, phi=0.0, start=(0.0, 0.0)):
     return float(max(s, 0.0))
 
 
+@_checked
 def condition_number(robot: Robot, q, length=None):
     r"""Condition number of the inverse Jacobian, the rotation column divided by a length, (N,).
 

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._args import checked as _checked
 from .errors import SingularityError
 from .frames import a10, a20, a21, a30, a32, u3, u3_tilde
 from . import _kernel
@@ -42,6 +43,7 @@ __all__ = ["TOL_TYPE_II", "solve_leg", "velocity_rhs", "v10", "v32", "omega21",
 TOL_TYPE_II = 1e-3
 
 
+@_checked
 def solve_leg(geom, bx, by):
     r"""Solve :math:`a\, e_i + b\, d_i = (b_x, b_y)` for every leg and sample (Cramer's rule).
 
@@ -68,6 +70,7 @@ def solve_leg(geom, bx, by):
     return along_rail, along_edge
 
 
+@_checked
 def velocity_rhs(geom, qd):
     r"""Right side of eq. (14): the velocity of the platform point at :math:`A_2`, (N, 3) x 2.
 
@@ -107,6 +110,7 @@ def _leg_velocities(geom, qd):
     return v10_, v32_
 
 
+@_checked
 def v10(robot, q, qd):
     r"""Slider velocities :math:`v_{10}^i = \dot\lambda_{10}^i` (m/s), eq. (14); (N, 3).
 
@@ -123,6 +127,7 @@ def v10(robot, q, qd):
     return _leg_velocities(_geom(robot, q), qd)[0].T
 
 
+@_checked
 def v32(robot, q, qd):
     r"""Collar sliding velocities :math:`v_{32}^i = \dot\lambda_{32}^i` (m/s), eq. (14); (N, 3).
 
@@ -135,6 +140,7 @@ def v32(robot, q, qd):
     return _leg_velocities(_geom(robot, q), qd)[1].T
 
 
+@_checked
 def omega21(qd):
     r"""Collar angular velocities :math:`\omega_{21}^i = \dot\phi`, eq. (12); (N, 3), equal columns.
 
@@ -147,6 +153,7 @@ def omega21(qd):
     return np.broadcast_to(w[:, None], (w.shape[0], 3))
 
 
+@_checked
 def inverse_jacobian(robot, q):
     r"""Inverse Jacobian :math:`J^{-1}`, (N, 3, 3): :math:`v_{10} = J^{-1} [\dot x^G, \dot y^G, \dot\phi]^T`.
 
@@ -175,6 +182,7 @@ def _K_rows(geom):
     return -geom.dy, geom.dx, geom.rx * geom.dx + geom.ry * geom.dy
 
 
+@_checked
 def type_ii_matrix(robot, q):
     r"""The platform's 3x3 system :math:`K`, (N, 3, 3); row *i* is :math:`[n_i^T,\ (A_1-G)\cdot d_i]`.
 
@@ -216,6 +224,7 @@ def _det_scale(robot):
     return 0.75 * robot.l0
 
 
+@_checked
 def type_ii_measure(robot, q=None, *, geom=None):
     r"""Normalised type II measure :math:`\det K / \det K_{\rm central}`, (N,).
 
@@ -235,6 +244,7 @@ def type_ii_measure(robot, q=None, *, geom=None):
     return _cofactors(geom)[3] / _det_scale(robot)
 
 
+@_checked
 def check_type_ii(robot, geom, t=None, tol=TOL_TYPE_II, measure=None):
     """Raise :class:`SingularityError` where ``|type_ii_measure| < tol``.
 
@@ -292,6 +302,7 @@ class VirtualVelocities:
     __slots__ = ("omega", "vG", "v32")
 
 
+@_checked
 def virtual_velocities(geom, *, cof=None, v32_legs=(0, 1, 2)):
     r"""Virtual velocities of the three sets of eq. (16), from the constraint equations (15).
 
@@ -353,6 +364,7 @@ def virtual_velocities(geom, *, cof=None, v32_legs=(0, 1, 2)):
 # The matrix recursions of eq. (11)-(13), leg by leg, for teaching and checks
 # ---------------------------------------------------------------------------
 
+@_checked
 def angular_velocities(robot, kin, leg):
     r"""Absolute angular velocities :math:`\vec\omega_{k0}` of a leg's bodies from the recursion (11).
 
@@ -389,6 +401,7 @@ def angular_velocities(robot, kin, leg):
     return out
 
 
+@_checked
 def joint_velocities(robot, kin, leg):
     r"""Velocities :math:`\vec v_{k0}` of the joints :math:`A_1, A_2, A_3` from the recursion (13).
 
@@ -424,6 +437,7 @@ def joint_velocities(robot, kin, leg):
     return out
 
 
+@_checked
 def connectivity_residual(robot, kin):
     r"""Residual of the connectivity conditions (14) in matrix form, (N, 3 legs, 2) in m/s.
 
@@ -459,6 +473,7 @@ def connectivity_residual(robot, kin):
 # ---------------------------------------------------------------------------
 # one virtual motion as a platform twist
 # ---------------------------------------------------------------------------
+@_checked
 def virtual_twist(vv, key, leg):
     r"""The platform's virtual twist :math:`[v^{Gv}_x, v^{Gv}_y, \omega^v]` for one set and one input leg, (N, 3).
 

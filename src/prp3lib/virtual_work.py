@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._args import checked as _checked
 from . import _kernel
 from .frames import u2, u3
 from .kinematics import Kinematics, _check_finite, _solve, check_reused, inverse_kinematics
@@ -156,6 +157,7 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     return d
 
 
+@_checked
 def f10(robot: Robot, traj, t):
     r"""Actuator forces :math:`f_{10}^i` (N), eq. (23); (N, 3).
 
@@ -168,6 +170,7 @@ def f10(robot: Robot, traj, t):
     return inverse_dynamics(robot, traj, t).f10
 
 
+@_checked
 def p10(robot: Robot, traj, t):
     r"""Actuator powers :math:`p_{10}^i = f_{10}^i v_{10}^i` (W); (N, 3).
 
@@ -180,6 +183,7 @@ def p10(robot: Robot, traj, t):
     return inverse_dynamics(robot, traj, t).p10
 
 
+@_checked
 def f21y(robot: Robot, traj, t):
     r"""Joint forces :math:`f_{21y}^i` at :math:`A_2` across the rail (N), eq. (24); (N, 3).
 
@@ -192,6 +196,7 @@ def f21y(robot: Robot, traj, t):
     return inverse_dynamics(robot, traj, t).f21y
 
 
+@_checked
 def f21z(robot: Robot, traj, t):
     r"""Joint forces :math:`f_{21z}^i` at :math:`A_2` along the rail (N), eq. (25); (N, 3).
 
@@ -208,6 +213,7 @@ def f21z(robot: Robot, traj, t):
 # ---------------------------------------------------------------------------
 # the three terms of eq. (23)-(25), the printed forms, and statics by a second route
 # ---------------------------------------------------------------------------
+@_checked
 def virtual_work_terms(robot: Robot, kin: Kinematics):
     r"""The three terms of eq. (23)-(25) for each unknown force, (N, 3) each.
 
@@ -258,6 +264,7 @@ def virtual_work_terms(robot: Robot, kin: Kinematics):
     return out
 
 
+@_checked
 def printed_joint_forces(robot: Robot, kin: Kinematics):
     r"""The joint forces as eq. (24)-(25) are printed, with set a's virtual velocities, (N, 3) x 2.
 
@@ -289,6 +296,7 @@ def printed_joint_forces(robot: Robot, kin: Kinematics):
     return T["f21y"]["direct"] + common_a, T["f21z"]["direct"] + common_a
 
 
+@_checked
 def static_actuator_forces(robot: Robot, q):
     r"""Actuator forces that hold the robot at rest at a pose, from the potential energy, (3,) in N.
 

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._args import checked as _checked
 from .accelerations import angular_accelerations, joint_accelerations
 from .frames import a10, a20, a21, a30, a32, skew, u2, u3
 from .geometry import r32 as _r32, r3G as _r3G
@@ -64,6 +65,7 @@ def _inertia_tensors(robot):
     return [np.zeros((3, 3)), robot.J2 * np.outer(n2, n2), robot.J3_A3 * np.outer(n3, n3)]
 
 
+@_checked
 def weight_wrench(robot: Robot, kin, leg):
     r"""Wrench of the weights :math:`(\vec F^*_k, \vec M^*_k)` of a leg's bodies, eq. (19).
 
@@ -95,6 +97,7 @@ def weight_wrench(robot: Robot, kin, leg):
     return out
 
 
+@_checked
 def inertia_wrench(robot: Robot, kin, leg):
     r"""Inertia force and moment :math:`(\vec F^{in}_k, \vec M^{in}_k)` of a leg's bodies, eq. (20).
 
@@ -133,6 +136,7 @@ def inertia_wrench(robot: Robot, kin, leg):
     return out
 
 
+@_checked
 def wrench_tree(robot: Robot, kin, leg, *, with_platform=None):
     r"""Accumulated wrenches :math:`(\vec F_k, \vec M_k)`, k = 1, 2, 3, of a leg's open tree, eq. (21)-(22).
 
@@ -199,6 +203,7 @@ class PlanarWrenches:
     __slots__ = ("F10z", "F2y", "F2z", "M2sum", "F3z")
 
 
+@_checked
 def planar_wrenches(robot: Robot, kin) -> PlanarWrenches:
     r"""The wrenches of eq. (19)-(22) accumulated by eq. (21), in component form.
 
@@ -241,6 +246,7 @@ def planar_wrenches(robot: Robot, kin) -> PlanarWrenches:
 # ---------------------------------------------------------------------------
 # wrenches in the base frame, and the parts of the tree accumulation
 # ---------------------------------------------------------------------------
+@_checked
 def body_wrenches_base(robot: Robot, kin: Kinematics, leg, kind="required"):
     r"""Wrenches of a leg's three bodies about their first joints, in base-frame components.
 
@@ -309,6 +315,7 @@ class TreeComponents:
     __slots__ = ("F1z", "F2y", "F2z", "M2sum", "F3z")
 
 
+@_checked
 def tree_components(robot: Robot, kin: Kinematics) -> TreeComponents:
     r"""The components of eq. (21) that eq. (23)-(25) use, computed with the 3x3 matrices.
 

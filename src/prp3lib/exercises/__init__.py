@@ -137,7 +137,12 @@ def check(label, answer) -> Feedback:
     """
     _load_all()
     if label not in _REGISTRY:
-        raise KeyError(f"no exercise {label!r}; known: {', '.join(sorted(_REGISTRY))}")
+        import difflib
+        key = str(label).strip().lower()
+        near = [k for k in _REGISTRY if k.lower() == key] or \
+            difflib.get_close_matches(key, list(_REGISTRY), n=3)
+        hint = f"did you mean {' or '.join(repr(k) for k in near)}? " if near else ""
+        raise KeyError(f"no exercise {label!r}; {hint}known: {', '.join(sorted(_REGISTRY))}")
     ex = _REGISTRY[label]
     unit = f" {ex.unit}" if ex.unit else ""
     if answer is None or answer is Ellipsis:

@@ -1,0 +1,109 @@
+"""Argument checks shared by the library's functions, by parameter name (a private helper).
+
+:func:`checked` wraps a function so that its arguments named ``robot``,
+``kin``, ``dyn``, ``geom``, ``leg``, ``q``, ``qd``, ``qdd`` (and the arrays named
+in ``_CHECKS``) are checked before
+it runs, with a :class:`TypeError` or :class:`ValueError` that names the
+function, the argument and what was expected (instead of an AttributeError,
+an IndexError or a "too many values to unpack" from inside). This module
+imports only :mod:`prp3lib.robot` and :mod:`prp3lib.trajectory`.
+"""
+
+from __future__ import annotations
+
+import functools
+import inspect
+
+from .robot import Robot, leg_index
+from .trajectory import _real_array
+
+
+def _robot(v, fn, name):
+    if not isinstance(v, Robot):
+        raise TypeError(f"{fn}: {name} must be a prp3lib.Robot, got {type(v).__name__}")
+    return v
+
+
+def _has(attrs, what):
+    def check(v, fn, name):
+        if v is None or isinstance(v, (dict, list, tuple, str)) or not all(hasattr(v, a) for a in attrs):
+            raise TypeError(f"{fn}: {name} must be {what}, got {type(v).__name__}")
+        return v
+    return check
+
+
+def _leg(v, fn, name):
+    try:
+        return leg_index(v)
+    except ValueError as exc:
+        raise ValueError(f"{fn}: {exc}") from None
+
+
+def _rows(v, fn, name):
+    arr = _real_array(v, f"{fn}: {name}")
+    if arr.ndim == 1 and arr.shape[0] == 3:
+        arr = arr.reshape(3, 1)
+    if arr.ndim != 2 or arr.shape[0] != 3:
+        raise ValueError(f"{fn}: {name} must have shape (3, N), rows (xG, yG, phi) and their "
+                         f"derivatives, one column a sample; got shape {arr.shape}")
+    return arr
+
+
+def _legcols(v, fn, name):
+    arr = _real_array(v, f"{fn}: {name}")
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise ValueError(f"{fn}: {name} must have shape (N, 3), one column a leg (A, B, C); "
+                         f"got shape {arr.shape}")
+    return arr
+
+
+def _real(v, fn, name):
+    return _real_array(v, f"{fn}: {name}")
+
+
+def _scalar(v, fn, name):
+    arr = _real_array(v, f"{fn}: {name}")
+    if arr.ndim != 0:
+        raise TypeError(f"{fn}: {name} must be a real number, got an array of shape {arr.shape}")
+    return float(arr)
+
+
+def _vector(size):
+    def check(v, fn, name):
+        arr = _real_array(v, f"{fn}: {name}")
+        if arr.size != size:
+            raise ValueError(f"{fn}: {name} must have {size} components, got shape {arr.shape}")
+        return arr.reshape(size)
+    return check
+
+
+_CHECKS = {
+    **dict.fromkeys(("lam10", "lam32", "lam10_", "lam32_", "bx", "by", "v32_"), _legcols),
+    **dict.fromkeys(("phi", "alpha", "residual", "lam10_i", "lam32_i", "steps", "measure"), _real),
+    "floor": _scalar, "v": _vector(3), "delta": _vector(2), "direction": _vector(2),
+    "robot": _robot,
+    "kin": _has(("t", "q", "qd", "qdd", "geom", "lam10"),
+                "a Kinematics (a result of prp3lib.inverse_kinematics)"),
+    "dyn": _has(("t", "p10"),
+                "a Dynamics (a result of prp3lib.inverse_dynamics)"),
+    "geom": _has(("D", "dx", "dy", "rx", "ry", "lam10", "lam32"),
+                 "a LegGeometry (a result of prp3lib.geometry.leg_geometry)"),
+    "leg": _leg,
+    "q": _rows, "qd": _rows, "qdd": _rows,
+}
+
+
+def checked(fn):
+    """Check ``fn``'s arguments by name (see the module docstring); signature and docstring kept."""
+    sig = inspect.signature(fn)
+    names = [n for n in sig.parameters if n in _CHECKS]
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kw):
+        bound = sig.bind(*args, **kw)
+        for n in names:
+            if n in bound.arguments and not (bound.arguments[n] is None and
+                                             sig.parameters[n].default is None):
+                bound.arguments[n] = _CHECKS[n](bound.arguments[n], fn.__name__, n)
+        return fn(*bound.args, **bound.kwargs)
+    return wrapper
