@@ -185,8 +185,9 @@ def _solve(robot, traj, t, check, with_forces=False):
     if not math.isfinite(total):     # the kernel's sum of every output: one look when all is well
         _check_finite(kin, [("kinematics", block)] if forces is None else
                       [("kinematics", block), ("forces", forces.out)])
-    for v in (block, t, q, qd, qdd):
-        v.setflags(write=False)
+    for v in (block, t, q, qd, qdd, kin.type_ii, kin.lam10, kin.lam32, kin.v10, kin.v32,
+              kin.gamma10, kin.gamma32, g.c, g.s, g.D, g.dx, g.dy, g.rx, g.ry):
+        v.setflags(write=False)        # (a view keeps its own flag: each is set)
     return kin, forces
 
 

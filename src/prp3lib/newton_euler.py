@@ -129,7 +129,7 @@ class LegKinematics:
 
 
 @_checked
-def leg_kinematics(robot, q, qd, qdd, t=None):
+def leg_kinematics(robot, q, qd, qdd, t=None, *, check=True):
     r"""Leg coordinates, rates and accelerations from the platform motion.
 
     Solves, for each leg and sample, the loop closure
@@ -144,6 +144,9 @@ def leg_kinematics(robot, q, qd, qdd, t=None):
         Platform pose (xG, yG, phi) and its derivatives.
     t : ndarray, optional
         Times, used only in error messages.
+    check : bool
+        Refuse a type I pose (default); :func:`newton_euler` checks the whole
+        motion afterwards instead, to report its earliest failure.
 
     Returns
     -------
@@ -202,7 +205,7 @@ def leg_kinematics(robot, q, qd, qdd, t=None):
     A0 = robot.r00[None, :, :]
 
     det = _cross(e, d)                                                      # (N, 3)
-    err = _type_i_error(t, det[:, 0], TOL_TYPE_I)      # the main route's test and tolerance
+    err = _type_i_error(t, det[:, 0], TOL_TYPE_I) if check else None   # the main route's test
     if err is not None:
         raise err
 
@@ -358,7 +361,8 @@ def newton_euler(robot, traj, t, kin=None):
     for b in _blocks(n):
         nd = _perp(own.d[b])
         P = np.stack([nd[..., 0], nd[..., 1], _cross(own.A1[b] - G[b, None, :], nd)], axis=1)
-        mu[b] = np.linalg.det(P) / (0.75 * robot.l0)    # det K / det K at the centre
+        with np.errstate(invalid="ignore"):             # a singular pose: checked just below
+            mu[b] = np.linalg.det(P) / (0.75 * robot.l0)    # det K / det K at the centre
     D = _cross(np.stack([np.cos(robot.alpha), np.sin(robot.alpha)], axis=-1)[0], own.d[:, 0])
     geom = types.SimpleNamespace(D=D, lam10=own.lam10, lam32=own.lam32)
     err = motion_error(robot, t, q, qd, qdd, geom, mu, traj)
@@ -387,12 +391,14 @@ def _blockwise_leg_kinematics(robot, q, qd, qdd, t):
     """:func:`leg_kinematics` block by block into whole-motion arrays (bounded temporaries)."""
     n = q.shape[1]
     if n <= BLOCK:
-        return leg_kinematics(robot, q, qd, qdd, t)
+        with np.errstate(divide="ignore", invalid="ignore"):       # checked afterwards
+            return leg_kinematics(robot, q, qd, qdd, t, check=False)
     names = ("lam10", "v10", "gamma10", "lam32", "v32", "gamma32")
     arrs = {k: np.empty((n, 3)) for k in names}
     arrs["A1"], arrs["d"] = np.empty((n, 3, 2)), np.empty((n, 3, 2))
     for b in _blocks(n):
-        part = leg_kinematics(robot, q[:, b], qd[:, b], qdd[:, b], t[b])
+        with np.errstate(divide="ignore", invalid="ignore"):       # checked afterwards
+            part = leg_kinematics(robot, q[:, b], qd[:, b], qdd[:, b], t[b], check=False)
         for k, v in arrs.items():
             v[b] = getattr(part, k)
     return LegKinematics(**arrs)
