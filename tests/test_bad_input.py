@@ -440,3 +440,133 @@ def test_kin_computed_at_other_times_is_refused():
     with pytest.raises(ValueError, match="other times than t"):
         inverse_dynamics(Robot(), traj, np.linspace(0.0, 3.0, 12), kin=kin)
     assert inverse_dynamics(Robot(), traj, np.linspace(0.0, 3.0, 11), kin=kin).f10.shape == (11, 3)
+
+
+# ---------------------------------------------------------------------------
+# issue 8, item 8: the smaller items
+# ---------------------------------------------------------------------------
+@pytest.mark.parametrize("t", [[0.0, True], [np.True_, 1.0], np.array([True, False]), (0.5, False)])
+def test_t_with_booleans_is_refused(t):
+    with pytest.raises(TypeError, match="t must be an array of real numbers"):
+        as_time(t)
+
+
+def test_zero_d_array_is_one_time_like_a_numpy_scalar():
+    assert as_time(np.array(1.5)).tolist() == as_time(np.float64(1.5)).tolist() == [1.5]
+    kin = inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), np.array(1.5))
+    assert kin.t.tolist() == [1.5]
+
+
+@pytest.mark.parametrize("q", [["0", "0", "0"], np.array(["0", "0", "0"]), [0.0, "0", 0.0],
+                               [0.0, True, 0.0], [0j, 0, 0]])
+def test_pose_of_strings_booleans_or_complex_is_refused(q):
+    with pytest.raises(TypeError, match="PoseTrajectory: q must be an array of real numbers"):
+        PoseTrajectory(q)
+
+
+class _Returns:
+    def __init__(self, q):
+        self.q = q
+
+    def evaluate(self, t):
+        z = np.zeros((3, len(t)))
+        return self.q, z, z
+
+
+def test_complex_trajectory_output_is_refused_not_truncated():
+    q = np.zeros((3, 3), complex)
+    q[1] = 0.01 + 0.5j
+    with pytest.raises(TypeError, match="trajectory pose must be an array of real numbers, got dtype complex"):
+        inverse_dynamics(Robot(), _Returns(q), [0.0, 1.0, 2.0])
+
+
+def test_masked_values_are_refused_and_unmasked_arrays_accepted():
+    with pytest.raises(ValueError, match="t has masked values"):
+        as_time(np.ma.array([0.0, 1.0], mask=[False, True]))
+    assert as_time(np.ma.array([0.0, 1.0], mask=[False, False])).tolist() == [0.0, 1.0]
+    with pytest.raises(ValueError, match="PoseTrajectory: q has masked values"):
+        PoseTrajectory(np.ma.array([0.0, 0.0, 0.1], mask=[0, 0, 1]))
+    q = np.ma.array(np.zeros((3, 2)), mask=np.zeros((3, 2), bool))
+    q.mask[1, 1] = True
+    with pytest.raises(ValueError, match="trajectory pose has masked values"):
+        inverse_kinematics(Robot(), _Returns(q), [0.0, 1.0])
+
+
+KIN = inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025, phi_amp=0.1), np.linspace(0, 3, 7))
+
+
+@pytest.mark.parametrize("call, what", [
+    (lambda: v10(Robot(), np.array(1.0), np.zeros((3, 1))), "v10: q must have shape (3, N)"),
+    (lambda: v10(Robot(), np.zeros((4, 2)), np.zeros((4, 2))), "v10: q must have shape (3, N)"),
+    (lambda: v32(Robot(), np.zeros((3, 2)), np.zeros((2, 2))), "v32: qd must have shape (3, N)"),
+    (lambda: gamma10(Robot(), np.zeros((3, 1)), np.zeros((3, 1)), np.zeros(5)), "gamma10: qdd must have shape"),
+    (lambda: lam10(Robot(), np.zeros(2)), "lam10: q must have shape (3, N)"),
+    (lambda: inverse_jacobian(Robot(), [[0.0], [0.0]]), "inverse_jacobian: q must have shape (3, N)"),
+])
+def test_low_level_helpers_name_the_bad_shape(call, what):
+    with pytest.raises(ValueError, match=re.escape(what)):
+        call()
+
+
+@pytest.mark.parametrize("leg", [5, "D", -1, 1.0, True, None])
+def test_leg_out_of_range_is_a_clear_error(leg):
+    from prp3lib.accelerations import joint_accelerations
+    from prp3lib.geometry import r10
+    from prp3lib.velocities import angular_velocities
+    from prp3lib.wrenches import wrench_tree
+    for call in (lambda: r10(Robot(), 0.0, leg), lambda: angular_velocities(Robot(), KIN, leg),
+                 lambda: joint_accelerations(Robot(), KIN, leg), lambda: wrench_tree(Robot(), KIN, leg)):
+        with pytest.raises(ValueError, match=r"leg must be one of 'A', 'B', 'C' \(or 0, 1, 2\)"):
+            call()
+
+
+@pytest.mark.parametrize("bad", [None, object(), {}, "kin", np.zeros(3)])
+def test_helpers_taking_a_kinematics_refuse_other_objects(bad):
+    from prp3lib.crosschecks import energy, heights, kinetic_energy
+    from prp3lib.virtual_work import virtual_work_terms
+    from prp3lib.wrenches import planar_wrenches
+    for fn in (heights, kinetic_energy, energy, planar_wrenches, virtual_work_terms):
+        with pytest.raises(TypeError, match=f"{fn.__name__}: kin must be a Kinematics"):
+            fn(Robot(), bad)
+
+
+def test_crosschecks_refuse_the_wrong_result_object():
+    from prp3lib.crosschecks import peak_values, power_balance_residual, work_done
+    for fn in (work_done, peak_values):
+        for bad in (None, KIN, {}):
+            with pytest.raises(TypeError, match=f"{fn.__name__}: dyn must be a Dynamics"):
+                fn(bad)
+    with pytest.raises(TypeError, match="power_balance_residual: dyn must be a Dynamics"):
+        power_balance_residual(Robot(), KIN)
+    with pytest.raises(TypeError, match="robot must be a prp3lib.Robot"):
+        power_balance_residual(None, inverse_dynamics(Robot(), CosineTrajectory(), [0.0, 1.0]))
+
+
+def test_residual_with_another_robot_is_refused():
+    from prp3lib.crosschecks import energy_rate, newton_euler_residual, power_balance_residual
+    traj, t = CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 7)
+    dyn = inverse_dynamics(Robot(), traj, t)
+    other = Robot(m3=4.0)
+    for call in (lambda: power_balance_residual(other, dyn),
+                 lambda: newton_euler_residual(other, traj, t, dyn=dyn),
+                 lambda: energy_rate(other, dyn.kin)):
+        with pytest.raises(ValueError, match="computed for another robot"):
+            call()
+    with pytest.raises(ValueError, match="other times"):
+        newton_euler_residual(Robot(), traj, t[:-1], dyn=dyn)
+
+
+@pytest.mark.parametrize("arg, what", [([], "max_abs: residual is empty"),
+                                       (np.zeros((0, 3)), "max_abs: residual is empty"),
+                                       ({"f10": np.array([])}, "max_abs: residual 'f10' is empty")])
+def test_max_abs_of_nothing(arg, what):
+    from prp3lib.crosschecks import max_abs
+    with pytest.raises(ValueError, match=re.escape(what)):
+        max_abs(arg)
+
+
+@pytest.mark.parametrize("label", ["ROBOT-1", " robot-1", "Robot-1 ", "robt-1"])
+def test_check_suggests_the_label(label):
+    from prp3lib.exercises import check
+    with pytest.raises(KeyError, match="did you mean 'robot-1'"):
+        check(label, 1.0)

@@ -358,7 +358,7 @@ def newton_euler(robot, traj, t, kin=None):
     # the main route's checks on this route's own measures: the first failing sample
     G = q[:2].T                                                             # (N, 2)
     mu = np.empty(n)
-    for b in _blocks(n):
+    for b in _blocks(n):                               # (a rate beyond float64: checked below)
         nd = _perp(own.d[b])
         P = np.stack([nd[..., 0], nd[..., 1], _cross(own.A1[b] - G[b, None, :], nd)], axis=1)
         with np.errstate(invalid="ignore"):             # a singular pose: checked just below
@@ -373,8 +373,9 @@ def newton_euler(robot, traj, t, kin=None):
     residual = np.empty(n)
     template = _template(robot)
     for b in _blocks(n):
-        x, residual[b] = _solve_block(robot, template, q[:, b], qdd[:, b], own.d[b], own.A1[b],
-                                      gamma10[b])
+        with np.errstate(over="ignore", invalid="ignore"):          # finiteness checked below
+            x, residual[b] = _solve_block(robot, template, q[:, b], qdd[:, b], own.d[b],
+                                          own.A1[b], gamma10[b])
         X = x.reshape(-1, 3, 7)
         for k, name in enumerate(UNKNOWNS):
             out[name][b] = X[:, :, k]
@@ -391,13 +392,13 @@ def _blockwise_leg_kinematics(robot, q, qd, qdd, t):
     """:func:`leg_kinematics` block by block into whole-motion arrays (bounded temporaries)."""
     n = q.shape[1]
     if n <= BLOCK:
-        with np.errstate(divide="ignore", invalid="ignore"):       # checked afterwards
+        with np.errstate(all="ignore"):                             # checked afterwards
             return leg_kinematics(robot, q, qd, qdd, t, check=False)
     names = ("lam10", "v10", "gamma10", "lam32", "v32", "gamma32")
     arrs = {k: np.empty((n, 3)) for k in names}
     arrs["A1"], arrs["d"] = np.empty((n, 3, 2)), np.empty((n, 3, 2))
     for b in _blocks(n):
-        with np.errstate(divide="ignore", invalid="ignore"):       # checked afterwards
+        with np.errstate(all="ignore"):                             # checked afterwards
             part = leg_kinematics(robot, q[:, b], qd[:, b], qdd[:, b], t[b], check=False)
         for k, v in arrs.items():
             v[b] = getattr(part, k)
