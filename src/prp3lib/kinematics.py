@@ -63,8 +63,7 @@ class Kinematics:
     """
 
     __slots__ = ("robot", "t", "q", "qd", "qdd", "lam10", "phi21", "lam32", "v10", "omega21",
-                 "v32", "gamma10", "eps21", "gamma32", "geom", "_cof", "type_ii", "checked",
-                 "_bounds")
+                 "v32", "gamma10", "eps21", "gamma32", "geom", "_cof", "type_ii", "checked")
 
     @property
     def cof(self):
@@ -179,7 +178,7 @@ def _solve(robot, traj, t, check, with_forces=False):
     kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, _phi21(q)
     kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, _omega21(qd)
     kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, _eps21(qdd)
-    kin.checked, kin._bounds = False, None
+    kin.checked = False
     if check:
         check_motion(kin, traj)
     if not math.isfinite(total):     # the kernel's sum of every output: one look when all is well
