@@ -9,7 +9,10 @@ Each round runs one fresh interpreter with this checkout's ``src`` and one with
 the reference ``src`` (in alternating order), each timing
 ``inverse_dynamics(Robot(), CosineTrajectory(x_amp=0.01, y_amp=0.025,
 phi_amp=pi/12), linspace(0, 3, N))`` as the best of several repeats. It prints
-every round, the median samples/s of each side and their ratio (this / reference).
+every round, the median samples/s of each side and their ratio (this / reference),
+the ratio of the best runs and the median of the per-round ratios (the machine's
+load changes from round to round; the paired ratio and the best runs are the
+steadiest figures on a shared machine).
 The BLAS/OpenMP pools are limited to one thread.
 """
 
@@ -72,8 +75,13 @@ def main(argv=None):
             line.append(f"{side} {v:,.0f}/s")
         print(f"round {r + 1}: " + ", ".join(line), flush=True)
     med = {k: statistics.median(v) for k, v in rates.items()}
+    best = {k: max(v) for k, v in rates.items()}
+    paired = statistics.median(a / b for a, b in zip(rates["this"], rates["reference"]))
     print(f"median samples/s: this {med['this']:,.0f}, reference {med['reference']:,.0f}; "
           f"ratio this/reference = {med['this'] / med['reference']:.3f}")
+    print(f"best samples/s: this {best['this']:,.0f}, reference {best['reference']:,.0f}; "
+          f"ratio {best['this'] / best['reference']:.3f}; median of the per-round ratios "
+          f"{paired:.3f}")
 
 
 if __name__ == "__main__":

@@ -96,14 +96,24 @@ _CHECKS = {
 def checked(fn):
     """Check ``fn``'s arguments by name (see the module docstring); signature and docstring kept."""
     sig = inspect.signature(fn)
-    names = [n for n in sig.parameters if n in _CHECKS]
+    params = list(sig.parameters.values())
+    where = [(i, p.name, p.default is None) for i, p in enumerate(params)
+             if p.name in _CHECKS and p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD,
+                                                  p.KEYWORD_ONLY)]
+    name = fn.__name__
 
     @functools.wraps(fn)
     def wrapper(*args, **kw):
-        bound = sig.bind(*args, **kw)
-        for n in names:
-            if n in bound.arguments and not (bound.arguments[n] is None and
-                                             sig.parameters[n].default is None):
-                bound.arguments[n] = _CHECKS[n](bound.arguments[n], fn.__name__, n)
-        return fn(*bound.args, **bound.kwargs)
+        if where:
+            args = list(args)
+            for i, n, none_ok in where:
+                if i < len(args) and params[i].kind != params[i].KEYWORD_ONLY:
+                    v = args[i]
+                    if not (v is None and none_ok):
+                        args[i] = _CHECKS[n](v, name, n)
+                elif n in kw:
+                    v = kw[n]
+                    if not (v is None and none_ok):
+                        kw[n] = _CHECKS[n](v, name, n)
+        return fn(*args, **kw)
     return wrapper

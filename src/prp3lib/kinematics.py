@@ -175,12 +175,13 @@ def _solve(robot, traj, t, check, with_forces=False):
     kin = Kinematics()
     kin.robot, kin.t, kin.q, kin.qd, kin.qdd, kin.geom, kin._cof, kin.type_ii = \
         robot, t, q, qd, qdd, g, None, mu
-    kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, _phi21(q)
-    kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, _omega21(qd)
-    kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, _eps21(qdd)
+    # (the rows are checked already: the broadcasts skip their argument checks)
+    kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, _phi21.__wrapped__(q)
+    kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, _omega21.__wrapped__(qd)
+    kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, _eps21.__wrapped__(qdd)
     kin.checked = False
     if check:
-        check_motion(kin, traj)
+        check_motion.__wrapped__(kin, traj)
     if not math.isfinite(total):     # the kernel's sum of every output: one look when all is well
         _check_finite(kin, [("kinematics", block)] if forces is None else
                       [("kinematics", block), ("forces", forces.out)])
