@@ -16,7 +16,7 @@ from . import _kernel
 from ._args import checked as _checked
 from .accelerations import eps21 as _eps21
 from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
-                       _pose_trig, phi21 as _phi21)
+                       phi21 as _phi21)
 from .robot import LEGS, Robot
 from .trajectory import (CosineTrajectory, PoseTrajectory, QuinticTrajectory, _all_finite,
                          as_time, evaluate_motion)
@@ -166,9 +166,8 @@ def _solve(robot, traj, t, check, with_forces=False):
     n = q.shape[1]
     # one allocation for every result: fewer, larger pages to fault in
     block = np.empty((34, n))
-    q, x, y, c, s, D = _pose_trig(robot, q, t, True, out=block[:3])
-    forces, total = _kernel.solve(robot, q, qd, qdd, block, with_forces)
-    det = block[3]
+    forces, total = _kernel.solve(robot, q, qd, qdd, block, with_forces)   # q checked finite
+    c, s, D, det = block[:4]
     g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n, list(block[4:22].reshape(6, 3, n)))
     v10_, v32_, g10_, g32_ = block[22:34].reshape(4, 3, n)
     mu = np.divide(det, _det_scale(robot), out=det)
@@ -213,6 +212,11 @@ def check_motion(kin, traj=None):
     traj : trajectory, optional
         The motion ``kin`` was computed from, for the orientation between samples.
 
+    Notes
+    -----
+    Beyond the paper: the singularities of Sect. 2 and the strokes of the
+    data after Fig. 4-5, checked as one set.
+
     Examples
     --------
     >>> import numpy as np
@@ -236,6 +240,18 @@ def motion_error(robot, t, q, qd, qdd, geom, type_ii, traj=None):
     ``geom`` needs ``D`` (N,), ``lam10`` and ``lam32`` (N, 3); ``type_ii`` is the
     normalised det K (N,). :mod:`prp3lib.newton_euler` checks its own
     measures with it, so that both routes refuse the same motions.
+
+    Notes
+    -----
+    Beyond the paper (see :func:`check_motion`).
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, PoseTrajectory
+    >>> kin = inverse_kinematics(Robot(), PoseTrajectory([0.0, 0.0, 1.0466]), [0.0], check=False)
+    >>> err = motion_error(Robot(), kin.t, kin.q, kin.qd, kin.qdd, kin.geom, kin.type_ii)
+    >>> err.kind, err.index, [e.kind for e in err.also]
+    ('type I', 0, ['type II'])
     """
     bounds = _orientation_bounds(traj, t, q, qd, qdd) if t.shape[0] > 1 else None
     # (bounds None: no crossing possible, or none to look for)
@@ -258,6 +274,10 @@ def check_reused(robot, traj, t, kin):
         If ``kin`` is not a :class:`Kinematics`.
     ValueError
         If it belongs to another robot, other times or another motion.
+
+    Notes
+    -----
+    Beyond the paper: what makes a reused result safe.
 
     Examples
     --------
