@@ -31,7 +31,7 @@ from .frames import a10, a20, a30, u3
 from .robot import E_RAIL, LEGS, SQRT3, Robot
 
 __all__ = ["TOL_TYPE_I", "LegGeometry", "leg_geometry", "phi21", "lam10", "lam32",
-           "r10", "r32", "r3G", "loop_closure_residual", "check_strokes", "sin_type_i", "raise_crossing", "translation_shift", "lam32_sum"]
+           "r10", "r32", "r3G", "loop_closure_residual", "check_strokes", "sin_type_i", "raise_crossing", "orientation_crossing_error", "translation_shift", "lam32_sum"]
 
 #: A pose with ``|sin(phi - pi/3)|`` below this is refused as type I singular.
 TOL_TYPE_I = 1e-3

@@ -21,7 +21,7 @@ where the main route refuses it, by the same checks and tolerances
 (:func:`prp3lib.kinematics.motion_error`) applied to this module's own
 measures: :math:`\sin(\phi - \pi/3)`, the determinant of the platform's
 3x3 force system and the joint displacements computed here. The samples are
-processed in blocks of :data:`BLOCK`, so that memory grows with N only by the
+processed in blocks of ``BLOCK`` samples, so that memory grows with N only by the
 results (about 0.6 kB a sample).
 
 Model
@@ -311,7 +311,7 @@ def newton_euler(robot, traj, t, kin=None):
     slider and collar :math:`\gamma_{10} e_i` (both translate with
     :math:`A_1`; the collar also turns with :math:`\ddot\phi`), platform
     :math:`a_G` and :math:`\ddot\phi`. The joints are frictionless. The
-    solves run in blocks of :data:`BLOCK` samples.
+    solves run in blocks of ``BLOCK`` samples.
 
     Examples
     --------
