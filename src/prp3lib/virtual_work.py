@@ -97,7 +97,7 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
         checked: against the robot, against ``t`` (if given) and against
         ``traj`` (if given: the motion is evaluated at ``kin.t`` and must give
         the poses, rates and accelerations ``kin`` was computed from); a
-        result of ``check=False`` is checked as :func:`inverse_kinematics`
+        result of ``check=False`` is checked as :func:`~prp3lib.kinematics.inverse_kinematics`
         checks.
     method : {"planar", "matrix"}
         ``"planar"`` (default, fast) evaluates eq. (19)-(25) with component
