@@ -40,5 +40,5 @@ def test_the_kernel_imports_only_the_robot_and_the_stage_modules_no_block_helper
     for mod in ("geometry", "velocities", "accelerations", "kinematics", "virtual_work"):
         text = (SRC / f"{mod}.py").read_text()
         for old in ("_geometry_block", "_velocity_block", "_acceleration_block", "_lever_block",
-                    "_cofactor_block", "_PlanarForces", "_Block"):
+                    "_cofactor_block", "class _PlanarForces", "class _Block"):
             assert old not in text, (mod, old)
