@@ -8,17 +8,26 @@ the kinematics again.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .accelerations import _acceleration_block, eps21 as _eps21
-from .geometry import (_block_len, _blocks, _check_geometry, _geometry_block, _leg_constants,
-                       _new_geometry, _pose_trig, phi21 as _phi21)
-from .robot import Robot
-from .trajectory import evaluate_motion
-from .velocities import (_cofactor_block, _cofactors, _det_scale, _lever_block, _velocity_block,
-                         check_type_ii, omega21 as _omega21)
+from . import _kernel
+from ._args import checked as _checked
+from .accelerations import eps21 as _eps21
+from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
+                       phi21 as _phi21)
+from .robot import LEGS, Robot
+from .trajectory import (CosineTrajectory, PoseTrajectory, QuinticTrajectory, _all_finite,
+                         as_time, evaluate_motion)
+from .velocities import _cofactors, _det_scale, omega21 as _omega21, type_ii_errors
 
-__all__ = ["Kinematics", "inverse_kinematics"]
+__all__ = ["Kinematics", "inverse_kinematics", "check_motion", "motion_error", "check_reused",
+           "REFINE"]
+
+#: Extra samples per step where a user trajectory (one without ``phi_bounds``)
+#: comes within reach of a singular orientation (see :func:`inverse_kinematics`).
+REFINE = 16
 
 
 class Kinematics:
@@ -46,11 +55,15 @@ class Kinematics:
     -----
     The (N, 3) arrays are transposed views of leg-major (3, N) buffers (a
     leg's column is contiguous); ``phi21``, ``omega21`` and ``eps21`` are
-    read-only broadcasts of one (N,) row.
+    read-only broadcasts of one (N,) row. Every array is read-only and owned
+    by the result (``t`` and the pose rows are copies of what was given), so
+    that :func:`prp3lib.virtual_work.inverse_dynamics` can trust a reused
+    result: it compares ``t``, ``q``, ``qd``, ``qdd`` with its own inputs.
+    ``checked`` is False for a result of ``check=False``.
     """
 
     __slots__ = ("robot", "t", "q", "qd", "qdd", "lam10", "phi21", "lam32", "v10", "omega21",
-                 "v32", "gamma10", "eps21", "gamma32", "geom", "_cof", "type_ii")
+                 "v32", "gamma10", "eps21", "gamma32", "geom", "_cof", "type_ii", "checked")
 
     @property
     def cof(self):
@@ -83,8 +96,22 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
         Times (s).
     check : bool
         Raise :class:`~prp3lib.errors.SingularityError` near type I or type II
-        singularities and :class:`~prp3lib.errors.WorkspaceError` outside the
-        strokes (default). ``False`` skips the checks, for maps that probe them.
+        singularities or where the motion passes one between two samples, and
+        :class:`~prp3lib.errors.WorkspaceError` outside the strokes (default);
+        the error is that of the earliest sample at which any check fails
+        (:func:`check_motion`). ``False`` skips the checks, for maps that
+        probe them.
+
+    Raises
+    ------
+    SingularityError, WorkspaceError
+        See ``check``.
+    ValueError
+        For a pose, time or result that is not finite (a robot or a motion
+        beyond the range of float64), naming the quantity, leg and time.
+    TypeError
+        For a robot that is not a :class:`~prp3lib.robot.Robot` or a
+        trajectory that does not follow the protocol.
 
     Returns
     -------
@@ -93,6 +120,23 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     Notes
     -----
     Eq. (7)-(10) for positions, (14) for velocities, (17) for accelerations.
+
+    What the crossing test guarantees: the type I orientations are
+    :math:`\phi = \pi/3 + k\pi`, and for this robot :math:`\det K` depends on
+    :math:`\phi` alone and vanishes only at :math:`\phi = \pi/3 + 2k\pi` (a
+    type I orientation too), so a passage through either singularity between
+    two samples is a passage of :math:`\phi` through a type I orientation. For
+    a trajectory with a ``phi_bounds`` method (the laws of
+    :mod:`prp3lib.trajectory`) every such passage is found, however many
+    there are within one step. For another trajectory a passage is found if
+    the orientation of the two samples lie on its two sides (any odd or even
+    number of passages that changes which two type I orientations enclose
+    :math:`\phi`), and, in a step where the orientation comes within the
+    reach :math:`h\max|\dot\phi| + h^2\max|\ddot\phi|/2` of a type I
+    orientation (h the step, the maxima over its two ends), if one of
+    :data:`REFINE` extra samples of the step lies past it. An excursion that
+    goes out and back within one step farther than that reach, or between
+    the extra samples, is not seen: sample such a motion more finely.
 
     Examples
     --------
@@ -104,80 +148,227 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     return _solve(robot, traj, t, check)[0]
 
 
-class _Block:
-    """The kinematic quantities of one block of samples, handed to a per-block consumer.
+def _solve(robot, traj, t, check, with_forces=False, consumer=None):
+    """Inverse kinematics (and, ``with_forces``, the forces) in one pass; returns ``(kin, forces)``.
 
-    (n,) rows: ``x, y, c, s, D, invD, det`` and the pose derivatives ``qd``,
-    ``qdd`` (3, n); leg-major (3, n): ``dx, dy, rx, ry, m`` (lever arms
-    (A1 - G) . d), ``cx, cy, cm`` (cofactors of K, all rows), ``v10, v32,
-    gamma10, gamma32``. ``sl`` is the slice of the block in the whole motion.
+    The arithmetic is :func:`prp3lib._kernel.solve`, which goes through eq.
+    (10), (14), (17), (15)-(16) and (19)-(25) once per block of samples; the
+    checks of :func:`check_motion` and of finiteness follow. ``consumer`` is
+    the former per-block callback (``prp3lib.virtual_work._PlanarForces``, as
+    :mod:`prp3lib.dynamics` passes it): given, it asks for the forces.
     """
-
-    __slots__ = ("sl", "x", "y", "c", "s", "D", "invD", "det", "qd", "qdd", "dx", "dy", "rx",
-                 "ry", "m", "cx", "cy", "cm", "v10", "v32", "gamma10", "gamma32")
-
-
-def _solve(robot, traj, t, check, consumer=None):
-    """Inverse kinematics block by block; returns ``(kin, consumer)``.
-
-    ``consumer(robot, n)`` (the dynamics), if given, makes a callable that is
-    handed each :class:`_Block` after its kinematics, with three free (3, n)
-    scratch arrays.
-    """
+    with_forces = with_forces or consumer is not None
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    t_in = t
     t, q, qd, qdd = evaluate_motion(traj, t)
+    if t is t_in:                    # the caller's own array: keep a copy
+        t = t.copy()
+    if type(traj) not in _FRESH:     # a trajectory of the user's may return arrays it keeps
+        q, qd, qdd = (np.array(v) for v in (q, qd, qdd))
     n = q.shape[1]
     # one allocation for every result: fewer, larger pages to fault in
     block = np.empty((34, n))
-    q, x, y, c, s, D = _pose_trig(robot, q, t, check, out=block[:3])
-    det = block[3]
-    out = block[4:].reshape(10, 3, n)
-    g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n, list(out[:6]))
-    v10_, v32_, g10_, g32_ = out[6:]
-    if consumer is not None:
-        consumer = consumer(robot, n)
-    legs = (0, 1, 2) if consumer is not None else (0,)
-    K, l0 = _leg_constants(robot), robot.l0
-    vx, vy, w = qd
-    ax, ay, eps = qdd
-    k = _block_len(n)
-    invD_, w2_, w_2_ = np.empty((3, k))
-    S0, S1, S2, S3, S4, m_, cx_, cy_, cm_ = np.empty((9, 3, k))
-    blk = _Block()
-    for b in _blocks(n):
-        k = b.stop - b.start
-        invD, w2, w_2 = invD_[:k], w2_[:k], w_2_[:k]
-        s0, s1, s2, s3, T = S0[:, :k], S1[:, :k], S2[:, :k], S3[:, :k], S4[:, :k]
-        np.divide(1.0, D[b], out=invD)
-        bdx, bdy, brx, bry = dx[:, b], dy[:, b], rx[:, b], ry[:, b]
-        _geometry_block(K, l0, x[b], y[b], c[b], s[b], invD, bdx, bdy, brx, bry,
-                        l10[:, b], l32[:, b], s0, s1, s2, s3, T)
-        m, cx, cy, cm = m_[:, :k], cx_[:, :k], cy_[:, :k], cm_[:, :k]
-        _lever_block(bdx, bdy, brx, bry, m, T)
-        _cofactor_block(bdx, bdy, m, cx, cy, cm, det[b], T[0], legs)
-        wb = w[b]
-        _velocity_block(K, vx[b], vy[b], wb, invD, bdx, bdy, brx, bry, v10_[:, b], v32_[:, b],
-                        s0, s1, T)
-        np.multiply(wb, wb, out=w2)
-        np.multiply(wb, 2.0, out=w_2)
-        _acceleration_block(K, ax[b], ay[b], eps[b], w2, w_2, invD, bdx, bdy, brx, bry,
-                            v32_[:, b], g10_[:, b], g32_[:, b], s0, s1, s2, T)
-        if consumer is not None:
-            blk.sl, blk.x, blk.y, blk.c, blk.s, blk.D, blk.invD = b, x[b], y[b], c[b], s[b], D[b], invD
-            blk.det, blk.qd, blk.qdd = det[b], qd[:, b], qdd[:, b]
-            blk.dx, blk.dy, blk.rx, blk.ry, blk.m, blk.cx, blk.cy, blk.cm = \
-                bdx, bdy, brx, bry, m, cx, cy, cm
-            blk.v10, blk.v32, blk.gamma10, blk.gamma32 = v10_[:, b], v32_[:, b], g10_[:, b], g32_[:, b]
-            consumer(blk, s0, s1, T)
+    forces, total = _kernel.solve(robot, q, qd, qdd, block, with_forces)   # q checked finite
+    c, s, D, det = block[:4]
+    g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n, list(block[4:22].reshape(6, 3, n)))
+    v10_, v32_, g10_, g32_ = block[22:34].reshape(4, 3, n)
     mu = np.divide(det, _det_scale(robot), out=det)
-    if check:
-        _check_geometry(robot, g, t)
-        check_type_ii(robot, g, t, measure=mu)
     kin = Kinematics()
     kin.robot, kin.t, kin.q, kin.qd, kin.qdd, kin.geom, kin._cof, kin.type_ii = \
         robot, t, q, qd, qdd, g, None, mu
-    kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, _phi21(q)
-    kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, _omega21(qd)
-    kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, _eps21(qdd)
-    return kin, consumer
+    # (the rows are checked already: the broadcasts skip their argument checks)
+    kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, _phi21.__wrapped__(q)
+    kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, _omega21.__wrapped__(qd)
+    kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, _eps21.__wrapped__(qdd)
+    kin.checked = False
+    if check:
+        check_motion.__wrapped__(kin, traj)
+    if not math.isfinite(total):     # the kernel's sum of every output: one look when all is well
+        _check_finite(kin, [("kinematics", block)] if forces is None else
+                      [("kinematics", block), ("forces", forces.out)])
+    for v in (block, t, q, qd, qdd, kin.type_ii, kin.lam10, kin.lam32, kin.v10, kin.v32,
+              kin.gamma10, kin.gamma32, g.c, g.s, g.D, g.dx, g.dy, g.rx, g.ry):
+        v.setflags(write=False)        # (a view keeps its own flag: each is set)
+    return kin, forces
+
+
+#: The library's laws: each call of their ``evaluate`` returns new arrays.
+_FRESH = (CosineTrajectory, QuinticTrajectory, PoseTrajectory)
+
+
+@_checked
+def check_motion(kin, traj=None):
+    """Raise the error of the earliest sample at which any check of a kinematics fails.
+
+    The checks, at each sample: type I (``|sin(phi - pi/3)| <`` :data:`~prp3lib.geometry.TOL_TYPE_I`),
+    type II (``|type_ii| <`` :data:`~prp3lib.velocities.TOL_TYPE_II`), a
+    passage through a singular orientation since the previous sample (see
+    :func:`inverse_kinematics` for what is guaranteed), and the strokes.
+    The error raised is that of the earliest failing sample (at a tie: type
+    I, crossings, type II, strokes); the others failing there are named in its
+    message and kept in its ``also``. Marks ``kin.checked`` when all pass.
+
+    Parameters
+    ----------
+    kin : Kinematics
+    traj : trajectory, optional
+        The motion ``kin`` was computed from, for the orientation between samples.
+
+    Notes
+    -----
+    Beyond the paper: the singularities of Sect. 2 and the strokes of the
+    data after Fig. 4-5, checked as one set.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot, CosineTrajectory
+    >>> traj = CosineTrajectory(x_amp=0.1, phi_amp=np.pi / 6)
+    >>> kin = inverse_kinematics(Robot(), traj, np.linspace(0, 3, 301), check=False)
+    >>> check_motion(kin, traj)
+    Traceback (most recent call last):
+    ...
+    prp3lib.errors.WorkspaceError: leg C: collar leaves its platform edge at t = 1.64 s (sample 164): lam32 = -0.1771 m, stroke [-0.1732, 0.3464] m
+    """
+    err = motion_error(kin.robot, kin.t, kin.q, kin.qd, kin.qdd, kin.geom, kin.type_ii, traj)
+    if err is not None:
+        raise err
+    kin.checked = True
+
+
+def motion_error(robot, t, q, qd, qdd, geom, type_ii, traj=None):
+    """The error :func:`check_motion` raises, from the arrays themselves (None if all pass).
+
+    ``geom`` needs ``D`` (N,), ``lam10`` and ``lam32`` (N, 3); ``type_ii`` is the
+    normalised det K (N,). :mod:`prp3lib.newton_euler` checks its own
+    measures with it, so that both routes refuse the same motions.
+
+    Notes
+    -----
+    Beyond the paper (see :func:`check_motion`).
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, PoseTrajectory
+    >>> kin = inverse_kinematics(Robot(), PoseTrajectory([0.0, 0.0, 1.0466]), [0.0], check=False)
+    >>> err = motion_error(Robot(), kin.t, kin.q, kin.qd, kin.qdd, kin.geom, kin.type_ii)
+    >>> err.kind, err.index, [e.kind for e in err.also]
+    ('type I', 0, ['type II'])
+    """
+    bounds = _orientation_bounds(traj, t, q, qd, qdd) if t.shape[0] > 1 else None
+    # (bounds None: no crossing possible, or none to look for)
+    gi, cross, stroke = geometry_errors(robot, geom, t, bounds)
+    ii, ii_cross = type_ii_errors(type_ii, t)
+    return first_failure([gi, cross, ii, ii_cross, stroke])
+
+
+def check_reused(robot, traj, t, kin):
+    """Refuse a Kinematics that does not belong to this robot, these times and this motion.
+
+    The motion is evaluated at ``kin.t`` and compared with the poses, rates
+    and accelerations ``kin`` was computed from (9 numbers a sample, to
+    1e-12 relative); a result of ``check=False`` is checked now
+    (:func:`check_motion`).
+
+    Raises
+    ------
+    TypeError
+        If ``kin`` is not a :class:`Kinematics`.
+    ValueError
+        If it belongs to another robot, other times or another motion.
+
+    Notes
+    -----
+    Beyond the paper: what makes a reused result safe.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from prp3lib import Robot, CosineTrajectory
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), [0.0, 1.5])
+    >>> check_reused(Robot(), CosineTrajectory(y_amp=0.02), None, kin)
+    Traceback (most recent call last):
+    ...
+    ValueError: kin was computed for another motion: its pose yG at t = 1.5 s (sample 1) is 0.025, the trajectory gives 0.02
+    """
+    if not isinstance(kin, Kinematics):
+        raise TypeError("kin must be a prp3lib.kinematics.Kinematics (a result of "
+                        f"inverse_kinematics), got {type(kin).__name__}")
+    if kin.robot is not robot and kin.robot != robot:
+        raise ValueError(f"kin was computed for another robot ({kin.robot}, not {robot})")
+    if t is not None:
+        t_ = as_time(t)
+        if t_.shape != kin.t.shape or not np.array_equal(t_, kin.t):
+            raise ValueError(f"kin was computed at other times than t ({kin.t.shape[0]} samples "
+                             f"from {kin.t[:1]} s, t has {t_.shape[0]} from {t_[:1]} s)")
+    if traj is not None:
+        _, q, qd, qdd = evaluate_motion(traj, kin.t)
+        for name, mine, theirs in (("pose", q, kin.q), ("velocity", qd, kin.qd),
+                                   ("acceleration", qdd, kin.qdd)):
+            diff = np.abs(mine - theirs)
+            if diff.size and not diff.max() <= 1e-12 * max(1.0, float(np.abs(theirs).max())):
+                r, k = np.unravel_index(int(np.argmax(diff)), diff.shape)
+                raise ValueError(
+                    f"kin was computed for another motion: its {name} {('xG', 'yG', 'phi')[r]} "
+                    f"at t = {kin.t[k]:.6g} s (sample {k}) is {theirs[r, k]:.6g}, the trajectory "
+                    f"gives {mine[r, k]:.6g}")
+    if not getattr(kin, "checked", False):
+        check_motion(kin, traj)
+
+
+def _orientation_bounds(traj, t, q, qd, qdd):
+    """Bounds of phi over each step: the law's own (``phi_bounds``), or the samples' refined near a singular orientation."""
+    phi = q[2]
+    own = getattr(traj, "phi_bounds", None)
+    if callable(own):
+        # first the whole motion at once: the law's range between the first and last times
+        i, j = int(np.argmin(t)), int(np.argmax(t))
+        glo, ghi = own(t[[i, j]], phi[[i, j]])
+        glo, ghi = min(float(glo[0]), float(phi.min())), max(float(ghi[0]), float(phi.max()))
+        if PHI_TYPE_I + math.floor((ghi - PHI_TYPE_I) / math.pi) * math.pi < glo:
+            return None                  # no type I orientation anywhere in reach
+        lo, hi = own(t, phi)
+        return np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    lo, hi = step_bounds(phi)
+    h = np.abs(np.diff(t))
+    w, eps = np.abs(qd[2]), np.abs(qdd[2])
+    reach = h * np.maximum(w[:-1], w[1:]) + 0.5 * h * h * np.maximum(eps[:-1], eps[1:])
+    below = PHI_TYPE_I + np.floor((lo - PHI_TYPE_I) / np.pi) * np.pi   # the type I orientation <= lo
+    near = (np.minimum(lo - below, below + np.pi - hi) <= reach) & (below + np.pi > hi)
+    if traj is None or not near.any():
+        return lo, hi
+    k = np.flatnonzero(near)
+    frac = np.arange(1, REFINE + 1) / (REFINE + 1.0)
+    tt = (t[k][:, None] + frac[None, :] * (t[k + 1] - t[k])[:, None]).ravel()
+    _, qq, _, _ = evaluate_motion(traj, tt)
+    sub = qq[2].reshape(k.shape[0], REFINE)
+    lo, hi = lo.copy(), hi.copy()
+    lo[k] = np.minimum(lo[k], sub.min(axis=1))
+    hi[k] = np.maximum(hi[k], sub.max(axis=1))
+    return lo, hi
+
+
+#: Names of the rows of the kinematics buffer, for the finiteness message.
+_KIN_ROWS = (("cos(phi)", None), ("sin(phi)", None), ("sin(phi - pi/3)", None), ("type_ii", None)) + \
+    tuple((name, j) for name in ("dx", "dy", "rx", "ry", "lam10", "lam32", "v10", "v32",
+                                 "gamma10", "gamma32") for j in range(3))
+_FORCE_ROWS = tuple((name, j) for name in ("f10", "p10", "f21y", "f21z") for j in range(3))
+
+
+def _check_finite(kin, buffers):
+    """ValueError naming the first output that is not finite (a robot or motion beyond float64)."""
+    for what, buf in buffers:
+        if buf.size == 0 or _all_finite(buf):
+            continue
+        rows = buf.reshape(-1, buf.shape[-1])
+        bad = ~np.isfinite(rows)
+        k = int(np.argmax(bad.any(axis=0)))
+        r = int(np.argmax(bad[:, k]))
+        name, j = (_KIN_ROWS if what == "kinematics" else _FORCE_ROWS)[r]
+        leg = f" of leg {LEGS[j]}" if j is not None else ""
+        raise ValueError(
+            f"{name}{leg} is not finite at t = {kin.t[k]:.6g} s (sample {k}): {rows[r, k]}; "
+            f"the robot ({kin.robot}) or the motion (max |q| = {np.abs(kin.q).max():.3g}, "
+            f"|qd| = {np.abs(kin.qd).max():.3g}, |qdd| = {np.abs(kin.qdd).max():.3g}) is beyond "
+            "the range of float64 arithmetic")
