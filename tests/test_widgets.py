@@ -87,17 +87,20 @@ def test_slider_extremes_never_raise(x, y, phi, T):
 
 
 @pytest.mark.parametrize("duration", [0.5, 3.0, 6.0])
-def test_type_i_singularity_message(duration):
-    """phi* = pi/6 reaches phi = pi/3 at t = duration: every rail parallel to its edge."""
+def test_singularity_message_at_a_half_turn(duration):
+    """phi* = pi/6 reaches phi = pi/3 at t = duration: the type II band is met one sample
+    before the type I band (|det K| ~ (sqrt3/2) |phi - pi/3| is the smaller measure), so the
+    first failure reported is type II, with the type I singularity next."""
     fig, art = simulation_figure(0.0, 0.0, math.pi / 6, duration)
     assert art["message"] is not None and art["dyn"] is None
     text = texts(fig)
-    assert "Type I singularity" in text
-    assert "all three legs (A, B, C)" in text
+    assert "Type II singularity" in text
     # the first sample within the library's tolerance, just before t = duration
     err = pytest.raises(SingularityError, inverse_dynamics, Robot(),
                         CosineTrajectory(phi_amp=math.pi / 6, duration=duration),
                         np.linspace(0.0, duration, 301)).value
+    assert err.kind == "type II" and err.later[0].kind == "type I"
+    assert err.later[0].index == err.index + 1
     assert 0.9 * duration < err.time <= duration
     assert f"t = {err.time:.3g} s" in text
 

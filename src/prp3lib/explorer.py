@@ -477,7 +477,7 @@ class Explorer:
         >>> print(ex.update(x_amp=None).refused)
         Refused x_amp = None: not a finite real number. Kept x_amp = 0 m.
         >>> ex.update(m1=1e308).params["m1"], ex.refused[:49]
-        (1.0, 'Refused m1 = 1e+308 kg: the forces are not finite')
+        (1.0, 'Refused m1 = 1e+308 kg: the robot is not valid (R')
         >>> ex.update(y_amp=0.03).message, ex.params["y_amp"]     # nothing stays behind
         ('', 0.03)
         """
@@ -570,12 +570,11 @@ class Explorer:
 
     @staticmethod
     def _first_failure(robot, traj, t, err):
-        """The earliest failure over all checks, the kinematics before it, and the later failures.
+        """The earliest failure, the kinematics before it, and the later failures.
 
-        The library checks type I, then the strokes, then type II, each over
-        the whole motion, and reports the first sample of the first check
-        that fails; another check may fail earlier in time. So the samples
-        before the reported one are checked again until they pass.
+        The library reports the earliest sample at which any check fails, and
+        keeps the failures at later samples in ``err.later``; the samples
+        before the reported one are solved again for the curves up to it.
 
         Returns
         -------
@@ -584,21 +583,16 @@ class Explorer:
         kin : Kinematics or None
             The kinematics of the samples before it (None if there is none).
         later : list of PRP3Error
-            The failures met on the way, which happen later along the motion.
+            The failures further along the motion.
         """
-        later = []
-        kin = None
-        for _ in range(8):
-            k = err.index if err.index is not None else 0
-            if k <= 0:
-                return err, None, later
-            try:
-                kin = inverse_kinematics(robot, traj, t[:k])
-                return err, kin, later
-            except PRP3Error as exc:
-                later.append(err)
-                err = exc
-        return err, kin, later
+        later = list(getattr(err, "later", ()) or ())
+        k = err.index if err.index is not None else 0
+        if k <= 0:
+            return err, None, later
+        try:
+            return err, inverse_kinematics(robot, traj, t[:k]), later
+        except PRP3Error:                # cannot happen: the samples before the earliest pass
+            return err, None, later
 
     def _apply_solution(self):
         """New data into the existing artists after a solve."""
