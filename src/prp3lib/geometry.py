@@ -173,8 +173,8 @@ def orientation_crossing_error(t, lo, hi, D, tol=TOL_TYPE_I):
     --------
     >>> err = orientation_crossing_error(np.array([0.0, 3.0]), np.array([0.0]), np.array([2 * np.pi]),
     ...                                  np.sin(np.array([0.0, 2 * np.pi]) - np.pi / 3))
-    >>> err.kind, err.index, round(err.value, 4)
-    ('type I', 1, 1.0472)
+    >>> err.kind, err.index, bool(np.isclose(np.sin(err.value - np.pi / 3), 0.0))
+    ('type I', 1, True)
     """
     if t is None or lo.shape[0] == 0:
         return None

@@ -55,7 +55,7 @@ register(Exercise(
     label="virtual-work-1",
     reference=lambda m3: _rest_f10((0.0, 0.0, 0.0), Robot(m3=m3)),
     unit="N",
-    params={"m3": Param(3.5, 6.0, 5.0, 0.5)},
+    params={"m3": Param(4.0, 6.5, 5.0, 0.5)},
     hint=("Three numbers, legs A, B, C. At rest the virtual work of the actuators balances that "
           "of the weights: the platform's share goes through the y_G row of the Jacobian, and "
           "each slider and collar hangs on its own rail."),
