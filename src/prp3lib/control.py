@@ -28,11 +28,9 @@ import math
 
 import numpy as np
 
-from .dynamics import actuator_forces
-from .geometry import lam10
+from .dynamics import _OneState
 from .robot import Robot
 from .trajectory import evaluate_motion
-from .velocities import v10
 
 __all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers"]
 
@@ -66,10 +64,28 @@ def gains(wn, zeta=1.0, mass=1.0):
     return float(mass * wn * wn), float(2.0 * zeta * mass * wn)
 
 
+def _measured(name, v):
+    """A measured pose or rate as 3 floats; ValueError if it is not 3 finite numbers."""
+    arr = np.asarray(v, dtype=float)
+    if arr.shape != (3,):
+        raise ValueError(f"{name} must have shape (3,) (xG, yG, phi), got {arr.shape}")
+    out = arr.tolist()
+    if not math.isfinite(out[0] + out[1] + out[2]):
+        raise ValueError(f"{name} is not finite: {out}")
+    return out
+
+
 def _plan(traj, t):
-    """Planned pose, rate and acceleration at one time, each (3,)."""
+    """Planned pose, rate and acceleration at one time, three lists of 3 floats.
+
+    The library's trajectories evaluate one time in floats; any other goes
+    through the checked protocol of :func:`~prp3lib.trajectory.evaluate_motion`.
+    """
+    one = getattr(traj, "_evaluate_one", None)
+    if one is not None:
+        return one(t)
     _, q, qd, qdd = evaluate_motion(traj, [t])
-    return q[:, 0], qd[:, 0], qdd[:, 0]
+    return q[:, 0].tolist(), qd[:, 0].tolist(), qdd[:, 0].tolist()
 
 
 class ComputedForce:
@@ -104,12 +120,14 @@ class ComputedForce:
             raise TypeError(f"model must be a prp3lib.Robot, got {type(model).__name__}")
         self.model, self.traj = model, traj
         self.kp, self.kd = gains(wn, zeta)
+        self._one = _OneState(model)          # eq. (23) at one state, as actuator_forces
 
     def __call__(self, t, q, qd):
         qp, qdp, qddp = _plan(self.traj, t)
-        q, qd = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
-        v = qddp + self.kd * (qdp - qd) + self.kp * (qp - q)
-        return actuator_forces(self.model, q, qd, v, check=False)[0]
+        q, qd = _measured("q", q), _measured("qd", qd)
+        kp, kd = self.kp, self.kd
+        v = [a + kd * (b - c) + kp * (d - e) for a, b, c, d, e in zip(qddp, qdp, qd, qp, q)]
+        return np.array(self._one.forces(q, qd, v))
 
 
 class JointPD:
@@ -148,16 +166,15 @@ class JointPD:
             raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
         self.robot, self.traj, self.kp, self.kd = robot, traj, float(kp), float(kd)
         self.feedforward = feedforward
+        self._one = _OneState(robot)          # eq. (10) and (14) at one state, as lam10 and v10
 
     def pd_forces(self, t, q, qd):
         """The PD part of the forces alone, (3,)."""
         qp, qdp, _ = _plan(self.traj, t)
-        q = np.asarray(q, dtype=float)[:, None]
-        qd = np.asarray(qd, dtype=float)[:, None]
-        r = self.robot
-        err = lam10(r, qp[:, None]) - lam10(r, q)
-        derr = v10(r, qp[:, None], qdp[:, None]) - v10(r, q, qd)
-        return (self.kp * err + self.kd * derr)[0]
+        lam_d, v_d = self._one.joints(qp, qdp)
+        lam, v = self._one.joints(_measured("q", q), _measured("qd", qd))
+        kp, kd = self.kp, self.kd
+        return np.array([kp * (a - b) + kd * (c - d) for a, b, c, d in zip(lam_d, lam, v_d, v)])
 
     def __call__(self, t, q, qd):
         f = self.pd_forces(t, q, qd)

@@ -31,16 +31,18 @@ States are given as (N, 3) arrays: rows are samples, columns
 
 from __future__ import annotations
 
+import bisect
 import math
 
 import numpy as np
 
 from .errors import PRP3Error, SingularityError, WorkspaceError
-from .geometry import TOL_TYPE_I, _raise_type_i, check_strokes
+from .geometry import TOL_TYPE_I, _leg_constants, _raise_type_i, check_strokes
 from .kinematics import _solve
-from .robot import LEGS, Robot
+from .robot import LEGS, SQRT3, Robot
 from .trajectory import as_time
-from .velocities import TOL_TYPE_II, check_type_ii, inverse_jacobian, type_ii_measure
+from .velocities import (TOL_TYPE_II, _det_scale, check_type_ii, inverse_jacobian,
+                         type_ii_measure)
 from .virtual_work import _PlanarForces
 
 __all__ = ["actuator_forces", "mass_matrix", "bias_forces", "pose_mass_matrix",
@@ -148,6 +150,173 @@ def _model(robot, q, qd, check):
     b = f[3]
     M = np.transpose(f[:3] - b, (1, 2, 0))       # M[:, i, k] = f10_i(e_k) - b_i
     return M, b, kin
+
+
+class _OneState:
+    r"""The model of :func:`_model` at one state, in plain floats: the fast path of :func:`simulate`.
+
+    The vectorised kernels cost a fixed few hundred microseconds per call, whatever
+    the number of samples; :func:`simulate` and the controllers evaluate one state
+    at a time, thousands of times. This class evaluates the same equations, in the
+    same order of operations, for one state with Python floats (a few tens of
+    microseconds). Nothing here is checked: the callers check the start and
+    watch :meth:`margins` (``solve_ivp`` events).
+
+    Per leg *i* (constants of :func:`prp3lib.geometry._constants`):
+
+    * eq. (7)-(10) (``geometry._geometry_block``): the edge direction
+      :math:`d_i = R(\phi) d_i^0`, :math:`w = A_3 - A_0`, and by Cramer's rule
+      with :math:`D = \sin(\phi - \pi/3)`:
+      :math:`l_0/\sqrt3 + \lambda_{10} = (w\times d_i)/D`,
+      :math:`\lambda_{32} = (e_i\times w)/D`, the lever :math:`r = A_1 - G`;
+    * the type II matrix :math:`K` (rows :math:`(-d_{iy}, d_{ix}, m_i)`,
+      :math:`m_i = r\cdot d_i`), its cofactors and determinant
+      (``velocities._cofactor_block``);
+    * eq. (14) for :math:`v_{32}` and eq. (17) for :math:`\gamma_{10}`, whose
+      acceleration part is the inverse-Jacobian row
+      :math:`(d_{iy}, -d_{ix}, -m_i)/D` (``velocities.inverse_jacobian``);
+    * eq. (23) as ``virtual_work._PlanarForces`` evaluates it:
+      :math:`f_{10}^i = (m_1 + m_2)(\gamma_{10}^i + g e_{iy})
+      + g_a Q_i + [i = A]\,(e_A\cdot\vec F_3 - (d_A\cdot\vec F_3)(d_A\cdot e_A))`,
+      with :math:`\vec F_3 = m_3(\ddot{\vec r}^G + g\vec y_0)`, the moment about
+      :math:`A_2` of leg A :math:`M_2 = (3J_2 + J_3)\ddot\phi - (A_1^A - G)\times\vec F_3`,
+      :math:`F_{3z} = d_A\cdot\vec F_3`, the gain :math:`g_a = -D/\det K` of the
+      virtual set a (eq. 16) and
+      :math:`Q_i = c_{m,i} M_2 + (c_{x,i} d_{Ax} + c_{y,i} d_{Ay} + c_{m,i} (A_1^A - G)\times d_A) F_{3z}`.
+
+    :math:`f_{10}` is affine in :math:`\ddot q`; :meth:`model` writes out its
+    coefficients (row *i* of :math:`M`) and its value at :math:`\ddot q = 0`
+    (:math:`b_i`) instead of differencing four evaluations as :func:`_model`
+    does. ``tests/test_dynamics.py`` checks both routes against each other.
+    """
+
+    __slots__ = ("legs", "l0s3", "m12", "m3", "g", "Jsum", "ge1", "lo", "hi", "scale",
+                 "e00", "e01")
+
+    def __init__(self, robot):
+        K = _leg_constants(robot)
+        cols = (K.cb, K.sb, K.e0, K.e1, K.A0x, K.A0y, K.px, K.py)
+        self.legs = tuple(tuple(float(c[j, 0]) for c in cols) for j in range(3))
+        self.l0s3 = robot.l0 / SQRT3
+        self.m12, self.m3, self.g = robot.m1 + robot.m2, robot.m3, robot.g
+        self.Jsum = 3.0 * robot.J2 + robot.J3
+        self.ge1 = tuple(robot.g * leg[3] for leg in self.legs)
+        self.lo, self.hi = robot.lam_min, robot.lam_max
+        self.scale = _det_scale(robot)
+        self.e00, self.e01 = self.legs[0][2], self.legs[0][3]
+
+    def pose(self, x, y, phi):
+        """Eq. (7)-(10) and det K at one pose.
+
+        Returns ``(D, invD, legs, det, cof)``: ``legs`` holds per leg
+        ``(dx, dy, rx, ry, m, lam10, lam32)``, ``cof`` per leg ``(cx, cy, cm)``.
+        """
+        c, s = math.cos(phi), math.sin(phi)
+        D = s * 0.5 - c * (0.5 * SQRT3)
+        invD = 1.0 / D
+        l0s3 = self.l0s3
+        out = []
+        for cb, sb, e0, e1, A0x, A0y, px, py in self.legs:
+            dx = c * cb - s * sb
+            dy = s * cb + c * sb
+            X, Y = x - A0x, y - A0y
+            wx = c * px - s * py + X
+            wy = s * px + c * py + Y
+            L = (wx * dy - wy * dx) * invD
+            rx, ry = L * e0 - X, L * e1 - Y
+            out.append((dx, dy, rx, ry, rx * dx + ry * dy, L - l0s3, (wy * e0 - wx * e1) * invD))
+        cof = []
+        for j in range(3):
+            dx1, dy1, _, _, m1, _, _ = out[(j + 1) % 3]
+            dx2, dy2, _, _, m2, _, _ = out[(j + 2) % 3]
+            cof.append((dx1 * m2 - m1 * dx2, dy1 * m2 - m1 * dy2, dx1 * dy2 - dy1 * dx2))
+        dx0, dy0, _, _, m0, _, _ = out[0]
+        cx0, cy0, cm0 = cof[0]
+        det = dx0 * cy0 - dy0 * cx0 + m0 * cm0
+        return D, invD, out, det, cof
+
+    def margins(self, q):
+        """Stroke margin (m, negative outside), type I and type II margins at a pose, as :func:`_margins`."""
+        D, _, legs, det, _ = self.pose(*q)
+        lo, hi = self.lo, self.hi
+        lam = [leg[5] for leg in legs] + [leg[6] for leg in legs]
+        return (min(min(lam) - lo, hi - max(lam)), abs(D) - TOL_TYPE_I,
+                abs(det / self.scale) - TOL_TYPE_II)
+
+    def model(self, q, qd):
+        """M (three rows of three floats) and b (three floats) at one state, as :func:`_model`."""
+        D, invD, legs, det, cof = self.pose(*q)
+        vx, vy, w = qd
+        w2, w_2 = w * w, w * 2.0
+        m12, m3, g, Jsum = self.m12, self.m3, self.g, self.Jsum
+        dx0, dy0, rx0, ry0 = legs[0][:4]
+        gA = -D / det
+        mom = rx0 * dy0 - ry0 * dx0
+        m3g = m3 * g
+        # d/d(ax, ay, eps) of F3z and M2, and their values at zero acceleration
+        dz = (m3 * dx0, m3 * dy0)
+        dM = (m3 * ry0, -(m3 * rx0), Jsum)
+        F3z0, M20 = dy0 * m3g, -(rx0 * m3g)
+        M, b = [], []
+        for j in range(3):
+            dx, dy, rx, ry, m, _, _ = legs[j]
+            e0, e1 = self.legs[j][2:4]
+            cx, cy, cm = cof[j]
+            # eq. (14) and (17) at zero acceleration
+            bxv, byv = vx - w * ry, vy + w * rx
+            cor = w_2 * ((byv * e0 - bxv * e1) * invD)
+            bx = -(w2 * rx) + cor * dy
+            by = -(w2 * ry) - cor * dx
+            gam0 = (bx * dy - by * dx) * invD
+            P = cx * dx0 + cy * dy0 + cm * mom
+            gP, gc, mi = gA * P, gA * cm, m12 * invD
+            M.append([mi * dy + gP * dz[0] + gc * dM[0], gP * dz[1] - mi * dx + gc * dM[1],
+                      gc * dM[2] - mi * m])
+            b.append(m12 * (gam0 + self.ge1[j]) + gA * (P * F3z0 + cm * M20))
+        # leg A's collar carries the platform less its force along edge A
+        de = self.e00 * dx0 + self.e01 * dy0
+        M[0][0] += m3 * (self.e00 - de * dx0)
+        M[0][1] += m3 * (self.e01 - de * dy0)
+        b[0] += m3g * (self.e01 - de * dy0)
+        return M, b
+
+    def joints(self, q, qd):
+        """lam10 (eq. 10) and v10 (eq. 14) of legs A, B, C at one state, two lists of 3 floats."""
+        _, invD, legs, _, _ = self.pose(*q)
+        vx, vy, w = qd
+        v10 = [((vx - w * ry) * dy - (vy + w * rx) * dx) * invD for dx, dy, rx, ry, _, _, _ in legs]
+        return [leg[5] for leg in legs], v10
+
+    def forces(self, q, qd, qdd):
+        """f10 = M qdd + b at one state (three floats), as :func:`actuator_forces` with ``check=False``."""
+        M, b = self.model(q, qd)
+        a0, a1, a2 = qdd
+        return [r[0] * a0 + r[1] * a1 + r[2] * a2 + bi for r, bi in zip(M, b)]
+
+    def accelerations(self, q, qd, f10):
+        """Solve M qdd = f10 - b at one state (three floats), as :func:`forward_dynamics` unchecked."""
+        M, b = self.model(q, qd)
+        return _solve3(M, [f - bi for f, bi in zip(f10, b)])
+
+
+def _solve3(A, r):
+    """x with A x = r for a 3x3 list of rows A and a 3-list r: Gaussian elimination, partial pivoting."""
+    (a, b, c), (d, e, f), (g, h, k) = A
+    r0, r1, r2 = r
+    if abs(d) > abs(a):                     # pivot of column 0
+        a, b, c, r0, d, e, f, r1 = d, e, f, r1, a, b, c, r0
+    if abs(g) > abs(a):
+        a, b, c, r0, g, h, k, r2 = g, h, k, r2, a, b, c, r0
+    l1, l2 = d / a, g / a
+    e, f, r1 = e - l1 * b, f - l1 * c, r1 - l1 * r0
+    h, k, r2 = h - l2 * b, k - l2 * c, r2 - l2 * r0
+    if abs(h) > abs(e):                     # pivot of column 1
+        e, f, r1, h, k, r2 = h, k, r2, e, f, r1
+    l2 = h / e
+    k, r2 = k - l2 * f, r2 - l2 * r1
+    x2 = r2 / k
+    x1 = (r1 - f * x2) / e
+    return [(r0 - b * x1 - c * x2) / a, x1, x2]
 
 
 def mass_matrix(robot: Robot, q):
@@ -373,24 +542,38 @@ class Simulation:
 
 
 def _force_law(f10, t):
-    """A callable (t, q, qd) -> (3,) from an (N, 3) array sampled at t (cubic spline) or a callable."""
+    """A callable (t, q, qd) -> 3 floats from an (N, 3) array sampled at t (cubic spline) or a callable."""
     if callable(f10):
         def law(tk, q, qd):
             f = np.asarray(f10(tk, q, qd), dtype=float)
             if f.shape != (3,):
                 raise ValueError(f"the force law f10(t, q, qd) must return 3 forces, got shape "
                                  f"{f.shape} at t = {tk:.6g} s")
-            if not np.isfinite(f).all():
-                raise ValueError(f"the force law f10(t, q, qd) returned {f.tolist()} at "
-                                 f"t = {tk:.6g} s")
-            return f
+            out = f.tolist()
+            if not math.isfinite(out[0] + out[1] + out[2]):
+                raise ValueError(f"the force law f10(t, q, qd) returned {out} at t = {tk:.6g} s")
+            return out
         return law
     from scipy.interpolate import CubicSpline
     arr = _as_states("f10", f10, t.shape[0])
     if t.shape[0] < 2:
         raise ValueError("f10 sampled at t needs at least 2 samples")
-    spline = CubicSpline(t, arr, axis=0)
-    return lambda tk, q, qd: spline(tk)
+    return _SplineLaw(CubicSpline(t, arr, axis=0))
+
+
+class _SplineLaw:
+    """A cubic spline of the forces evaluated at one time in floats (the spline's own
+    coefficients, Horner's rule; extrapolated from the end pieces, as the spline does)."""
+
+    def __init__(self, spline):
+        self.x = spline.x.tolist()
+        self.c = np.ascontiguousarray(np.transpose(spline.c, (1, 2, 0))).tolist()  # piece, leg, power
+        self.last = len(self.x) - 2
+
+    def __call__(self, tk, q=None, qd=None):
+        i = min(max(bisect.bisect_right(self.x, tk) - 1, 0), self.last)
+        h = tk - self.x[i]
+        return [((c3 * h + c2) * h + c1) * h + c0 for c3, c2, c1, c0 in self.c[i]]
 
 
 def _margins(robot, q):
@@ -405,7 +588,7 @@ def _margins(robot, q):
 
 
 def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e-10,
-             max_step=math.inf):
+             max_step=math.inf, rhs="fast"):
     r"""Integrate the forward dynamics under given actuator forces.
 
     Parameters
@@ -421,6 +604,12 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         Initial pose (xG, yG, phi) and its rates.
     method, rtol, atol, max_step
         Passed to ``scipy.integrate.solve_ivp``.
+    rhs : {"fast", "vectorised"}
+        How the right-hand side evaluates the model at each state: ``"fast"``
+        (default) with plain floats at one state (the private ``_OneState``),
+        tens of times cheaper per call; ``"vectorised"`` with the vectorised
+        kernels of :func:`mass_matrix` and :func:`bias_forces` on one sample
+        (the cross-check). They agree to rounding.
 
     Returns
     -------
@@ -438,7 +627,10 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
 
     Notes
     -----
-    Beyond the paper: :func:`forward_dynamics` integrated with ``solve_ivp``.
+    Beyond the paper: :func:`forward_dynamics` integrated with ``solve_ivp``;
+    the default right-hand side evaluates eq. (10), (14), (17) and (23) at one
+    state with Python floats, in the order of operations of the vectorised
+    kernels.
 
     Examples
     --------
@@ -452,6 +644,8 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     """
     from scipy.integrate import solve_ivp
     _check_robot(robot)
+    if rhs not in ("fast", "vectorised"):
+        raise ValueError(f"rhs must be 'fast' or 'vectorised', got {rhs!r}")
     t = as_time(t)
     if t.shape[0] < 2 or not (np.diff(t) > 0).all():
         raise ValueError("t must hold at least 2 increasing times")
@@ -460,11 +654,26 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     _check_kin(robot, _solve(robot, _States(y0[:3, None], y0[3:, None], np.zeros((3, 1))),
                              t[:1], False)[0])
 
-    def rhs(tk, y):
-        q, qd = y[:3], y[3:]
-        f = law(tk, q, qd)
-        M, b, _ = _model(robot, q[None], qd[None], False)
-        return np.concatenate([qd, np.linalg.solve(M[0], f - b[0])])
+    if rhs == "fast":
+        one = _OneState(robot)
+
+        def deriv(tk, y):
+            q, qd = y[:3], y[3:]
+            f = law(tk, q, qd)
+            qdl = qd.tolist()
+            return np.array([*qdl, *one.accelerations(q.tolist(), qdl, f)])
+
+        def measures(q):
+            return one.margins(q.tolist())
+    else:
+        def deriv(tk, y):
+            q, qd = y[:3], y[3:]
+            f = law(tk, q, qd)
+            M, b, _ = _model(robot, q[None], qd[None], False)
+            return np.concatenate([qd, np.linalg.solve(M[0], f - b[0])])
+
+        def measures(q):
+            return _margins(robot, q)
 
     last = {}
 
@@ -473,14 +682,14 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         key = y[:3].tobytes()
         if key not in last:
             last.clear()
-            last[key] = _margins(robot, y[:3])
+            last[key] = measures(y[:3])
         return last[key]
 
     events = [lambda tk, y, k=k: margins(y)[k] for k in range(3)]
     for ev in events:
         ev.terminal = True
         ev.direction = -1
-    sol = solve_ivp(rhs, (t[0], t[-1]), y0, method=method, t_eval=t, events=events,
+    sol = solve_ivp(deriv, (t[0], t[-1]), y0, method=method, t_eval=t, events=events,
                     rtol=rtol, atol=atol, max_step=max_step)
     res = Simulation()
     res.t, res.q, res.qd = sol.t, sol.y[:3].T.copy(), sol.y[3:].T.copy()

@@ -122,6 +122,15 @@ class _RestToRest:
             shape *= self.phi_amp
         return out[0], out[1], out[2]
 
+    def _evaluate_one(self, t):
+        """:meth:`evaluate` at one time ``t`` (a float), as three lists of 3 floats.
+
+        The single-state path of the controllers of :mod:`prp3lib.control`,
+        with the same arithmetic as :meth:`evaluate`; ``t`` is not checked.
+        """
+        amp = (self.x_amp, self.y_amp, self.phi_amp)
+        return [[v * a for a in amp] for v in self._shape_at(t)]
+
     def __repr__(self):
         return (f"{type(self).__name__}(x_amp={self.x_amp!r}, y_amp={self.y_amp!r}, "
                 f"phi_amp={self.phi_amp!r}, duration={self.duration!r})")
@@ -170,6 +179,13 @@ class CosineTrajectory(_RestToRest):
         np.multiply(s, w * w, out=sdd)
         np.subtract(1.0, s, out=s)
 
+    def _shape_at(self, t):
+        """:meth:`_shape_into` at one time (floats)."""
+        w = math.pi / self.duration
+        wt = t * w
+        c = math.cos(wt)
+        return 1.0 - c, math.sin(wt) * w, c * (w * w)
+
 
 class QuinticTrajectory(_RestToRest):
     r"""A quintic rest-to-rest law: :math:`q = 2 q^* (10\tau^3 - 15\tau^4 + 6\tau^5)`.
@@ -193,6 +209,15 @@ class QuinticTrajectory(_RestToRest):
         s[...] = 2.0 * t2 * tau * (10.0 - 15.0 * tau + 6.0 * t2)
         sd[...] = 2.0 * 30.0 * t2 * (1.0 - tau) ** 2 / T
         sdd[...] = 2.0 * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (T * T)
+
+    def _shape_at(self, t):
+        """:meth:`_shape_into` at one time (floats)."""
+        T = self.duration
+        tau = min(max(t / T, 0.0), 1.0)
+        t2 = tau * tau
+        return (2.0 * t2 * tau * (10.0 - 15.0 * tau + 6.0 * t2),
+                2.0 * 30.0 * t2 * (1.0 - tau) ** 2 / T,
+                2.0 * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau) / (T * T))
 
 
 class PoseTrajectory:
@@ -230,6 +255,10 @@ class PoseTrajectory:
         """Broadcast the fixed state over ``t``; returns (q, qd, qdd), each (3, len(t))."""
         n = as_time(t).shape[0]
         return tuple(np.repeat(v, n, axis=1) for v in (self.q, self.qd, self.qdd))
+
+    def _evaluate_one(self, t):
+        """The fixed state as three lists of 3 floats (see ``_RestToRest._evaluate_one``)."""
+        return [v[:, 0].tolist() for v in (self.q, self.qd, self.qdd)]
 
 
 def evaluate_motion(traj, t):
