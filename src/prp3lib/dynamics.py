@@ -32,6 +32,7 @@ States are given as (N, 3) arrays: rows are samples, columns
 from __future__ import annotations
 
 import bisect
+import functools
 import math
 
 import numpy as np
@@ -152,6 +153,62 @@ def _model(robot, q, qd, check):
     return M, b, kin
 
 
+@functools.lru_cache(maxsize=16)
+def _pose_of(l0):
+    """The :class:`_Pose` of the robots of edge parameter ``l0`` (shared, as it keeps the last pose)."""
+    return _Pose(Robot(l0=l0))
+
+
+class _Pose:
+    """Eq. (7)-(10) and det K at one pose in floats, for one edge parameter ``l0``.
+
+    Called with ``(x, y, phi)``, it returns ``(D, invD, legs, det, cof)``:
+    ``legs`` holds per leg ``(dx, dy, rx, ry, m, lam10, lam32)``, ``cof`` per
+    leg the cofactors ``(cx, cy, cm)`` of K. The last pose and its result are
+    kept: the controller, the right-hand side and the events of
+    :func:`simulate` ask for the same pose in turn.
+    """
+
+    __slots__ = ("legs", "l0s3", "key", "value")
+
+    def __init__(self, robot):
+        K = _leg_constants(robot)
+        cols = (K.cb, K.sb, K.e0, K.e1, K.A0x, K.A0y, K.px, K.py)
+        self.legs = tuple(tuple(float(c[j, 0]) for c in cols) for j in range(3))
+        self.l0s3 = robot.l0 / SQRT3
+        self.key = self.value = None
+
+    def __call__(self, x, y, phi):
+        key = (x, y, phi)
+        if key == self.key:
+            return self.value
+        c, s = math.cos(phi), math.sin(phi)
+        D = s * 0.5 - c * (0.5 * SQRT3)
+        invD = 1.0 / D
+        l0s3 = self.l0s3
+        out = []
+        for cb, sb, e0, e1, A0x, A0y, px, py in self.legs:
+            dx = c * cb - s * sb
+            dy = s * cb + c * sb
+            X, Y = x - A0x, y - A0y
+            wx = c * px - s * py + X
+            wy = s * px + c * py + Y
+            L = (wx * dy - wy * dx) * invD
+            rx, ry = L * e0 - X, L * e1 - Y
+            out.append((dx, dy, rx, ry, rx * dx + ry * dy, L - l0s3, (wy * e0 - wx * e1) * invD))
+        cof = []
+        for j in range(3):
+            dx1, dy1, _, _, m1, _, _ = out[(j + 1) % 3]
+            dx2, dy2, _, _, m2, _, _ = out[(j + 2) % 3]
+            cof.append((dx1 * m2 - m1 * dx2, dy1 * m2 - m1 * dy2, dx1 * dy2 - dy1 * dx2))
+        dx0, dy0, _, _, m0, _, _ = out[0]
+        cx0, cy0, cm0 = cof[0]
+        det = dx0 * cy0 - dy0 * cx0 + m0 * cm0
+        self.key, self.value = key, (D, invD, out, det, cof)
+        return self.value
+
+
+
 class _OneState:
     r"""The model of :func:`_model` at one state, in plain floats: the fast path of :func:`simulate`.
 
@@ -190,50 +247,18 @@ class _OneState:
     does. ``tests/test_dynamics.py`` checks both routes against each other.
     """
 
-    __slots__ = ("legs", "l0s3", "m12", "m3", "g", "Jsum", "ge1", "lo", "hi", "scale",
+    __slots__ = ("pose", "legs", "m12", "m3", "g", "Jsum", "ge1", "lo", "hi", "scale",
                  "e00", "e01")
 
     def __init__(self, robot):
-        K = _leg_constants(robot)
-        cols = (K.cb, K.sb, K.e0, K.e1, K.A0x, K.A0y, K.px, K.py)
-        self.legs = tuple(tuple(float(c[j, 0]) for c in cols) for j in range(3))
-        self.l0s3 = robot.l0 / SQRT3
+        self.pose = _pose_of(robot.l0)        # eq. (7)-(10) and det K: (D, invD, legs, det, cof)
+        self.legs = self.pose.legs
         self.m12, self.m3, self.g = robot.m1 + robot.m2, robot.m3, robot.g
         self.Jsum = 3.0 * robot.J2 + robot.J3
         self.ge1 = tuple(robot.g * leg[3] for leg in self.legs)
         self.lo, self.hi = robot.lam_min, robot.lam_max
         self.scale = _det_scale(robot)
         self.e00, self.e01 = self.legs[0][2], self.legs[0][3]
-
-    def pose(self, x, y, phi):
-        """Eq. (7)-(10) and det K at one pose.
-
-        Returns ``(D, invD, legs, det, cof)``: ``legs`` holds per leg
-        ``(dx, dy, rx, ry, m, lam10, lam32)``, ``cof`` per leg ``(cx, cy, cm)``.
-        """
-        c, s = math.cos(phi), math.sin(phi)
-        D = s * 0.5 - c * (0.5 * SQRT3)
-        invD = 1.0 / D
-        l0s3 = self.l0s3
-        out = []
-        for cb, sb, e0, e1, A0x, A0y, px, py in self.legs:
-            dx = c * cb - s * sb
-            dy = s * cb + c * sb
-            X, Y = x - A0x, y - A0y
-            wx = c * px - s * py + X
-            wy = s * px + c * py + Y
-            L = (wx * dy - wy * dx) * invD
-            rx, ry = L * e0 - X, L * e1 - Y
-            out.append((dx, dy, rx, ry, rx * dx + ry * dy, L - l0s3, (wy * e0 - wx * e1) * invD))
-        cof = []
-        for j in range(3):
-            dx1, dy1, _, _, m1, _, _ = out[(j + 1) % 3]
-            dx2, dy2, _, _, m2, _, _ = out[(j + 2) % 3]
-            cof.append((dx1 * m2 - m1 * dx2, dy1 * m2 - m1 * dy2, dx1 * dy2 - dy1 * dx2))
-        dx0, dy0, _, _, m0, _, _ = out[0]
-        cx0, cy0, cm0 = cof[0]
-        det = dx0 * cy0 - dy0 * cx0 + m0 * cm0
-        return D, invD, out, det, cof
 
     def margins(self, q):
         """Stroke margin (m, negative outside), type I and type II margins at a pose, as :func:`_margins`."""
