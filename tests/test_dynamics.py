@@ -155,3 +155,87 @@ def test_simulate_rejects_bad_inputs():
     with pytest.raises(WorkspaceError):
         simulate(ROBOT, np.zeros((3, 3)), t, [0.3, 0, 0], [0, 0, 0])
     assert issubclass(WorkspaceError, PRP3Error)
+
+
+# ---------------------------------------------------------------------------
+# the single-state fast path of simulate against the vectorised model
+# ---------------------------------------------------------------------------
+def test_fast_path_equals_the_vectorised_model_at_random_states():
+    from prp3lib.dynamics import _OneState, _margins
+    from prp3lib.geometry import lam10
+    from prp3lib.velocities import v10
+    rng = np.random.default_rng(12)
+    for _ in range(200):
+        robot, state = random_case(rng)
+        q, qd, qdd = (a[:, 0] for a in state.evaluate([0.0]))
+        f10 = rng.uniform(-50, 50, 3)
+        one = _OneState(robot)
+        M, b = one.model(q.tolist(), qd.tolist())
+        assert rel(np.array(M), mass_matrix(robot, q)[0]) < 1e-12
+        assert rel(np.array(b), bias_forces(robot, q, qd)[0]) < 1e-12
+        assert rel(np.array(one.forces(q.tolist(), qd.tolist(), qdd.tolist())),
+                   actuator_forces(robot, q, qd, qdd)[0]) < 1e-12
+        assert rel(np.array(one.accelerations(q.tolist(), qd.tolist(), f10.tolist())),
+                   forward_dynamics(robot, q, qd, f10)[0]) < 1e-12
+        lam, v = one.joints(q.tolist(), qd.tolist())
+        assert rel(np.array(lam), lam10(robot, q[:, None])[0]) < 1e-12
+        assert rel(np.array(v), v10(robot, q[:, None], qd[:, None])[0]) < 1e-12
+        assert np.array(one.margins(q.tolist())) == pytest.approx(_margins(robot, q), rel=1e-12)
+
+
+def test_fast_margins_equal_the_vectorised_ones_outside_and_near_the_limits():
+    # poses beyond a stroke end and near both singularities: the events' measures agree
+    from prp3lib.dynamics import _OneState, _margins
+    one = _OneState(ROBOT)
+    poses = [[0.2, 0.0, 0.0], [0.0, -0.3, 0.1], [0.0, 0.0, math.pi / 3 - 1e-3],
+             [0.01, 0.02, math.pi / 3 + 2e-4], [0.0, 0.0, math.pi / 3 - 1.1e-3]]
+    for q in poses:
+        assert np.array(one.margins(q)) == pytest.approx(_margins(ROBOT, np.array(q)),
+                                                         rel=1e-12, abs=1e-15)
+    assert one.margins(poses[0])[0] < 0 < _margins(ROBOT, np.zeros(3))[0]
+
+
+def test_the_spline_of_the_replayed_forces_is_scipys_cubic_spline():
+    from scipy.interpolate import CubicSpline
+    from prp3lib.dynamics import _force_law
+    t = np.linspace(0.0, 1.0, 21)
+    f = inverse_dynamics(ROBOT, MOTIONS[2], t).f10
+    law, ref = _force_law(f, t), CubicSpline(t, f, axis=0)
+    tk = np.concatenate([np.random.default_rng(5).uniform(0.0, 1.0, 200), t, [-0.01, 1.01]])
+    got = np.array([law(x, None, None) for x in tk])
+    assert rel(got, ref(tk)) < 1e-13
+
+
+@pytest.mark.parametrize("case", ["replay", "zero forces, no gravity"])
+def test_fast_and_vectorised_right_hand_sides_simulate_the_same_motion(case):
+    t = np.linspace(0.0, 0.5, 26)
+    if case == "replay":
+        robot, f10 = ROBOT, inverse_dynamics(ROBOT, MOTIONS[2], t).f10
+        q0, qd0 = [a[:, 0] for a in MOTIONS[2].evaluate([0.0])[:2]]
+    else:
+        robot, f10, q0, qd0 = ROBOT.replace(g=0.0), np.zeros((26, 3)), [0, 0, 0], [0.05, -0.03, 0.4]
+    fast = simulate(robot, f10, t, q0, qd0, rtol=1e-10, atol=1e-12)
+    slow = simulate(robot, f10, t, q0, qd0, rtol=1e-10, atol=1e-12, rhs="vectorised")
+    assert np.abs(fast.q).max() > 1e-3                     # it did move
+    assert rel(fast.q, slow.q) < 1e-10 and rel(fast.qd, slow.qd) < 1e-10
+    with pytest.raises(ValueError, match="rhs"):
+        simulate(robot, f10, t, q0, qd0, rhs="compiled")
+
+
+@pytest.mark.parametrize("case", ["stroke end", "singularity"])
+def test_both_right_hand_sides_stop_at_the_same_limit(case):
+    # falling without forces until a slider leaves its rail; spinning without gravity
+    # until the type II singularity near phi = pi/3 (reached before type I)
+    t = np.linspace(0.0, 1.0, 101)
+    robot, qd0, kind = ((ROBOT, [0, 0, 0], WorkspaceError) if case == "stroke end"
+                        else (ROBOT.replace(g=0.0), [0, 0, 4.0], SingularityError))
+    errs = []
+    for rhs in ("fast", "vectorised"):
+        with pytest.raises(kind) as err:
+            simulate(robot, np.zeros((101, 3)), t, [0, 0, 0], qd0, rhs=rhs)
+        errs.append(err.value)
+    a, b = errs
+    assert 0.0 < a.time < 1.0 and a.time == pytest.approx(b.time, rel=1e-9)
+    assert str(a).split(" at t = ")[0] == str(b).split(" at t = ")[0]
+    if case == "singularity":
+        assert a.kind == b.kind == "type II"

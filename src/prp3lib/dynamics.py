@@ -261,12 +261,11 @@ class _OneState:
         self.e00, self.e01 = self.legs[0][2], self.legs[0][3]
 
     def margins(self, q):
-        """Stroke margin (m, negative outside), type I and type II margins at a pose, as :func:`_margins`."""
+        """Stroke margin (m, negative outside), type I and type II measures at a pose, as :func:`_margins`."""
         D, _, legs, det, _ = self.pose(*q)
         lo, hi = self.lo, self.hi
         lam = [leg[5] for leg in legs] + [leg[6] for leg in legs]
-        return (min(min(lam) - lo, hi - max(lam)), abs(D) - TOL_TYPE_I,
-                abs(det / self.scale) - TOL_TYPE_II)
+        return min(min(lam) - lo, hi - max(lam)), D, det / self.scale
 
     def model(self, q, qd):
         """M (three rows of three floats) and b (three floats) at one state, as :func:`_model`."""
@@ -602,14 +601,13 @@ class _SplineLaw:
 
 
 def _margins(robot, q):
-    """Stroke margin (m, negative outside), type I and type II measures at one pose."""
+    """Stroke margin (m, negative outside), type I and type II measures (signed) at one pose."""
     kin = _solve(robot, _States(q[:, None], np.zeros((3, 1)), np.zeros((3, 1))),
                  np.zeros(1), False)[0]
     g = kin.geom
     lo, hi = robot.lam_min, robot.lam_max
     lam = np.concatenate([g.lam10[0], g.lam32[0]])
-    return (min((lam - lo).min(), (hi - lam).min()), abs(float(g.D[0])) - TOL_TYPE_I,
-            abs(float(kin.type_ii[0])) - TOL_TYPE_II)
+    return min((lam - lo).min(), (hi - lam).min()), float(g.D[0]), float(kin.type_ii[0])
 
 
 def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e-10,
@@ -710,7 +708,12 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
             last[key] = measures(y[:3])
         return last[key]
 
-    events = [lambda tk, y, k=k: margins(y)[k] for k in range(3)]
+    # the singularity measures with the sign they start with, less the tolerance: a step
+    # that jumps over the singularity still changes the event's sign
+    _, s1, s2 = measures(y0[:3])
+    sign = (1.0, math.copysign(1.0, s1), math.copysign(1.0, s2))
+    tol = (0.0, TOL_TYPE_I, TOL_TYPE_II)
+    events = [lambda tk, y, k=k: sign[k] * margins(y)[k] - tol[k] for k in range(3)]
     for ev in events:
         ev.terminal = True
         ev.direction = -1
