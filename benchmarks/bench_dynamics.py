@@ -16,11 +16,19 @@ In one run, on the motion ``CosineTrajectory(y_amp=0.025)`` over [0, 3] s:
   7 generalised forces of the tree, constraints off) and ``mj_forward`` (the
   7 accelerations with the two pin constraints solved) on the model of
   ``prp3lib.mujoco.model_xml``;
-* the forward simulation of the 3 s motion: ``simulate`` under computed-force
-  control (exact model, wn = 20 rad/s; RK45 at simulate's default rtol 1e-8,
-  atol 1e-10, and LSODA at rtol 1e-3, atol 1e-6; 31 output samples), and
-  MuJoCo's ``track`` (mid-step feedforward and PD, RK4, 1e-4 s steps), as
-  wall time and as a multiple of real time.
+* the forward simulation of the paper's 3 s motions (the vertical lift and the
+  rotation, eq. 4) by ``simulate``: under computed-force control (exact model,
+  wn = 20 rad/s), under the PD loop alone (same bandwidth, a third of the moving
+  mass per actuator), and the open-loop replay of the lift's planned forces (a
+  cubic spline of 301 samples), each at simulate's default tolerance (RK45,
+  rtol 1e-8, atol 1e-10) and at DOP853, rtol 1e-6, atol 1e-9 (the loosest that
+  keeps every test of tests/test_dynamics.py and tests/test_control.py green;
+  ``test_benchmark_tolerance_still_tracks_the_paper_motions``), with the
+  single-state right-hand side (``rhs="fast"``, the default) and, for the
+  computed-force lift, the vectorised one (``rhs="vectorised"``, the path
+  before) for the ratio; 31 output samples; as wall time (best of 3), a
+  multiple of real time and the largest error of G against the plan; and
+  MuJoCo's ``track`` (mid-step feedforward and PD, RK4, 1e-4 s steps).
 
 A markdown table for the README and the book follows. The BLAS/OpenMP pools are
 limited to one thread before numpy is imported.
@@ -40,15 +48,18 @@ import time  # noqa: E402
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
-from prp3lib import CosineTrajectory, Robot, inverse_dynamics  # noqa: E402
+from prp3lib import CosineTrajectory, PRP3Error, Robot, inverse_dynamics  # noqa: E402
 from prp3lib import mujoco as pm  # noqa: E402
-from prp3lib.control import ComputedForce  # noqa: E402
+from prp3lib.control import ComputedForce, JointPD, gains  # noqa: E402
 from prp3lib.dynamics import bias_forces, forward_dynamics, mass_matrix, simulate  # noqa: E402
 from prp3lib.newton_euler import newton_euler  # noqa: E402
 
 ROBOT = Robot()
 TRAJ = CosineTrajectory(y_amp=0.025)
+ROTATION = CosineTrajectory(phi_amp=math.pi / 12)
 DURATION = 3.0
+DEFAULT = ("RK45", 1e-8, 1e-10)       # simulate's default
+LOOSE = ("DOP853", 1e-6, 1e-9)        # the loosest at which the tests still pass
 
 
 def best_time(fn, repeats=5):
@@ -116,17 +127,33 @@ def main(argv=None):
         best_time(run_forward, 3), k)
 
     ts = np.linspace(0.0, DURATION, 31)
-    ctl = ComputedForce(ROBOT, TRAJ, 20.0)
-    plan = TRAJ.evaluate(ts)[0].T
+    t_plan = np.linspace(0.0, DURATION, 301)
+    replay = inverse_dynamics(ROBOT, TRAJ, t_plan).f10
+    wn = 20.0
+    cases = [("computed force, vertical lift", TRAJ, ComputedForce(ROBOT, TRAJ, wn)),
+             ("computed force, rotation", ROTATION, ComputedForce(ROBOT, ROTATION, wn)),
+             ("PD alone, vertical lift", TRAJ, JointPD(ROBOT, TRAJ, *gains(wn, mass=ROBOT.mass / 3))),
+             ("open-loop replay, vertical lift", TRAJ, replay)]
     sims = []
-    for method, rtol, atol in (("RK45", 1e-8, 1e-10), ("LSODA", 1e-3, 1e-6)):
-        out = {}
+    for label, traj, law in cases:
+        plan = traj.evaluate(ts)[0].T
+        runs = [("fast", DEFAULT), ("fast", LOOSE)]
+        if label.startswith("computed force, vertical"):
+            runs += [("vectorised", DEFAULT), ("vectorised", LOOSE)]
+        for rhs, (method, rtol, atol) in runs:
+            out = {}
 
-        def run_sim():
-            sim = simulate(ROBOT, ctl, ts, [0, 0, 0], [0, 0, 0], method=method, rtol=rtol, atol=atol)
-            out.update(sim.stats, err=np.abs(sim.q - plan).max())
+            def run_sim():
+                try:
+                    sim = simulate(ROBOT, law, ts if callable(law) else t_plan, [0, 0, 0], [0, 0, 0],
+                                   method=method, rtol=rtol, atol=atol, rhs=rhs)
+                    note = ""
+                except PRP3Error as err:        # the replay may reach a stroke end
+                    sim, note = err.result, f", stopped at {err.time:.2f} s"
+                q = sim.q if callable(law) else sim.q[::10]
+                out.update(sim.stats, err=np.abs(q - plan[:q.shape[0]]).max(), note=note)
 
-        sims.append((method, rtol, best_time(run_sim, 2), out))
+            sims.append((label, rhs, method, rtol, atol, best_time(run_sim, 3), out))
     t_mj = best_time(lambda: pm.track(ROBOT, TRAJ, DURATION, kp=1e4, kd=200.0, timestep=1e-4,
                                       every=1000), 2)
 
@@ -136,13 +163,14 @@ def main(argv=None):
     for route, computes, us in rows:
         print(f"| {route} | {computes} | {us:,.1f} |")
     print()
-    print("| forward simulation of the 3 s motion | wall time (s) | x real time |")
-    print("| --- | ---: | ---: |")
-    for method, rtol, secs, out in sims:
-        print(f"| `simulate`, computed-force control, {method} rtol {rtol:g} ({out['nfev']} "
-              f"evaluations, error {out['err']:.1e} m) | {secs:.3f} | {DURATION / secs:.1f} |")
-    print(f"| MuJoCo `track`, RK4, 30000 steps of 1e-4 s | {t_mj:.3f} | {DURATION / t_mj:.1f} |")
-
+    print("| `simulate`, 3 s motion | right-hand side | method, rtol, atol | evaluations | "
+          "max error of G (m) | wall time (ms) | x real time |")
+    print("| --- | --- | --- | ---: | ---: | ---: | ---: |")
+    for label, rhs, method, rtol, atol, secs, out in sims:
+        print(f"| {label}{out['note']} | {rhs} | {method}, {rtol:g}, {atol:g} | {out['nfev']} | "
+              f"{out['err']:.1e} | {1e3 * secs:.1f} | {DURATION / secs:.0f} |")
+    print(f"| MuJoCo `track`, vertical lift | | RK4, 30000 steps of 1e-4 s | | | {1e3 * t_mj:.1f} | "
+          f"{DURATION / t_mj:.1f} |")
 
 if __name__ == "__main__":
     main()

@@ -85,3 +85,52 @@ def test_feedforward_with_joint_pd_tracks_the_rotation():
     sim = simulate(ROBOT, JointPD(ROBOT, rot, *gains(WN, mass=ROBOT.mass / 3), feedforward=ff),
                    t, [0, 0, 0], [0, 0, 0])
     assert np.abs(sim.q - rot.evaluate(t)[0].T).max() < 1e-7
+
+
+# ---------------------------------------------------------------------------
+# the controllers' single-state path against the vectorised library
+# ---------------------------------------------------------------------------
+def test_plans_at_one_time_equal_the_vectorised_evaluation():
+    from prp3lib.control import _plan
+    from prp3lib.trajectory import QuinticTrajectory
+    trajs = [VERTICAL, CosineTrajectory(x_amp=0.01, y_amp=-0.02, phi_amp=0.3, duration=2.0),
+             QuinticTrajectory(x_amp=0.01, phi_amp=-0.2), PoseTrajectory([0.01, 0.02, 0.1], [1, 2, 3])]
+    for traj in trajs:
+        for tk in (0.0, 0.37, 1.5, 2.99, 3.0, 3.5):
+            got = np.array(_plan(traj, tk))
+            ref = np.array([a[:, 0] for a in traj.evaluate([tk])])
+            assert np.abs(got - ref).max() <= 1e-15 * max(1.0, np.abs(ref).max())
+
+
+def test_controllers_equal_the_vectorised_forces_at_random_states():
+    from prp3lib.dynamics import actuator_forces
+    from prp3lib.velocities import v10
+    rng = np.random.default_rng(7)
+    model = ROBOT.replace(m3=2.4, J2=1e-3)
+    cf, pd = ComputedForce(model, VERTICAL, WN), JointPD(ROBOT, VERTICAL, 300.0, 20.0)
+    for _ in range(50):
+        tk = rng.uniform(0.0, 3.0)
+        q = np.array([*rng.uniform(-0.03, 0.03, 2), rng.uniform(-0.3, 0.3)])
+        qd = rng.uniform(-0.3, 0.3, 3)
+        qp, qdp, qddp = (a[:, 0] for a in VERTICAL.evaluate([tk]))
+        v = qddp + cf.kd * (qdp - qd) + cf.kp * (qp - q)
+        ref = actuator_forces(model, q, qd, v)[0]
+        assert np.abs(cf(tk, q, qd) - ref).max() < 1e-12 * np.abs(ref).max()
+        ref = (300.0 * (lam10(ROBOT, qp[:, None]) - lam10(ROBOT, q[:, None]))
+               + 20.0 * (v10(ROBOT, qp[:, None], qdp[:, None]) - v10(ROBOT, q[:, None], qd[:, None])))[0]
+        assert np.abs(pd(tk, q, qd) - ref).max() < 1e-12 * np.abs(ref).max()
+    with pytest.raises(ValueError, match="q must have shape"):
+        cf(0.0, [0.0, 0.0], [0, 0, 0])
+    with pytest.raises(ValueError, match="qd is not finite"):
+        pd(0.0, [0, 0, 0], [0, math.nan, 0])
+
+
+@pytest.mark.parametrize("traj", [VERTICAL, CosineTrajectory(phi_amp=math.pi / 12)],
+                         ids=["vertical", "rotation"])
+def test_benchmark_tolerance_still_tracks_the_paper_motions(traj):
+    # benchmarks/bench_dynamics.py reports the speed at DOP853, rtol 1e-6, atol 1e-9; there the
+    # exact model still follows both motions as closely as the tests above ask
+    t = np.linspace(0.0, 3.0, 31)
+    sim = simulate(ROBOT, ComputedForce(ROBOT, traj, WN), t, [0, 0, 0], [0, 0, 0],
+                   method="DOP853", rtol=1e-6, atol=1e-9)
+    assert np.abs(sim.q - traj.evaluate(t)[0].T).max() < 1e-7

@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-from .dynamics import _OneState
+from .dynamics import _one_state
 from .robot import Robot
 from .trajectory import evaluate_motion
 
@@ -120,7 +120,7 @@ class ComputedForce:
             raise TypeError(f"model must be a prp3lib.Robot, got {type(model).__name__}")
         self.model, self.traj = model, traj
         self.kp, self.kd = gains(wn, zeta)
-        self._one = _OneState(model)          # eq. (23) at one state, as actuator_forces
+        self._one = _one_state(model)          # eq. (23) at one state, as actuator_forces
 
     def __call__(self, t, q, qd):
         qp, qdp, qddp = _plan(self.traj, t)
@@ -166,7 +166,7 @@ class JointPD:
             raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
         self.robot, self.traj, self.kp, self.kd = robot, traj, float(kp), float(kd)
         self.feedforward = feedforward
-        self._one = _OneState(robot)          # eq. (10) and (14) at one state, as lam10 and v10
+        self._one = _one_state(robot)          # eq. (10) and (14) at one state, as lam10 and v10
 
     def pd_forces(self, t, q, qd):
         """The PD part of the forces alone, (3,)."""

@@ -209,6 +209,12 @@ class _Pose:
 
 
 
+@functools.lru_cache(maxsize=16)
+def _one_state(robot):
+    """The :class:`_OneState` of a robot (shared, as it keeps the last state)."""
+    return _OneState(robot)
+
+
 class _OneState:
     r"""The model of :func:`_model` at one state, in plain floats: the fast path of :func:`simulate`.
 
@@ -248,7 +254,7 @@ class _OneState:
     """
 
     __slots__ = ("pose", "legs", "m12", "m3", "g", "Jsum", "ge1", "lo", "hi", "scale",
-                 "e00", "e01")
+                 "e00", "e01", "key", "value")
 
     def __init__(self, robot):
         self.pose = _pose_of(robot.l0)        # eq. (7)-(10) and det K: (D, invD, legs, det, cof)
@@ -259,6 +265,7 @@ class _OneState:
         self.lo, self.hi = robot.lam_min, robot.lam_max
         self.scale = _det_scale(robot)
         self.e00, self.e01 = self.legs[0][2], self.legs[0][3]
+        self.key = self.value = None
 
     def margins(self, q):
         """Stroke margin (m, negative outside), type I and type II measures at a pose, as :func:`_margins`."""
@@ -268,7 +275,14 @@ class _OneState:
         return min(min(lam) - lo, hi - max(lam)), D, det / self.scale
 
     def model(self, q, qd):
-        """M (three rows of three floats) and b (three floats) at one state, as :func:`_model`."""
+        """M (three rows of three floats) and b (three floats) at one state, as :func:`_model`.
+
+        The last state and its result are kept (an exact-model controller and
+        :func:`simulate` ask for the same state in turn); do not modify them.
+        """
+        key = (*q, *qd)
+        if key == self.key:
+            return self.value
         D, invD, legs, det, cof = self.pose(*q)
         vx, vy, w = qd
         w2, w_2 = w * w, w * 2.0
@@ -302,6 +316,7 @@ class _OneState:
         M[0][0] += m3 * (self.e00 - de * dx0)
         M[0][1] += m3 * (self.e01 - de * dy0)
         b[0] += m3g * (self.e01 - de * dy0)
+        self.key, self.value = key, (M, b)
         return M, b
 
     def joints(self, q, qd):
@@ -678,7 +693,7 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
                              t[:1], False)[0])
 
     if rhs == "fast":
-        one = _OneState(robot)
+        one = _one_state(robot)
 
         def deriv(tk, y):
             q, qd = y[:3], y[3:]
