@@ -21,12 +21,14 @@ In one run, on the motion ``CosineTrajectory(y_amp=0.025)`` over [0, 3] s:
   wn = 20 rad/s), under the PD loop alone (same bandwidth, a third of the moving
   mass per actuator), and the open-loop replay of the lift's planned forces (a
   cubic spline of 301 samples), each at simulate's default tolerance (RK45,
-  rtol 1e-8, atol 1e-10) and at DOP853, rtol 1e-6, atol 1e-9 (the loosest that
-  keeps every test of tests/test_dynamics.py and tests/test_control.py green;
-  ``test_benchmark_tolerance_still_tracks_the_paper_motions``), with the
+  rtol 1e-8, atol 1e-10) and at DOP853, rtol 1e-6, atol 1e-9 (a looser one at
+  which every test of tests/test_dynamics.py and tests/test_control.py still
+  passes when it is made simulate's default, and which
+  ``test_benchmark_tolerance_still_tracks_the_paper_motions`` holds), with the
   single-state right-hand side (``rhs="fast"``, the default) and, for the
   computed-force lift, the vectorised one (``rhs="vectorised"``, the path
-  before) for the ratio; 31 output samples; as wall time (best of 3), a
+  before) for the ratio; 31 output samples; as wall time and as this
+  process's CPU time (each the best of 7 runs, 2 for the vectorised path), a
   multiple of real time and the largest error of G against the plan; and
   MuJoCo's ``track`` (mid-step feedforward and PD, RK4, 1e-4 s steps).
 
@@ -62,14 +64,20 @@ DEFAULT = ("RK45", 1e-8, 1e-10)       # simulate's default
 LOOSE = ("DOP853", 1e-6, 1e-9)        # the loosest at which the tests still pass
 
 
-def best_time(fn, repeats=5):
-    best = math.inf
+def best_times(fn, repeats=5):
+    """The shortest wall time and the shortest CPU time of this process over ``repeats`` runs (s)."""
+    wall = cpu = math.inf
     for _ in range(repeats):
         gc.collect()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
+        wall = min(wall, time.perf_counter() - t0)
+        cpu = min(cpu, time.process_time() - c0)
+    return wall, cpu
+
+
+def best_time(fn, repeats=5):
+    return best_times(fn, repeats)[0]
 
 
 def main(argv=None):
@@ -153,7 +161,8 @@ def main(argv=None):
                 q = sim.q if callable(law) else sim.q[::10]
                 out.update(sim.stats, err=np.abs(q - plan[:q.shape[0]]).max(), note=note)
 
-            sims.append((label, rhs, method, rtol, atol, best_time(run_sim, 3), out))
+            sims.append((label, rhs, method, rtol, atol,
+                         *best_times(run_sim, 7 if rhs == "fast" else 2), out))
     t_mj = best_time(lambda: pm.track(ROBOT, TRAJ, DURATION, kp=1e4, kd=200.0, timestep=1e-4,
                                       every=1000), 2)
 
@@ -164,13 +173,14 @@ def main(argv=None):
         print(f"| {route} | {computes} | {us:,.1f} |")
     print()
     print("| `simulate`, 3 s motion | right-hand side | method, rtol, atol | evaluations | "
-          "max error of G (m) | wall time (ms) | x real time |")
-    print("| --- | --- | --- | ---: | ---: | ---: | ---: |")
-    for label, rhs, method, rtol, atol, secs, out in sims:
+          "max error of G (m) | wall time (ms) | x real time | CPU time (ms) | x real time, CPU |")
+    print("| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for label, rhs, method, rtol, atol, secs, cpu, out in sims:
         print(f"| {label}{out['note']} | {rhs} | {method}, {rtol:g}, {atol:g} | {out['nfev']} | "
-              f"{out['err']:.1e} | {1e3 * secs:.1f} | {DURATION / secs:.0f} |")
+              f"{out['err']:.1e} | {1e3 * secs:.1f} | {DURATION / secs:.0f} | {1e3 * cpu:.1f} | "
+              f"{DURATION / cpu:.0f} |")
     print(f"| MuJoCo `track`, vertical lift | | RK4, 30000 steps of 1e-4 s | | | {1e3 * t_mj:.1f} | "
-          f"{DURATION / t_mj:.1f} |")
+          f"{DURATION / t_mj:.1f} | | |")
 
 if __name__ == "__main__":
     main()
