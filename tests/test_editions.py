@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -89,7 +90,8 @@ def test_solutions_removed_statements_kept(book, tmp_path):
     assert "Text after the gate, kept." in text
     assert "After the inline solution, kept." in text
     assert not any("solution" in c.metadata.get("tags", []) for c in nb.cells)
-    assert nb.cells[0].source.startswith("# A chapter")
+    assert nb.cells[0].id == "prp3-setup" and nb.cells[0].metadata["tags"] == ["remove-cell"]
+    assert nb.cells[1].source.startswith("# A chapter")
     assert nb.cells[-1].source == "## Summary\n\nThe end."
     assert "mass = robot.mass" in text                       # ordinary cells are kept
     assert nb.metadata["prp3_edition"] == "student"
@@ -155,10 +157,29 @@ def test_reader_edition_keeps_every_cell_and_links_notebooks(book, tmp_path):
     assert editions.main(["reader", "--book", str(book), "--out", str(out)]) == 0
     nb = nbformat.read(out / "01-demo.ipynb", as_version=4)
     source = jupytext.read(book / "01-demo.md")
-    assert len(nb.cells) == len(source.cells)
-    assert [c.metadata.get("tags", []) for c in nb.cells] == [c.metadata.get("tags", []) for c in source.cells]
+    assert len(nb.cells) == len(source.cells) + 1          # the install cell first
+    assert [c.metadata.get("tags", []) for c in nb.cells[1:]] == [c.metadata.get("tags", []) for c in source.cells]
     assert SECRET in "\n".join(c.source for c in nb.cells)
-    assert "[frames](02-frames.ipynb#eq)" in nb.cells[0].source
+    assert "[frames](02-frames.ipynb#eq)" in nb.cells[1].source
     assert nb.metadata["prp3_edition"] == "reader"
     assert len({c.id for c in nb.cells}) == len(nb.cells)
     nbformat.validate(nb)
+
+
+_MYST_LEFT = re.compile(r"^\s*(:{3,}|`{3,})\{[\w:-]+\}|\{[\w:-]+\}`|\{\{|\]\([\w-]+\.md[#)]", re.M)
+
+
+@pytest.mark.parametrize("edition", ["reader", "student"])
+def test_book_notebooks_read_as_plain_markdown(edition, tmp_path):
+    """Every chapter of the book (any book/NN-*.md): no MyST directive, role, substitution or .md link left."""
+    chapters = editions.book_chapters(ROOT / "book")
+    assert len(chapters) >= 11
+    written, problems = editions.write_edition(chapters, ROOT / "book", tmp_path, edition)
+    assert problems == [] and len(written) == len(chapters)
+    for path in written:
+        nb = nbformat.read(path, as_version=4)
+        assert nb.cells[0].id == "prp3-setup" and "find_spec(\"prp3lib\")" in nb.cells[0].source
+        for k, cell in enumerate(nb.cells):
+            if cell.cell_type == "markdown":
+                m = _MYST_LEFT.search(cell.source)
+                assert not m, f"{path.name} cell {k}: {m.group(0)!r} in {cell.source[:200]!r}"

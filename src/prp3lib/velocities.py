@@ -27,10 +27,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._args import checked as _checked
 from .errors import SingularityError
 from .frames import a10, a20, a21, a30, a32, u3, u3_tilde
-from .geometry import (raise_crossing, _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32,
-                       r3G as _r3G)
+from . import _kernel
+from .geometry import _crossing_error, first_failure, _inv_D, leg_geometry, r32 as _r32, r3G as _r3G
 from .robot import E_RAIL, leg_index as _leg
 
 __all__ = ["TOL_TYPE_II", "solve_leg", "velocity_rhs", "v10", "v32", "omega21",
@@ -42,6 +43,7 @@ __all__ = ["TOL_TYPE_II", "solve_leg", "velocity_rhs", "v10", "v32", "omega21",
 TOL_TYPE_II = 1e-3
 
 
+@_checked
 def solve_leg(geom, bx, by):
     r"""Solve :math:`a\, e_i + b\, d_i = (b_x, b_y)` for every leg and sample (Cramer's rule).
 
@@ -68,6 +70,7 @@ def solve_leg(geom, bx, by):
     return along_rail, along_edge
 
 
+@_checked
 def velocity_rhs(geom, qd):
     r"""Right side of eq. (14): the velocity of the platform point at :math:`A_2`, (N, 3) x 2.
 
@@ -91,26 +94,6 @@ def _geom(robot, q, t=None, check=True):
     return leg_geometry(robot, q, t, check=check)
 
 
-def _velocity_block(K, vx, vy, w, invD, dx, dy, rx, ry, v10_, v32_, bx, by, T):
-    """Eq. (14) for one block, all legs at once: (n,) inputs, leg-major (3, n) arrays.
-
-    The same arithmetic as ``solve_leg(geom, *velocity_rhs(geom, qd))``; ``K``
-    from :func:`prp3lib.geometry._leg_constants`; scratch ``bx, by, T``.
-    """
-    np.multiply(w, ry, out=bx)                      # vG + w k x (A1 - G), the platform
-    np.subtract(vx, bx, out=bx)                     # point at A2
-    np.multiply(w, rx, out=by)
-    by += vy
-    np.multiply(bx, dy, out=v10_)
-    np.multiply(by, dx, out=T)
-    v10_ -= T
-    v10_ *= invD
-    np.multiply(by, K.e0, out=v32_)
-    np.multiply(bx, K.e1, out=T)
-    v32_ -= T
-    v32_ *= invD
-
-
 def _leg_velocities(geom, qd):
     """v10 and v32 of eq. (14) as leg-major (3, N) arrays."""
     vx, vy, w = np.asarray(qd, dtype=float)
@@ -118,15 +101,16 @@ def _leg_velocities(geom, qd):
     dx, dy, rx, ry = geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T
     n = w.shape[0]
     v10_, v32_ = np.empty((2, 3, n))
-    bx, by, T = np.empty((3, 3, _block_len(n)))
-    K = _constants(1.0)                             # rails only: independent of l0
-    for b in _blocks(n):
+    bx, by, T = np.empty((3, 3, _kernel.block_len(n)))
+    K = _kernel.RAILS                               # rails only: independent of l0
+    for b in _kernel.blocks(n):
         k = b.stop - b.start
-        _velocity_block(K, vx[b], vy[b], w[b], invD[b], dx[:, b], dy[:, b], rx[:, b], ry[:, b],
+        _kernel.velocities(K, vx[b], vy[b], w[b], invD[b], dx[:, b], dy[:, b], rx[:, b], ry[:, b],
                         v10_[:, b], v32_[:, b], bx[:, :k], by[:, :k], T[:, :k])
     return v10_, v32_
 
 
+@_checked
 def v10(robot, q, qd):
     r"""Slider velocities :math:`v_{10}^i = \dot\lambda_{10}^i` (m/s), eq. (14); (N, 3).
 
@@ -143,6 +127,7 @@ def v10(robot, q, qd):
     return _leg_velocities(_geom(robot, q), qd)[0].T
 
 
+@_checked
 def v32(robot, q, qd):
     r"""Collar sliding velocities :math:`v_{32}^i = \dot\lambda_{32}^i` (m/s), eq. (14); (N, 3).
 
@@ -155,6 +140,7 @@ def v32(robot, q, qd):
     return _leg_velocities(_geom(robot, q), qd)[1].T
 
 
+@_checked
 def omega21(qd):
     r"""Collar angular velocities :math:`\omega_{21}^i = \dot\phi`, eq. (12); (N, 3), equal columns.
 
@@ -167,6 +153,7 @@ def omega21(qd):
     return np.broadcast_to(w[:, None], (w.shape[0], 3))
 
 
+@_checked
 def inverse_jacobian(robot, q):
     r"""Inverse Jacobian :math:`J^{-1}`, (N, 3, 3): :math:`v_{10} = J^{-1} [\dot x^G, \dot y^G, \dot\phi]^T`.
 
@@ -195,6 +182,7 @@ def _K_rows(geom):
     return -geom.dy, geom.dx, geom.rx * geom.dx + geom.ry * geom.dy
 
 
+@_checked
 def type_ii_matrix(robot, q):
     r"""The platform's 3x3 system :math:`K`, (N, 3, 3); row *i* is :math:`[n_i^T,\ (A_1-G)\cdot d_i]`.
 
@@ -213,37 +201,6 @@ def type_ii_matrix(robot, q):
     return np.stack(_K_rows(g), axis=2)
 
 
-def _lever_block(dx, dy, rx, ry, m, T):
-    """m_i = (A1_i - G) . d_i, the last column of K, for one block (leg-major, scratch T)."""
-    np.multiply(rx, dx, out=m)
-    np.multiply(ry, dy, out=T)
-    m += T
-
-
-def _cofactor_block(dx, dy, m, cx, cy, cm, det, tmp, legs=(0, 1, 2)):
-    """Cofactor rows ``legs`` of K and det K for one block (leg-major (3, n) arrays).
-
-    Row i of K is ``(kx, ky, km) = (-dy_i, dx_i, m_i)``; its cofactors use rows
-    i+1 and i+2 (cyclically). Row 0 is always computed (det K expands along it).
-    """
-    for j in sorted(set(legs) | {0}):
-        j1, j2 = (j + 1) % 3, (j + 2) % 3
-        np.multiply(dx[j1], m[j2], out=cx[j])       # ky1 km2 - km1 ky2
-        np.multiply(m[j1], dx[j2], out=tmp)
-        cx[j] -= tmp
-        np.multiply(dy[j1], m[j2], out=cy[j])       # km1 kx2 - kx1 km2
-        np.multiply(m[j1], dy[j2], out=tmp)
-        cy[j] -= tmp
-        np.multiply(dx[j1], dy[j2], out=cm[j])      # kx1 ky2 - ky1 kx2
-        np.multiply(dy[j1], dx[j2], out=tmp)
-        cm[j] -= tmp
-    np.multiply(dx[0], cy[0], out=det)              # kx0 cx0 + ky0 cy0 + km0 cm0
-    np.multiply(dy[0], cx[0], out=tmp)
-    det -= tmp
-    np.multiply(m[0], cm[0], out=tmp)
-    det += tmp
-
-
 def _cofactors(geom):
     """Columns of adj(K) (cofactor rows of K) and det K, component arrays (N, 3) and (N,).
 
@@ -254,12 +211,11 @@ def _cofactors(geom):
     n = dx.shape[1]
     cx, cy, cm = np.empty((3, 3, n))
     det = np.empty(n)
-    m, T = np.empty((2, 3, _block_len(n)))
-    for b in _blocks(n):
+    m, T = np.empty((2, 3, _kernel.block_len(n)))
+    for b in _kernel.blocks(n):
         k = b.stop - b.start
-        mb = m[:, :k]
-        _lever_block(dx[:, b], dy[:, b], rx[:, b], ry[:, b], mb, T[:, :k])
-        _cofactor_block(dx[:, b], dy[:, b], mb, cx[:, b], cy[:, b], cm[:, b], det[b], T[0, :k])
+        _kernel.cofactors(dx[:, b], dy[:, b], rx[:, b], ry[:, b], m[:, :k], cx[:, b], cy[:, b],
+                          cm[:, b], det[b], T[:, :k])
     return cx.T, cy.T, cm.T, det
 
 
@@ -268,6 +224,7 @@ def _det_scale(robot):
     return 0.75 * robot.l0
 
 
+@_checked
 def type_ii_measure(robot, q=None, *, geom=None):
     r"""Normalised type II measure :math:`\det K / \det K_{\rm central}`, (N,).
 
@@ -287,6 +244,7 @@ def type_ii_measure(robot, q=None, *, geom=None):
     return _cofactors(geom)[3] / _det_scale(robot)
 
 
+@_checked
 def check_type_ii(robot, geom, t=None, tol=TOL_TYPE_II, measure=None):
     """Raise :class:`SingularityError` where ``|type_ii_measure| < tol``.
 
@@ -297,19 +255,32 @@ def check_type_ii(robot, geom, t=None, tol=TOL_TYPE_II, measure=None):
     >>> check_type_ii(Robot(), leg_geometry(Robot(), np.zeros((3, 1))))
     """
     mu = type_ii_measure(robot, geom=geom) if measure is None else measure
+    err = first_failure(type_ii_errors(mu, t, tol))
+    if err is not None:
+        raise err
+
+
+def type_ii_errors(mu, t=None, tol=TOL_TYPE_II):
+    """The first failure of the type II checks: ``|mu| < tol`` at a sample, a change of sign between two.
+
+    Returns a list of two errors or None (see :func:`prp3lib.geometry.first_failure`).
+    A change of sign is also where det K passes through a pole, at a type I
+    orientation; the type I test names it at the same sample.
+    """
     if mu.size == 0 or np.abs(mu).min() >= tol:      # one pass when nothing is wrong
-        raise_crossing(t, mu, "type II", "the normalised det K")
-        return
-    bad = np.abs(mu) < tol
-    if bad.any():
-        k = int(np.argmax(bad))
-        when = f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
-        raise SingularityError(
-            f"type II singularity{when}: normalised det K = {mu[k]:.3g}, |.| < {tol:g}; "
-            "the lines through the three collars normal to the platform edges are "
-            "(nearly) concurrent, so the platform's force system cannot be solved",
-            kind="type II", time=None if t is None else float(t[k]), index=k,
-            value=float(mu[k]), limit=tol)
+        return [None, _crossing_error(t, mu, "type II", "the normalised det K")]
+    k = int(np.argmax(~(np.abs(mu) >= tol)))
+    when = f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
+    return [SingularityError(
+        f"type II singularity{when}: normalised det K = {mu[k]:.3g}, |.| < {tol:g}; "
+        "the lines through the three collars normal to the platform edges are "
+        "(nearly) concurrent, so the platform's force system cannot be solved (for this "
+        "robot det K vanishes only at a type I singularity, phi = pi/3 + 2k pi, which the "
+        "motion approaches here)",
+        kind="type II", time=None if t is None else float(t[k]), index=k,
+        value=float(mu[k]), limit=tol),
+        _crossing_error(t[:k + 1] if t is not None else None, mu[:k + 1], "type II",
+                        "the normalised det K")]
 
 
 class VirtualVelocities:
@@ -331,6 +302,7 @@ class VirtualVelocities:
     __slots__ = ("omega", "vG", "v32")
 
 
+@_checked
 def virtual_velocities(geom, *, cof=None, v32_legs=(0, 1, 2)):
     r"""Virtual velocities of the three sets of eq. (16), from the constraint equations (15).
 
@@ -392,6 +364,7 @@ def virtual_velocities(geom, *, cof=None, v32_legs=(0, 1, 2)):
 # The matrix recursions of eq. (11)-(13), leg by leg, for teaching and checks
 # ---------------------------------------------------------------------------
 
+@_checked
 def angular_velocities(robot, kin, leg):
     r"""Absolute angular velocities :math:`\vec\omega_{k0}` of a leg's bodies from the recursion (11).
 
@@ -428,6 +401,7 @@ def angular_velocities(robot, kin, leg):
     return out
 
 
+@_checked
 def joint_velocities(robot, kin, leg):
     r"""Velocities :math:`\vec v_{k0}` of the joints :math:`A_1, A_2, A_3` from the recursion (13).
 
@@ -463,6 +437,7 @@ def joint_velocities(robot, kin, leg):
     return out
 
 
+@_checked
 def connectivity_residual(robot, kin):
     r"""Residual of the connectivity conditions (14) in matrix form, (N, 3 legs, 2) in m/s.
 
@@ -498,6 +473,7 @@ def connectivity_residual(robot, kin):
 # ---------------------------------------------------------------------------
 # one virtual motion as a platform twist
 # ---------------------------------------------------------------------------
+@_checked
 def virtual_twist(vv, key, leg):
     r"""The platform's virtual twist :math:`[v^{Gv}_x, v^{Gv}_y, \omega^v]` for one set and one input leg, (N, 3).
 
