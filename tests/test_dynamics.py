@@ -214,8 +214,12 @@ def test_fast_and_vectorised_right_hand_sides_simulate_the_same_motion(case):
         q0, qd0 = [a[:, 0] for a in MOTIONS[2].evaluate([0.0])[:2]]
     else:
         robot, f10, q0, qd0 = ROBOT.replace(g=0.0), np.zeros((26, 3)), [0, 0, 0], [0.05, -0.03, 0.4]
-    fast = simulate(robot, f10, t, q0, qd0, rtol=1e-10, atol=1e-12)
-    slow = simulate(robot, f10, t, q0, qd0, rtol=1e-10, atol=1e-12, rhs="vectorised")
+    # RK45 takes the same steps with both (same evaluations); DOP853's step control can part
+    # ways on a rounding difference, and then the runs differ by the integration error
+    fast = simulate(robot, f10, t, q0, qd0, method="RK45", rtol=1e-10, atol=1e-12)
+    slow = simulate(robot, f10, t, q0, qd0, method="RK45", rtol=1e-10, atol=1e-12,
+                    rhs="vectorised")
+    assert fast.stats["nfev"] == slow.stats["nfev"]
     assert np.abs(fast.q).max() > 1e-3                     # it did move
     assert rel(fast.q, slow.q) < 1e-10 and rel(fast.qd, slow.qd) < 1e-10
     with pytest.raises(ValueError, match="rhs"):
@@ -232,7 +236,7 @@ def test_both_right_hand_sides_stop_at_the_same_limit(case):
     errs = []
     for rhs in ("fast", "vectorised"):
         with pytest.raises(kind) as err:
-            simulate(robot, np.zeros((101, 3)), t, [0, 0, 0], qd0, rhs=rhs)
+            simulate(robot, np.zeros((101, 3)), t, [0, 0, 0], qd0, method="RK45", rhs=rhs)
         errs.append(err.value)
     a, b = errs
     assert 0.0 < a.time < 1.0 and a.time == pytest.approx(b.time, rel=1e-9)
