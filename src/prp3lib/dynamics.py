@@ -645,7 +645,7 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     rhs : {"fast", "vectorised"}
         How the right-hand side evaluates the model at each state: ``"fast"``
         (default) with plain floats at one state (the private ``_OneState``),
-        tens of times cheaper per call; ``"vectorised"`` with the vectorised
+        ten to fifty times cheaper per call; ``"vectorised"`` with the vectorised
         kernels of :func:`mass_matrix` and :func:`bias_forces` on one sample
         (the cross-check). They agree to rounding.
 
@@ -668,7 +668,10 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     Beyond the paper: :func:`forward_dynamics` integrated with ``solve_ivp``;
     the default right-hand side evaluates eq. (10), (14), (17) and (23) at one
     state with Python floats, in the order of operations of the vectorised
-    kernels.
+    kernels. The default tolerance is tight; ``method="DOP853", rtol=1e-6,
+    atol=1e-9`` still follows the paper's motions under computed-force control
+    to 1e-8 m, more than a hundred times faster than real time
+    (``benchmarks/bench_dynamics.py``).
 
     Examples
     --------
