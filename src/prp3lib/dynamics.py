@@ -208,7 +208,6 @@ class _Pose:
         return self.value
 
 
-
 @functools.lru_cache(maxsize=16)
 def _one_state(robot):
     """The :class:`_OneState` of a robot (shared, as it keeps the last state)."""
@@ -225,20 +224,22 @@ class _OneState:
     microseconds). Nothing here is checked: the callers check the start and
     watch :meth:`margins` (``solve_ivp`` events).
 
-    Per leg *i* (constants of :func:`prp3lib.geometry._constants`):
+    Per leg *i* (the constants of ``_kernel.constants``), as the blocks of
+    ``prp3lib._kernel`` compute them:
 
-    * eq. (7)-(10) (``geometry._geometry_block``): the edge direction
+    * eq. (7)-(10) (``_kernel.trig`` and ``_kernel.positions``): the edge direction
       :math:`d_i = R(\phi) d_i^0`, :math:`w = A_3 - A_0`, and by Cramer's rule
       with :math:`D = \sin(\phi - \pi/3)`:
       :math:`l_0/\sqrt3 + \lambda_{10} = (w\times d_i)/D`,
       :math:`\lambda_{32} = (e_i\times w)/D`, the lever :math:`r = A_1 - G`;
     * the type II matrix :math:`K` (rows :math:`(-d_{iy}, d_{ix}, m_i)`,
       :math:`m_i = r\cdot d_i`), its cofactors and determinant
-      (``velocities._cofactor_block``);
+      (``_kernel.cofactors``);
     * eq. (14) for :math:`v_{32}` and eq. (17) for :math:`\gamma_{10}`, whose
       acceleration part is the inverse-Jacobian row
-      :math:`(d_{iy}, -d_{ix}, -m_i)/D` (``velocities.inverse_jacobian``);
-    * eq. (23) as ``virtual_work._PlanarForces`` evaluates it:
+      :math:`(d_{iy}, -d_{ix}, -m_i)/D` (``_kernel.velocities``,
+      ``_kernel.accelerations``, ``velocities.inverse_jacobian``);
+    * eq. (23) as ``_kernel.Forces`` evaluates it:
       :math:`f_{10}^i = (m_1 + m_2)(\gamma_{10}^i + g e_{iy})
       + g_a Q_i + [i = A]\,(e_A\cdot\vec F_3 - (d_A\cdot\vec F_3)(d_A\cdot e_A))`,
       with :math:`\vec F_3 = m_3(\ddot{\vec r}^G + g\vec y_0)`, the moment about
