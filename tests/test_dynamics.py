@@ -243,3 +243,4 @@ def test_both_right_hand_sides_stop_at_the_same_limit(case):
     assert str(a).split(" at t = ")[0] == str(b).split(" at t = ")[0]
     if case == "singularity":
         assert a.kind == b.kind == "type II"
+

@@ -184,6 +184,9 @@ class _Pose:
             return self.value
         c, s = math.cos(phi), math.sin(phi)
         D = s * 0.5 - c * (0.5 * SQRT3)
+        if D == 0.0:          # exactly singular: the events stop simulate well before this
+            raise SingularityError(f"type I singularity at phi = {phi!r}: every slider rail is "
+                                   "parallel to its platform edge", kind="type I", value=phi)
         invD = 1.0 / D
         l0s3 = self.l0s3
         out = []
@@ -289,6 +292,9 @@ class _OneState:
         w2, w_2 = w * w, w * 2.0
         m12, m3, g, Jsum = self.m12, self.m3, self.g, self.Jsum
         dx0, dy0, rx0, ry0 = legs[0][:4]
+        if det == 0.0:        # exactly singular: the events stop simulate well before this
+            raise SingularityError(f"type II singularity at q = {tuple(q)!r}: det K = 0",
+                                   kind="type II", value=0.0)
         gA = -D / det
         mom = rx0 * dy0 - ry0 * dx0
         m3g = m3 * g
