@@ -361,7 +361,11 @@ def lam10(robot: Robot, q):
 
 
 def lam32(robot: Robot, q):
-    r"""Collar displacements along the platform edges :math:`\lambda_{32}^i` (m), eq. (10); (N, 3).
+    r"""Positions :math:`\lambda_{32}^i = (A_3 - A_2)\cdot d_i` (m) of the platform in the collars, eq. (10); (N, 3).
+
+    The signed distance from collar *i* (:math:`A_2`) to the platform point
+    :math:`A_3` along the edge direction :math:`d_i`; its rate :math:`v_{32}`
+    is the platform's slip relative to the collar, not the collar's.
 
     Examples
     --------

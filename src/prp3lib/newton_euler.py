@@ -97,7 +97,8 @@ class LegKinematics:
     Attributes
     ----------
     lam10, v10, gamma10 : ndarray
-        Slider displacement from the mid-rail point (m), its rate (m/s) and
+        Slider displacement from its place at the central configuration, the point
+        a third of the rail from its base vertex (m), its rate (m/s) and
         acceleration (m/s^2).
     lam32, v32, gamma32 : ndarray
         Position of A3 along the platform edge measured from A2 (m), its rate

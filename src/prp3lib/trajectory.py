@@ -88,7 +88,11 @@ def _check_amplitude(name, value):
 
 
 class _RestToRest:
-    """Shared machinery: q(t) = q_amp * shape(t / duration), held after the end."""
+    """Shared machinery: q(t) = q_amp * shape(t / duration).
+
+    What happens after ``duration`` is the subclass's ``shape``: the cosine law
+    of eq. (4) simply continues (periodic, period ``2 * duration``), it is not held.
+    """
 
     def __init__(self, *, x_amp=0.0, y_amp=0.0, phi_amp=0.0, duration=3.0):
         self.x_amp = _check_amplitude("x_amp", x_amp)

@@ -144,7 +144,12 @@ def v10(robot, q, qd):
 
 
 def v32(robot, q, qd):
-    r"""Collar sliding velocities :math:`v_{32}^i = \dot\lambda_{32}^i` (m/s), eq. (14); (N, 3).
+    r"""Slip velocities :math:`v_{32}^i = \dot\lambda_{32}^i` (m/s) of the platform in the collars, eq. (14); (N, 3).
+
+    :math:`v_{32}^i` is the velocity of the platform relative to collar *i*
+    along the edge direction :math:`d_i` (:math:`\lambda_{32} = (A_3 - A_2)\cdot d_i`):
+    positive when the platform slips through the collar along :math:`+d_i`,
+    that is when the collar moves along :math:`-d_i` relative to the platform.
 
     Examples
     --------

@@ -56,8 +56,9 @@ def _mass_centres(robot, kin, j):
 def _inertia_tensors(robot):
     """Inertia tensors about each body's first joint, in its own frame (planar part only).
 
-    The plane normal is z1 = ... for the slider (it does not turn), z2 for the
-    collar and -x3 for the platform, whose z3 lies along its edge.
+    The plane normal is -x1 for the slider (its tensor is zero: a slider does
+    not turn), z2 for the collar and -x3 for the platform, whose z3 lies along
+    its edge.
     """
     n2 = u3
     n3 = a32() @ u3                      # the plane normal in T3, (-1, 0, 0)
