@@ -19,13 +19,17 @@ from .robot import E_RAIL, LEGS, Robot, leg_index as _leg
 from .trajectory import PoseTrajectory
 from .velocities import virtual_twist, virtual_velocities
 
-__all__ = ["LEG_COLORS", "robot_points", "draw_robot", "update_robot", "plot_legs",
+__all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure", "draw_leg_dimensions",
+           "leg_figure", "free_body_loads", "draw_free_body", "pose_at", "draw_virtual_displacement", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
            "plot_condition_map",
            "animate_motion", "show_message", "plot_residual", "draw_platform_frame", "draw_leg_frames", "draw_force_lines", "plot_acceleration_terms", "draw_virtual_motion"]
 
 #: One colour per leg, A, B, C (colour-blind safe).
 LEG_COLORS = ("#0072B2", "#D55E00", "#009E73")
+#: Line style and marker per leg A, B, C (Okabe-Ito colours above): colour is never the only cue.
+LEG_STYLES = ("-", "--", "-.")
+LEG_MARKERS = ("o", "s", "^")
 
 
 def _axes(ax, figsize=(6.0, 4.0)):
@@ -219,10 +223,10 @@ def plot_legs(t, values, ax=None, *, ylabel="", title=None, symbol=None, unit=No
     ax = _axes(ax)
     values = np.asarray(values)
     lines = []
-    styles = ("-", "--", "-.")
     for i, name in enumerate(LEGS):
         lab = f"${symbol}^{name}$" if symbol else f"leg {name}"
-        (ln,) = ax.plot(t, values[:, i], styles[i], color=LEG_COLORS[i], lw=2, label=lab)
+        (ln,) = ax.plot(t, values[:, i], LEG_STYLES[i], color=LEG_COLORS[i], lw=2, label=lab,
+                        marker=LEG_MARKERS[i], markevery=max(1, len(t) // 10), ms=5)
         lines.append(ln)
     yl = ylabel or (f"${symbol}$" if symbol else "")
     if unit:
@@ -477,7 +481,8 @@ def plot_residual(t, residual, ax=None, *, label="", ylabel="residual"):
     lines = []
     for i in range(r.shape[1]):
         name = f"leg {LEGS[i]}" if r.shape[1] == 3 else label
-        (ln,) = ax.semilogy(t, r[:, i], color=LEG_COLORS[i % 3], lw=1.5, label=name)
+        (ln,) = ax.semilogy(t, r[:, i], LEG_STYLES[i % 3], color=LEG_COLORS[i % 3], lw=1.5, label=name,
+                            marker=LEG_MARKERS[i % 3], markevery=max(1, len(t) // 8), ms=5)
         lines.append(ln)
     ax.set_xlabel("$t$ (s)")
     ax.set_ylabel(ylabel)
@@ -787,3 +792,496 @@ def draw_virtual_motion(robot: Robot, q, key, leg, ax=None, *, scale=0.08):
     ax.legend(loc="lower left", fontsize=8)
     ax.set_title(f"set {key}, leg {LEGS[j]}: $\\omega^v$ = {w:.3f} rad/s per m/s")
     return art
+
+
+# ---------------------------------------------------------------------------
+# drawings that name things: one leg dimensioned, free-body diagrams, the
+# virtual motions as displaced robots
+# ---------------------------------------------------------------------------
+#: Width (in) of a figure that fills the book's content column at 100 dpi
+#: (about 720 px); a figure this wide is shown at its own size, so a 10 pt
+#: label reads 10 pt on the page.
+BOOK_WIDTH = 7.0
+
+
+
+def book_figure(ncols=1, height=3.6, *, width=BOOK_WIDTH, **kwargs):
+    """A figure of the book's column width with ``ncols`` axes side by side.
+
+    Returns
+    -------
+    (Figure, Axes or array of Axes)
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig, axes = book_figure(2)
+    >>> fig.get_size_inches().tolist(), len(axes)
+    ([7.0, 3.6], 2)
+    """
+    import matplotlib.pyplot as plt
+    if width > BOOK_WIDTH:
+        raise ValueError(f"width must be <= BOOK_WIDTH = {BOOK_WIDTH} in (wider figures are "
+                         f"shrunk on the page and their labels fall below 9 pt), got {width}")
+    return plt.subplots(1, ncols, figsize=(width, height), layout="constrained", **kwargs)
+
+
+def _dimension(ax, p, q, offset, label, *, color="k", fontsize=10):
+    """A dimension line from p to q, shifted by ``offset`` (a vector), with extension lines."""
+    p, q, offset = (np.asarray(v, dtype=float) for v in (p, q, offset))
+    art = [ax.plot(*np.stack([p, p + 1.15 * offset]).T, "-", color=color, lw=0.6)[0],
+           ax.plot(*np.stack([q, q + 1.15 * offset]).T, "-", color=color, lw=0.6)[0]]
+    art.append(ax.annotate("", xy=q + offset, xytext=p + offset,
+                           arrowprops=dict(arrowstyle="<|-|>", color=color, lw=1.0,
+                                           shrinkA=0, shrinkB=0, mutation_scale=10)))
+    mid = 0.5 * (p + q) + 1.9 * offset
+    art.append(ax.text(*mid, label, color=color, ha="center", va="center", fontsize=fontsize,
+                       bbox=dict(fc="white", ec="none", pad=0.5)))
+    return art
+
+
+def _angle_arc(ax, centre, radius, a0, a1, label, *, color="k", fontsize=10, label_r=1.35):
+    """An arc with an arrow head from angle a0 to a1 (rad) about ``centre``, and its label."""
+    import matplotlib.patches as mpatches
+    c = np.asarray(centre, dtype=float)
+    p0 = c + radius * np.array([math.cos(a0), math.sin(a0)])
+    p1 = c + radius * np.array([math.cos(a1), math.sin(a1)])
+    rad = 0.0 if a1 == a0 else math.copysign(math.tan(abs(a1 - a0) / 4.0), a1 - a0)
+    arc = mpatches.FancyArrowPatch(p0, p1, connectionstyle=f"arc3,rad={rad}", arrowstyle="-|>",
+                                   mutation_scale=10, color=color, lw=1.0)
+    ax.add_patch(arc)
+    am = 0.5 * (a0 + a1)
+    txt = ax.text(*(c + label_r * radius * np.array([math.cos(am), math.sin(am)])), label,
+                  color=color, ha="center", va="center", fontsize=fontsize)
+    return [arc, txt]
+
+
+def draw_leg_dimensions(robot: Robot, q=(0.06, 0.04, 0.3), leg="A", ax=None):
+    r"""A dimensioned drawing of one leg: every variable of the leg named where it is measured.
+
+    Shows the base edge from :math:`i_0` with the rail direction :math:`e_i`
+    and its angle :math:`\alpha_i` from :math:`x_0`, the slider's place at the
+    central configuration (a third of the edge from :math:`i_0`) and
+    :math:`\lambda_{10}^i` from it, the pin :math:`A_1 = A_2`, the collar angle
+    :math:`\varphi_{21}^i` between the edge direction at the central
+    configuration and now, the edge direction :math:`d_i`, :math:`\lambda_{32}^i`
+    from :math:`A_2` to :math:`A_3`. The frames of the leg are drawn by
+    :func:`draw_leg_frames` (beside it in the book).
+
+    Parameters
+    ----------
+    robot : Robot
+    q : sequence of 3 floats
+        Pose (xG, yG, phi); the default makes every dimension visible.
+    leg : {"A", "B", "C"} or int
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    dict
+        ``"values"``: the drawn :math:`\lambda_{10}, \varphi_{21}, \lambda_{32}`
+        (m, rad, m) from :func:`robot_points`; ``"artists"``: list of artists.
+
+    Notes
+    -----
+    Eq. (1) (:math:`\alpha_i`), (7) (:math:`\varphi_{21} = \phi`), (9)-(10).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> out = draw_leg_dimensions(Robot())
+    >>> [round(v, 4) for v in out["values"]]
+    [0.0579, 0.3, 0.0748]
+    """
+    import matplotlib.patches as mpatches
+    ax = _axes(ax, (BOOK_WIDTH, 5.2))
+    j = _leg(leg)
+    name = LEGS[j]
+    col = LEG_COLORS[j]
+    P = robot_points(robot, q)
+    l0, e = robot.l0, E_RAIL[j]
+    n = np.array([-e[1], e[0]])             # y1, into the base triangle
+    i0, i1 = robot.r00[j], robot.r00[(j + 1) % 3]
+    home = i0 + (l0 / math.sqrt(3.0)) * e   # the slider at the central configuration
+    A1, A3, d = P["joints"][j], P["A3"][j], P["d"][j]
+    lam10, lam32, phi = float(P["lam10"][j]), float(P["lam32"][j]), float(q[2])
+    art = []
+    # base edge, the whole robot faint behind
+    draw_robot(robot, q, ax, labels=False, frames=False)
+    for a in ax.patches:
+        a.set_alpha(0.25)
+    art += ax.plot(*np.stack([i0, i1]).T, "-", color="0.3", lw=3, zorder=2)
+    art.append(ax.text(*(i0 + 0.45 * l0 * e + 0.03 * l0 * n), f"rail {name}", rotation=math.degrees(
+        math.atan2(e[1], e[0])), rotation_mode="anchor", fontsize=10, color="0.3", ha="center"))
+    art.append(ax.text(*(i0 - 0.06 * l0 * n - 0.04 * l0 * e), f"${name}_0$", ha="center",
+                       va="center", fontsize=11))
+    # e_i and alpha_i at i0
+    art += _arrow(ax, i0, 0.35 * l0 * e, col, f"$e_{name}$", lw=2.0)
+    art += ax.plot(*np.stack([i0, i0 + 0.3 * l0 * np.array([1.0, 0.0])]).T, ":", color="0.3", lw=1.0)
+    art.append(ax.text(*(i0 + 0.33 * l0 * np.array([1.0, 0.0])), "$x_0$", fontsize=10,
+                       ha="left", va="center", color="0.3"))
+    a_e = math.atan2(e[1], e[0])
+    art += _angle_arc(ax, i0, 0.16 * l0, 0.0, a_e, rf"$\alpha_{name}$")
+    # lambda10 from the one-third point, outside the base
+    art += ax.plot([home[0]], [home[1]], "|", ms=14, mew=2, color="0.3")
+    art += _dimension(ax, home, A1, -0.16 * l0 * n, rf"$\lambda_{{10}}^{name}$ = {1000 * lam10:.1f} mm")
+    art += _dimension(ax, i0, home, -0.16 * l0 * n, r"$l_0/\sqrt{3}$")
+    # the pin
+    art += ax.plot([A1[0]], [A1[1]], "o", ms=9, mfc="white", mec=col, mew=2.5, zorder=9)
+    art.append(ax.text(*(A1 - 0.09 * l0 * n + 0.1 * l0 * e), f"${name}_1 = {name}_2$", color=col,
+                       fontsize=11, ha="center", va="center", fontweight="bold"))
+    # the platform edge through the collar: central direction, present direction, phi21
+    a_d0 = robot.alpha[j] - math.pi / 3.0
+    d0 = np.array([math.cos(a_d0), math.sin(a_d0)])
+    art += ax.plot(*np.stack([A1 - 0.05 * l0 * d0, A1 + 0.42 * l0 * d0]).T, "--", color="0.4", lw=1.0)
+    art += _arrow(ax, A1, 0.42 * l0 * d, "k", f"$d_{name}$", lw=1.6)
+    art += _angle_arc(ax, A1, 0.3 * l0, a_d0, a_d0 + phi, rf"$\varphi_{{21}}^{name}$", label_r=1.25)
+    # lambda32 from A2 to A3 along the edge, on the platform side
+    art += ax.plot([A3[0]], [A3[1]], "D", ms=7, mfc=col, mec="k", zorder=9)
+    nd = np.array([-d[1], d[0]])
+    side = 1.0 if np.dot(P["G"] - A1, nd) > 0 else -1.0
+    art += _dimension(ax, A1, A3, side * 0.1 * l0 * nd, rf"$\lambda_{{32}}^{name}$ = {1000 * lam32:.1f} mm")
+    art.append(ax.text(*(A3 + side * 0.03 * l0 * nd - 0.07 * l0 * d), f"${name}_3$", fontsize=11,
+                       ha="center", va="center"))
+    pts = np.stack([i0, A1 + 0.25 * l0 * e, A3, home - 0.3 * l0 * n, A1 + 0.45 * l0 * d])
+    lo, hi = pts.min(0) - 0.08 * l0, pts.max(0) + 0.08 * l0
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    art.append(mpatches.Patch(color="none"))
+    return {"values": (lam10, phi, lam32), "artists": art}
+
+
+def leg_figure(robot: Robot, q=(0.06, 0.04, 0.3), leg="A"):
+    r"""The book's drawing of one leg: dimensions (left, :func:`draw_leg_dimensions`) and frames (right).
+
+    The right panel zooms on the leg and draws the in-plane axes of
+    :math:`T_1, T_2, T_3` (:func:`draw_leg_frames`).
+
+    Returns
+    -------
+    (Figure, dict)
+        The figure and the output of :func:`draw_leg_dimensions`.
+
+    Notes
+    -----
+    Eq. (1)-(3), (7), (9)-(10).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig, out = leg_figure(Robot())
+    >>> len(fig.axes), fig.get_size_inches()[0] <= BOOK_WIDTH
+    (2, True)
+    """
+    fig, (left, right) = book_figure(2, 4.4)
+    out = draw_leg_dimensions(robot, q, leg, left)
+    left.set_title("dimensions of leg " + LEGS[_leg(leg)], fontsize=10)
+    draw_robot(robot, q, right, labels=False, frames=False)
+    draw_leg_frames(robot, q, right, leg)
+    P = robot_points(robot, q)
+    c = 0.5 * (P["joints"][_leg(leg)] + P["A3"][_leg(leg)])
+    h = 0.55 * robot.l0
+    right.set_xlim(c[0] - h, c[0] + h)
+    right.set_ylim(c[1] - h, c[1] + h)
+    right.set_title("frames $T_1$, $T_2$ (dashed), $T_3$", fontsize=10)
+    return fig, out
+
+
+def free_body_loads(robot: Robot, traj, t, body, leg="A"):
+    r"""The loads on one body at one instant, for a free-body diagram; base frame, N and N m.
+
+    :math:`f_{10}, f_{21y}, f_{21z}` come from :func:`prp3lib.inverse_dynamics`
+    (virtual work, eq. 23-25); the reactions that virtual work never needs
+    (the rail's normal force :math:`n_{10}` and moment :math:`m_{10}`, the
+    edge's normal force :math:`f_{32}` and moment :math:`m_{32}`) come from
+    :func:`prp3lib.newton_euler.newton_euler`; the weights from the masses.
+
+    Parameters
+    ----------
+    robot : Robot
+    traj : trajectory
+    t : float
+        Time (s).
+    body : {"slider", "collar", "platform"}
+    leg : {"A", "B", "C"} or int
+        The leg of the slider or collar (ignored for the platform).
+
+    Returns
+    -------
+    list of dict
+        One per load: ``symbol`` (LaTeX), ``point`` (2,) point of application
+        (m), ``force`` (2,) N or None, ``moment`` N m (about ``point``) or None,
+        ``value`` the signed scalar shown in the label.
+
+    Notes
+    -----
+    Eq. (19), (23)-(25) and the Newton-Euler model of :mod:`prp3lib.newton_euler`.
+
+    Examples
+    --------
+    >>> from prp3lib import CosineTrajectory
+    >>> loads = free_body_loads(Robot(), CosineTrajectory(y_amp=0.025), 1.0, "slider")
+    >>> [(L["symbol"], round(L["value"], 2)) for L in loads][:2]
+    [('$f_{10}^A$', 31.2), ('$n_{10}^A$', 18.0)]
+    """
+    from .newton_euler import newton_euler
+    from .virtual_work import inverse_dynamics
+    if body not in ("slider", "collar", "platform"):
+        raise ValueError(f"body must be 'slider', 'collar' or 'platform', got {body!r}")
+    t = float(t)
+    dyn = inverse_dynamics(robot, traj, [t])
+    ne = newton_euler(robot, traj, [t])
+    P = robot_points(robot, dyn.kin.q[:, 0])
+    down = np.array([0.0, -1.0])
+    if body == "platform":
+        loads = []
+        for i, name in enumerate(LEGS):
+            n = np.array([-P["d"][i][1], P["d"][i][0]])
+            A2 = P["joints"][i]
+            loads.append(dict(symbol=f"$f_{{32}}^{name}$", point=A2, force=ne.f32[0, i] * n,
+                              moment=None, value=float(ne.f32[0, i])))
+            loads.append(dict(symbol=f"$m_{{32}}^{name}$", point=A2, force=None,
+                              moment=float(ne.m32[0, i]), value=float(ne.m32[0, i])))
+        loads.append(dict(symbol="$m_3 g$", point=P["G"], force=robot.m3 * robot.g * down,
+                          moment=None, value=robot.m3 * robot.g))
+        return loads
+    j = _leg(leg)
+    name = LEGS[j]
+    e = E_RAIL[j]
+    y1 = np.array([-e[1], e[0]])
+    A = P["joints"][j]
+    f10, f21y, f21z = (float(v[0, j]) for v in (dyn.f10, dyn.f21y, dyn.f21z))
+    if body == "slider":
+        return [
+            dict(symbol=f"$f_{{10}}^{name}$", point=A, force=f10 * e, moment=None, value=f10),
+            dict(symbol=f"$n_{{10}}^{name}$", point=A, force=float(ne.n10[0, j]) * y1, moment=None,
+                 value=float(ne.n10[0, j])),
+            dict(symbol=f"$m_{{10}}^{name}$", point=A, force=None, moment=float(ne.m10[0, j]),
+                 value=float(ne.m10[0, j])),
+            dict(symbol=f"$-f_{{21y}}^{name}$", point=A, force=-f21y * y1, moment=None, value=-f21y),
+            dict(symbol=f"$-f_{{21z}}^{name}$", point=A, force=-f21z * e, moment=None, value=-f21z),
+            dict(symbol="$m_1 g$", point=A, force=robot.m1 * robot.g * down, moment=None,
+                 value=robot.m1 * robot.g),
+        ]
+    n = np.array([-P["d"][j][1], P["d"][j][0]])
+    return [
+        dict(symbol=f"$f_{{21y}}^{name}$", point=A, force=f21y * y1, moment=None, value=f21y),
+        dict(symbol=f"$f_{{21z}}^{name}$", point=A, force=f21z * e, moment=None, value=f21z),
+        dict(symbol=f"$-f_{{32}}^{name}$", point=A, force=-float(ne.f32[0, j]) * n, moment=None,
+             value=-float(ne.f32[0, j])),
+        dict(symbol=f"$-m_{{32}}^{name}$", point=A, force=None, moment=-float(ne.m32[0, j]),
+             value=-float(ne.m32[0, j])),
+        dict(symbol="$m_2 g$", point=A, force=robot.m2 * robot.g * down, moment=None,
+             value=robot.m2 * robot.g),
+    ]
+
+
+def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None):
+    r"""A free-body diagram: the body cut free, every load an arrow at its point, labelled with its value.
+
+    Forces are arrows of length proportional to their size (``scale`` m per N,
+    the largest force ``length`` long), starting at their point of
+    application; moments are curved arrows about their point (counter-
+    clockwise for a positive value). Forces are labelled ``symbol = value N``.
+
+    Parameters
+    ----------
+    robot, traj, t, body, leg
+        As :func:`free_body_loads`.
+    ax : matplotlib Axes, optional
+    length : float, optional
+        Drawn length of the largest force (m); default ``0.12 l0`` for a
+        slider or collar, ``0.35 l0`` for the platform.
+
+    Returns
+    -------
+    dict
+        ``loads`` (from :func:`free_body_loads`), ``arrows``: one
+        ``(annotation, load)`` pair per force, whose arrow runs from
+        ``xytext`` to ``xy`` = ``point + scale * force``; ``scale``.
+
+    Notes
+    -----
+    Eq. (19), (23)-(25) and the Newton-Euler model of :mod:`prp3lib.newton_euler`.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from prp3lib import CosineTrajectory
+    >>> fb = draw_free_body(Robot(), CosineTrajectory(y_amp=0.025), 1.0, "collar")
+    >>> len(fb["arrows"]), round(fb["scale"] * 1e3, 3)      # forces, mm per N
+    (4, 1.223)
+    """
+    import matplotlib.patches as mpatches
+    ax = _axes(ax, (3.5, 3.5))
+    loads = free_body_loads(robot, traj, t, body, leg)
+    l0 = robot.l0
+    fmax = max(np.linalg.norm(L["force"]) for L in loads if L["force"] is not None)
+    if length is None:
+        length = (0.35 if body == "platform" else 0.12) * l0
+    scale = length / fmax
+    q = pose_at(robot, traj, t)
+    P = robot_points(robot, q)
+    art = {"loads": loads, "arrows": [], "scale": scale, "labels": []}
+    if body == "platform":
+        ax.add_patch(mpatches.Polygon(P["platform"], closed=True, fc="#F0E442", ec="k", lw=1.2,
+                                      alpha=0.5))
+        ax.plot(*P["G"], "k+", ms=9, mew=2)
+        ax.text(P["G"][0] + 0.03 * l0, P["G"][1] + 0.03 * l0, "$G$", fontsize=10)
+        colors = {name: LEG_COLORS[i] for i, name in enumerate(LEGS)}
+    else:
+        j = _leg(leg)
+        e = E_RAIL[j]
+        A = P["joints"][j]
+        ax.plot(*np.stack([A - 0.25 * l0 * e, A + 0.25 * l0 * e]).T, ":", color="0.5", lw=1.0)
+        if body == "slider":
+            ax.add_patch(mpatches.Polygon(_slider_corners(robot, j, A), closed=True,
+                                          fc=LEG_COLORS[j], ec="k", alpha=0.6))
+        else:
+            d = P["d"][j]
+            ax.plot(*np.stack([A - 0.05 * l0 * d, A + 0.05 * l0 * d]).T, "-", color=LEG_COLORS[j],
+                    lw=6, solid_capstyle="butt", alpha=0.7)
+        ax.plot(*A, "o", ms=7, mfc="white", mec=LEG_COLORS[j], mew=2, zorder=9)
+        colors = {}
+    small = []
+    label_kw = dict(fontsize=9, ha="center", va="center", zorder=10, clip_on=False,
+                    bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.3))
+    for L in loads:
+        col = next((c for k, c in colors.items() if f"^{k}" in L["symbol"]), "k")
+        p = np.asarray(L["point"], dtype=float)
+        if L["force"] is not None:
+            tip = p + scale * L["force"]
+            a = ax.annotate("", xy=tip, xytext=p, arrowprops=dict(
+                arrowstyle="-|>", color=col, lw=1.6, shrinkA=0, shrinkB=0, mutation_scale=12),
+                zorder=8)
+            art["arrows"].append((a, L))
+            u = L["force"] / max(np.linalg.norm(L["force"]), 1e-300)
+            pos = tip + 0.06 * l0 * u
+            art["labels"].append(ax.text(*pos, f"{L['symbol']} = {L['value']:.2f} N", color=col,
+                                         **label_kw))
+        elif abs(L["value"]) < 5e-4:
+            small.append(f"{L['symbol']} = 0")
+        else:
+            r = 0.035 * l0 if body != "platform" else 0.05 * l0
+            sgn = 1.0 if L["value"] >= 0 else -1.0
+            art["labels"] += _angle_arc(ax, p, r, 0.25 * math.pi, 0.25 * math.pi + sgn * 1.5 * math.pi,
+                                        "", color=col)
+            art["labels"].append(ax.text(*(p + np.array([0.0, -2.2 * r])),
+                                         f"{L['symbol']} = {L['value']:.3g} N m", color=col,
+                                         **label_kw))
+    if small:
+        art["labels"].append(ax.text(0.02, 0.02, ", ".join(small) + " (N m)", transform=ax.transAxes,
+                                     fontsize=9, ha="left", va="bottom"))
+    pts = [np.asarray(L["point"]) for L in loads]
+    pts += [np.asarray(L["point"]) + scale * L["force"] for L in loads if L["force"] is not None]
+    if body == "platform":
+        pts += list(P["platform"])
+    pts = np.array(pts)
+    pad = 0.12 * l0
+    ax.set_xlim(pts[:, 0].min() - pad, pts[:, 0].max() + pad)
+    ax.set_ylim(pts[:, 1].min() - pad, pts[:, 1].max() + pad)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    return art
+
+
+def pose_at(robot: Robot, traj, t):
+    """The pose (xG, yG, phi) of a trajectory at time t (s), as a (3,) array.
+
+    Examples
+    --------
+    >>> from prp3lib import CosineTrajectory
+    >>> pose_at(Robot(), CosineTrajectory(y_amp=0.025), 3.0).round(3).tolist()
+    [0.0, 0.05, 0.0]
+    """
+    from .trajectory import evaluate_motion
+    return evaluate_motion(traj, np.array([float(t)]))[1][:, 0]
+
+
+def draw_virtual_displacement(robot: Robot, q, key, leg="A", ax=None, *, step=0.03):
+    r"""A virtual motion of eq. (16) drawn as the displaced robot over the real one.
+
+    The real robot is drawn solid; the platform displaced by ``step`` times
+    the virtual twist of the set (:func:`prp3lib.velocities.virtual_twist`) is
+    drawn dashed, with the displaced joint :math:`A_2'` of the input leg. For
+    set a the slider moves and the pin stays whole; for sets y and z the
+    slider stays and the collar leaves it (across the rail for y, along it
+    for z): the cut revolute joint is marked with a red cross and the gap
+    :math:`A_1A_2'` drawn.
+
+    Parameters
+    ----------
+    robot : Robot
+    q : sequence of 3 floats
+        Pose (xG, yG, phi).
+    key : {"a", "y", "z"}
+    leg : {"A", "B", "C"} or int
+    ax : matplotlib Axes, optional
+    step : float
+        Size of the drawn displacement (m per unit input velocity).
+
+    Returns
+    -------
+    dict
+        ``twist`` (3,) the virtual twist per unit input, ``platform`` (3, 2)
+        the displaced vertices, ``A2`` the displaced joint, ``cut`` (bool).
+
+    Notes
+    -----
+    Eq. (15)-(16).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> out = draw_virtual_displacement(Robot(), (0.0, 0.0, 0.0), "y", "A")
+    >>> out["cut"], out["twist"].round(3).tolist()
+    (True, [-0.0, 0.333, 1.925])
+    """
+    import matplotlib.patches as mpatches
+    if key not in ("a", "y", "z"):
+        raise ValueError(f"key must be 'a', 'y' or 'z', got {key!r}")
+    ax = _axes(ax, (3.5, 3.5))
+    j = _leg(leg)
+    kin = inverse_kinematics(robot, PoseTrajectory(q), [0.0])
+    vv = virtual_velocities(kin.geom, cof=kin.cof)
+    tw = virtual_twist(vv, key, j)[0]
+    draw_robot(robot, q, ax, labels=False, frames=False)
+    P = robot_points(robot, q)
+    G = P["G"]
+    vx, vy, w = step * tw
+    rel = P["platform"] - G
+    moved = G + np.array([vx, vy]) + rel + w * np.stack([-rel[:, 1], rel[:, 0]], axis=1)
+    ax.add_patch(mpatches.Polygon(moved, closed=True, fill=False, ec="k", lw=1.5, ls="--", zorder=6))
+    e = E_RAIL[j]
+    u = e if key in ("a", "z") else np.array([-e[1], e[0]])
+    A1 = P["joints"][j]
+    A2 = A1 + step * u
+    col = LEG_COLORS[j]
+    ax.plot(*A2, "o", ms=7, mfc="white", mec="k", mew=1.5, zorder=8)
+    ax.annotate("", xy=A2, xytext=A1, arrowprops=dict(arrowstyle="-|>", color=col, lw=2,
+                                                      shrinkA=0, shrinkB=0), zorder=9)
+    cut = key in ("y", "z")
+    if cut:
+        ax.plot(*A1, "x", ms=12, mew=3, color="#B00020", zorder=10)
+        ax.text(*(A1 - 0.12 * robot.l0 * u), "cut", color="#B00020", fontsize=10, ha="center",
+                va="center", fontweight="bold")
+    name = LEGS[j]
+    ax.text(*(A2 + 0.08 * robot.l0 * u), f"${name}_2'$", fontsize=10, ha="center", va="center")
+    what = {"a": f"slider {name} moves,\npin whole", "y": f"collar {name} leaves its\nslider across the rail",
+            "z": f"collar {name} leaves its\nslider along the rail"}[key]
+    ax.set_title(f"set {key}: {what}", fontsize=10)
+    ax.set_xlabel("")
+    ax.set_ylabel("")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.set_xlim(G[0] - 1.0 * robot.l0, G[0] + 1.0 * robot.l0)
+    ax.set_ylim(G[1] - 0.75 * robot.l0, G[1] + 1.12 * robot.l0)
+    return {"twist": tw, "platform": moved, "A2": A2, "cut": cut}

@@ -1,0 +1,143 @@
+"""The named drawings of prp3lib.plotting: the free-body diagrams balance, labels are readable.
+
+The free-body test reads the forces back from the drawn arrows (tip minus tail,
+over the drawing's scale) and checks Newton's and Euler's laws for each body
+against accelerations found by finite differences of the drawn points: an
+independent route (neither virtual work nor the Newton-Euler solver differentiates
+positions numerically).
+"""
+
+import math
+
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from prp3lib import CosineTrajectory, Robot, plotting  # noqa: E402
+
+ROBOT = Robot()
+MOTIONS = {"vertical": CosineTrajectory(y_amp=0.025), "rotation": CosineTrajectory(phi_amp=math.pi / 12),
+           "mixed": CosineTrajectory(x_amp=0.01, y_amp=0.02, phi_amp=0.15)}
+H = 1e-3
+
+
+def _points(traj, t):
+    q = plotting.pose_at(ROBOT, traj, t)
+    return q, plotting.robot_points(ROBOT, q)
+
+
+def _second_difference(traj, t, pick):
+    a, b, c = (pick(*_points(traj, s)) for s in (t - H, t, t + H))
+    return (a - 2 * b + c) / H ** 2
+
+
+def _drawn(traj, t, body, leg="A"):
+    fig, ax = plt.subplots()
+    fb = plotting.draw_free_body(ROBOT, traj, t, body, leg, ax)
+    forces = [((np.array(a.xy) - np.array(a.xyann)) / fb["scale"], np.asarray(L["point"]))
+              for a, L in fb["arrows"]]
+    moments = [L["moment"] for L in fb["loads"] if L["moment"] is not None]
+    plt.close(fig)
+    return forces, moments
+
+
+def _cross(r, f):
+    return r[0] * f[1] - r[1] * f[0]
+
+
+@pytest.mark.parametrize("motion", sorted(MOTIONS))
+@pytest.mark.parametrize("t", [0.6, 1.0, 2.2])
+@pytest.mark.parametrize("leg", [0, 1, 2])
+def test_slider_and_collar_diagrams_balance(motion, t, leg):
+    traj = MOTIONS[motion]
+    acc = _second_difference(traj, t, lambda q, P: P["joints"][leg])
+    phi_dd = _second_difference(traj, t, lambda q, P: q[2])
+    for body, m, J in (("slider", ROBOT.m1, 0.0), ("collar", ROBOT.m2, ROBOT.J2)):
+        forces, moments = _drawn(traj, t, body, leg)
+        total = sum(f for f, _ in forces)
+        assert np.allclose(total, m * acc, atol=2e-4 * max(1.0, np.abs(total).max())), body
+        # every force acts at the joint, the mass centre: only the couples turn the body
+        assert math.isclose(sum(moments), J * phi_dd, abs_tol=1e-6), body
+
+
+@pytest.mark.parametrize("motion", sorted(MOTIONS))
+@pytest.mark.parametrize("t", [0.6, 1.0, 2.2])
+def test_platform_diagram_balances(motion, t):
+    traj = MOTIONS[motion]
+    aG = _second_difference(traj, t, lambda q, P: P["G"])
+    phi_dd = _second_difference(traj, t, lambda q, P: q[2])
+    G = _points(traj, t)[1]["G"]
+    forces, moments = _drawn(traj, t, "platform")
+    assert np.allclose(sum(f for f, _ in forces), ROBOT.m3 * aG, atol=1e-4)
+    about_G = sum(_cross(p - G, f) for f, p in forces) + sum(moments)
+    assert math.isclose(about_G, ROBOT.J3 * phi_dd, abs_tol=1e-5)
+
+
+def test_a_wrong_force_breaks_the_balance():
+    """The check can fail: a force 3 % off leaves the collar out of balance."""
+    traj = MOTIONS["mixed"]
+    forces, _ = _drawn(traj, 1.0, "collar", 0)
+    acc = _second_difference(traj, 1.0, lambda q, P: P["joints"][0])
+    forces[1] = (1.03 * forces[1][0], forces[1][1])
+    assert not np.allclose(sum(f for f, _ in forces), ROBOT.m2 * acc, atol=1e-2)
+
+
+def _texts(fig):
+    return [t for t in fig.findobj(matplotlib.text.Text) if t.get_text().strip()]
+
+
+@pytest.mark.parametrize("make", [
+    lambda: plotting.leg_figure(ROBOT)[0],
+    lambda: plotting.draw_free_body(ROBOT, MOTIONS["vertical"], 1.0, "platform",
+                                    ax=plotting.book_figure(1, 4.0)[1])["loads"] and plt.gcf(),
+    lambda: (lambda f, ax: [plotting.draw_virtual_displacement(ROBOT, (0, 0, 0), k, ax=a)
+                            for k, a in zip("ayz", ax)] and f)(*plotting.book_figure(3, 3.0)),
+])
+def test_labels_read_at_least_9_pt(make):
+    fig = make()
+    assert fig.get_size_inches()[0] <= plotting.BOOK_WIDTH
+    sizes = [t.get_fontsize() for t in _texts(fig)]
+    assert sizes and min(sizes) >= 9
+    plt.close(fig)
+
+
+def test_book_figure_refuses_a_wide_figure():
+    with pytest.raises(ValueError, match="BOOK_WIDTH"):
+        plotting.book_figure(1, width=9.0)
+
+
+def test_leg_dimensions_match_the_drawn_points():
+    q = (0.06, 0.04, 0.3)
+    fig, out = plotting.leg_figure(ROBOT, q)
+    lam10, phi21, lam32 = out["values"]
+    P = plotting.robot_points(ROBOT, q)
+    A0, A1, A3 = ROBOT.r00[0], P["joints"][0], P["A3"][0]
+    assert math.isclose(np.linalg.norm(A1 - A0), ROBOT.l0 / math.sqrt(3) + lam10, rel_tol=1e-12)
+    assert math.isclose(abs(lam32), np.linalg.norm(A3 - A1), rel_tol=1e-12)
+    assert phi21 == q[2]
+    plt.close(fig)
+
+
+@pytest.mark.parametrize("key", ["a", "y", "z"])
+def test_displaced_collars_stay_on_the_displaced_edges(key):
+    """To first order in the step, every collar of the displaced drawing lies on its displaced edge."""
+    q = (0.02, -0.01, 0.2)
+    P = plotting.robot_points(ROBOT, q)
+    errors = []
+    for step in (1e-3, 2e-3):
+        fig, ax = plt.subplots()
+        out = plotting.draw_virtual_displacement(ROBOT, q, key, "A", ax, step=step)
+        plt.close(fig)
+        V = out["platform"]
+        collars = P["joints"].copy()
+        collars[0] = out["A2"]
+        if key == "a":
+            assert not out["cut"]
+        # edge i ends at vertex i and starts at vertex i-1
+        err = [abs(_cross(V[i] - V[i - 1], collars[i] - V[i - 1])) / np.linalg.norm(V[i] - V[i - 1])
+               for i in range(3)]
+        errors.append(max(err))
+    assert errors[1] / errors[0] == pytest.approx(4.0, rel=0.05) or errors[1] < 1e-12
