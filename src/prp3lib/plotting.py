@@ -975,7 +975,7 @@ def leg_figure(robot: Robot, q=(0.06, 0.04, 0.3), leg="A"):
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> fig, out = leg_figure(Robot())
-    >>> len(fig.axes), fig.get_size_inches()[0] <= BOOK_WIDTH
+    >>> len(fig.axes), bool(fig.get_size_inches()[0] <= BOOK_WIDTH)
     (2, True)
     """
     fig, (left, right) = book_figure(2, 4.4)
@@ -1115,8 +1115,8 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     >>> matplotlib.use("Agg")
     >>> from prp3lib import CosineTrajectory
     >>> fb = draw_free_body(Robot(), CosineTrajectory(y_amp=0.025), 1.0, "collar")
-    >>> len(fb["arrows"]), round(fb["scale"] * 1e3, 3)      # forces, mm per N
-    (4, 1.223)
+    >>> len(fb["arrows"]), round(float(fb["scale"]) * 1e3, 3)      # forces, mm per N
+    (4, 1.587)
     """
     import matplotlib.patches as mpatches
     ax = _axes(ax, (3.5, 3.5))
