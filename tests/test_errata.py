@@ -1,9 +1,10 @@
-"""One test per erratum of book/errata.md.
+"""One test per entry of book/errata.md.
 
-Each test evaluates the equation as printed (in the transcription) and as
-corrected, and checks the corrected form against an independent quantity
-(a finite difference, an energy balance, a statics solution) while the printed
-form fails the same check.
+Each numerical erratum is evaluated as printed and as corrected; the corrected
+form passes an independent check (a finite difference, an energy balance, the
+Newton-Euler solution) that the printed form fails. The erratum of notation of
+eq. (25) is shown to give the right numbers; the convention of eq. (19) is
+checked against an energy route that never uses eq. (19).
 """
 
 import math
@@ -77,7 +78,8 @@ def test_eq18_eps21_is_phi_ddot():
     eps = angular_accelerations(ROBOT, kin, "A")[1][:, 2]
     fd = _fd(lambda s: CosineTrajectory(x_amp=0.01, y_amp=0.02, phi_amp=0.15).evaluate(s)[1][2], T)
     assert np.abs(eps - fd).max() < 1e-8
-    assert np.abs(kin.qd[2] - fd).max() > 1e-2          # phi-dot is not the angular acceleration
+    printed = kin.qd[2]                                 # eps21 = phi-dot u3, as printed
+    assert np.abs(printed - fd).max() > 1e-2
 
 
 def _static_energy_route(robot, q):
@@ -87,15 +89,28 @@ def _static_energy_route(robot, q):
 
 
 @pytest.mark.parametrize("q", [(0.0, 0.0, 0.0), (0.02, -0.01, 0.1), (-0.03, 0.02, -0.2)])
-def test_eq19_weight_sign(q):
-    """Eq. (19): with y0 up the weight is -m g a_k0 u2; the printed +9.81 m a_k0 u2 with eq. (22) flips gravity."""
-    expected = _static_energy_route(ROBOT, q)
+def test_convention_gravity_along_minus_y0(q):
+    """Convention of eq. (19): with y0 up, static actuator forces are the slopes of V = sum m g y."""
+    from prp3lib.crosschecks import potential_energy
+    q = np.asarray(q, float)
     f = inverse_dynamics(ROBOT, PoseTrajectory(q), [0.0]).f10[0]
-    assert np.allclose(f, expected, rtol=1e-12, atol=1e-12)
-    # as printed, F* = +m g a_k0 u2 enters eq. (22) with a minus sign: at rest
-    # (no inertia) every required wrench, and so every force, changes sign
-    printed = -f
-    assert np.abs(printed - expected).min() > 1.0
+    # dV/dlam10_i by central differences of the potential energy along J columns
+    J = np.linalg.inv(inverse_jacobian(ROBOT, q.reshape(3, 1))[0])
+    h = 1e-6
+    slopes = []
+    for i in range(3):
+        dq = h * J[:, i]
+        Vp = potential_energy(ROBOT, inverse_kinematics(ROBOT, PoseTrajectory(q + dq), [0.0]))
+        Vm = potential_energy(ROBOT, inverse_kinematics(ROBOT, PoseTrajectory(q - dq), [0.0]))
+        slopes.append(float((Vp - Vm)[0]) / (2 * h))
+    assert np.allclose(f, slopes, rtol=1e-6, atol=1e-6)
+    assert np.allclose(f, _static_energy_route(ROBOT, q), rtol=1e-12, atol=1e-12)
+    up = potential_energy(ROBOT, inverse_kinematics(ROBOT, PoseTrajectory(q + [0, 0.01, 0]), [0.0]))
+    here = potential_energy(ROBOT, inverse_kinematics(ROBOT, PoseTrajectory(q), [0.0]))
+    from prp3lib.plotting import robot_points
+    rise = (robot_points(ROBOT, q + [0, 0.01, 0])["joints"] - robot_points(ROBOT, q)["joints"])[:, 1]
+    lifted = ROBOT.g * (ROBOT.m3 * 0.01 + (ROBOT.m1 + ROBOT.m2) * rise.sum())
+    assert float(up[0] - here[0]) == pytest.approx(lifted, rel=1e-9) and lifted > 0
 
 
 def test_eq20_mass_factor_on_inertia_moment():
@@ -144,3 +159,58 @@ def test_eq4_period():
     q, qd, qdd = traj.evaluate(np.array([0.0, 3.0]))
     assert np.allclose(q[1], [0.0, 0.05]) and np.allclose(qd[1], 0.0, atol=1e-15)
     assert math.isclose(traj.evaluate([1.0])[0][1, 0], 0.025 * (1 - math.cos(math.pi / 3)))
+
+
+def _perp(v):
+    return np.stack([-v[..., 1], v[..., 0]], axis=-1)
+
+
+@pytest.mark.parametrize("key", ["a", "y", "z"])
+def test_eq15_printed_conditions_fail(key):
+    """Eq. (15): v32 twice and no fictitious translation of A2 violates the conditions; the corrected form holds."""
+    kin = inverse_kinematics(ROBOT, MIXED, T)
+    g = kin.geom
+    vv = virtual_velocities(g, cof=kin.cof)
+    e, y1 = E_RAIL[0], _perp(E_RAIL[0])
+    d = np.stack([g.dx[:, 0], g.dy[:, 0]], 1)
+    r = np.stack([g.rx[:, 0], g.ry[:, 0]], 1)                     # A1 - G
+    vx, vy = vv.vG[key]
+    vG = np.stack([vx[:, 0], vy[:, 0]], 1)
+    w = vv.omega[key][:, 0]
+    v32 = vv.v32[key][:, 0, 0]
+    v10 = 1.0 if key == "a" else 0.0
+    u = {"a": 0 * e, "y": y1, "z": e}[key]                       # fictitious translation of A2
+    rhs = vG + w[:, None] * _perp(r)
+    corrected = v10 * e + u + v32[:, None] * d
+    assert np.abs(corrected - rhs).max() < 1e-12
+    printed = v10 * e + v32[:, None] * (a32().T @ u3)[:2] + v32[:, None] * d
+    assert np.abs(printed - rhs).max() > 1e-2
+
+
+def test_eq16_three_different_sets():
+    """Eq. (16): the three sets, all labelled a in print, are different motions (y differs from a)."""
+    kin = inverse_kinematics(ROBOT, MIXED, T)
+    vv = virtual_velocities(kin.geom, cof=kin.cof)
+    assert np.abs(vv.omega["y"] - vv.omega["a"]).max() > 1e-2
+
+
+def test_eq25_printed_label_gives_the_right_force():
+    """Eq. (25) as printed (set a) agrees with Newton-Euler: set z moves the platform as set a does."""
+    from prp3lib.newton_euler import newton_euler
+    ne = newton_euler(ROBOT, MIXED, T)
+    kin = inverse_kinematics(ROBOT, MIXED, T)
+    w = planar_wrenches(ROBOT, kin)
+    vv = virtual_velocities(kin.geom, cof=kin.cof, v32_legs=(0,))
+    printed = w.F2z + vv.omega["a"] * w.M2sum[:, None] + vv.v32["a"][:, :, 0] * w.F3z[:, None]
+    assert np.abs(printed - ne.f21z).max() < 1e-9 * max(1.0, np.abs(ne.f21z).max())
+    # independently of the library's sets: the platform twist of a unit input along e_j at A2
+    # solves K twist = (n_j . e_j) e_j, the same whether the slider moves (a) or the collar leaves it (z)
+    g = kin.geom
+    d = np.stack([g.dx, g.dy], -1)
+    n = _perp(d)
+    r = np.stack([g.rx, g.ry], -1)
+    K = np.concatenate([n, (r * d).sum(-1)[..., None]], -1)
+    rhs = np.zeros((len(T), 3))
+    rhs[:, 0] = (n[:, 0] * E_RAIL[0]).sum(-1)
+    tw = np.linalg.solve(K, rhs[..., None])[..., 0]
+    assert np.allclose(tw[:, 2], vv.omega["a"][:, 0], atol=1e-12)
