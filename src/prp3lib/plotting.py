@@ -20,7 +20,8 @@ from .trajectory import PoseTrajectory
 from .velocities import virtual_twist, virtual_velocities
 
 __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure", "draw_leg_dimensions",
-           "leg_figure", "free_body_loads", "draw_free_body", "pose_at", "draw_virtual_displacement", "robot_points", "draw_robot", "update_robot", "plot_legs",
+           "leg_figure", "free_body_loads", "draw_free_body", "pose_at", "draw_virtual_displacement",
+           "plot_workspace_area", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
            "plot_condition_map",
            "animate_motion", "show_message", "plot_residual", "draw_platform_frame", "draw_leg_frames", "draw_force_lines", "plot_acceleration_terms", "draw_virtual_motion"]
@@ -1285,3 +1286,46 @@ def draw_virtual_displacement(robot: Robot, q, key, leg="A", ax=None, *, step=0.
     ax.set_xlim(G[0] - 1.0 * robot.l0, G[0] + 1.0 * robot.l0)
     ax.set_ylim(G[1] - 0.75 * robot.l0, G[1] + 1.12 * robot.l0)
     return {"twist": tw, "platform": moved, "A2": A2, "cut": cut}
+
+
+def plot_workspace_area(robot: Robot, ax=None, *, n=720):
+    r"""Area of the constant-orientation workspace (cm²) against :math:`\phi` (deg), with the closing angles.
+
+    Parameters
+    ----------
+    robot : Robot
+    ax : matplotlib Axes, optional
+    n : int
+        Number of orientations between -179.75 and 179.75 deg (these ends avoid
+        the singular 60 and -120 deg for even ``n``).
+
+    Returns
+    -------
+    Line2D of the area
+
+    Notes
+    -----
+    Beyond the paper; the area is :func:`prp3lib.singularities.workspace_area`.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> plot_workspace_area(Robot(), n=24).get_label()
+    'area'
+    """
+    from .singularities import workspace_area
+    ax = _axes(ax)
+    phis = np.radians(np.linspace(-179.75, 179.75, n))
+    area = [1e4 * workspace_area(robot, ph) for ph in phis]
+    (ln,) = ax.plot(np.degrees(phis), area, color="k", lw=2, label="area")
+    for v in (-60, 60, 180):
+        ax.axvline(v, color="0.5", ls=":", lw=1, label="closes" if v == -60 else None)
+    ax.set_xlim(-180, 180)
+    ax.set_xticks(range(-180, 181, 60))
+    ax.set_xlabel(r"$\phi$ (deg)")
+    ax.set_ylabel("area (cm$^2$)")
+    ax.set_title("Workspace area")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="center left", fontsize=9)
+    return ln
