@@ -21,7 +21,7 @@ from .velocities import virtual_twist, virtual_velocities
 
 __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure", "draw_leg_dimensions",
            "leg_figure", "free_body_loads", "draw_free_body", "pose_at", "draw_virtual_displacement",
-           "plot_workspace_area", "robot_points", "draw_robot", "update_robot", "plot_legs",
+           "plot_workspace_area", "legend_above", "plot_dynamics", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
            "plot_condition_map",
            "animate_motion", "show_message", "plot_residual", "draw_platform_frame", "draw_leg_frames", "draw_force_lines", "plot_acceleration_terms", "draw_virtual_motion"]
@@ -1329,3 +1329,58 @@ def plot_workspace_area(robot: Robot, ax=None, *, n=720):
     ax.grid(True, alpha=0.3)
     ax.legend(loc="center left", fontsize=9)
     return ln
+
+
+def legend_above(ax):
+    """Put the legend of ``ax`` in one row above the curves, where it hides no data.
+
+    Returns
+    -------
+    Legend
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> lines = plot_legs(np.linspace(0, 1, 5), np.ones((5, 3)), symbol="f")
+    >>> legend_above(lines[0].axes)._ncols
+    3
+    """
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(lo, hi + 0.3 * (hi - lo))
+    return ax.legend(loc="upper center", ncols=3)
+
+
+def plot_dynamics(dyn, *, height=5.6):
+    r"""The four outputs of the inverse dynamics on one figure: :math:`f_{10}`, :math:`p_{10}`, :math:`f_{21y}`, :math:`f_{21z}`.
+
+    Returns
+    -------
+    (Figure, (2, 2) array of Axes)
+
+    Notes
+    -----
+    Eq. (23)-(25) and :math:`p_{10} = f_{10}v_{10}`.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from prp3lib import CosineTrajectory, inverse_dynamics
+    >>> dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 7))
+    >>> fig, axs = plot_dynamics(dyn)
+    >>> [ax.get_ylabel() for ax in axs.flat][:2]
+    ['$f_{10}$ (N)', '$p_{10}$ (W)']
+    """
+    import matplotlib.pyplot as plt
+    fig, axs = plt.subplots(2, 2, figsize=(BOOK_WIDTH, height), layout="constrained", sharex=True)
+    plot_legs(dyn.kin.t, dyn.f10, axs[0, 0], symbol="f_{10}", unit="N", title="Actuator forces")
+    plot_powers(dyn, axs[0, 1])
+    plot_f21y(dyn, axs[1, 0])
+    plot_f21z(dyn, axs[1, 1])
+    for ax in axs.flat:
+        ax.get_legend().remove()
+        ax.title.set_fontsize(10)
+    handles, labels = axs[0, 0].get_legend_handles_labels()
+    fig.legend(handles, ["leg A", "leg B", "leg C"], loc="outside lower center", ncols=3)
+    return fig, axs
