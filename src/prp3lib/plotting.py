@@ -1347,7 +1347,10 @@ def legend_above(ax):
     3
     """
     lo, hi = ax.get_ylim()
-    ax.set_ylim(lo, hi + 0.3 * (hi - lo))
+    if ax.get_yscale() == "log":
+        ax.set_ylim(lo, hi * (hi / lo) ** 0.35)
+    else:
+        ax.set_ylim(lo, hi + 0.3 * (hi - lo))
     return ax.legend(loc="upper center", ncols=3)
 
 
