@@ -1,18 +1,18 @@
 r"""A slider on an incline: the smallest problem that shows virtual work at work.
 
 A block of mass :math:`m` slides without friction on a plane inclined by
-:math:`\beta` to the horizontal; a force :math:`F` along the incline pushes it
-up with the acceleration :math:`a`. The incline pushes back with the normal
-force :math:`N`. Two routes give :math:`F` and :math:`N`:
+:math:`\beta` to the horizontal; a force :math:`Q` along the incline pushes it
+up with the acceleration :math:`\ddot s`. The incline pushes back with the normal
+force :math:`N`. Two routes give :math:`Q` and :math:`N`:
 
-* Newton's law, :math:`F\,\vec t + N\,\vec n - m g\,\vec y = m a\,\vec t`,
+* Newton's law, :math:`Q\,\vec t + N\,\vec n - m g\,\vec y = m\ddot s\,\vec t`,
   with :math:`\vec t = (\cos\beta, \sin\beta)` and
   :math:`\vec n = (-\sin\beta, \cos\beta)`: two scalar equations, solved as a
   2x2 linear system in base components (:func:`incline_newton`);
 * virtual work: in a virtual displacement :math:`\delta s` along the incline
-  the normal force does no work, so one equation gives :math:`F` alone; to
+  the normal force does no work, so one equation gives :math:`Q` alone; to
   find :math:`N` the contact is *cut* and the block given a virtual
-  displacement :math:`\delta n` off the incline, in which :math:`F` does no
+  displacement :math:`\delta n` off the incline, in which :math:`Q` does no
   work (:func:`incline_virtual_work`). The robot's sets y and z of eq. (16)
   cut its revolute joints in the same way.
 
@@ -37,10 +37,10 @@ def _check(m, beta, g):
         raise ValueError(f"g must be finite, got {g}")
 
 
-def incline_newton(m, beta, a=0.0, g=9.81):
-    r"""Push :math:`F` and normal force :math:`N` (N) on a slider on an incline, by Newton's law.
+def incline_newton(m, beta, s_ddot=0.0, g=9.81):
+    r"""Push :math:`Q` and normal force :math:`N` (N) on a slider on an incline, by Newton's law.
 
-    Solves :math:`F\,\vec t + N\,\vec n = m a\,\vec t + m g\,\vec y` in the
+    Solves :math:`Q\,\vec t + N\,\vec n = m\ddot s\,\vec t + m g\,\vec y` in the
     horizontal and vertical components.
 
     Parameters
@@ -49,14 +49,14 @@ def incline_newton(m, beta, a=0.0, g=9.81):
         Mass (kg).
     beta : float
         Incline angle (rad), in (-pi/2, pi/2).
-    a : float
-        Acceleration up the incline (m/s^2).
+    s_ddot : float
+        Acceleration up the incline, :math:`\ddot s` (m/s^2).
     g : float
         Gravitational acceleration (m/s^2).
 
     Returns
     -------
-    (F, N) : tuple of float
+    (Q, N) : tuple of float
 
     Notes
     -----
@@ -64,33 +64,33 @@ def incline_newton(m, beta, a=0.0, g=9.81):
 
     Examples
     --------
-    >>> F, N = incline_newton(2.0, math.radians(30), a=1.0)
-    >>> round(F, 3), round(N, 3)          # m (g sin 30 + a), m g cos 30
+    >>> Q, N = incline_newton(2.0, math.radians(30), s_ddot=1.0)
+    >>> round(Q, 3), round(N, 3)          # m (g sin 30 + s''), m g cos 30
     (11.81, 16.991)
     """
     _check(m, beta, g)
     t = np.array([math.cos(beta), math.sin(beta)])
     n = np.array([-math.sin(beta), math.cos(beta)])
-    rhs = m * a * t + m * g * np.array([0.0, 1.0])
-    F, N = np.linalg.solve(np.column_stack([t, n]), rhs)
-    return float(F), float(N)
+    rhs = m * s_ddot * t + m * g * np.array([0.0, 1.0])
+    Q, N = np.linalg.solve(np.column_stack([t, n]), rhs)
+    return float(Q), float(N)
 
 
-def incline_virtual_work(m, beta, a=0.0, g=9.81):
-    r"""The same :math:`F` and :math:`N` by virtual work, one unknown per virtual displacement.
+def incline_virtual_work(m, beta, s_ddot=0.0, g=9.81):
+    r"""The same :math:`Q` and :math:`N` by virtual work, one unknown per virtual displacement.
 
-    Along the incline (:math:`\delta s`): :math:`(F - m g\sin\beta - m a)\,\delta s = 0`,
+    Along the incline (:math:`\delta s`): :math:`(Q - m g\sin\beta - m\ddot s)\,\delta s = 0`,
     :math:`N` does no work. Off the incline, contact cut (:math:`\delta n`):
-    :math:`(N - m g\cos\beta)\,\delta n = 0`, :math:`F` does no work.
+    :math:`(N - m g\cos\beta)\,\delta n = 0`, :math:`Q` does no work.
 
     Parameters
     ----------
-    m, beta, a, g
+    m, beta, s_ddot, g
         As :func:`incline_newton`.
 
     Returns
     -------
-    (F, N) : tuple of float
+    (Q, N) : tuple of float
 
     Notes
     -----
@@ -98,16 +98,16 @@ def incline_virtual_work(m, beta, a=0.0, g=9.81):
 
     Examples
     --------
-    >>> F, N = incline_virtual_work(2.0, math.radians(30), a=1.0)
-    >>> round(F, 3), round(N, 3)
+    >>> Q, N = incline_virtual_work(2.0, math.radians(30), s_ddot=1.0)
+    >>> round(Q, 3), round(N, 3)
     (11.81, 16.991)
     """
     _check(m, beta, g)
     # work of the weight -m g y0 and of the inertia force -m a t per unit virtual displacement
     weight = np.array([0.0, -m * g])
-    inertia = -m * a * np.array([math.cos(beta), math.sin(beta)])
+    inertia = -m * s_ddot * np.array([math.cos(beta), math.sin(beta)])
     for_s = np.array([math.cos(beta), math.sin(beta)])     # delta s along the incline
     for_n = np.array([-math.sin(beta), math.cos(beta)])    # delta n off the incline
-    F = -float((weight + inertia) @ for_s)                 # F * 1 + (W + I) . t = 0
+    Q = -float((weight + inertia) @ for_s)                 # Q * 1 + (W + I) . t = 0
     N = -float((weight + inertia) @ for_n)                 # N * 1 + (W + I) . n = 0
-    return F, N
+    return Q, N
