@@ -18,6 +18,10 @@ page (all ``*.html`` except under ``_static/`` and ``_sources/``) must:
 * show no Python traceback or error output from a notebook cell;
 * have every internal ``<a href>`` point at a file that exists.
 
+Every page is also checked by axe-core (npm ``axe-core``, pinned in package.json,
+served from node_modules and injected into the page, no CDN): no violation of
+impact "serious" or "critical" (WCAG 2.1 AA rules and axe's best practices).
+
 A page whose name contains "simulation" must carry a matplotlib ``to_jshtml``
 animation (``div.animation`` with an ``img#_anim_img...``) that displays.
 
@@ -55,6 +59,8 @@ LOCAL_HOST = "127.0.0.1"
 SCHEME_RE = re.compile(r"^[a-zA-Z][a-zA-Z0-9+.-]*:")
 RAW_TEX_RE = re.compile(r"\\\(|\\\[|\$\$")
 NO_BOOK = "<no built book in _build/html>"
+AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
+AXE_BLOCKING = ("serious", "critical")
 
 
 def _unavailable(message: str) -> None:
@@ -360,3 +366,44 @@ def test_simulation_page_has_animation(site, browser):
         if not shown or not all(w > 0 for w in shown):
             problems.append(f"{rel}: animation frame not displayed (naturalWidth {shown})")
     assert not problems, "\n".join(problems)
+
+
+_JS_AXE = r"""
+async () => {
+  const result = await axe.run(document, {
+    runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice']},
+    resultTypes: ['violations'],
+  });
+  return result.violations.map(v => ({
+    id: v.id, impact: v.impact, help: v.help,
+    nodes: v.nodes.slice(0, 3).map(n => n.target.join(' ')),
+    count: v.nodes.length,
+  }));
+}
+"""
+
+
+@pytest.mark.parametrize("rel", PAGES or [NO_BOOK])
+def test_page_accessibility(rel, site, browser):
+    """axe-core finds no serious or critical violation (WCAG 2.1 AA) on the page."""
+    if rel == NO_BOOK:
+        _unavailable(f"no pages found under {HTML}: run `make book` first")
+    if not AXE.is_file():
+        _unavailable(f"axe-core not installed at {AXE}: run `npm ci`")
+    if _redirect_target(_soup(rel)):
+        pytest.skip("a meta-refresh redirect page, checked at its target")
+    visit = _Visit(browser, urljoin(site, rel))
+    try:
+        page = visit.page
+        if _has_math(_soup(rel)):
+            page.wait_for_function(
+                "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+                timeout=20_000)
+            page.evaluate("() => MathJax.startup.promise.then(() => true)")
+        page.add_script_tag(path=str(AXE))
+        violations = page.evaluate(_JS_AXE)
+    finally:
+        visit.close()
+    blocking = [v for v in violations if v["impact"] in AXE_BLOCKING]
+    assert not blocking, f"{rel}:\n  " + "\n  ".join(
+        f"{v['impact']} {v['id']} ({v['count']}x): {v['help']}; e.g. {v['nodes']}" for v in blocking)

@@ -141,3 +141,14 @@ def test_displaced_collars_stay_on_the_displaced_edges(key):
                for i in range(3)]
         errors.append(max(err))
     assert errors[1] / errors[0] == pytest.approx(4.0, rel=0.05) or errors[1] < 1e-12
+
+
+def test_animation_html_has_alt_and_a_labelled_slider():
+    from prp3lib import inverse_kinematics
+    kin = inverse_kinematics(ROBOT, MOTIONS["rotation"], np.linspace(0, 3, 5))
+    html = plotting.animation_html(plotting.animate_motion(ROBOT, kin, frames=2), 'the "platform" turns')
+    assert 'alt="the &quot;platform&quot; turns" id="_anim_img' in html
+    assert html.count('aria-label="frame of the animation"') == 1
+    with pytest.raises(ValueError, match="alt"):
+        plotting.animation_html(plotting.animate_motion(ROBOT, kin, frames=2), " ")
+    plt.close("all")

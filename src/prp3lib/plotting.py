@@ -21,7 +21,7 @@ from .velocities import virtual_twist, virtual_velocities
 
 __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure", "draw_leg_dimensions",
            "leg_figure", "free_body_loads", "draw_free_body", "pose_at", "draw_virtual_displacement",
-           "plot_workspace_area", "legend_above", "plot_dynamics", "robot_points", "draw_robot", "update_robot", "plot_legs",
+           "plot_workspace_area", "legend_above", "plot_dynamics", "animation_html", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
            "plot_condition_map",
            "animate_motion", "show_message", "plot_residual", "draw_platform_frame", "draw_leg_frames", "draw_force_lines", "plot_acceleration_terms", "draw_virtual_motion"]
@@ -1387,3 +1387,45 @@ def plot_dynamics(dyn, *, height=5.6):
     handles, labels = axs[0, 0].get_legend_handles_labels()
     fig.legend(handles, ["leg A", "leg B", "leg C"], loc="outside lower center", ncols=3)
     return fig, axs
+
+
+def animation_html(anim, alt):
+    r"""The HTML of a matplotlib animation (``to_jshtml``) made accessible.
+
+    matplotlib writes the frame as an ``<img>`` without ``alt`` and the frame
+    slider as an ``<input type="range">`` without a label; screen readers then
+    announce nothing useful (WCAG 2.1: 1.1.1, 4.1.2). This adds ``alt`` (what
+    the animation shows) and an ``aria-label`` to the slider.
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+    alt : str
+        What the animation shows, in words.
+
+    Returns
+    -------
+    str
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from prp3lib import CosineTrajectory, inverse_kinematics
+    >>> kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=0.2), np.linspace(0, 3, 5))
+    >>> html = animation_html(animate_motion(Robot(), kin, frames=2), "the platform turns")
+    >>> 'alt="the platform turns"' in html and 'aria-label="frame of the animation"' in html
+    True
+    """
+    import html as _html
+    if not isinstance(alt, str) or not alt.strip():
+        raise ValueError("alt must be a non-empty description of what the animation shows")
+    text = anim.to_jshtml()
+    text = text.replace('<img id="_anim_img', f'<img alt="{_html.escape(alt, quote=True)}" id="_anim_img')
+    text = text.replace('type="range" class="anim-slider"',
+                        'type="range" class="anim-slider" aria-label="frame of the animation"')
+    return text
