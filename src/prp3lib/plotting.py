@@ -700,7 +700,7 @@ def plot_acceleration_terms(kin: Kinematics, leg="A", ax=None, *, which="gamma10
 
     Notes
     -----
-    Eq. (17); the terms are those of :func:`acceleration_terms`.
+    Eq. (17); the terms are those of :func:`prp3lib.accelerations.acceleration_terms`.
 
     Examples
     --------
@@ -996,7 +996,7 @@ def leg_figure(robot: Robot, q=(0.06, 0.04, 0.3), leg="A"):
 def free_body_loads(robot: Robot, traj, t, body, leg="A"):
     r"""The loads on one body at one instant, for a free-body diagram; base frame, N and N m.
 
-    :math:`f_{10}, f_{21y}, f_{21z}` come from :func:`prp3lib.inverse_dynamics`
+    :math:`f_{10}, f_{21y}, f_{21z}` come from :func:`prp3lib.virtual_work.inverse_dynamics`
     (virtual work, eq. 23-25); the reactions that virtual work never needs
     (the rail's normal force :math:`n_{10}` and moment :math:`m_{10}`, the
     edge's normal force :math:`f_{32}` and moment :math:`m_{32}`) come from

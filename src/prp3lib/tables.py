@@ -113,7 +113,7 @@ def virtual_velocity_table(robot: Robot, q, *, digits=4):
 def wrench_table(robot: Robot, kin: Kinematics, leg, *, sample=0, digits=4):
     r"""Inertia, weight and required wrenches of a leg's bodies at one sample, as a :class:`Table`.
 
-    Base-frame components from :func:`body_wrenches_base`; moments about each
+    Base-frame components from :func:`prp3lib.wrenches.body_wrenches_base`; moments about each
     body's first joint (:math:`A_1`, :math:`A_2`, :math:`A_3`), counter-clockwise positive.
     Leg A's tree includes the platform; for legs B and C the platform row is
     left out (it is not part of their trees).
@@ -146,7 +146,7 @@ def virtual_work_table(robot: Robot, kin: Kinematics, *, sample=0, digits=4):
 
     Notes
     -----
-    Eq. (23)-(25); the terms are those of :func:`virtual_work_terms`.
+    Eq. (23)-(25); the terms are those of :func:`prp3lib.virtual_work.virtual_work_terms`.
 
     Examples
     --------
