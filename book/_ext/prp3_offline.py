@@ -69,6 +69,8 @@ def _clean_scripts(app: Sphinx, pagename: str, templatename: str,
 
 
 def setup(app: Sphinx) -> dict[str, Any]:
+    # the accessibility patches of the theme's markup (book/_ext/prp3_a11y.py)
+    app.setup_extension("prp3_a11y")
     # late priority: after the themes and extensions have added their scripts
     app.connect("doctree-resolved", _strip_cdn_links)
     app.connect("html-page-context", _clean_scripts, priority=900)
