@@ -144,7 +144,7 @@ def type_ii_measure_phi(phi):
     Notes
     -----
     :math:`\det K` is proportional to :math:`\sqrt3 l_0/2 - \sum_i\lambda_{32}^i`
-    (see :mod:`prp3lib.singularities`), with the sum of :func:`lam32_sum`.
+    (see :mod:`prp3lib.singularities`), with the sum of :func:`prp3lib.geometry.lam32_sum`.
 
     Examples
     --------
