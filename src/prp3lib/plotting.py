@@ -919,7 +919,9 @@ def draw_leg_dimensions(robot: Robot, q=(0.06, 0.04, 0.3), leg="A", ax=None):
     art.append(ax.text(*(i0 - 0.06 * l0 * n - 0.04 * l0 * e), f"${name}_0$", ha="center",
                        va="center", fontsize=11))
     # e_i and alpha_i at i0
-    art += _arrow(ax, i0, 0.35 * l0 * e, col, f"$e_{name}$", lw=2.0)
+    art += _arrow(ax, i0, 0.35 * l0 * e, col, "", lw=2.0)
+    art.append(ax.text(*(i0 + 0.3 * l0 * e - 0.07 * l0 * n), f"$e_{name}$", color=col, fontsize=11,
+                       ha="center", va="center"))
     art += ax.plot(*np.stack([i0, i0 + 0.3 * l0 * np.array([1.0, 0.0])]).T, ":", color="0.3", lw=1.0)
     art.append(ax.text(*(i0 + 0.33 * l0 * np.array([1.0, 0.0])), "$x_0$", fontsize=10,
                        ha="left", va="center", color="0.3"))
@@ -931,8 +933,9 @@ def draw_leg_dimensions(robot: Robot, q=(0.06, 0.04, 0.3), leg="A", ax=None):
     art += _dimension(ax, i0, home, -0.16 * l0 * n, r"$l_0/\sqrt{3}$")
     # the pin
     art += ax.plot([A1[0]], [A1[1]], "o", ms=9, mfc="white", mec=col, mew=2.5, zorder=9)
-    art.append(ax.text(*(A1 - 0.09 * l0 * n + 0.1 * l0 * e), f"${name}_1 = {name}_2$", color=col,
-                       fontsize=11, ha="center", va="center", fontweight="bold"))
+    art.append(ax.text(*(A1 - 0.2 * l0 * n + 0.05 * l0 * e), f"${name}_1 = {name}_2$", color=col,
+                       fontsize=11, ha="center", va="center", fontweight="bold",
+                       bbox=dict(fc="white", ec="none", alpha=0.85, pad=0.5)))
     # the platform edge through the collar: central direction, present direction, phi21
     a_d0 = robot.alpha[j] - math.pi / 3.0
     d0 = np.array([math.cos(a_d0), math.sin(a_d0)])
@@ -979,7 +982,7 @@ def leg_figure(robot: Robot, q=(0.06, 0.04, 0.3), leg="A"):
     >>> len(fig.axes), bool(fig.get_size_inches()[0] <= BOOK_WIDTH)
     (2, True)
     """
-    fig, (left, right) = book_figure(2, 4.4)
+    fig, (left, right) = book_figure(2, 5.0)
     out = draw_leg_dimensions(robot, q, leg, left)
     left.set_title("dimensions of leg " + LEGS[_leg(leg)], fontsize=10)
     draw_robot(robot, q, right, labels=False, frames=False)
