@@ -138,7 +138,8 @@ def draw_robot(robot: Robot, q=(0.0, 0.0, 0.0), ax=None, *, labels=True, frames=
         sl = mpatches.Polygon(_slider_corners(robot, i, J), closed=True, fc=col, ec="k", lw=0.8, zorder=4)
         ax.add_patch(sl)
         art["sliders"].append(sl)
-        (cl,) = ax.plot([J[0]], [J[1]], "o", ms=7, mfc="white", mec=col, mew=2, zorder=5)
+        # one marker shape per leg (o, s, ^): colour is never the only cue
+        (cl,) = ax.plot([J[0]], [J[1]], LEG_MARKERS[i], ms=7, mfc="white", mec=col, mew=2, zorder=5)
         art["collars"].append(cl)
     (art["G"],) = ax.plot([P["G"][0]], [P["G"][1]], "k+", ms=10, mew=2, zorder=6)
     art["path"] = None
@@ -634,6 +635,10 @@ def draw_leg_frames(robot: Robot, q, ax, leg="A", *, length=None, labels=True):
     return art
 
 
+#: Dash patterns of the force lines of legs A, B, C (dotted, dashed, dash-dot-dot).
+_FORCE_LINE_DASHES = (":", (0, (6, 2)), (0, (5, 2, 1, 2, 1, 2)))
+
+
 def draw_force_lines(robot: Robot, q, ax, *, half_length=None):
     r"""Draw, for each leg, the line through the collar normal to its platform edge.
 
@@ -678,8 +683,8 @@ def draw_force_lines(robot: Robot, q, ax, *, half_length=None):
         n = np.array([-d[1], d[0]])
         J = P["joints"][i]
         ends = np.stack([J - h * n, J + h * n])
-        (ln,) = ax.plot(ends[:, 0], ends[:, 1], ":", color=LEG_COLORS[i], lw=2.0, zorder=3,
-                        label=f"force line {name}")
+        (ln,) = ax.plot(ends[:, 0], ends[:, 1], color=LEG_COLORS[i], lw=2.0, zorder=3,
+                        ls=_FORCE_LINE_DASHES[i], label=f"force line {name}")
         lines.append(ln)
     return lines
 
