@@ -24,9 +24,17 @@ parts:
       - file: book/09-simulations
       - file: book/10-validation
       - file: book/11-explorer
+  - caption: Beyond the paper
+    numbered: true
+    chapters:
+      - file: book/12-control
   - caption: Appendices
     chapters:
       - file: book/appendix-notation
       - file: book/errata
       - file: book/api
       - file: book/bibliography
+  # reader edition only: tools/student_site.py leaves this part out of the student site
+  - caption: For instructors
+    chapters:
+      - file: book/instructors

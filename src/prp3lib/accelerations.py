@@ -19,8 +19,10 @@ import numpy as np
 
 from typing import TYPE_CHECKING
 
+from ._args import checked as _checked
 from .frames import a10, a20, a21, a30, a32, u3
-from .geometry import _block_len, _blocks, _constants, _inv_D, leg_geometry, r32 as _r32
+from . import _kernel
+from .geometry import _inv_D, leg_geometry, r32 as _r32
 from .robot import E_RAIL, Robot, leg_index as _leg
 from .velocities import _leg_velocities, angular_velocities
 
@@ -31,6 +33,7 @@ __all__ = ["acceleration_rhs", "gamma10", "gamma32", "eps21",
            "angular_accelerations", "joint_accelerations", "ACCELERATION_TERMS", "acceleration_terms", "joint_accelerations_base", "platform_point_acceleration"]
 
 
+@_checked
 def acceleration_rhs(geom, qd, qdd, v32_):
     r"""Right side of eq. (17) as two (N, 3) component arrays (m/s^2).
 
@@ -52,36 +55,6 @@ def acceleration_rhs(geom, qd, qdd, v32_):
     return bx, by
 
 
-def _acceleration_block(K, ax, ay, eps, w2, w_2, invD, dx, dy, rx, ry, v32_, g10, g32,
-                        bx, by, cor, T):
-    """Eq. (17) for one block, all legs at once: (n,) inputs (``w2 = w^2``, ``w_2 = 2 w``),
-    leg-major (3, n) arrays, scratch ``bx, by, cor, T``.
-
-    The same arithmetic as ``solve_leg(geom, *acceleration_rhs(geom, qd, qdd, v32))``.
-    """
-    np.multiply(w_2, v32_, out=cor)                 # Coriolis, 2 w v32
-    np.multiply(eps, ry, out=bx)                    # bx = ax - eps ry - w^2 rx + cor dy
-    np.subtract(ax, bx, out=bx)
-    np.multiply(w2, rx, out=T)
-    bx -= T
-    np.multiply(cor, dy, out=T)
-    bx += T
-    np.multiply(eps, rx, out=by)                    # by = ay + eps rx - w^2 ry - cor dx
-    by += ay
-    np.multiply(w2, ry, out=T)
-    by -= T
-    np.multiply(cor, dx, out=T)
-    by -= T
-    np.multiply(bx, dy, out=g10)
-    np.multiply(by, dx, out=T)
-    g10 -= T
-    g10 *= invD
-    np.multiply(by, K.e0, out=g32)
-    np.multiply(bx, K.e1, out=T)
-    g32 -= T
-    g32 *= invD
-
-
 def _leg_accelerations(geom, qd, qdd, v32_):
     """gamma10 and gamma32 of eq. (17) as leg-major (3, N) arrays; ``v32_`` is (3, N)."""
     ax, ay, eps = np.asarray(qdd, dtype=float)
@@ -90,16 +63,16 @@ def _leg_accelerations(geom, qd, qdd, v32_):
     dx, dy, rx, ry = geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T
     n = w.shape[0]
     g10, g32 = np.empty((2, 3, n))
-    m = _block_len(n)
+    m = _kernel.block_len(n)
     w2, w_2 = np.empty((2, m))
     bx, by, cor, T = np.empty((4, 3, m))
-    K = _constants(1.0)                             # rails only: independent of l0
-    for b in _blocks(n):
+    K = _kernel.RAILS                               # rails only: independent of l0
+    for b in _kernel.blocks(n):
         k = b.stop - b.start
         wb = w[b]
         np.multiply(wb, wb, out=w2[:k])
         np.multiply(wb, 2.0, out=w_2[:k])
-        _acceleration_block(K, ax[b], ay[b], eps[b], w2[:k], w_2[:k], invD[b], dx[:, b], dy[:, b],
+        _kernel.accelerations(K, ax[b], ay[b], eps[b], w2[:k], w_2[:k], invD[b], dx[:, b], dy[:, b],
                             rx[:, b], ry[:, b], v32_[:, b], g10[:, b], g32[:, b],
                             bx[:, :k], by[:, :k], cor[:, :k], T[:, :k])
     return g10, g32
@@ -112,6 +85,7 @@ def _accels(robot, q, qd, qdd):
     return a.T, b.T
 
 
+@_checked
 def gamma10(robot, q, qd, qdd):
     r"""Slider accelerations :math:`\gamma_{10}^i = \ddot\lambda_{10}^i` (m/s^2), eq. (17); (N, 3).
 
@@ -129,6 +103,7 @@ def gamma10(robot, q, qd, qdd):
     return _accels(robot, q, qd, qdd)[0]
 
 
+@_checked
 def gamma32(robot, q, qd, qdd):
     r"""Collar sliding accelerations :math:`\gamma_{32}^i = \ddot\lambda_{32}^i` (m/s^2), eq. (17); (N, 3).
 
@@ -142,6 +117,7 @@ def gamma32(robot, q, qd, qdd):
     return _accels(robot, q, qd, qdd)[1]
 
 
+@_checked
 def eps21(qdd):
     r"""Collar angular accelerations :math:`\varepsilon_{21}^i = \ddot\phi`, eq. (18); (N, 3).
 
@@ -154,6 +130,7 @@ def eps21(qdd):
     return np.broadcast_to(e[:, None], (e.shape[0], 3))
 
 
+@_checked
 def angular_accelerations(robot, kin, leg):
     r"""Angular accelerations :math:`\vec\varepsilon_{k0}` of a leg's bodies, recursion (18).
 
@@ -193,6 +170,7 @@ def angular_accelerations(robot, kin, leg):
     return out
 
 
+@_checked
 def joint_accelerations(robot, kin, leg):
     r"""Accelerations :math:`\vec\gamma_{k0}` of the joints :math:`A_1, A_2, A_3`, recursion (18).
 
@@ -248,6 +226,7 @@ def _solve_ab(geom, bx, by):
     return (bx * geom.dy - by * geom.dx) * invD, (e[:, 0] * by - e[:, 1] * bx) * invD
 
 
+@_checked
 def acceleration_terms(kin: Kinematics):
     r"""The slider and collar accelerations split into the four terms of eq. (17).
 
@@ -305,6 +284,7 @@ def acceleration_terms(kin: Kinematics):
     return {k: _solve_ab(g, *rhs[k]) for k in ACCELERATION_TERMS}
 
 
+@_checked
 def joint_accelerations_base(robot: Robot, kin: Kinematics, leg):
     r"""Accelerations of the joints :math:`A_1, A_2, A_3` of a leg from the recursion (18), in the base frame.
 
@@ -335,6 +315,7 @@ def joint_accelerations_base(robot: Robot, kin: Kinematics, leg):
     return [np.einsum("nki,nk->ni", a, g) for a, g in zip(A, joint_accelerations(robot, kin, j))]
 
 
+@_checked
 def platform_point_acceleration(robot: Robot, kin: Kinematics, leg):
     r"""Acceleration of the platform point :math:`A_3` of a leg as a point of a rigid body, (N, 2).
 
