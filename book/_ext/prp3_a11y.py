@@ -13,6 +13,8 @@ a serious or critical violation:
 * the summary of a folded cell (``hide-input``, ``hide-cell``) is labelled
   "Toggle hidden content" while it shows "Show code cell source": the label is
   dropped, the visible text names it;
+* links inside admonitions (an exercise's tinted box) fall below the 4.5:1
+  colour contrast: ``static/prp3_a11y.css`` darkens them (light theme);
 * sphinxcontrib-bibtex's ``<div role="list" class="citation-list">`` holds
   ``doc-biblioentry`` children, not list items (aria-required-children, WCAG
   1.3.1): the role is dropped.
@@ -63,6 +65,14 @@ def _patch_outdir(app: Sphinx, exception: Exception | None) -> None:
             path.write_text(new, encoding="utf-8")
 
 
+def _add_static(app: Sphinx, config: Any) -> None:
+    static = str(Path(__file__).resolve().parent / "static")
+    if static not in config.html_static_path:
+        config.html_static_path.append(static)
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
+    app.connect("config-inited", _add_static)
+    app.add_css_file("prp3_a11y.css")
     app.connect("build-finished", _patch_outdir)
     return {"version": "0.1", "parallel_read_safe": True, "parallel_write_safe": True}
