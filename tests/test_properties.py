@@ -69,10 +69,17 @@ def cases(draw):
     return robot, traj, t
 
 
-def close(a, b):
-    """max |a - b| relative to the size of the force compared (at least 1e-300)."""
-    scale = max(float(np.abs(b).max(initial=0.0)), 1e-300)
-    return float(np.abs(a - b).max(initial=0.0)) / scale
+def close(a, b, scale):
+    """max |a - b| relative to ``scale``, the size of the quantities of that kind (at least 1e-300).
+
+    A joint force that vanishes by symmetry (f21y = 0) is compared with the largest force of
+    the motion, not with itself: Newton-Euler's 1e-17 N there is round-off, not a disagreement.
+    """
+    return float(np.abs(a - b).max(initial=0.0)) / max(scale, 1e-300)
+
+
+def _size(*arrays):
+    return max(float(np.abs(x).max(initial=0.0)) for x in arrays)
 
 
 @settings(PROFILE, max_examples=300)
@@ -88,10 +95,13 @@ def test_refused_by_both_or_finite_and_equal_to_newton_euler(case):
         return
     event("computed")
     ne = newton_euler(robot, traj, t)
+    force = _size(ne.f10, ne.f21y, ne.f21z)
+    scale = {"f10": force, "f21y": force, "f21z": force,
+             "p10": max(_size(ne.p10), force * _size(dyn.kin.v10))}
     for name in ("f10", "p10", "f21y", "f21z"):
         a = getattr(dyn, name)
         assert a.shape == (t.shape[0], 3) and np.isfinite(a).all(), name
-        assert close(a, getattr(ne, name)) <= 1e-9, name
+        assert close(a, getattr(ne, name), scale[name]) <= 1e-9, name
     for name in ("lam10", "lam32", "v10", "v32", "gamma10", "gamma32", "type_ii"):
         assert np.isfinite(getattr(dyn.kin, name)).all(), name
     # the matrix route agrees too, and a reused kin gives the same forces
