@@ -35,19 +35,19 @@ register(Exercise(
     reference=lambda locked: mobility_planar(8 - locked, [1] * (9 - locked)),
     unit="degrees of freedom",
     params={"locked": Param(1, 3, 2, 1)},
-    hint="Gruebler for a planar linkage: M = 3(n - 1) - 2 j, where n counts every link, "
-         "the fixed base included, and j the one-freedom joints. A slider welded to the base "
+    hint="Gruebler for a planar linkage: M = 3(N_L - 1) - 2 N_J, where N_L counts every link, "
+         "the fixed base included, and N_J the one-freedom joints. A slider welded to the base "
          "becomes part of the base: one link and one joint fewer.",
     mistakes=[
         (lambda locked: 3,
          "That is the count of the robot with every actuator free; welding a slider to the base "
          "removes a link and a joint."),
         (lambda locked: 3 * (6 - locked) - 2 * (9 - locked),
-         "You left the fixed base out of n: the base is a link too."),
+         "You left the fixed base out of N_L: the base is a link too."),
         (lambda locked: 3 * (7 - locked) - 2 * 9,
          "A welded slider is no longer joined to the base by a prismatic joint: remove that joint too."),
         (lambda locked: 3 * 7 - 2 * (9 - locked),
-         "A slider welded to the base is no longer a moving link: remove it from n as well."),
+         "A slider welded to the base is no longer a moving link: remove it from N_L as well."),
     ],
 ))
 
