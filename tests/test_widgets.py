@@ -194,7 +194,7 @@ def test_interact_draws_its_own_figure_and_piles_none_up():
     assert first.startswith(b"\x89PNG") and plt.get_fignums() == []
     # the PNG is the figure simulation_figure draws for the same values (an independent render)
     from matplotlib.backends.backend_agg import FigureCanvasAgg
-    ref = Figure(figsize=(7.5, 8.4), dpi=96)
+    ref = Figure(figsize=(7.0, 8.4), dpi=96)      # the book column's width
     FigureCanvasAgg(ref)
     simulation_figure(0.0, 0.025, 0.0, 3.0, fig=ref)
     ref.canvas.draw()

@@ -17,7 +17,7 @@ import numpy as np
 
 from .control import compare_controllers, tracking_error
 from .errors import PRP3Error
-from .plotting import _axes, plot_legs, show_message
+from .plotting import BOOK_WIDTH, _axes, plot_legs, show_message
 from .robot import Robot
 from .trajectory import CosineTrajectory
 
@@ -27,7 +27,9 @@ __all__ = ["F_LIMIT", "plot_growth", "plot_errors", "plot_forces", "control_figu
 #: The actuator force limit assumed in the book (N), per slider.
 F_LIMIT = 40.0
 
-_FIGSIZE = (10.0, 3.8)
+#: Size (inches) of :func:`control_figure`: the book column's width, so that the page shows
+#: it at the size it is drawn and its labels read at 9 pt or more.
+_FIGSIZE = (BOOK_WIDTH, 4.4)
 _COLORS = ("#0072B2", "#E69F00", "#009E73", "#CC79A7", "#D55E00")
 
 
@@ -114,7 +116,7 @@ def plot_errors(t, errors, ax=None, *, floor=1e-12, first_color=0):
     ax.set_xlabel("$t$ (s)")
     ax.set_ylabel("position error of G (m)")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(loc="lower right", fontsize=8)
+    ax.legend(loc="lower right", fontsize=9)
     return lines
 
 
@@ -211,6 +213,9 @@ def control_figure(wn=20.0, mass_error=0.2, disturbance=2.0, duration=3.0, *, ro
     first = next(iter(sims.values()))
     art["errors"] = plot_errors(first.t, {k: tracking_error(s, traj) for k, s in sims.items()},
                                 axes[0])
+    axes[0].get_legend().remove()          # four long labels: below both panels, off the curves
+    fig.legend(handles=art["errors"], loc="outside lower center", ncols=2, fontsize=9,
+               frameon=False)
     label = list(sims)[1]
     art["forces"] = plot_forces(first.t, sims[label].f10, axes[1], title=label)
     fig.suptitle(rf"$\omega_n$ = {wn:.3g} rad/s, model error {100 * mass_error:.3g} %, "

@@ -795,7 +795,7 @@ def draw_virtual_motion(robot: Robot, q, key, leg, ax=None, *, scale=0.08):
     pad = 0.03 * robot.l0
     ax.set_xlim(min(x0, tips[:, 0].min() - pad), max(x1, tips[:, 0].max() + pad))
     ax.set_ylim(min(y0, tips[:, 1].min() - pad), max(y1, tips[:, 1].max() + pad))
-    ax.legend(loc="lower left", fontsize=8)
+    ax.legend(loc="lower left", fontsize=9)
     ax.set_title(f"set {key}, leg {LEGS[j]}: $\\omega^v$ = {w:.3f} rad/s per m/s")
     return art
 

@@ -35,6 +35,7 @@ from .virtual_work import inverse_dynamics
 
 # The explorer (chapter 11) lives in its own module.
 from .explorer import DPI, Explorer, explorer, first_non_finite, format_time, png_bytes  # noqa: F401
+from .plotting import BOOK_WIDTH
 
 __all__ = ["simulation_figure", "simulation_interact", "live_figure", "describe_error",
            "html_table", "SLIDER_RANGES"]
@@ -50,8 +51,9 @@ SLIDER_RANGES = {
     "duration": (0.5, 6.0, 0.1),
 }
 
-#: Figure sizes (inches) of :func:`simulation_figure`: three panels in a column or in a row.
-_FIGSIZE = {"column": (7.5, 8.4), "row": (12.0, 3.7)}
+#: Figure sizes (inches) of :func:`simulation_figure`: three panels in a column (the book's
+#: column width, so that the page shows it at the size it is drawn) or in a row.
+_FIGSIZE = {"column": (BOOK_WIDTH, 8.4), "row": (12.0, 3.7)}
 _MESSAGE_HEIGHT = 2.4
 
 
@@ -317,7 +319,7 @@ def simulation_interact(robot=None, n=301, *, layout="column"):
     return box
 
 
-def live_figure(draw, controls, *, figsize=(7.5, 4.5), dpi=DPI):
+def live_figure(draw, controls, *, figsize=(BOOK_WIDTH, 4.5), dpi=DPI):
     r"""Controls wired to a drawing function whose figure is shown as a PNG: a live figure for any chapter.
 
     At every change of a control, ``draw(fig, **values)`` draws into ``fig``
