@@ -383,15 +383,17 @@ async () => {
 """
 
 
-@pytest.mark.parametrize("rel", PAGES or [NO_BOOK])
+#: The pages with content: a meta-refresh redirect page (index.html) is checked at its target.
+CONTENT_PAGES = [p for p in PAGES if not _redirect_target(_soup(p))]
+
+
+@pytest.mark.parametrize("rel", CONTENT_PAGES or [NO_BOOK])
 def test_page_accessibility(rel, site, browser):
     """axe-core finds no serious or critical violation (WCAG 2.1 AA) on the page."""
     if rel == NO_BOOK:
         _unavailable(f"no pages found under {HTML}: run `make book` first")
     if not AXE.is_file():
         _unavailable(f"axe-core not installed at {AXE}: run `npm ci`")
-    if _redirect_target(_soup(rel)):
-        pytest.skip("a meta-refresh redirect page, checked at its target")
     visit = _Visit(browser, urljoin(site, rel))
     try:
         page = visit.page
