@@ -11,7 +11,8 @@ LABELS = ["control-1", "control-2", "control-3"]
 
 
 def test_all_registered():
-    assert_registered(LABELS)
+    assert_registered(LABELS + ["control-4"])
+    assert check("control-4", ...).ok is None          # a written answer, graded by hand
 
 
 @pytest.mark.parametrize("label", LABELS)
@@ -35,12 +36,22 @@ def test_control_1_growth_rate_measured():
     assert "central configuration" in check("control-1", 6.179).message
 
 
-def test_control_2_by_hand():
-    r = Robot()
-    hand = 0.2 * r.m3 * r.g / ((0.8 * r.m3 + 2 * (r.m1 + r.m2)) * 20.0 ** 2)
-    assert reference("control-2") == pytest.approx(hand, rel=1e-9)
-    assert check("control-2", hand).ok
-    assert "platform's mass only" in check("control-2", 0.2 * r.g / (0.8 * 400)).message
+@pytest.mark.parametrize("seed", [None, 3, 11])
+def test_control_2_by_hand(seed):
+    from prp3lib.exercises import get_seed, set_seed, values
+    before = get_seed()
+    set_seed(seed)
+    try:
+        wn = values("control-2")["wn"]
+        assert 10.0 <= wn <= 40.0
+        r = Robot()
+        hand = 0.2 * r.m3 * r.g / ((0.8 * r.m3 + 2 * (r.m1 + r.m2)) * wn ** 2)
+        assert reference("control-2", seed) == pytest.approx(hand, rel=1e-9)
+        assert check("control-2", float(f"{hand:.3g}")).ok                 # three figures
+        assert not check("control-2", 1.03 * hand).ok                      # 3 % off
+        assert "platform's mass only" in check("control-2", 0.2 * r.g / (0.8 * wn ** 2)).message
+    finally:
+        set_seed(before)
 
 
 def test_control_3_by_hand():

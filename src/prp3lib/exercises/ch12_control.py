@@ -3,7 +3,7 @@
 import numpy as np
 
 from ..robot import Robot
-from . import Exercise, register
+from . import Exercise, Param, register
 
 WN = 20.0
 
@@ -39,9 +39,8 @@ register(Exercise(
     label="control-1",
     reference=_growth_at_top,
     unit="1/s",
-    rtol=1e-3,
-    hint=("Use open_loop_eigenvalues(robot, q) at the pose q = (0, 0.05, 0) (the end of the lift, "
-          "at rest) and take the real part of the first eigenvalue."),
+    hint=("Linearise the motion with the static forces held at the end pose of the lift, at rest: "
+          "the growth rate is the largest real part among the eigenvalues of the state matrix."),
     mistakes=[
         (_growth_at_centre,
          "That is the value at the central configuration; the exercise asks at the end pose of "
@@ -51,18 +50,18 @@ register(Exercise(
 
 register(Exercise(
     label="control-2",
-    reference=lambda: _sag(WN, True),
+    reference=lambda wn: _sag(wn, True),
+    params={"wn": Param(10.0, 40.0, WN, 5.0)},
     unit="m",
-    rtol=1e-3,
-    hint=("At rest the PD term must make up the missing weight 0.2 m3 g: M_q e wn^2 = (0, 0.2 m3 g, 0), "
-          "with the model's M_q along y: its platform mass plus what the sliders and collars add."),
+    hint=("At rest the feedback must make up the weight that the model misses, 0.2 m3 g, through "
+          "the model's mass along y_G times wn squared."),
     mistakes=[
-        (lambda: _sag(WN, False),
-         "You used the true masses in M_q; the controller multiplies by its model's matrix, "
+        (lambda wn: _sag(wn, False),
+         "You used the true masses; the controller multiplies by its model's matrix, "
          "whose platform is 20 % light."),
-        (lambda: 0.2 * Robot().m3 * Robot().g / (0.8 * Robot().m3 * WN ** 2),
+        (lambda wn: 0.2 * Robot().m3 * Robot().g / (0.8 * Robot().m3 * wn ** 2),
          "That counts the platform's mass only; two sliders and two collars also move with y_G "
-         "at the centre (M_q,yy = m3 + 2 (m1 + m2))."),
+         "at the centre."),
     ],
 ))
 
@@ -70,12 +69,13 @@ register(Exercise(
     label="control-3",
     reference=_kp_for_1mm,
     unit="N/m",
-    rtol=1e-3,
-    hint=("Without a model the PD loop alone carries the static force of slider A: kp times the "
-          "error equals f10^A at rest (bias_forces at the centre)."),
+    hint=("Without a model the PD loop alone carries the static force of slider A: its stiffness "
+          "times the error equals that force at rest."),
     mistakes=[
         (lambda: Robot().mass * Robot().g / 3 / 1e-3,
          "A third of the total weight is not slider A's share: its rail is inclined and the "
          "legs share the weight unequally (compute the static forces)."),
     ],
 ))
+
+register(Exercise(label="control-4", kind="written"))
