@@ -58,7 +58,7 @@ def _kappa_hand(phi):
 
 
 HAND = {
-    # M = 3 (n - 1) - 2 j with n = 8 - k links and j = 9 - k joints: M = 3 - k
+    # dof = 3 (n - 1) - 2 j with n = 8 - k links and j = 9 - k joints: dof = 3 - k
     "robot-1": lambda locked: 3 - locked,
     # m3 (sqrt3 l0)^2 / 12 + m3 (l0 / sqrt3)^2 = 7 m3 l0^2 / 12
     "robot-2": lambda m3: 7.0 * m3 * L0 ** 2 / 12.0,

@@ -248,7 +248,7 @@ class _OneState:
       with :math:`\vec F_3 = m_3(\ddot{\vec r}^G + g\vec y_0)`, the moment about
       :math:`A_2` of leg A :math:`M_2 = (3J_2 + J_3)\ddot\phi - (A_1^A - G)\times\vec F_3`,
       :math:`F_{3z} = d_A\cdot\vec F_3`, the gain :math:`g_a = -D/\det K` of the
-      virtual set a (eq. 16) and
+      virtual set :math:`\mathcal A` (eq. 16) and
       :math:`Q_i = c_{m,i} M_2 + (c_{x,i} d_{Ax} + c_{y,i} d_{Ay} + c_{m,i} (A_1^A - G)\times d_A) F_{3z}`.
 
     :math:`f_{10}` is affine in :math:`\ddot q`; :meth:`model` writes out its

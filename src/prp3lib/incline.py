@@ -13,7 +13,7 @@ force :math:`N`. Two routes give :math:`Q` and :math:`N`:
   the normal force does no work, so one equation gives :math:`Q` alone; to
   find :math:`N` the contact is *cut* and the block given a virtual
   displacement :math:`\delta n` off the incline, in which :math:`Q` does no
-  work (:func:`incline_virtual_work`). The robot's sets y and z of eq. (16)
+  work (:func:`incline_virtual_work`). The robot's sets :math:`\mathcal Y` and :math:`\mathcal Z` of eq. (16)
   cut its revolute joints in the same way.
 
 Beyond the paper: a worked example for chapter 6 of the book.

@@ -31,6 +31,8 @@ LEG_COLORS = ("#0072B2", "#D55E00", "#009E73")
 #: Line style and marker per leg A, B, C (Okabe-Ito colours above): colour is never the only cue.
 LEG_STYLES = ("-", "--", "-.")
 LEG_MARKERS = ("o", "s", "^")
+#: Mathtext of the virtual sets of eq. (16), by code key: the actuator set and sets Y, Z.
+SET_LABELS = {"a": r"$\mathcal{A}$", "y": r"$\mathcal{Y}$", "z": r"$\mathcal{Z}$"}
 
 
 def _axes(ax, figsize=(6.0, 4.0)):
@@ -747,8 +749,8 @@ def draw_virtual_motion(robot: Robot, q, key, leg, ax=None, *, scale=0.08):
     r"""Draw the robot at a pose with the virtual velocities of one motion of eq. (16).
 
     Arrows (``scale`` metres per m/s): the unit input at joint :math:`A_2` of
-    the chosen leg (along :math:`e_j` for sets a and z, along
-    :math:`y_1 = \vec k\times e_j` for set y) and the resulting virtual
+    the chosen leg (along :math:`e_j` for sets :math:`\mathcal A` and :math:`\mathcal Z`, along
+    :math:`y_1 = \vec k\times e_j` for set :math:`\mathcal Y`) and the resulting virtual
     velocities of G and of the platform's vertices.
 
     Returns
@@ -796,7 +798,7 @@ def draw_virtual_motion(robot: Robot, q, key, leg, ax=None, *, scale=0.08):
     ax.set_xlim(min(x0, tips[:, 0].min() - pad), max(x1, tips[:, 0].max() + pad))
     ax.set_ylim(min(y0, tips[:, 1].min() - pad), max(y1, tips[:, 1].max() + pad))
     ax.legend(loc="lower left", fontsize=9)
-    ax.set_title(f"set {key}, leg {LEGS[j]}: $\\omega^v$ = {w:.3f} rad/s per m/s")
+    ax.set_title(f"set {SET_LABELS[key]}, leg {LEGS[j]}: $\\omega^v$ = {w:.3f} rad/s per m/s")
     return art
 
 
@@ -1006,8 +1008,8 @@ def free_body_loads(robot: Robot, traj, t, body, leg="A"):
 
     :math:`f_{10}, f_{21y}, f_{21z}` come from :func:`prp3lib.virtual_work.inverse_dynamics`
     (virtual work, eq. 23-25); the reactions that virtual work never needs
-    (the rail's normal force :math:`n_{10}` and moment :math:`m_{10}`, the
-    edge's normal force :math:`f_{32}` and moment :math:`m_{32}`) come from
+    (the rail's normal force :math:`n_{10}` and moment :math:`\mu_{10}`, the
+    edge's normal force :math:`f_{32}` and moment :math:`\mu_{32}`) come from
     :func:`prp3lib.newton_euler.newton_euler`; the weights from the masses.
 
     Parameters
@@ -1054,7 +1056,7 @@ def free_body_loads(robot: Robot, traj, t, body, leg="A"):
             A2 = P["joints"][i]
             loads.append(dict(symbol=f"$f_{{32}}^{name}$", point=A2, force=ne.f32[0, i] * n,
                               moment=None, value=float(ne.f32[0, i])))
-            loads.append(dict(symbol=f"$m_{{32}}^{name}$", point=A2, force=None,
+            loads.append(dict(symbol=f"$\\mu_{{32}}^{name}$", point=A2, force=None,
                               moment=float(ne.m32[0, i]), value=float(ne.m32[0, i])))
         loads.append(dict(symbol="$m_3 g$", point=P["G"], force=robot.m3 * robot.g * down,
                           moment=None, value=robot.m3 * robot.g))
@@ -1070,7 +1072,7 @@ def free_body_loads(robot: Robot, traj, t, body, leg="A"):
             dict(symbol=f"$f_{{10}}^{name}$", point=A, force=f10 * e, moment=None, value=f10),
             dict(symbol=f"$n_{{10}}^{name}$", point=A, force=float(ne.n10[0, j]) * y1, moment=None,
                  value=float(ne.n10[0, j])),
-            dict(symbol=f"$m_{{10}}^{name}$", point=A, force=None, moment=float(ne.m10[0, j]),
+            dict(symbol=f"$\\mu_{{10}}^{name}$", point=A, force=None, moment=float(ne.m10[0, j]),
                  value=float(ne.m10[0, j])),
             dict(symbol=f"$-f_{{21y}}^{name}$", point=A, force=-f21y * y1, moment=None, value=-f21y),
             dict(symbol=f"$-f_{{21z}}^{name}$", point=A, force=-f21z * e, moment=None, value=-f21z),
@@ -1083,7 +1085,7 @@ def free_body_loads(robot: Robot, traj, t, body, leg="A"):
         dict(symbol=f"$f_{{21z}}^{name}$", point=A, force=f21z * e, moment=None, value=f21z),
         dict(symbol=f"$-f_{{32}}^{name}$", point=A, force=-float(ne.f32[0, j]) * n, moment=None,
              value=-float(ne.f32[0, j])),
-        dict(symbol=f"$-m_{{32}}^{name}$", point=A, force=None, moment=-float(ne.m32[0, j]),
+        dict(symbol=f"$-\\mu_{{32}}^{name}$", point=A, force=None, moment=-float(ne.m32[0, j]),
              value=-float(ne.m32[0, j])),
         dict(symbol="$m_2 g$", point=A, force=robot.m2 * robot.g * down, moment=None,
              value=robot.m2 * robot.g),
@@ -1220,7 +1222,7 @@ def draw_virtual_displacement(robot: Robot, q, key, leg="A", ax=None, *, step=0.
     The real robot is drawn solid; the platform displaced by ``step`` times
     the virtual twist of the set (:func:`prp3lib.velocities.virtual_twist`) is
     drawn dashed, with the displaced joint :math:`A_2'` of the input leg. For
-    set a the slider moves and the pin stays whole; for sets y and z the
+    set :math:`\mathcal A` the slider moves and the pin stays whole; for sets :math:`\mathcal Y` and :math:`\mathcal Z` the
     slider stays and the collar leaves it (across the rail for y, along it
     for z): the cut revolute joint is marked with a red cross and the gap
     :math:`A_1A_2'` drawn.
@@ -1286,7 +1288,7 @@ def draw_virtual_displacement(robot: Robot, q, key, leg="A", ax=None, *, step=0.
     ax.text(*(A2 + 0.08 * robot.l0 * u), f"${name}_2'$", fontsize=10, ha="center", va="center")
     what = {"a": f"slider {name} moves,\npin whole", "y": f"collar {name} leaves its\nslider across the rail",
             "z": f"collar {name} leaves its\nslider along the rail"}[key]
-    ax.set_title(f"set {key}: {what}", fontsize=10)
+    ax.set_title(f"set {SET_LABELS[key]}: {what}", fontsize=10)
     ax.set_xlabel("")
     ax.set_ylabel("")
     ax.set_xticks([])

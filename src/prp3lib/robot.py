@@ -238,7 +238,7 @@ def mobility_planar(n_links, joint_freedoms):
     Returns
     -------
     int
-        :math:`M = 3(n - 1) - \sum_j (3 - f_j)`, which is
+        :math:`\mathrm{dof} = 3(n - 1) - \sum_j (3 - f_j)`, which is
         :math:`3(n-1) - 2j` when every joint has one freedom.
 
     Notes

@@ -2,9 +2,9 @@ r"""Actuator forces, powers and internal joint forces by the principle of virtua
 
 For each virtual motion of eq. (16), the virtual power of the required
 wrenches of all bodies equals the virtual power of the one unknown force that
-the motion exposes: the actuator force :math:`f_{10}` of a leg (set a), or a
+the motion exposes: the actuator force :math:`f_{10}` of a leg (set :math:`\mathcal A`), or a
 component :math:`f_{21y}`, :math:`f_{21z}` of the force in a revolute joint
-:math:`A_2` (sets y and z, in which the joint is given a fictitious
+:math:`A_2` (sets :math:`\mathcal Y` and :math:`\mathcal Z`, in which the joint is given a fictitious
 translation). With leg A's tree carrying the platform,
 
 .. math::
@@ -243,7 +243,7 @@ def virtual_work_terms(robot: Robot, kin: Kinematics):
     Notes
     -----
     Eq. (23)-(25), each with its own set of virtual velocities of eq. (16)
-    (the printed eq. 24-25 reuse set a; see the errata).
+    (the printed eq. 24-25 reuse set :math:`\mathcal A`; see the errata).
 
     Examples
     --------
@@ -270,11 +270,11 @@ def virtual_work_terms(robot: Robot, kin: Kinematics):
 
 @_checked
 def printed_joint_forces(robot: Robot, kin: Kinematics):
-    r"""The joint forces as eq. (24)-(25) are printed, with set a's virtual velocities, (N, 3) x 2.
+    r"""The joint forces as eq. (24)-(25) are printed, with set :math:`\mathcal A`'s virtual velocities, (N, 3) x 2.
 
-    Only to show the size of the erratum: the correct forces use sets y and z
-    (:func:`prp3lib.virtual_work.inverse_dynamics`). Set z moves the platform
-    exactly as set a, so only :math:`f_{21y}` changes.
+    Only to show the size of the erratum: the correct forces use sets :math:`\mathcal Y` and :math:`\mathcal Z`
+    (:func:`prp3lib.virtual_work.inverse_dynamics`). Set :math:`\mathcal Z` moves the platform
+    exactly as set :math:`\mathcal A`, so only :math:`f_{21y}` changes.
 
     Returns
     -------

@@ -35,7 +35,7 @@ register(Exercise(
     reference=lambda locked: mobility_planar(8 - locked, [1] * (9 - locked)),
     unit="degrees of freedom",
     params={"locked": Param(1, 3, 2, 1)},
-    hint="Gruebler for a planar linkage: M = 3(N_L - 1) - 2 N_J, where N_L counts every link, "
+    hint="Gruebler for a planar linkage: dof = 3(N_L - 1) - 2 N_J, where N_L counts every link, "
          "the fixed base included, and N_J the one-freedom joints. A slider welded to the base "
          "becomes part of the base: one link and one joint fewer.",
     mistakes=[

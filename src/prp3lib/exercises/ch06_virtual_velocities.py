@@ -61,14 +61,14 @@ register(Exercise(
     label="virtual-velocities-2",
     reference=lambda phi_deg: _vG("y", 1, _pose(phi_deg)),
     unit="m/s",
-    params={"phi_deg": Param(-20, 20, 10, 10)},      # not 15: there sets y and a coincide
+    params={"phi_deg": Param(-20, 20, 10, 10)},      # not 15: there sets Y and A coincide
     hint=("Compute the virtual twists of the three sets for an input at leg B, draw G's virtual "
-          "velocities as arrows, and compare the directions: set y pushes the joint B2 across "
+          "velocities as arrows, and compare the directions: set Y pushes the joint B2 across "
           "its rail."),
     mistakes=[
         (lambda phi_deg: _vG("a", 1, _pose(phi_deg)),
-         "These are set a's velocities (a unit slider speed); sets a and z give the same twist. "
-         "Set y translates B2 across the rail."),
+         "These are the actuator set's velocities (a unit slider speed); it and set Z give the same twist. "
+         "Set Y translates B2 across the rail."),
         (lambda phi_deg: _vG("y", 0, _pose(phi_deg)),
          "That is leg A; the input is at leg B."),
     ],
