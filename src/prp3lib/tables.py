@@ -67,10 +67,15 @@ def _fmt(x, digits):
     return f"{0.0 if abs(x) < 0.5 * 10.0 ** (-digits) else x:.{digits}f}"
 
 
+#: The virtual sets of eq. (16) as the book names them, by code key.
+_SET_NAMES = {"a": "𝒜", "y": "𝒴", "z": "𝒵"}
+
+
 def virtual_velocity_table(robot: Robot, q, *, digits=4):
     r"""The nine virtual motions of eq. (16) at one pose, as a :class:`Table`.
 
-    One row per set and input leg: the platform twist
+    One row per set (:math:`\mathcal A`, :math:`\mathcal Y`, :math:`\mathcal Z`, code keys
+    ``"a"``, ``"y"``, ``"z"``) and input leg: the platform twist
     :math:`(v^{Gv}_x, v^{Gv}_y, \omega^v)` and the sliding rates
     :math:`v^v_{32}` of the three collars.
 
@@ -90,7 +95,7 @@ def virtual_velocity_table(robot: Robot, q, *, digits=4):
     --------
     >>> t = virtual_velocity_table(Robot(), (0.0, 0.0, 0.0), digits=3)
     >>> t.rows[0][:5]
-    ['a', 'A', '0.000', '0.577', '3.333']
+    ['𝒜', 'A', '0.000', '0.577', '3.333']
     """
     kin = inverse_kinematics(robot, PoseTrajectory(q), [0.0])
     vv = virtual_velocities(kin.geom, cof=kin.cof)
@@ -104,7 +109,7 @@ def virtual_velocity_table(robot: Robot, q, *, digits=4):
     for key in ("a", "y", "z"):
         for j, name in enumerate(LEGS):
             tw = virtual_twist(vv, key, j)[0]
-            rows.append([key, name, *(f(x) for x in tw), *(f(x) for x in vv.v32[key][0, j])])
+            rows.append([_SET_NAMES[key], name, *(f(x) for x in tw), *(f(x) for x in vv.v32[key][0, j])])
     header = ["set", "input leg", "vGx (m/s)", "vGy (m/s)", "omega (rad/s)",
               "v32 A (m/s)", "v32 B (m/s)", "v32 C (m/s)"]
     return Table(header, rows, caption=f"Virtual velocities per unit input at q = {tuple(float(v) for v in q)}")
