@@ -210,7 +210,7 @@ class Forces:
     the platform's required force ``F3 = m3 (a_G + g y0)`` (eq. 19-20, 22), its
     moment about A2 of leg A ``M2sum = (3 J2 + J3) phi'' - (A1_A - G) x F3`` and
     its force along edge A ``F3z = d_A . F3`` (eq. 21). The virtual twists of
-    set a and y at leg j (eq. 16) are ``gain * (cx_j, cy_j, cm_j) / det K`` with
+    sets A and Y (keys "a", "y") at leg j (eq. 16) are ``gain * (cx_j, cy_j, cm_j) / det K`` with
     gains ``-sin(phi - pi/3)`` and ``cos(phi - pi/3)``, so both sets share
     ``Q_j = cm_j M2sum + P_j F3z`` with ``P_j = (cx_j, cy_j) . d_A + cm_j (A1_A - G) x d_A``
     (leg A's virtual collar velocity before the gain). Leg A's collar also
@@ -250,7 +250,7 @@ class Forces:
         np.multiply(rx0, dy0, out=mom)                 # (A1_A - G) x d_A
         np.multiply(ry0, dx0, out=tmp)
         mom -= tmp
-        # gains of the virtual sets a and y over det K
+        # gains of the virtual sets A and Y (keys "a", "y") over det K
         np.divide(D, det, out=gA)
         np.negative(gA, out=gA)
         np.multiply(c, 0.5, out=gY)                    # cos(phi - pi/3)

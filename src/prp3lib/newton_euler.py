@@ -39,13 +39,13 @@ Joint reactions of leg *i* (seven unknowns), all *on* the second-named body:
 ``f10``   actuator force of the base on the slider, along :math:`e_i`
 ``n10``   rail normal force of the base on the slider, along
           :math:`y_{1,i}`, referred to :math:`A_1`
-``m10``   rail moment of the base on the slider about :math:`A_1`
+``m10``   rail moment :math:`\mu_{10}` of the base on the slider about :math:`A_1`
 ``f21y``  revolute force of the slider on the collar at :math:`A_2`,
           component along :math:`y_{1,i}`
 ``f21z``  same force, component along :math:`z_{1,i} = e_i`
 ``f32``   prismatic normal force of the collar on the platform, along
           :math:`n_i`, referred to :math:`A_2`
-``m32``   prismatic moment of the collar on the platform about
+``m32``   prismatic moment :math:`\mu_{32}` of the collar on the platform about
           :math:`A_2`
 ========  ==============================================================
 
@@ -54,12 +54,12 @@ Balance equations (per leg, then the platform; :math:`\hat y_0` is up):
 .. math::
 
     \text{slider:}\quad & f_{10} e + n_{10} y_1 - (f_{21y} y_1 + f_{21z} e)
-        - m_1 g \hat y_0 = m_1 \gamma_{10} e, \qquad m_{10} = 0 \\
+        - m_1 g \hat y_0 = m_1 \gamma_{10} e, \qquad \mu_{10} = 0 \\
     \text{collar:}\quad & f_{21y} y_1 + f_{21z} e - f_{32} n - m_2 g \hat y_0
-        = m_2 \gamma_{10} e, \qquad -m_{32} = J_2 \ddot\phi \\
+        = m_2 \gamma_{10} e, \qquad -\mu_{32} = J_2 \ddot\phi \\
     \text{platform:}\quad & \textstyle\sum_i f_{32,i} n_i - m_3 g \hat y_0
         = m_3 \ddot r_G, \qquad
-        \sum_i \big[(A_{2,i} - G)\times f_{32,i} n_i + m_{32,i}\big]
+        \sum_i \big[(A_{2,i} - G)\times f_{32,i} n_i + \mu_{32,i}\big]
         = J_3 \ddot\phi
 
 (the collar's moments are taken about :math:`A_2`, its mass centre; the
@@ -304,7 +304,7 @@ def newton_euler(robot, traj, t, kin=None):
     Notes
     -----
     Unknowns, per leg, in the order of ``UNKNOWNS``:
-    :math:`(f_{10}, n_{10}, m_{10}, f_{21y}, f_{21z}, f_{32}, m_{32})`;
+    :math:`(f_{10}, n_{10}, \mu_{10}, f_{21y}, f_{21z}, f_{32}, \mu_{32})`;
     equations: force x, force y and moment of the slider (about :math:`A_1`),
     of the collar (about :math:`A_2`) for each leg, then of the platform
     (about G): 21 equations in 21 unknowns, solved for all samples at once
