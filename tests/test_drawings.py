@@ -151,4 +151,10 @@ def test_animation_html_has_alt_and_a_labelled_slider():
     assert html.count('aria-label="frame of the animation"') == 1
     with pytest.raises(ValueError, match="alt"):
         plotting.animation_html(plotting.animate_motion(ROBOT, kin, frames=2), " ")
+    framed = plotting.animation_html(plotting.animate_motion(ROBOT, kin, frames=2), "turns",
+                                     caption="The platform <turns>.")
+    assert framed.startswith('<figure class="prp3-animation">')
+    assert framed.endswith("<figcaption>The platform &lt;turns&gt;.</figcaption></figure>")
+    with pytest.raises(ValueError, match="caption"):
+        plotting.animation_html(plotting.animate_motion(ROBOT, kin, frames=2), "turns", caption="")
     plt.close("all")

@@ -1399,19 +1399,23 @@ def plot_dynamics(dyn, *, height=5.6):
     return fig, axs
 
 
-def animation_html(anim, alt):
+def animation_html(anim, alt, caption=None):
     r"""The HTML of a matplotlib animation (``to_jshtml``) made accessible.
 
     matplotlib writes the frame as an ``<img>`` without ``alt`` and the frame
     slider as an ``<input type="range">`` without a label; screen readers then
     announce nothing useful (WCAG 2.1: 1.1.1, 4.1.2). This adds ``alt`` (what
-    the animation shows) and an ``aria-label`` to the slider.
+    the animation shows) and an ``aria-label`` to the slider; with a caption
+    it wraps the animation in a ``<figure>`` with a ``<figcaption>``, as the
+    book's static figures are.
 
     Parameters
     ----------
     anim : matplotlib.animation.Animation
     alt : str
         What the animation shows, in words.
+    caption : str, optional
+        Plain-text caption shown under the animation.
 
     Returns
     -------
@@ -1430,6 +1434,9 @@ def animation_html(anim, alt):
     >>> html = animation_html(animate_motion(Robot(), kin, frames=2), "the platform turns")
     >>> 'alt="the platform turns"' in html and 'aria-label="frame of the animation"' in html
     True
+    >>> html = animation_html(animate_motion(Robot(), kin, frames=2), "turns", caption="A turn.")
+    >>> html.startswith("<figure") and "<figcaption>A turn.</figcaption></figure>" in html
+    True
     """
     import html as _html
     if not isinstance(alt, str) or not alt.strip():
@@ -1438,4 +1445,9 @@ def animation_html(anim, alt):
     text = text.replace('<img id="_anim_img', f'<img alt="{_html.escape(alt, quote=True)}" id="_anim_img')
     text = text.replace('type="range" class="anim-slider"',
                         'type="range" class="anim-slider" aria-label="frame of the animation"')
+    if caption is not None:
+        if not isinstance(caption, str) or not caption.strip():
+            raise ValueError("caption must be a non-empty text, or None for no caption")
+        text = (f'<figure class="prp3-animation">{text}'
+                f"<figcaption>{_html.escape(caption)}</figcaption></figure>")
     return text
