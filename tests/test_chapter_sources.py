@@ -51,3 +51,14 @@ def test_every_chapter_is_in_the_toc():
     toc = (ROOT / "_toc.yml").read_text()
     for path in SOURCES:
         assert f"file: book/{path.stem}\n" in toc, path.name
+
+
+@pytest.mark.parametrize("path", SOURCES, ids=lambda p: p.name)
+def test_no_substitution_inside_math(path):
+    """MyST does not substitute ``{{ name }}`` inside ``$...$``: it would show the braces."""
+    import re
+    for cell in jupytext.read(path).cells:
+        if cell.cell_type != "markdown":
+            continue
+        for math in re.findall(r"(?<!\$)\$([^$\n]+)\$(?!\$)", cell.source):
+            assert "{{" not in math, f"{path.name}: a substitution inside math: ${math}$"
