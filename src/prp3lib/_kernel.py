@@ -84,6 +84,22 @@ def trig(phi, c, s, D, tmp):
         D[b] -= tmp[:k]
 
 
+
+def _solve_ed(K, bx, by, dx, dy, invD, a, b, T):
+    """The 2x2 system of eq. (10), (14) and (17) for every leg: ``a e + b d = (bx, by)``.
+
+    By Cramer's rule with ``invD = 1/D``, ``D = e x d``: ``a = (b x d)/D`` and
+    ``b = (e x b)/D``, written into ``a`` and ``b`` (leg-major (3, n)); ``T`` is scratch.
+    """
+    np.multiply(bx, dy, out=a)
+    np.multiply(by, dx, out=T)
+    a -= T
+    a *= invD
+    np.multiply(by, K.e0, out=b)
+    np.multiply(bx, K.e1, out=T)
+    b -= T
+    b *= invD
+
 def positions(K, l0, x, y, c, s, invD, dx, dy, rx, ry, lam10, lam32, wx, wy, X, Y, T):
     """Eq. (10) for one block, all legs: edge directions, joint displacements, lever arms.
 
@@ -107,14 +123,7 @@ def positions(K, l0, x, y, c, s, invD, dx, dy, rx, ry, lam10, lam32, wx, wy, X, 
     wy += T
     np.subtract(y, K.A0y, out=Y)
     wy += Y
-    np.multiply(wx, dy, out=lam10)                  # (l0/sqrt3 + lam10) D = w x d
-    np.multiply(wy, dx, out=T)
-    lam10 -= T
-    lam10 *= invD
-    np.multiply(wy, K.e0, out=lam32)                # lam32 D = e x w
-    np.multiply(wx, K.e1, out=T)
-    lam32 -= T
-    lam32 *= invD
+    _solve_ed(K, wx, wy, dx, dy, invD, lam10, lam32, T)     # (l0/sqrt3 + lam10) e + lam32 d = w
     np.multiply(lam10, K.e0, out=rx)                # r = A1 - G = A0 + (l0/sqrt3 + lam10) e - G
     rx -= X
     np.multiply(lam10, K.e1, out=ry)
@@ -132,14 +141,7 @@ def velocities(K, vx, vy, w, invD, dx, dy, rx, ry, v10, v32, bx, by, T):
     np.subtract(vx, bx, out=bx)                     # point at A2
     np.multiply(w, rx, out=by)
     by += vy
-    np.multiply(bx, dy, out=v10)
-    np.multiply(by, dx, out=T)
-    v10 -= T
-    v10 *= invD
-    np.multiply(by, K.e0, out=v32)
-    np.multiply(bx, K.e1, out=T)
-    v32 -= T
-    v32 *= invD
+    _solve_ed(K, bx, by, dx, dy, invD, v10, v32, T)
 
 
 def accelerations(K, ax, ay, eps, w2, w_2, invD, dx, dy, rx, ry, v32, g10, g32, bx, by, cor, T):
@@ -162,14 +164,7 @@ def accelerations(K, ax, ay, eps, w2, w_2, invD, dx, dy, rx, ry, v32, g10, g32, 
     by -= T
     np.multiply(cor, dx, out=T)
     by -= T
-    np.multiply(bx, dy, out=g10)
-    np.multiply(by, dx, out=T)
-    g10 -= T
-    g10 *= invD
-    np.multiply(by, K.e0, out=g32)
-    np.multiply(bx, K.e1, out=T)
-    g32 -= T
-    g32 *= invD
+    _solve_ed(K, bx, by, dx, dy, invD, g10, g32, T)
 
 
 def cofactors(dx, dy, rx, ry, m, cx, cy, cm, det, T, legs=(0, 1, 2)):

@@ -327,6 +327,25 @@ def _central(f, t, h):
     return {k: (plus[k] - minus[k]) / (2.0 * h) for k in plus}
 
 
+def _fd_residual(robot, traj, t, h, rates):
+    """Central differences (step ``h``) of the kinematics' ``rates[name]`` minus its ``name``.
+
+    ``rates`` maps a rate (``"v10"``) to the quantity it is the derivative of
+    (``"lam10"``); returns ``{rate: residual}``, (N, 3) each.
+    """
+    _check_robot(robot)
+    h = _check_step(h)
+    t = as_time(t)
+
+    def values(tt):
+        k = inverse_kinematics(robot, traj, tt)
+        return {name: np.array(getattr(k, of)) for name, of in rates.items()}
+
+    fd = _central(values, t, h)
+    k = inverse_kinematics(robot, traj, t)
+    return {name: fd[name] - getattr(k, name) for name in rates}
+
+
 @_checked
 def fd_velocity_residual(robot: Robot, traj, t, h=1e-5):
     r"""Central differences of the joint positions minus the joint velocities, (N, 3) each.
@@ -357,17 +376,7 @@ def fd_velocity_residual(robot: Robot, traj, t, h=1e-5):
     >>> sorted(r), bool(max(np.abs(v).max() for v in r.values()) < 1e-9)
     (['omega21', 'v10', 'v32'], True)
     """
-    _check_robot(robot)
-    h = _check_step(h)
-    t = as_time(t)
-
-    def pos(tt):
-        k = inverse_kinematics(robot, traj, tt)
-        return {"v10": k.lam10, "v32": k.lam32, "omega21": np.array(k.phi21)}
-
-    fd = _central(pos, t, h)
-    k = inverse_kinematics(robot, traj, t)
-    return {"v10": fd["v10"] - k.v10, "v32": fd["v32"] - k.v32, "omega21": fd["omega21"] - k.omega21}
+    return _fd_residual(robot, traj, t, h, {"v10": "lam10", "v32": "lam32", "omega21": "phi21"})
 
 
 @_checked
@@ -396,18 +405,7 @@ def fd_acceleration_residual(robot: Robot, traj, t, h=1e-5):
     >>> bool(max(np.abs(v).max() for v in r.values()) < 1e-8)
     True
     """
-    _check_robot(robot)
-    h = _check_step(h)
-    t = as_time(t)
-
-    def vel(tt):
-        k = inverse_kinematics(robot, traj, tt)
-        return {"gamma10": k.v10, "gamma32": k.v32, "eps21": np.array(k.omega21)}
-
-    fd = _central(vel, t, h)
-    k = inverse_kinematics(robot, traj, t)
-    return {"gamma10": fd["gamma10"] - k.gamma10, "gamma32": fd["gamma32"] - k.gamma32,
-            "eps21": fd["eps21"] - k.eps21}
+    return _fd_residual(robot, traj, t, h, {"gamma10": "v10", "gamma32": "v32", "eps21": "omega21"})
 
 
 @_checked

@@ -44,7 +44,6 @@ from .robot import LEGS, SQRT3, Robot
 from .trajectory import as_time
 from .velocities import (TOL_TYPE_II, _det_scale, check_type_ii, inverse_jacobian,
                          type_ii_measure)
-from .virtual_work import _PlanarForces
 
 __all__ = ["actuator_forces", "mass_matrix", "bias_forces", "pose_mass_matrix",
            "forward_dynamics", "state_matrix", "open_loop_eigenvalues", "Simulation",
@@ -101,7 +100,7 @@ def _check_kin(robot, kin):
 def _forces(robot, q, qd, qdd, check):
     """f10 of eq. (23) at (N, 3) states, with the kinematics; (N, 3)."""
     kin, out = _solve(robot, _States(q.T, qd.T, qdd.T), np.zeros(q.shape[0]), False,
-                      consumer=_PlanarForces)
+                      with_forces=True)
     if check:
         _check_kin(robot, kin)
     return out.f10.T, kin

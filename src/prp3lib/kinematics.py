@@ -148,16 +148,13 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     return _solve(robot, traj, t, check)[0]
 
 
-def _solve(robot, traj, t, check, with_forces=False, consumer=None):
+def _solve(robot, traj, t, check, with_forces=False):
     """Inverse kinematics (and, ``with_forces``, the forces) in one pass; returns ``(kin, forces)``.
 
     The arithmetic is :func:`prp3lib._kernel.solve`, which goes through eq.
     (10), (14), (17), (15)-(16) and (19)-(25) once per block of samples; the
-    checks of :func:`check_motion` and of finiteness follow. ``consumer`` is
-    the former per-block callback (``prp3lib.virtual_work._PlanarForces``, as
-    :mod:`prp3lib.dynamics` passes it): given, it asks for the forces.
+    checks of :func:`check_motion` and of finiteness follow.
     """
-    with_forces = with_forces or consumer is not None
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
     t_in = t

@@ -56,10 +56,6 @@ class Dynamics:
         return f"Dynamics(N={self.kin.t.shape[0]}, legs=A,B,C)"
 
 
-#: The forces of eq. (19)-(25) block by block, under the name :mod:`prp3lib.dynamics` imports.
-_PlanarForces = _kernel.Forces
-
-
 def _forces_planar(robot, kin):
     """Eq. (23)-(25) with component arrays for a given Kinematics (stages 4-5 of :mod:`prp3lib._kernel`)."""
     geom = kin.geom
