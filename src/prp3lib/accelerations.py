@@ -19,7 +19,7 @@ import numpy as np
 
 from typing import TYPE_CHECKING
 
-from ._args import checked as _checked
+from .checks import checked as _checked
 from .frames import a10, a20, a21, a30, a32, u3
 from . import _kernel
 from .geometry import _inv_D, leg_geometry, r32 as _r32

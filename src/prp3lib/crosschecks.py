@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import checked as _checked
+from .checks import checked as _checked
 from .kinematics import inverse_kinematics
 from .robot import E_RAIL, SQRT3, Robot
 from .trajectory import _real_array, as_time, evaluate_motion

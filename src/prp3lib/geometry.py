@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from ._args import checked as _checked
+from .checks import checked as _checked
 from . import _kernel
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .frames import a10, a20, a30, u3

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from . import _kernel
-from ._args import checked as _checked
+from .checks import checked as _checked
 from .accelerations import eps21 as _eps21
 from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
                        phi21 as _phi21)

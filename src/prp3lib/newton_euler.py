@@ -75,7 +75,7 @@ import numpy as np
 
 import types
 
-from ._args import checked as _checked
+from .checks import checked as _checked
 from .geometry import TOL_TYPE_I, _type_i_error
 from .kinematics import Kinematics, _check_finite, check_reused, motion_error
 from .robot import Robot

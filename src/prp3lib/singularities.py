@@ -26,7 +26,7 @@ import math
 
 import numpy as np
 
-from ._args import checked as _checked
+from .checks import checked as _checked
 from .geometry import _cross, leg_geometry, sin_type_i
 from .robot import SQRT3, Robot
 from .velocities import type_ii_measure

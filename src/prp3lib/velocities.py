@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import checked as _checked
+from .checks import checked as _checked
 from .errors import SingularityError
 from .frames import a10, a20, a21, a30, a32, u3, u3_tilde
 from . import _kernel

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import checked as _checked
+from .checks import checked as _checked
 from . import _kernel
 from .frames import u2, u3
 from .kinematics import Kinematics, _check_finite, _solve, check_reused, inverse_kinematics

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._args import checked as _checked
+from .checks import checked as _checked
 from .accelerations import angular_accelerations, joint_accelerations
 from .frames import a10, a20, a21, a30, a32, skew, u2, u3
 from .geometry import r32 as _r32, r3G as _r3G

@@ -1,4 +1,4 @@
-"""Argument checks shared by the library's functions, by parameter name (a private helper).
+"""Argument checks shared by the library's functions, by parameter name (the one input contract of the library).
 
 :func:`checked` wraps a function so that its arguments named ``robot``,
 ``kin``, ``dyn``, ``geom``, ``leg``, ``q``, ``qd``, ``qdd`` (and the arrays named
