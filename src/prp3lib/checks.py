@@ -13,9 +13,13 @@ from __future__ import annotations
 
 import functools
 import inspect
+import math
+import numbers
+
+import numpy as np
 
 from .robot import Robot, leg_index
-from .trajectory import _real_array
+from .trajectory import _real_array, as_time
 
 
 def _robot(v, fn, name):
@@ -117,3 +121,173 @@ def checked(fn):
                         kw[n] = _CHECKS[n](v, name, n)
         return fn(*args, **kw)
     return wrapper
+
+
+# --- the dynamics, control and MuJoCo layers
+#
+# Checks of the scalar options and arrays of ``dynamics``, ``control``, ``mujoco``,
+# ``newton_euler`` and the explorer, each called with the name of the function
+# (``who``) and of the argument, so that every message names both and the value.
+
+#: The most samples (or steps) a sized argument may ask for: beyond it a call would run
+#: for minutes or exhaust memory, which is refused instead (``count``).
+MAX_SAMPLES = 10_000_000
+
+
+def _prefix(who):
+    return f"{who}: " if who else ""
+
+
+def real_number(v, name, who=None, *, minimum=None, strict=False, allow_inf=False):
+    """``v`` as a finite float, refusing what is not a real number.
+
+    Booleans, strings (even ``"1e4"``), complex numbers, arrays and ``None``
+    raise :class:`TypeError`; NaN, an infinity (unless ``allow_inf``; NaN
+    always), an integer beyond the float range and a value below
+    ``minimum`` (or equal to it, ``strict``) raise :class:`ValueError`. Any
+    numpy real scalar (``float32`` too) is accepted.
+
+    Examples
+    --------
+    >>> real_number(np.float32(0.5), "impedance")
+    0.5
+    >>> real_number("1e4", "kp", "JointPD")
+    Traceback (most recent call last):
+    ...
+    TypeError: JointPD: kp must be a real number, got the string '1e4'
+    >>> real_number(0.0, "atol", "simulate", minimum=0.0, strict=True)
+    Traceback (most recent call last):
+    ...
+    ValueError: simulate: atol must be > 0, got 0.0
+    """
+    p = _prefix(who)
+    if isinstance(v, (str, bytes)):
+        raise TypeError(f"{p}{name} must be a real number, got the string {v!r}")
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Real, np.integer, np.floating)):
+        raise TypeError(f"{p}{name} must be a real number, got {v!r} ({type(v).__name__})")
+    try:
+        x = float(v)
+    except OverflowError:
+        raise ValueError(f"{p}{name} is too large for a float (above 1.8e308)") from None
+    if math.isnan(x) or (math.isinf(x) and not allow_inf):
+        raise ValueError(f"{p}{name} must be finite, got {x}")
+    if minimum is not None and (x < minimum or (strict and x == minimum)):
+        raise ValueError(f"{p}{name} must be {'>' if strict else '>='} {minimum:g}, got {x!r}")
+    return x
+
+
+def positive(v, name, who=None, *, allow_inf=False):
+    """A tolerance, a step, a duration or a gain: a finite float > 0 (see :func:`real_number`).
+
+    Examples
+    --------
+    >>> positive(1e-9, "atol")
+    1e-09
+    >>> positive(float("nan"), "rtol", "simulate")
+    Traceback (most recent call last):
+    ...
+    ValueError: simulate: rtol must be finite, got nan
+    """
+    return real_number(v, name, who, minimum=0.0, strict=True, allow_inf=allow_inf)
+
+
+def count(v, name, who=None, *, minimum=1, maximum=MAX_SAMPLES):
+    """A number of samples or steps: an ``int`` in ``[minimum, maximum]``.
+
+    A float, even an integral one like ``1e7``, a boolean or a string raises
+    :class:`TypeError`; a value out of range :class:`ValueError`, naming the bounds.
+
+    Examples
+    --------
+    >>> count(5, "every")
+    5
+    >>> count(0, "every", "track")
+    Traceback (most recent call last):
+    ...
+    ValueError: track: every must be an integer in [1, 10000000], got 0
+    """
+    p = _prefix(who)
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)):
+        raise TypeError(f"{p}{name} must be an integer, got {v!r} ({type(v).__name__})")
+    if not minimum <= v <= maximum:
+        raise ValueError(f"{p}{name} must be an integer in [{minimum}, {maximum}], got {v}")
+    return int(v)
+
+
+def sorted_times(t, who=None):
+    """A time array checked by :func:`~prp3lib.trajectory.as_time` and non-decreasing.
+
+    The library reports the *earliest* failure of a motion, which only means
+    something if the samples run forward in time: times out of order raise
+    :class:`ValueError` naming the first sample that goes back.
+
+    Examples
+    --------
+    >>> sorted_times([0.0, 0.5, 0.5, 1.0]).tolist()
+    [0.0, 0.5, 0.5, 1.0]
+    >>> sorted_times([0.0, 2.0, 1.0], "newton_euler")
+    Traceback (most recent call last):
+    ...
+    ValueError: newton_euler: t must be sorted (non-decreasing): t[2] = 1.0 s comes after t[1] = 2.0 s
+    """
+    arr = as_time(t)
+    if arr.shape[0] > 1:
+        back = arr[1:] < arr[:-1]
+        if back.any():
+            k = int(np.argmax(back)) + 1
+            raise ValueError(f"{_prefix(who)}t must be sorted (non-decreasing): t[{k}] = "
+                             f"{float(arr[k])!r} s comes after t[{k - 1}] = {float(arr[k - 1])!r} s")
+    return arr
+
+
+def finite_array(v, name, who=None, *, shape=None):
+    """A real, finite float64 array (of ``shape`` if given; ``-1`` any size along an axis).
+
+    Strings, booleans and complex numbers raise :class:`TypeError`, a wrong
+    shape or a value that is not finite :class:`ValueError` naming the first
+    bad element.
+
+    Examples
+    --------
+    >>> finite_array([1, 2, 3], "force", shape=(3,)).tolist()
+    [1.0, 2.0, 3.0]
+    >>> finite_array([1.0, 2.0], "force", "Disturbed", shape=(3,))
+    Traceback (most recent call last):
+    ...
+    ValueError: Disturbed: force must have shape (3,), got shape (2,): [1.0, 2.0]
+    """
+    p = _prefix(who)
+    arr = _real_array(v, f"{p}{name}")
+    if shape is not None and (arr.ndim != len(shape) or any(s not in (-1, a) for s, a in
+                                                            zip(shape, arr.shape))):
+        want = "(" + ", ".join("N" if s == -1 else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        got = f": {arr.tolist()}" if arr.size <= 6 else ""
+        raise ValueError(f"{p}{name} must have shape {want}, got shape {arr.shape}{got}")
+    if arr.size and not np.isfinite(arr).all():
+        k = np.unravel_index(int(np.argmax(~np.isfinite(arr))), arr.shape)
+        raise ValueError(f"{p}{name} must be finite, got {arr[k]} at index {tuple(map(int, k))}")
+    return arr
+
+
+def first_mismatch(mine, theirs, rtol):
+    """Index of the first element where two arrays differ by more than ``rtol`` relative, or None.
+
+    Relative to the larger magnitude of the pair, element by element: the
+    decision does not depend on the size of the other elements, nor on the
+    unit (scaling both arrays by any factor keeps it). Equal values (zeros
+    included) always agree.
+
+    Examples
+    --------
+    >>> first_mismatch(np.array([1e6, 1e-9]), np.array([1e6, 1.1e-9]), 1e-12)
+    (1,)
+    >>> first_mismatch(np.array([0.0, 3.0]), np.array([0.0, 3.0]), 0.0) is None
+    True
+    """
+    mine, theirs = np.asarray(mine), np.asarray(theirs)
+    with np.errstate(invalid="ignore", over="ignore"):
+        bad = ~(np.abs(mine - theirs) <= rtol * np.maximum(np.abs(mine), np.abs(theirs)))
+    bad &= ~(mine == theirs)
+    if not bad.any():
+        return None
+    return tuple(int(i) for i in np.unravel_index(int(np.argmax(bad)), bad.shape))
