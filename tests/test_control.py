@@ -121,7 +121,7 @@ def test_controllers_equal_the_vectorised_forces_at_random_states():
         assert np.abs(pd(tk, q, qd) - ref).max() < 1e-12 * np.abs(ref).max()
     with pytest.raises(ValueError, match="q must have shape"):
         cf(0.0, [0.0, 0.0], [0, 0, 0])
-    with pytest.raises(ValueError, match="qd is not finite"):
+    with pytest.raises(ValueError, match="qd must be finite"):
         pd(0.0, [0, 0, 0], [0, math.nan, 0])
 
 

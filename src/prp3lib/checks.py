@@ -240,6 +240,21 @@ def sorted_times(t, who=None):
     return arr
 
 
+def real_array(v, name, who=None):
+    """``v`` as a float64 array of real numbers, not yet checked finite (see :func:`finite_array`).
+
+    Examples
+    --------
+    >>> real_array([1, 2], "q").tolist()
+    [1.0, 2.0]
+    >>> real_array([1j, 0], "q", "bias_forces")
+    Traceback (most recent call last):
+    ...
+    TypeError: bias_forces: q must be an array of real numbers, got dtype complex128
+    """
+    return _real_array(v, f"{_prefix(who)}{name}")
+
+
 def finite_array(v, name, who=None, *, shape=None):
     """A real, finite float64 array (of ``shape`` if given; ``-1`` any size along an axis).
 
@@ -257,7 +272,7 @@ def finite_array(v, name, who=None, *, shape=None):
     ValueError: Disturbed: force must have shape (3,), got shape (2,): [1.0, 2.0]
     """
     p = _prefix(who)
-    arr = _real_array(v, f"{p}{name}")
+    arr = real_array(v, name, who)
     if shape is not None and (arr.ndim != len(shape) or any(s not in (-1, a) for s, a in
                                                             zip(shape, arr.shape))):
         want = "(" + ", ".join("N" if s == -1 else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"

@@ -20,6 +20,14 @@ any trajectory of :mod:`prp3lib.trajectory`.
   nominal mass *m* per actuator.
 * :class:`Disturbed`: a controller's forces plus a constant disturbance, which
   is what acts on the sliders.
+
+Called directly, a controller checks its arguments (real, finite, of shape
+(3,)) and refuses a measured pose out of the strokes or at a type I or type II
+singularity (:class:`~prp3lib.errors.WorkspaceError`,
+:class:`~prp3lib.errors.SingularityError`), where the model's forces grow
+without bound; its ``unchecked`` method is the same law without the checks,
+which :func:`~prp3lib.dynamics.simulate` calls (its events watch the same
+limits, and the integrator's trial stages may step just past them).
 """
 
 from __future__ import annotations
@@ -28,9 +36,13 @@ import math
 
 import numpy as np
 
+from .checks import count, finite_array, positive, real_number
 from .dynamics import _one_state
+from .errors import PRP3Error, SingularityError, WorkspaceError
+from .geometry import TOL_TYPE_I
 from .robot import Robot
-from .trajectory import evaluate_motion
+from .trajectory import PoseTrajectory, evaluate_motion
+from .velocities import TOL_TYPE_II
 
 __all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers"]
 
@@ -55,24 +67,57 @@ def gains(wn, zeta=1.0, mass=1.0):
     --------
     >>> gains(20.0)
     (400.0, 40.0)
+    >>> gains(1e300)
+    Traceback (most recent call last):
+    ...
+    ValueError: gains: wn = 1e+300, zeta = 1, mass = 1 give kp = inf, kd = 2e+300, beyond the range of float64
     """
-    for name, v in (("wn", wn), ("zeta", zeta), ("mass", mass)):
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
-            raise TypeError(f"gains: {name} must be a real number, got {type(v).__name__}")
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"gains: {name} must be finite and > 0, got {v}")
-    return float(mass * wn * wn), float(2.0 * zeta * mass * wn)
+    wn, zeta, mass = (positive(v, name, "gains") for name, v in
+                      (("wn", wn), ("zeta", zeta), ("mass", mass)))
+    kp, kd = mass * wn * wn, 2.0 * zeta * mass * wn
+    if not (math.isfinite(kp) and math.isfinite(kd)):
+        raise ValueError(f"gains: wn = {wn:g}, zeta = {zeta:g}, mass = {mass:g} give kp = {kp:g}, "
+                         f"kd = {kd:g}, beyond the range of float64")
+    return float(kp), float(kd)
 
 
-def _measured(name, v):
-    """A measured pose or rate as 3 floats; ValueError if it is not 3 finite numbers."""
-    arr = np.asarray(v, dtype=float)
-    if arr.shape != (3,):
-        raise ValueError(f"{name} must have shape (3,) (xG, yG, phi), got {arr.shape}")
-    out = arr.tolist()
-    if not math.isfinite(out[0] + out[1] + out[2]):
-        raise ValueError(f"{name} is not finite: {out}")
-    return out
+def _measured(who, t, q, qd):
+    """The checked arguments of a controller's call: t a finite float, q and qd 3 finite floats each."""
+    return (real_number(t, "t", who), finite_array(q, "q", who, shape=(3,)).tolist(),
+            finite_array(qd, "qd", who, shape=(3,)).tolist())
+
+
+def _check_pose(robot, one, q, t, who, what="measured pose"):
+    """Refuse a pose out of the strokes or at a singularity, as the library's motion checks do.
+
+    The fast measures of ``one`` (a ``_OneState``) decide; the error itself, naming
+    the leg, value and limit, is that of :func:`~prp3lib.kinematics.inverse_kinematics`
+    at this pose, with the controller, the time and the pose in front.
+    """
+    margin, D, mu = one.margins(q)
+    if margin >= 0.0 and abs(D) >= TOL_TYPE_I and abs(mu) >= TOL_TYPE_II:
+        return
+    from .kinematics import inverse_kinematics
+    head = f"{who}: {what} (xG, yG, phi) = ({q[0]:.6g}, {q[1]:.6g}, {q[2]:.6g}) at t = {t:.6g} s"
+    try:
+        inverse_kinematics(robot, PoseTrajectory(q), [t])
+    except PRP3Error as err:
+        extra = {"kind": err.kind} if isinstance(err, SingularityError) else {}
+        raise type(err)(f"{head}: {err}", leg=err.leg, time=t, value=err.value,
+                        limit=err.limit, **extra) from None
+    if margin < 0.0:                  # (at the rounding edge of a limit)
+        raise WorkspaceError(f"{head}: a joint is {-margin:.3g} m out of its stroke", time=t,
+                             value=margin, limit=(robot.lam_min, robot.lam_max))
+    kind = "type I" if abs(D) < TOL_TYPE_I else "type II"
+    raise SingularityError(f"{head}: {kind} singularity", kind=kind, time=t,
+                           value=D if kind == "type I" else mu)
+
+
+def _finite_forces(who, t, f, why):
+    """The forces as an array, or ValueError if one is not finite."""
+    if not math.isfinite(f[0] + f[1] + f[2]):
+        raise ValueError(f"{who}: the forces at t = {t:.6g} s are not finite ({list(f)}); {why}")
+    return np.array(f)
 
 
 def _plan(traj, t):
@@ -118,16 +163,27 @@ class ComputedForce:
     def __init__(self, model: Robot, traj, wn, zeta=1.0):
         if not isinstance(model, Robot):
             raise TypeError(f"model must be a prp3lib.Robot, got {type(model).__name__}")
+        _check_traj("ComputedForce", traj)
         self.model, self.traj = model, traj
         self.kp, self.kd = gains(wn, zeta)
         self._one = _one_state(model)          # eq. (23) at one state, as actuator_forces
 
     def __call__(self, t, q, qd):
+        """The forces (3,) at time ``t`` for the measured ``q``, ``qd``, checked (see the module)."""
+        t, q, qd = _measured("ComputedForce", t, q, qd)
+        _check_pose(self.model, self._one, q, t, "ComputedForce")
+        return _finite_forces("ComputedForce", t, self._law(t, q, qd),
+                              f"the gains kp = {self.kp:g}, kd = {self.kd:g} are too large")
+
+    def unchecked(self, t, q, qd):
+        """:meth:`__call__` without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
+        return np.array(self._law(t, q.tolist(), qd.tolist()))
+
+    def _law(self, t, q, qd):
         qp, qdp, qddp = _plan(self.traj, t)
-        q, qd = _measured("q", q), _measured("qd", qd)
         kp, kd = self.kp, self.kd
         v = [a + kd * (b - c) + kp * (d - e) for a, b, c, d, e in zip(qddp, qdp, qd, qp, q)]
-        return np.array(self._one.forces(q, qd, v))
+        return self._one.forces(q, qd, v)
 
 
 class JointPD:
@@ -164,20 +220,46 @@ class JointPD:
     def __init__(self, robot: Robot, traj, kp, kd, feedforward=None):
         if not isinstance(robot, Robot):
             raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
-        self.robot, self.traj, self.kp, self.kd = robot, traj, float(kp), float(kd)
+        _check_traj("JointPD", traj)
+        if feedforward is not None and not callable(feedforward):
+            raise TypeError("JointPD: feedforward must be a callable feedforward(t) -> (3,) or None, "
+                            f"got {type(feedforward).__name__}")
+        self.robot, self.traj = robot, traj
+        self.kp = real_number(kp, "kp", "JointPD", minimum=0.0)
+        self.kd = real_number(kd, "kd", "JointPD", minimum=0.0)
         self.feedforward = feedforward
         self._one = _one_state(robot)          # eq. (10) and (14) at one state, as lam10 and v10
 
+    def _checked(self, t, q, qd):
+        t, q, qd = _measured("JointPD", t, q, qd)
+        _check_pose(self.robot, self._one, q, t, "JointPD")
+        return t, q, qd
+
     def pd_forces(self, t, q, qd):
-        """The PD part of the forces alone, (3,)."""
+        """The PD part of the forces alone, (3,), checked as :meth:`__call__`."""
+        t, q, qd = self._checked(t, q, qd)
+        return _finite_forces("JointPD", t, self._pd(t, q, qd),
+                              f"the gains kp = {self.kp:g}, kd = {self.kd:g} are too large")
+
+    def _pd(self, t, q, qd):
         qp, qdp, _ = _plan(self.traj, t)
         lam_d, v_d = self._one.joints(qp, qdp)
-        lam, v = self._one.joints(_measured("q", q), _measured("qd", qd))
+        lam, v = self._one.joints(q, qd)
         kp, kd = self.kp, self.kd
-        return np.array([kp * (a - b) + kd * (c - d) for a, b, c, d in zip(lam_d, lam, v_d, v)])
+        return [kp * (a - b) + kd * (c - d) for a, b, c, d in zip(lam_d, lam, v_d, v)]
 
     def __call__(self, t, q, qd):
-        f = self.pd_forces(t, q, qd)
+        """The forces (3,) at time ``t`` for the measured ``q``, ``qd``, checked (see the module)."""
+        t, q, qd = self._checked(t, q, qd)
+        f = _finite_forces("JointPD", t, self._pd(t, q, qd),
+                           f"the gains kp = {self.kp:g}, kd = {self.kd:g} are too large")
+        if self.feedforward is not None:
+            f = f + finite_array(self.feedforward(t), "feedforward(t)", "JointPD", shape=(3,))
+        return f
+
+    def unchecked(self, t, q, qd):
+        """:meth:`__call__` without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
+        f = np.array(self._pd(t, q.tolist(), qd.tolist()))
         if self.feedforward is not None:
             f = f + np.asarray(self.feedforward(t), dtype=float)
         return f
@@ -204,11 +286,27 @@ class Disturbed:
     """
 
     def __init__(self, controller, force):
+        if not callable(controller):
+            raise TypeError("Disturbed: controller must be a callable controller(t, q, qd) -> (3,), "
+                            f"got {type(controller).__name__}")
         self.controller = controller
-        self.force = np.asarray(force, dtype=float).reshape(3)
+        self.force = finite_array(force, "force", "Disturbed", shape=(3,))
 
     def __call__(self, t, q, qd):
-        return np.asarray(self.controller(t, q, qd), dtype=float) + self.force
+        """The controller's forces (checked: 3 finite real numbers) plus the disturbance."""
+        return finite_array(self.controller(t, q, qd), "the controller's forces", "Disturbed",
+                            shape=(3,)) + self.force
+
+    def unchecked(self, t, q, qd):
+        """:meth:`__call__` with the controller's ``unchecked`` law if it has one, and no checks."""
+        law = getattr(self.controller, "unchecked", self.controller)
+        return np.asarray(law(t, q, qd), dtype=float) + self.force
+
+
+def _check_traj(who, traj):
+    if not callable(getattr(traj, "evaluate", None)):
+        raise TypeError(f"{who}: traj must be a trajectory with an evaluate(t) method "
+                        f"(see prp3lib.trajectory), got {type(traj).__name__}")
 
 
 def tracking_error(sim, traj):
@@ -257,7 +355,14 @@ def compare_controllers(robot: Robot, traj, wn=20.0, *, mass_error=0.2, disturba
     ['computed force, exact model', 'computed force, m3 20 % low', 'computed force, 2 N disturbance', 'PD alone']
     """
     from .dynamics import simulate
-    t = np.linspace(0.0, traj.duration, n)
+    n = count(n, "n", "compare_controllers", minimum=2)
+    mass_error = real_number(mass_error, "mass_error", "compare_controllers", minimum=0.0)
+    if mass_error >= 1.0:
+        raise ValueError(f"compare_controllers: mass_error must be < 1 (the model's m3 > 0), "
+                         f"got {mass_error}")
+    disturbance = real_number(disturbance, "disturbance", "compare_controllers")
+    duration = positive(getattr(traj, "duration", None), "traj.duration", "compare_controllers")
+    t = np.linspace(0.0, duration, n)
     _, q, qd, _ = evaluate_motion(traj, t[:1])
     model = robot.replace(m3=robot.m3 * (1.0 - mass_error))
     cases = {

@@ -37,6 +37,7 @@ import math
 
 import numpy as np
 
+from .checks import MAX_SAMPLES, positive, real_array
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .geometry import TOL_TYPE_I, _leg_constants, _raise_type_i, check_strokes
 from .kinematics import _solve
@@ -63,11 +64,11 @@ class _States:
 
 
 def _as_states(name, a, n=None):
-    """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong."""
-    try:
-        arr = np.asarray(a, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be an array of real numbers of shape (N, 3)") from None
+    """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong.
+
+    Strings, booleans and complex numbers are refused (TypeError), not converted.
+    """
+    arr = real_array(a, name) if not (type(a) is np.ndarray and a.dtype == np.float64) else a
     if arr.ndim == 1 and arr.shape[0] == 3:
         arr = arr[None, :]
     if arr.ndim != 2 or arr.shape[1] != 3:
@@ -511,6 +512,7 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
     ((1, 6, 6), [1.0, 0.0, 0.0])
     """
     _check_robot(robot)
+    h = positive(h, "h", "state_matrix")
     q = _as_states("q", q)
     n = q.shape[0]
     qd = _as_states("qd", qd, n)
@@ -527,6 +529,9 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
     A = np.zeros((n, 6, 6))
     A[:, :3, 3:] = np.eye(3)
     A[:, 3:, :] = -np.linalg.solve(M, dfdx)
+    if not np.isfinite(A).all() or not (np.abs(dfdx) > 0).any():
+        raise ValueError(f"state_matrix: the finite differences of step h = {h!r} are not finite "
+                         "or all zero (a step beyond the precision of the states); use h ~ 1e-6")
     return A
 
 
@@ -590,7 +595,12 @@ def _force_law(f10, t):
     """A callable (t, q, qd) -> 3 floats from an (N, 3) array sampled at t (cubic spline) or a callable."""
     if callable(f10):
         def law(tk, q, qd):
-            f = np.asarray(f10(tk, q, qd), dtype=float)
+            f = np.asarray(f10(tk, q, qd))
+            if f.dtype != np.float64:
+                if f.dtype.kind not in "iuf":     # complex, strings, booleans, objects: refused
+                    raise TypeError(f"the force law f10(t, q, qd) must return 3 real forces, got "
+                                    f"{f.tolist()!r} (dtype {f.dtype}) at t = {tk:.6g} s")
+                f = f.astype(np.float64)
             if f.shape != (3,):
                 raise ValueError(f"the force law f10(t, q, qd) must return 3 forces, got shape "
                                  f"{f.shape} at t = {tk:.6g} s")
@@ -693,9 +703,19 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     _check_robot(robot)
     if rhs not in ("fast", "vectorised"):
         raise ValueError(f"rhs must be 'fast' or 'vectorised', got {rhs!r}")
+    # tolerances positive and finite: atol = 0 or NaN would make solve_ivp's error norm NaN
+    # and its step search never end
+    rtol, atol = positive(rtol, "rtol", "simulate"), positive(atol, "atol", "simulate")
+    max_step = positive(max_step, "max_step", "simulate", allow_inf=True)
     t = as_time(t)
     if t.shape[0] < 2 or not (np.diff(t) > 0).all():
-        raise ValueError("t must hold at least 2 increasing times")
+        raise ValueError("simulate: t must hold at least 2 increasing times")
+    if (t[-1] - t[0]) / max_step > MAX_SAMPLES:
+        raise ValueError(f"simulate: max_step = {max_step!r} s asks for more than {MAX_SAMPLES} "
+                         f"steps over t = {t[0]:.6g}..{t[-1]:.6g} s")
+    # a controller that checks its poses itself has an unchecked form: the events below
+    # watch the same limits, and the integrator's trial stages may step just past them
+    f10 = getattr(f10, "unchecked", f10)
     y0 = np.concatenate([_as_states("q0", q0)[0], _as_states("qd0", qd0)[0]])
     law = _force_law(f10, t)
     _check_kin(robot, _solve(robot, _States(y0[:3, None], y0[3:, None], np.zeros((3, 1))),
