@@ -119,8 +119,8 @@ def test_kin_argument():
         v10 = 2 * a.kin.v10
         gamma10 = a.kin.gamma10
 
-    c = newton_euler(robot, traj, T, kin=Fake())
-    np.testing.assert_allclose(c.p10, 2 * a.p10, rtol=1e-14, atol=1e-14)
+    with pytest.raises(ValueError, match="kin.v10 of leg A .* another motion"):
+        newton_euler(robot, traj, T, kin=Fake())       # rates twice this motion's: refused
 
     class Bad:
         lam10 = v10 = gamma10 = np.zeros((2, 3))

@@ -94,7 +94,10 @@ def test_user_trajectory_arrays_are_copied():
             self.z = np.zeros((3, 31))
 
         def evaluate(self, t):
-            return self.q, self.z, self.z
+            if len(t) == self.q.shape[1]:        # its own arrays at the given times
+                return self.q, self.z, self.z
+            z = np.zeros((3, len(t)))             # (the crossing test's extra times)
+            return z, z, z
 
     traj = Stored()
     kin = inverse_kinematics(R, traj, T)

@@ -794,7 +794,7 @@ def _event_error(robot, k, te, ye):
                       ("lam32", "collar reaches the end of its platform edge"))[r]
         return WorkspaceError(
             f"simulate: leg {LEGS[j]}: {what} at t = {te:.6g} s: {name} = {lam[r, j]:.4g} m, "
-            f"stroke [{lo:.4f}, {hi:.4f}] m (pose {pose})",
+            f"stroke [{lo:.4g}, {hi:.4g}] m (pose {pose})",
             leg=LEGS[j], time=te, value=float(lam[r, j]), limit=(lo, hi))
     kind = "type I" if k == 1 else "type II"
     tol = TOL_TYPE_I if k == 1 else TOL_TYPE_II

@@ -405,7 +405,7 @@ def _stroke_error(robot, lam10, lam32, t=None):
             else:
                 err = WorkspaceError(
                     f"leg {LEGS[j]}: {what}{_when(t, k)}: {name} = {v:.4g} m, "
-                    f"stroke [{lo:.4f}, {hi:.4f}] m",
+                    f"stroke [{lo:.4g}, {hi:.4g}] m",
                     leg=LEGS[j], time=None if t is None else float(t[k]), index=int(k),
                     value=float(v), limit=(lo, hi))
             found.append(err)

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from . import _kernel
-from .checks import checked as _checked
+from .checks import checked as _checked, first_mismatch, sorted_times
 from .accelerations import eps21 as _eps21
 from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
                        phi21 as _phi21)
@@ -25,9 +25,13 @@ from .velocities import _cofactors, _det_scale, omega21 as _omega21, type_ii_err
 __all__ = ["Kinematics", "inverse_kinematics", "check_motion", "motion_error", "check_reused",
            "REFINE"]
 
-#: Extra samples per step where a user trajectory (one without ``phi_bounds``)
-#: comes within reach of a singular orientation (see :func:`inverse_kinematics`).
+#: Extra samples per step of a user trajectory (one without ``phi_bounds``), at which
+#: the orientation is looked at for a passage through a singular one (see
+#: :func:`inverse_kinematics`).
 REFINE = 16
+
+#: Steps of a user trajectory refined per call of its ``evaluate`` (bounded memory).
+_REFINE_BLOCK = 4096
 
 
 class Kinematics:
@@ -93,7 +97,7 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     traj : trajectory
         Any object following the protocol of :mod:`prp3lib.trajectory`.
     t : array_like, 1-D
-        Times (s).
+        Times (s), finite and non-decreasing (ValueError otherwise).
     check : bool
         Raise :class:`~prp3lib.errors.SingularityError` near type I or type II
         singularities or where the motion passes one between two samples, and
@@ -131,12 +135,13 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     there are within one step. For another trajectory a passage is found if
     the orientation of the two samples lie on its two sides (any odd or even
     number of passages that changes which two type I orientations enclose
-    :math:`\phi`), and, in a step where the orientation comes within the
-    reach :math:`h\max|\dot\phi| + h^2\max|\ddot\phi|/2` of a type I
-    orientation (h the step, the maxima over its two ends), if one of
-    :data:`REFINE` extra samples of the step lies past it. An excursion that
-    goes out and back within one step farther than that reach, or between
-    the extra samples, is not seen: sample such a motion more finely.
+    :math:`\phi`), or if one of :data:`REFINE` extra samples of the step
+    (evaluated for every step, as the samples' rates say nothing certain
+    about the orientation between them) lies past it: a passage out and
+    back, a double crossing, is found when an extra sample falls beyond the
+    singular orientation. One that goes out and back between two extra
+    samples is not seen: sample such a motion more finely, or give the
+    trajectory a ``phi_bounds`` method.
 
     Examples
     --------
@@ -158,6 +163,9 @@ def _solve(robot, traj, t, check, with_forces=False):
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
     t_in = t
+    # the checks report the earliest failing sample and look between neighbours: times
+    # must run forward (refused otherwise, before the motion is evaluated)
+    t = sorted_times(t, "inverse_kinematics")
     t, q, qd, qdd = evaluate_motion(traj, t)
     if t is t_in:                    # the caller's own array: keep a copy
         t = t.copy()
@@ -264,9 +272,10 @@ def check_reused(robot, traj, t, kin):
     """Refuse a Kinematics that does not belong to this robot, these times and this motion.
 
     The motion is evaluated at ``kin.t`` and compared with the poses, rates
-    and accelerations ``kin`` was computed from (9 numbers a sample, to
-    1e-12 relative); a result of ``check=False`` is checked now
-    (:func:`check_motion`).
+    and accelerations ``kin`` was computed from (9 numbers a sample, each to
+    1e-12 relative to its own magnitude, whatever the size of the others, so
+    that the decision does not depend on the units or the scale of the motion);
+    a result of ``check=False`` is checked now (:func:`check_motion`).
 
     Raises
     ------
@@ -303,9 +312,11 @@ def check_reused(robot, traj, t, kin):
         _, q, qd, qdd = evaluate_motion(traj, kin.t)
         for name, mine, theirs in (("pose", q, kin.q), ("velocity", qd, kin.qd),
                                    ("acceleration", qdd, kin.qdd)):
-            diff = np.abs(mine - theirs)
-            if diff.size and not diff.max() <= 1e-12 * max(1.0, float(np.abs(theirs).max())):
-                r, k = np.unravel_index(int(np.argmax(diff)), diff.shape)
+            # element by element: a tolerance scaled by the largest |value| would let a
+            # small coordinate (phi beside a large xG, or a whole small motion) differ freely
+            bad = first_mismatch(mine, theirs, 1e-12)
+            if bad is not None:
+                r, k = bad
                 raise ValueError(
                     f"kin was computed for another motion: its {name} {('xG', 'yG', 'phi')[r]} "
                     f"at t = {kin.t[k]:.6g} s (sample {k}) is {theirs[r, k]:.6g}, the trajectory "
@@ -321,29 +332,47 @@ def _orientation_bounds(traj, t, q, qd, qdd):
     if callable(own):
         # first the whole motion at once: the law's range between the first and last times
         i, j = int(np.argmin(t)), int(np.argmax(t))
-        glo, ghi = own(t[[i, j]], phi[[i, j]])
+        glo, ghi = _law_bounds(own, t[[i, j]], phi[[i, j]])
         glo, ghi = min(float(glo[0]), float(phi.min())), max(float(ghi[0]), float(phi.max()))
         if PHI_TYPE_I + math.floor((ghi - PHI_TYPE_I) / math.pi) * math.pi < glo:
             return None                  # no type I orientation anywhere in reach
-        lo, hi = own(t, phi)
-        return np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+        return _law_bounds(own, t, phi)
     lo, hi = step_bounds(phi)
-    h = np.abs(np.diff(t))
-    w, eps = np.abs(qd[2]), np.abs(qdd[2])
-    reach = h * np.maximum(w[:-1], w[1:]) + 0.5 * h * h * np.maximum(eps[:-1], eps[1:])
-    below = PHI_TYPE_I + np.floor((lo - PHI_TYPE_I) / np.pi) * np.pi   # the type I orientation <= lo
-    near = (np.minimum(lo - below, below + np.pi - hi) <= reach) & (below + np.pi > hi)
-    if traj is None or not near.any():
+    if traj is None:
         return lo, hi
-    k = np.flatnonzero(near)
-    frac = np.arange(1, REFINE + 1) / (REFINE + 1.0)
-    tt = (t[k][:, None] + frac[None, :] * (t[k + 1] - t[k])[:, None]).ravel()
-    _, qq, _, _ = evaluate_motion(traj, tt)
-    sub = qq[2].reshape(k.shape[0], REFINE)
+    # every step of a user's law gets REFINE extra samples: the rates at its two ends
+    # bound nothing in between (a bump out and back has zero rates at both ends)
     lo, hi = lo.copy(), hi.copy()
-    lo[k] = np.minimum(lo[k], sub.min(axis=1))
-    hi[k] = np.maximum(hi[k], sub.max(axis=1))
+    frac = np.arange(1, REFINE + 1) / (REFINE + 1.0)
+    for k0 in range(0, lo.shape[0], _REFINE_BLOCK):
+        k = np.arange(k0, min(lo.shape[0], k0 + _REFINE_BLOCK))
+        tt = (t[k][:, None] + frac[None, :] * (t[k + 1] - t[k])[:, None]).ravel()
+        try:
+            _, qq, _, _ = evaluate_motion(traj, tt)
+        except (TypeError, ValueError) as exc:
+            raise type(exc)(
+                f"inverse_kinematics: the trajectory failed at the {tt.shape[0]} extra times "
+                f"(t = {tt[0]:.6g} .. {tt[-1]:.6g} s, {REFINE} in each step between the "
+                f"{t.shape[0]} given samples) at which a trajectory without a phi_bounds method "
+                f"is looked at for a passage through a singular orientation: {exc}") from None
+        sub = qq[2].reshape(k.shape[0], REFINE)
+        lo[k] = np.minimum(lo[k], sub.min(axis=1))
+        hi[k] = np.maximum(hi[k], sub.max(axis=1))
     return lo, hi
+
+
+def _law_bounds(own, t, phi):
+    """A law's ``phi_bounds(t, phi)``, checked: two real, finite (N - 1,) arrays."""
+    from .checks import finite_array
+    try:
+        lo, hi = own(t, phi)
+    except (TypeError, ValueError) as exc:
+        if "unpack" not in str(exc):
+            raise
+        raise TypeError("trajectory.phi_bounds(t, phi) must return two arrays (lo, hi)") from None
+    shape = (t.shape[0] - 1,)
+    return tuple(finite_array(v, f"trajectory.phi_bounds(t, phi)'s {what} bounds", shape=shape)
+                 for v, what in ((lo, "lower"), (hi, "upper")))
 
 
 #: Names of the rows of the kinematics buffer, for the finiteness message.

@@ -33,15 +33,21 @@ import math
 
 import numpy as np
 
-from .geometry import leg_geometry
-from .robot import ALPHA, LEGS, Robot
+from .checks import MAX_SAMPLES, count, positive, real_number
+from .errors import PRP3Error, SingularityError, WorkspaceError
+from .geometry import TOL_TYPE_I, leg_geometry
+from .robot import ALPHA, LEGS, SQRT3, Robot
 from .trajectory import PoseTrajectory
+from .velocities import TOL_TYPE_II
 
 __all__ = ["model_xml", "load", "joint_state", "set_pose", "platform_pose", "pin_forces",
            "rigid_forces", "Tracking", "track"]
 
 #: Joints in the order of the model's degrees of freedom (the tree's order).
 JOINTS = ("lam10_A", "phi21_A", "lam32_A", "lam32_B", "lam32_C", "lam10_B", "lam10_C")
+
+#: MuJoCo's integrators (the ``integrator`` option of :func:`model_xml`).
+INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast")
 
 
 def _mujoco():
@@ -91,12 +97,14 @@ def model_xml(robot: Robot, *, timestep=2e-5, integrator="RK4", timeconst=None, 
     """
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
-    for name, v in (("timestep", timestep), ("impedance", impedance)):
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-            raise ValueError(f"model_xml: {name} must be a finite number > 0, got {v!r}")
+    timestep = positive(timestep, "timestep", "model_xml")
+    impedance = positive(impedance, "impedance", "model_xml")
     if impedance >= 1.0:
         raise ValueError(f"model_xml: impedance must be < 1 (MuJoCo's limit 0.9999), got {impedance}")
-    tc = timestep if timeconst is None else float(timeconst)
+    if integrator not in INTEGRATORS:
+        raise ValueError(f"model_xml: integrator must be one of {', '.join(INTEGRATORS)}, "
+                         f"got {integrator!r}")
+    tc = timestep if timeconst is None else positive(timeconst, "timeconst", "model_xml")
     g0 = leg_geometry(robot, np.zeros((3, 1)))
     A1 = np.stack([g0.rx[0], g0.ry[0]], axis=1)          # A1 - G with G = O at the centre
     d0 = np.stack([g0.dx[0], g0.dy[0]], axis=1)
@@ -390,9 +398,24 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
     -------
     Tracking
 
+    Raises
+    ------
+    WorkspaceError, SingularityError
+        When MuJoCo's robot leaves a stroke or comes within the tolerance of a
+        type I or type II singularity (the library's tolerances), checked at
+        every step: the error names the time, the step and the leg; its
+        ``result`` is the :class:`Tracking` recorded up to there.
+    PRP3Error
+        When MuJoCo reports its simulation unstable.
+    ValueError, TypeError
+        For a duration or gains that are not finite and positive (gains >= 0),
+        ``every`` not a positive integer, or more than ``MAX_SAMPLES`` steps.
+
     Notes
     -----
     Beyond the paper: the forces of eq. (23) applied to an independent model.
+    The type II measure at each step is :math:`1 - \tfrac{2}{\sqrt3 l_0}\sum_i\lambda_{32}^i`
+    (:func:`~prp3lib.velocities.type_ii_measure`) of MuJoCo's joints.
 
     Examples
     --------
@@ -404,9 +427,25 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
     from .kinematics import inverse_kinematics
     from .virtual_work import inverse_dynamics
     mujoco = _mujoco()
+    if not isinstance(robot, Robot):
+        raise TypeError(f"track: robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    if model is not None and not isinstance(model, Robot):
+        raise TypeError(f"track: model must be a prp3lib.Robot or None, got {type(model).__name__}")
+    if not isinstance(feedforward, (bool, np.bool_)):
+        raise TypeError(f"track: feedforward must be True or False, got {feedforward!r}")
+    duration = positive(duration, "duration", "track")
+    kp = real_number(kp, "kp", "track", minimum=0.0)
+    kd = real_number(kd, "kd", "track", minimum=0.0)
+    every = count(every, "every", "track")
     m, d = load(robot, **options)
     h = m.opt.timestep
+    if duration / h > MAX_SAMPLES:
+        raise ValueError(f"track: duration = {duration:g} s is more than {MAX_SAMPLES} steps of "
+                         f"timestep = {h:g} s")
     nsteps = int(round(duration / h))
+    if nsteps < 1:
+        raise ValueError(f"track: duration = {duration:g} s is shorter than half a step "
+                         f"(timestep = {h:g} s)")
     ts = np.arange(nsteps + 1) * h
     ff = inverse_dynamics(robot if model is None else model, traj, ts[:-1] + 0.5 * h).f10
     if not feedforward:
@@ -423,7 +462,14 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
     out.q, out.f10, out.pd = np.zeros((3, len(rec), 3))
     out.pins = np.zeros((len(rec), 2, 2))
     r = 0
+    watch = _Watch(robot, dof)
     for k in range(nsteps + 1):
+        err = watch(d, ts[k], k)
+        if err is not None:
+            out.t, out.q, out.f10, out.pd, out.pins = (a[:r] for a in (out.t, out.q, out.f10,
+                                                                        out.pd, out.pins))
+            err.result = out
+            raise err
         pd = kp * (lam_d[k] - d.qpos[sl]) + kd * (v_d[k] - d.qvel[sl])
         f = pd + ff[min(k, nsteps - 1)]
         d.ctrl[:] = f
@@ -435,3 +481,51 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
         if k < nsteps:
             mujoco.mj_step(m, d)
     return out
+
+
+class _Watch:
+    """The library's checks on MuJoCo's state at one step: the strokes, type I and type II.
+
+    Called with ``(d, t, k)``, it returns None, or the error of the first check
+    that fails (a PRP3Error when MuJoCo flagged its state unstable and reset it).
+    """
+
+    def __init__(self, robot, dof):
+        self.dof = dof
+        self.lo, self.hi = robot.lam_min, robot.lam_max
+        self.k2 = 2.0 / (SQRT3 * robot.l0)
+        self.robot = robot
+        mujoco = _mujoco()
+        self.bad = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL,
+                                     mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADCTRL)]
+
+    def __call__(self, d, t, k):
+        x = d.qpos[self.dof].tolist()   # lam10_A, phi, lam32_A, lam32_B, lam32_C, lam10_B, lam10_C
+        lam10, lam32 = (x[0], x[5], x[6]), (x[2], x[3], x[4])
+        where = f"at t = {t:.6g} s (MuJoCo step {k})"
+        for w in self.bad:
+            if d.warning[w].number:
+                return PRP3Error(f"track: MuJoCo's simulation became unstable {where} (a NaN, an "
+                                 "infinity or a huge value in its state or its forces; the gains "
+                                 "may be too large for the timestep)", time=t, index=k)
+        lo, hi = self.lo, self.hi
+        if not (lo <= min(lam10 + lam32) and max(lam10 + lam32) <= hi):
+            dist = [min(v - lo, hi - v) for v in lam10 + lam32]
+            j = dist.index(min(dist))
+            name, what, v = (("lam10", "slider leaves its base edge", lam10[j]) if j < 3 else
+                             ("lam32", "collar leaves its platform edge", lam32[j - 3]))
+            leg = LEGS[j % 3]
+            return WorkspaceError(f"track: leg {leg}: {what} {where}: {name} = {v:.4g} m, stroke "
+                                  f"[{lo:.4g}, {hi:.4g}] m", leg=leg, time=t, index=k, value=v,
+                                  limit=(lo, hi))
+        s1 = math.sin(x[1] - math.pi / 3.0)
+        if not abs(s1) >= TOL_TYPE_I:
+            return SingularityError(f"track: type I singularity {where}: |sin(phi - pi/3)| = "
+                                    f"{abs(s1):.3g} < {TOL_TYPE_I:g} (phi = {x[1]:.6g} rad)",
+                                    kind="type I", time=t, index=k, value=s1, limit=TOL_TYPE_I)
+        mu = 1.0 - self.k2 * (lam32[0] + lam32[1] + lam32[2])
+        if not abs(mu) >= TOL_TYPE_II:
+            return SingularityError(f"track: type II singularity {where}: |type_ii| = {abs(mu):.3g} "
+                                    f"< {TOL_TYPE_II:g}", kind="type II", time=t, index=k,
+                                    value=mu, limit=TOL_TYPE_II)
+        return None

@@ -75,10 +75,10 @@ import numpy as np
 
 import types
 
-from .checks import checked as _checked
+from .checks import checked as _checked, finite_array, sorted_times
 from .geometry import TOL_TYPE_I, _type_i_error
 from .kinematics import Kinematics, _check_finite, check_reused, motion_error
-from .robot import Robot
+from .robot import LEGS, Robot
 from .trajectory import evaluate_motion
 
 __all__ = ["newton_euler", "leg_kinematics", "NewtonEulerResult", "LegKinematics"]
@@ -88,6 +88,10 @@ UNKNOWNS = ("f10", "n10", "m10", "f21y", "f21z", "f32", "m32")
 
 #: Samples per block of the 21 x 21 solves (their matrices take 3.5 kB a sample).
 BLOCK = 4096
+
+#: How far a given ``kin`` may be from this module's own leg kinematics, relative to the
+#: largest magnitude of the quantity compared (the two routes agree to about 1e-14).
+KIN_RTOL = 1e-9
 
 
 def _cross(a, b):
@@ -277,10 +281,13 @@ def newton_euler(robot, traj, t, kin=None):
         Times (s).
     kin : object, optional
         Leg kinematics with attributes ``v10``, ``gamma10`` of shape
-        (N, 3) to use instead of this module's own (:func:`leg_kinematics`);
-        a :class:`~prp3lib.kinematics.Kinematics` is checked against the
-        robot, times and motion as :func:`~prp3lib.virtual_work.inverse_dynamics`
-        checks it. The geometry (A1, the edge directions) is always computed here.
+        (N, 3) (real, finite) to use instead of this module's own
+        (:func:`leg_kinematics`): they must be those of this motion, equal to
+        this module's own to ``KIN_RTOL`` relative (``lam10`` too, if ``kin``
+        has it); a :class:`~prp3lib.kinematics.Kinematics` is also checked
+        against the robot, times and motion as
+        :func:`~prp3lib.virtual_work.inverse_dynamics` checks it. The geometry
+        (A1, the edge directions) is always computed here.
 
     Returns
     -------
@@ -295,7 +302,8 @@ def newton_euler(robot, traj, t, kin=None):
         same checks and tolerances (:func:`prp3lib.kinematics.motion_error`)
         on this route's own measures, the earliest failing sample reported.
     ValueError
-        For a result that is not finite, or a ``kin`` of other times, robot or motion.
+        For times out of order, a result that is not finite, or a ``kin`` of other
+        times, robot or motion.
     TypeError
         For a robot that is not a Robot, a trajectory without ``evaluate``,
         times that are not real numbers (``None`` included), or a ``kin``
@@ -337,7 +345,7 @@ def newton_euler(robot, traj, t, kin=None):
     """
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
-    t, q, qd, qdd = evaluate_motion(traj, t)
+    t, q, qd, qdd = evaluate_motion(traj, sorted_times(t, "newton_euler"))
     n = t.shape[0]
     if isinstance(kin, Kinematics):
         check_reused(robot, traj, t, kin)
@@ -350,11 +358,11 @@ def newton_euler(robot, traj, t, kin=None):
         gamma10 = own.gamma10
         v10 = own.v10
     else:
-        gamma10 = np.asarray(kin.gamma10, dtype=float)
-        v10 = np.asarray(kin.v10, dtype=float)
-        for name, v in (("v10", v10), ("gamma10", gamma10)):
-            if v.shape != (n, 3):
-                raise ValueError(f"kin.{name} must have shape ({n}, 3), got {v.shape}")
+        names = ("lam10", "v10", "gamma10") if hasattr(kin, "lam10") else ("v10", "gamma10")
+        given = {k: finite_array(getattr(kin, k), f"kin.{k}", "newton_euler", shape=(n, 3))
+                 for k in names}
+        _check_same_motion(given, own, t)
+        gamma10, v10 = given["gamma10"], given["v10"]
 
     # the main route's checks on this route's own measures: the first failing sample
     G = q[:2].T                                                             # (N, 2)
@@ -383,6 +391,20 @@ def newton_euler(robot, traj, t, kin=None):
     res = NewtonEulerResult(t=t, p10=out["f10"] * v10, kin=kin, residual=residual, **out)
     _check_result_finite(res, q, qd, qdd, robot)
     return res
+
+
+def _check_same_motion(given, own, t):
+    """Refuse leg kinematics that are not this motion's (ValueError naming the leg, time and values)."""
+    for name, v in given.items():
+        mine = getattr(own, name)
+        scale = float(np.abs(mine).max()) if mine.size else 0.0
+        diff = np.abs(v - mine)
+        if diff.size and not diff.max() <= KIN_RTOL * scale:
+            k, j = np.unravel_index(int(np.argmax(diff > KIN_RTOL * scale)), diff.shape)
+            raise ValueError(
+                f"newton_euler: kin.{name} of leg {LEGS[j]} at t = {t[k]:.6g} s (sample {k}) is "
+                f"{v[k, j]:.9g}, this motion gives {mine[k, j]:.9g} (largest |{name}| "
+                f"{scale:.3g}, tolerance {KIN_RTOL:g} relative): kin belongs to another motion")
 
 
 def _blocks(n):

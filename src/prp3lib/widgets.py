@@ -101,7 +101,7 @@ def describe_error(err):
         detail = ""
         try:
             lo, hi = err.limit
-            detail = f" ({name} = {float(err.value):.4g} m, stroke [{float(lo):.3f}, {float(hi):.3f}] m)"
+            detail = f" ({name} = {float(err.value):.4g} m, stroke [{float(lo):.3g}, {float(hi):.3g}] m)"
         except (TypeError, ValueError):      # no value or limit given, or not numbers
             pass
         if not name:
