@@ -226,7 +226,7 @@ def test_simulation_figure_leaves_no_pyplot_figure():
 
 @pytest.mark.parametrize("kw, words", [
     (dict(x_amp=1e308), "not finite"),
-    (dict(duration=1e-320), "not finite"),
+    (dict(duration=1e-320), "t must be sorted"),     # linspace over a subnormal span goes back
 ])
 def test_extreme_values_give_a_message(kw, words):
     fig, art = simulation_figure(**kw)

@@ -133,6 +133,10 @@ def checked(fn):
 #: for minutes or exhaust memory, which is refused instead (``count``).
 MAX_SAMPLES = 10_000_000
 
+#: The most time samples of an interactive figure (the explorer, the chapter widgets),
+#: each redrawn on every change of a slider.
+MAX_PLOT_SAMPLES = 100_000
+
 
 def _prefix(who):
     return f"{who}: " if who else ""
@@ -204,13 +208,16 @@ def count(v, name, who=None, *, minimum=1, maximum=MAX_SAMPLES):
     >>> count(0, "every", "track")
     Traceback (most recent call last):
     ...
-    ValueError: track: every must be an integer in [1, 10000000], got 0
+    ValueError: track: every must be >= 1, got 0
     """
     p = _prefix(who)
     if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)):
         raise TypeError(f"{p}{name} must be an integer, got {v!r} ({type(v).__name__})")
-    if not minimum <= v <= maximum:
-        raise ValueError(f"{p}{name} must be an integer in [{minimum}, {maximum}], got {v}")
+    if v < minimum:
+        raise ValueError(f"{p}{name} must be >= {minimum}, got {v}")
+    if v > maximum:
+        raise ValueError(f"{p}{name} must be <= {maximum} (a bound of the library, against runs "
+                         f"of hours or an exhausted memory), got {v}")
     return int(v)
 
 

@@ -49,6 +49,7 @@ import zlib
 
 import numpy as np
 
+from .checks import MAX_PLOT_SAMPLES, count
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .kinematics import inverse_kinematics
 from .plotting import LEG_COLORS, draw_robot, plot_legs, update_robot
@@ -250,7 +251,8 @@ class Explorer:
         The robot whose geometry (``l0``) and gravity are used; the masses and
         inertias start from it and follow the sliders. Default ``Robot()``.
     n : int
-        Number of time samples over the motion (default 301).
+        Number of time samples over the motion (default 301), at most
+        ``prp3lib.checks.MAX_PLOT_SAMPLES``.
     dpi : float
         Resolution of the PNG shown by the widget, in [10, 600] (default 96,
         at which JupyterLab shows the figure at the size it is drawn).
@@ -313,10 +315,7 @@ class Explorer:
             robot = Robot()
         if not isinstance(robot, Robot):
             raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
-        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)):
-            raise TypeError(f"n must be an integer number of time samples, got {type(n).__name__}")
-        if n < 2:
-            raise ValueError(f"n must be >= 2 time samples, got {n}")
+        n = count(n, "n", "Explorer", minimum=2, maximum=MAX_PLOT_SAMPLES)
         d = _real(dpi)
         if d is None or not 10.0 <= d <= 600.0:
             raise ValueError(f"dpi must be a number of dots per inch in [10, 600], got {dpi!r}")

@@ -36,7 +36,7 @@ Model and conventions (used by the whole library and by the book)
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -115,6 +115,8 @@ class Robot:
     J2: float = 6.25e-4
     J3: float | None = None
     g: float = 9.81
+    #: Whether ``J3`` was given (kept by :meth:`replace`) or is the plate's ``m3 l**2 / 12``.
+    J3_given: bool = field(default=False, compare=False, repr=False)
 
     def __init__(self, *, l0=0.3, m1=1.0, m2=0.75, m3=3.0, J2=6.25e-4, J3=None, g=9.81):
         l0 = _check_positive("l0", l0)
@@ -125,7 +127,8 @@ class Robot:
         J3_plate = J3 is None
         J3 = m3 * 3.0 * l0 * l0 / 12.0 if J3_plate else _check_positive("J3", J3, allow_zero=True)
         g = _check_positive("g", g, allow_zero=True)
-        for name, value in dict(l0=l0, m1=m1, m2=m2, m3=m3, J2=J2, J3=J3, g=g).items():
+        for name, value in dict(l0=l0, m1=m1, m2=m2, m3=m3, J2=J2, J3=J3, g=g,
+                                J3_given=not J3_plate).items():
             object.__setattr__(self, name, value)
         self._check_derived(J3_plate)
 
@@ -209,15 +212,18 @@ class Robot:
     def replace(self, **changes):
         """A copy with some parameters changed.
 
+        A ``J3`` that was given is kept as given; the plate's (``J3`` not given)
+        follows ``m3`` and ``l0``.
+
         Examples
         --------
-        >>> Robot().replace(m3=5.0).m3
-        5.0
+        >>> Robot().replace(m3=6.0).J3                 # the plate's, for the new mass
+        0.135
+        >>> Robot(J3=0.0675).replace(m3=6.0).J3        # given: kept
+        0.0675
         """
-        kw = dict(l0=self.l0, m1=self.m1, m2=self.m2, m3=self.m3, J2=self.J2, J3=self.J3, g=self.g)
-        if "m3" in changes or "l0" in changes:
-            if "J3" not in changes and math.isclose(self.J3, self.m3 * self.l * self.l / 12.0):
-                kw["J3"] = None
+        kw = dict(l0=self.l0, m1=self.m1, m2=self.m2, m3=self.m3, J2=self.J2,
+                  J3=self.J3 if self.J3_given else None, g=self.g)
         kw.update(changes)
         return Robot(**kw)
 

@@ -28,6 +28,7 @@ import re
 
 import numpy as np
 
+from .checks import MAX_PLOT_SAMPLES, count
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .robot import LEGS, Robot
 from .trajectory import CosineTrajectory
@@ -225,10 +226,7 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
             robot = Robot() if robot is None else robot
             if not isinstance(robot, Robot):
                 raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
-            if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
-                raise TypeError(f"n must be an integer, got {type(n).__name__}")
-            if n < 2:
-                raise ValueError(f"n must be >= 2 samples, got {n}")
+            n = count(n, "n", minimum=2, maximum=MAX_PLOT_SAMPLES)
             if layout not in _FIGSIZE:
                 raise ValueError(f"layout must be 'column' or 'row', got {layout!r}")
             traj = CosineTrajectory(x_amp=x_amp, y_amp=y_amp, phi_amp=phi_amp, duration=duration)
