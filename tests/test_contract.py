@@ -1,0 +1,262 @@
+"""The input contract of the dynamics, control and MuJoCo layers: one test per behaviour.
+
+Each test names a behaviour the library guarantees: a bad argument is refused
+with a clear exception naming it (never a hang, a silent NaN or an IndexError
+from inside), a physically impossible request raises a PRP3Error naming the
+time and the leg. Expected values are derived by hand in the comments.
+"""
+
+import contextlib
+import math
+import signal
+import types
+
+import numpy as np
+import pytest
+
+from prp3lib import (CosineTrajectory, PoseTrajectory, PRP3Error, Robot, SingularityError,
+                     WorkspaceError, inverse_dynamics, inverse_kinematics)
+from prp3lib import mujoco as pm
+from prp3lib.control import ComputedForce, Disturbed, JointPD, gains
+from prp3lib.dynamics import bias_forces, simulate, state_matrix
+from prp3lib.explorer import Explorer
+from prp3lib.kinematics import check_reused
+from prp3lib.newton_euler import leg_kinematics, newton_euler
+from prp3lib.robot import LEGS
+
+R = Robot()
+S3 = math.sqrt(3.0)
+LIFT = CosineTrajectory(y_amp=0.025)
+T = np.linspace(0.0, 3.0, 31)
+
+
+@contextlib.contextmanager
+def time_limit(seconds):
+    """Raise TimeoutError in the test if the block runs longer than ``seconds`` (a hang is a defect)."""
+    def expire(signum, frame):
+        raise TimeoutError(f"still running after {seconds} s")
+    old = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def held_statics(t, q, qd):
+    return bias_forces(R, [0, 0, 0], [0, 0, 0])[0]
+
+
+def test_simulate_refuses_degenerate_tolerances_instead_of_hanging():
+    for kw, name in ((dict(atol=0.0), "atol"), (dict(atol=math.nan), "atol"),
+                     (dict(rtol=math.nan), "rtol"), (dict(rtol=0.0), "rtol"),
+                     (dict(rtol=-1e-6), "rtol"), (dict(max_step=math.nan), "max_step")):
+        with time_limit(10.0), pytest.raises(ValueError, match=f"simulate: {name} must be"):
+            simulate(R, held_statics, [0.0, 0.5], [0, 0, 0], [0, 0, 0], **kw)
+    # a tiny but positive tolerance still ends (in an answer or a PRP3Error), it does not hang
+    with time_limit(60.0):
+        try:
+            simulate(R, held_statics, [0.0, 0.01], [0, 0, 0], [0, 0, 0], atol=1e-300, rtol=1e-12)
+        except PRP3Error:
+            pass
+
+
+def test_mujoco_tracking_refuses_nan_gains_and_stops_where_the_robot_leaves_the_strokes():
+    for name in ("kp", "kd"):
+        with pytest.raises(ValueError, match=f"track: {name} must be finite, got nan"):
+            pm.track(R, LIFT, 0.01, timestep=1e-4, every=10, **{name: math.nan})
+    # no control at all: the platform falls (the central configuration is unstable) and
+    # leaves the workspace; MuJoCo's robot is stopped there, with the time and the leg
+    with pytest.raises(WorkspaceError) as info:
+        pm.track(R, LIFT, 1.0, feedforward=False, timestep=1e-3, every=10)
+    err = info.value
+    lo, hi = -0.3 / S3, 0.6 / S3                     # the strokes of l0 = 0.3 m
+    assert err.leg in LEGS
+    assert f"leg {err.leg}" in str(err) and f"t = {err.time:.6g} s" in str(err)
+    assert 0.0 < err.time < 1.0
+    assert not lo <= err.value <= hi                 # the joint named is out of its stroke
+    assert err.limit == pytest.approx((lo, hi))
+    # what was recorded before is inside the workspace (the library's own checks pass)
+    rec = err.result
+    assert rec.t.size >= 1 and rec.t[-1] <= err.time
+    inverse_kinematics(R, PoseTrajectory(rec.q[-1]), [0.0])
+    # gains far too large for the step: MuJoCo flags its state; track says so
+    with pytest.raises(PRP3Error, match="unstable"):
+        pm.track(R, LIFT, 0.01, kp=1e30, timestep=1e-4, every=10)
+
+
+def test_newton_euler_refuses_leg_kinematics_of_another_motion_and_non_real_values():
+    own = newton_euler(R, LIFT, T)
+    other = leg_kinematics(R, *CosineTrajectory(y_amp=0.02).evaluate(T))
+    with pytest.raises(ValueError, match="another motion"):
+        newton_euler(R, LIFT, T, kin=other)
+    same = leg_kinematics(R, *LIFT.evaluate(T))
+    np.testing.assert_array_equal(newton_euler(R, LIFT, T, kin=same).f10, own.f10)
+    for bad in (own.kin.v10 + 1e-3j, own.kin.v10.astype(str)):
+        with pytest.raises(TypeError, match="kin.v10 must be an array of real numbers"):
+            newton_euler(R, LIFT, T, kin=types.SimpleNamespace(v10=bad, gamma10=own.kin.gamma10))
+
+
+def test_times_out_of_order_are_refused_naming_the_sample():
+    traj = CosineTrajectory(x_amp=0.1, phi_amp=np.pi / 6)
+    t = np.linspace(0.0, 3.0, 301)[::-1]
+    for fn in (inverse_kinematics, inverse_dynamics, newton_euler):
+        with pytest.raises(ValueError, match=r"t must be sorted .*t\[1\] = 2.99 s comes after "
+                                             r"t\[0\] = 3.0 s"):
+            fn(R, traj, t)
+    # repeated times are in order
+    assert inverse_kinematics(R, LIFT, [0.0, 1.0, 1.0]).t.tolist() == [0.0, 1.0, 1.0]
+
+
+def test_degenerate_steps_gains_and_times_raise_instead_of_returning_nan():
+    with pytest.raises(ValueError, match="state_matrix: h must be > 0"):
+        state_matrix(R, [0, 0, 0], h=0.0)
+    with pytest.raises(ValueError, match="kp = inf"):        # 1e300 squared overflows
+        gains(1e300)
+    with pytest.raises(ValueError, match="kp = inf"):
+        ComputedForce(R, LIFT, wn=1e300)
+    with pytest.raises(ValueError, match="ComputedForce: t must be finite, got nan"):
+        ComputedForce(R, LIFT, wn=20.0)(math.nan, [0, 0, 0], [0, 0, 0])
+    with pytest.raises(ValueError, match="JointPD: kp must be finite, got nan"):
+        JointPD(R, LIFT, math.nan, 1.0)
+    with pytest.raises(ValueError, match="JointPD: kd must be >= 0"):
+        JointPD(R, LIFT, 1.0, -1.0)
+
+
+def test_controllers_refuse_singular_and_out_of_stroke_poses():
+    cf, pd = ComputedForce(R, LIFT, wn=20.0), JointPD(R, LIFT, 1e4, 100.0)
+    for ctl, who in ((cf, "ComputedForce"), (pd, "JointPD")):
+        # phi = pi/3: every rail parallel to its platform edge, sin(phi - pi/3) = 0
+        with pytest.raises(SingularityError, match=f"{who}: measured pose") as info:
+            ctl(0.5, [0.0, 0.0, math.pi / 3], [0, 0, 0])
+        assert info.value.kind == "type I" and info.value.time == 0.5
+        # xG = 0.5 m: leg B's slider, at lam10 = -xG on its horizontal rail (e_B = (-1, 0)),
+        # is 0.5 m from its place, beyond -l0/sqrt3 = -0.1732 m
+        with pytest.raises(WorkspaceError, match=f"{who}: measured pose") as info:
+            ctl(0.5, [0.5, 0.0, 0.0], [0, 0, 0])
+        assert info.value.leg == "B" and info.value.value == pytest.approx(-0.5)
+        assert info.value.time == 0.5
+        # just inside, a finite answer
+        assert np.isfinite(ctl(0.5, [0.1, 0.0, 0.0], [0, 0, 0])).all()
+
+
+def test_complex_numbers_strings_and_booleans_are_refused_not_converted():
+    with pytest.raises(TypeError, match="JointPD: kp must be a real number, got the string '1e4'"):
+        JointPD(R, LIFT, "1e4", 1.0)
+    with pytest.raises(TypeError, match="gains: wn must be a real number"):
+        gains(True)
+    for bad in ([0, 0, 1e-3j], ["0", "0", "0"], [True, False, False]):
+        with pytest.raises(TypeError, match="q must be an array of real numbers"):
+            bias_forces(R, bad, [0, 0, 0])
+        with pytest.raises(TypeError, match="q0 must be an array of real numbers"):
+            simulate(R, held_statics, [0.0, 0.1], bad, [0, 0, 0])
+    with pytest.raises(TypeError, match="must return 3 real forces"):
+        simulate(R, lambda t, q, qd: held_statics(t, q, qd) + 1j, [0.0, 0.1], [0, 0, 0], [0, 0, 0])
+    with pytest.raises(TypeError, match="Disturbed: force must be an array of real numbers"):
+        Disturbed(held_statics, [1j, 0, 0])
+    with pytest.raises(TypeError, match="ComputedForce: q must be an array of real numbers"):
+        ComputedForce(R, LIFT, wn=20.0)(0.0, [0, 0, 1j], [0, 0, 0])
+
+
+def test_track_refuses_empty_durations_and_step_counts():
+    for duration in (0.0, -0.01):
+        with pytest.raises(ValueError, match=f"track: duration must be > 0, got {duration}"):
+            pm.track(R, LIFT, duration, timestep=1e-4)
+    with pytest.raises(ValueError, match="shorter than half a step"):
+        pm.track(R, LIFT, 1e-5, timestep=1e-4)
+    for every in (-5, 0):
+        with pytest.raises(ValueError, match=f"track: every must be >= 1, got {every}"):
+            pm.track(R, LIFT, 0.001, timestep=1e-4, every=every)
+    for every in (2.5, True):
+        with pytest.raises(TypeError, match="track: every must be an integer"):
+            pm.track(R, LIFT, 0.001, timestep=1e-4, every=every)
+
+
+def test_infinite_orientation_bounds_are_refused_clearly():
+    class Unbounded:
+        def evaluate(self, t):
+            return PoseTrajectory([0, 0, 0]).evaluate(t)
+
+        def phi_bounds(self, t, phi):
+            n = len(t) - 1
+            return np.full(n, -np.inf), np.full(n, np.inf)
+
+    with pytest.raises(ValueError, match=r"phi_bounds\(t, phi\)'s lower bounds must be finite"):
+        inverse_kinematics(R, Unbounded(), [0.0, 1.0])
+
+
+def test_replace_keeps_an_inertia_that_was_given():
+    # the plate's inertia m3 l^2 / 12 with l^2 = 3 l0^2 = 0.27 m^2: 0.0675 for m3 = 3 kg
+    given = Robot(J3=0.0675)
+    assert given.replace(m3=6.0).J3 == 0.0675
+    assert given.replace(m3=6.0) == Robot(m3=6.0, J3=0.0675)
+    assert Robot().replace(m3=6.0).J3 == pytest.approx(6.0 * 0.27 / 12.0, rel=1e-15)
+    assert Robot(J3=0.1).replace(J3=None, m3=6.0).J3 == pytest.approx(0.135, rel=1e-15)
+
+
+def test_messages_name_the_argument_and_the_real_cause():
+    # strokes of a tiny robot: -l0/sqrt3 = -5.774e-07 m, 2 l0/sqrt3 = 1.155e-06 m (not "0.0000")
+    with pytest.raises(WorkspaceError, match=r"stroke \[-5.774e-07, 1.155e-06\] m"):
+        inverse_kinematics(Robot(l0=1e-6), PoseTrajectory([1e-5, 0, 0]), [0.0])
+
+    class FourSamples:                          # a law that only knows its own four times
+        def evaluate(self, t):
+            z = np.zeros((3, 4))
+            return z, z, z
+
+    with pytest.raises(ValueError, match=r"48 extra times .* phi_bounds method .* shape \(3, 48\)"):
+        inverse_kinematics(R, FourSamples(), [0.0, 1.0, 2.0, 3.0])
+    with pytest.raises(TypeError, match="state_matrix: h must be a real number, got the string"):
+        state_matrix(R, [0, 0, 0], h="1e-6")
+    xml = pm.model_xml(R, impedance=np.float32(0.9))          # a float32 is a real number
+    assert repr(float(np.float32(0.9))) in xml
+    with pytest.raises(TypeError, match="model_xml: timestep must be a real number, got True"):
+        pm.model_xml(R, timestep=True)
+    with pytest.raises(ValueError, match="model_xml: timeconst must be finite, got nan"):
+        pm.model_xml(R, timeconst=math.nan)
+    with pytest.raises(ValueError, match=r"Disturbed: force must have shape \(3,\), got shape \(2,\)"):
+        Disturbed(held_statics, [1.0, 2.0])
+
+
+def test_a_double_crossing_between_two_samples_of_a_user_trajectory_is_found():
+    class Bump:
+        """phi = c s^3 (1 - s)^3: zero, with its rate and acceleration, at s = 0 and 1."""
+
+        def evaluate(self, t):
+            s = np.asarray(t, dtype=float)
+            z, c = np.zeros_like(s), 80.0
+            phi = c * s**3 * (1 - s)**3
+            d1 = c * (3 * s**2 * (1 - s)**3 - 3 * s**3 * (1 - s)**2)
+            d2 = c * (6 * s * (1 - s)**3 - 18 * s**2 * (1 - s)**2 + 6 * s**3 * (1 - s))
+            return np.array([z, z, phi]), np.array([z, z, d1]), np.array([z, z, d2])
+
+    # the peak, at s = 1/2, is 80/64 = 1.25 rad > pi/3: out past the type I orientation and back
+    with pytest.raises(SingularityError, match="crossed between t = 0 s and t = 1 s") as info:
+        inverse_kinematics(R, Bump(), [0.0, 1.0])
+    assert info.value.kind == "type I"
+
+
+def test_reuse_tolerance_is_relative_to_each_value_not_to_the_largest():
+    t = [0.0, 1.0]
+    # a large linear acceleration beside an angular one of 1e-7 rad/s^2 that differs
+    kin = inverse_kinematics(R, PoseTrajectory([0, 0, 0], [0, 0, 0], [1e6, 0, 0]), t, check=False)
+    with pytest.raises(ValueError, match="another motion: its acceleration phi"):
+        check_reused(R, PoseTrajectory([0, 0, 0], [0, 0, 0], [1e6, 0, 1e-7]), t, kin)
+    # a small motion: 1e-14 m against 2e-14 m is a factor two, whatever the unit
+    kin = inverse_kinematics(R, PoseTrajectory([1e-14, 0, 0]), t)
+    with pytest.raises(ValueError, match="another motion: its pose xG"):
+        check_reused(R, PoseTrajectory([2e-14, 0, 0]), t, kin)
+    check_reused(R, PoseTrajectory([1e-14, 0, 0]), t, kin)        # its own motion: accepted
+
+
+def test_sizes_are_bounded_with_a_clear_error():
+    with time_limit(20.0):
+        with pytest.raises(ValueError, match="Explorer: n must be <= 100000"):
+            Explorer(n=10**7)
+        with pytest.raises(TypeError, match="Explorer: n must be an integer, got 10000000.0"):
+            Explorer(n=1e7)
+        with pytest.raises(ValueError, match="more than 10000000 steps"):
+            pm.track(R, LIFT, 1e4, timestep=1e-4)
+        with pytest.raises(ValueError, match="more than 10000000 steps"):
+            simulate(R, held_statics, [0.0, 1.0], [0, 0, 0], [0, 0, 0], max_step=1e-12)
