@@ -1,9 +1,13 @@
-"""Property-based tests (Hypothesis): random robots, motions and time grids (issue 8, item 9).
+"""Property-based tests (Hypothesis): random robots, motions, time grids and arguments.
 
 For every draw, either a documented exception is raised (PRP3Error, ValueError,
 TypeError), by both routes alike, or every output of inverse_dynamics is finite
 and agrees with the independent Newton-Euler solution to 1e-9 relative (to the
 size of the force compared). And exercises.check never raises on any answer.
+The dynamics, the controllers and the MuJoCo model, given arguments from all
+over (NaN, infinities, complex numbers, strings, booleans, wrong shapes, huge
+and tiny values), each refuse with a documented exception and a message, or
+answer finite values that agree with a second route.
 
 The examples are derandomized (a fixed sequence) so that CI is deterministic;
 the whole file takes well under a minute.
@@ -18,6 +22,9 @@ from hypothesis import strategies as st
 
 from prp3lib import (CosineTrajectory, PoseTrajectory, PRP3Error, QuinticTrajectory, Robot,
                      inverse_dynamics, inverse_kinematics)
+from prp3lib import mujoco as pm
+from prp3lib.control import ComputedForce, JointPD, gains
+from prp3lib.dynamics import actuator_forces, forward_dynamics, simulate
 from prp3lib.newton_euler import newton_euler
 
 DOCUMENTED = (PRP3Error, ValueError, TypeError)
@@ -146,3 +153,144 @@ def test_check_never_raises(label, answer):
     from prp3lib.exercises import Feedback, check
     fb = check(label, answer)
     assert isinstance(fb, Feedback)
+
+
+# ---------------------------------------------------------------------------
+# the dynamics, control and MuJoCo layers: refused clearly, or finite and consistent
+# ---------------------------------------------------------------------------
+#: Anything but a sensible scalar: NaN, infinities, edges, booleans, None, complex
+#: numbers, strings, float32, lists.
+NASTY = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True), st.floats(-1e3, 0.0),
+    st.sampled_from([0.0, -0.0, 1e-320, 1e300, math.nan, math.inf, -math.inf]),
+    st.integers(-10, 10 ** 6), st.booleans(), st.none(), st.complex_numbers(max_magnitude=10),
+    st.text(alphabet="0123456789.e-", max_size=4), st.builds(np.float32, st.floats(-10, 10)),
+    st.lists(st.floats(-1, 1), max_size=3))
+def arg(good):
+    """A sensible value (``good``) four times in five, else anything (:data:`NASTY`)."""
+    return st.integers(0, 4).flatmap(lambda k: NASTY if k == 0 else good)
+
+
+#: A state vector: mostly 3 moderate numbers about the centre, sometimes anything.
+STATES = st.one_of(
+    st.lists(st.floats(-0.05, 0.05), min_size=3, max_size=3),
+    st.lists(st.floats(-0.05, 0.05), min_size=3, max_size=3),
+    st.lists(st.floats(-1.0, 1.0), min_size=3, max_size=3),
+    st.lists(st.floats(-1e9, 1e9), min_size=3, max_size=3),
+    st.lists(NASTY, min_size=0, max_size=4),
+    st.builds(lambda a: np.array(a), st.lists(st.floats(allow_nan=True, allow_infinity=True),
+                                              min_size=3, max_size=3)))
+
+
+def refused(exc):
+    """A documented refusal has a message that says something."""
+    assert isinstance(exc, DOCUMENTED) and len(str(exc)) > 10, repr(exc)
+    event(f"refused: {type(exc).__name__}")
+
+
+@settings(PROFILE, max_examples=150)
+@given(STATES, STATES, STATES)
+def test_dynamics_refuses_or_answers_finite_forces_that_invert(q, qd, qdd):
+    try:
+        f = actuator_forces(ROBOT, q, qd, qdd)
+    except DOCUMENTED as exc:
+        refused(exc)
+        return
+    event("computed")
+    assert f.shape == (1, 3) and np.isfinite(f).all()
+    # the forward dynamics of these forces gives accelerations that produce them again
+    # (compared as forces: at huge rates the velocity terms dwarf the inertial ones)
+    back = forward_dynamics(ROBOT, q, qd, f)
+    assert np.isfinite(back).all()
+    again = actuator_forces(ROBOT, q, qd, back)
+    scale = max(1.0, float(np.abs(f).max()), float(np.abs(actuator_forces(ROBOT, q, qd, [0, 0, 0])).max()))
+    assert np.abs(again - f).max() <= 1e-9 * scale
+
+
+@settings(PROFILE, max_examples=40)
+@given(arg(log_uniform(1e-10, 1e-2)), arg(log_uniform(1e-14, 1e-3)),
+       arg(st.one_of(st.just(math.inf), log_uniform(1e-4, 1.0))))
+def test_simulate_refuses_or_ends_with_finite_states(rtol, atol, max_step):
+    f = actuator_forces(ROBOT, [0, 0, 0], [0, 0, 0], [0, 0, 0])[0]
+    try:
+        sim = simulate(ROBOT, lambda t, q, qd: f, [0.0, 0.01], [0, 0, 0], [0, 0, 0],
+                       rtol=rtol, atol=atol, max_step=max_step)
+    except DOCUMENTED as exc:
+        refused(exc)
+        return
+    event("computed")
+    # the static forces held from rest: the platform stays at the centre
+    assert np.isfinite(sim.q).all() and np.abs(sim.q).max() < 1e-6
+
+
+@settings(PROFILE, max_examples=120)
+@given(arg(log_uniform(0.1, 1e3)), arg(st.floats(0.1, 5.0)), arg(st.floats(0.0, 3.0)), STATES,
+       STATES)
+def test_controllers_refuse_or_answer_their_control_law(wn, zeta, t, q, qd):
+    try:
+        ctl = ComputedForce(ROBOT, VERTICAL, wn, zeta)
+        f = ctl(t, q, qd)
+    except DOCUMENTED as exc:
+        refused(exc)
+        return
+    event("computed")
+    # the law of the docstring, v = qdd_d + kd (qd_d - qd) + kp (q_d - q), by the vectorised route
+    kp, kd = gains(wn, zeta)
+    _, qp, qdp, qddp = (np.asarray(x, dtype=float) for x in
+                        (0, *[a[:, 0] for a in VERTICAL.evaluate([float(t)])]))
+    q, qd = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
+    v = qddp + kd * (qdp - qd) + kp * (qp - q)
+    ref = actuator_forces(ROBOT, q, qd, v)[0]
+    assert np.isfinite(f).all()
+    assert np.abs(f - ref).max() <= 1e-9 * max(1.0, np.abs(ref).max())
+
+
+@settings(PROFILE, max_examples=80)
+@given(arg(st.one_of(st.just(0.0), log_uniform(1.0, 1e5))), arg(st.floats(0.0, 1e3)), STATES,
+       STATES)
+def test_joint_pd_refuses_or_answers_finite_forces(kp, kd, q, qd):
+    try:
+        f = JointPD(ROBOT, VERTICAL, kp, kd)(0.0, q, qd)
+    except DOCUMENTED as exc:
+        refused(exc)
+        return
+    event("computed")
+    assert f.shape == (3,) and np.isfinite(f).all()
+    # at the planned state the PD part vanishes
+    q0, qd0, _ = (a[:, 0] for a in VERTICAL.evaluate([0.0]))
+    assert np.abs(JointPD(ROBOT, VERTICAL, kp, kd)(0.0, q0, qd0)).max() == 0.0
+
+
+@settings(PROFILE, max_examples=40)
+@given(arg(log_uniform(1e-5, 1e-2)), arg(st.floats(0.5, 0.9999)),
+       arg(st.one_of(st.none(), log_uniform(1e-5, 1e-2))),
+       st.sampled_from(["RK4", "Euler", "implicit", "implicitfast", "RK4", "rk4", "", 3]))
+def test_mujoco_model_refuses_or_loads(timestep, impedance, timeconst, integrator):
+    try:
+        m, _ = pm.load(ROBOT, timestep=timestep, impedance=impedance, timeconst=timeconst,
+                       integrator=integrator)
+    except DOCUMENTED as exc:
+        refused(exc)
+        return
+    event("computed")
+    assert m.opt.timestep == pytest.approx(float(timestep), rel=1e-15)
+
+
+@settings(PROFILE, max_examples=30)
+@given(arg(st.one_of(st.just(0.0), log_uniform(1.0, 1e5))), arg(st.floats(0.0, 1e3)),
+       arg(st.integers(1, 30)),
+       arg(st.floats(1e-4, 0.003)))
+def test_mujoco_track_refuses_or_records_finite_poses(kp, kd, every, duration):
+    try:
+        tr = pm.track(ROBOT, VERTICAL, duration, kp=kp, kd=kd, every=every, timestep=1e-4)
+    except DOCUMENTED as exc:
+        refused(exc)
+        return
+    event("computed")
+    steps = int(round(float(duration) / 1e-4))
+    assert tr.t.shape == (steps // every + 1,) and np.isfinite(tr.q).all()
+    assert np.abs(tr.t - every * 1e-4 * np.arange(tr.t.shape[0])).max() < 1e-12
+
+
+ROBOT = Robot()
+VERTICAL = CosineTrajectory(y_amp=0.025)

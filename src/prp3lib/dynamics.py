@@ -139,17 +139,23 @@ def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
 
 
 def _model(robot, q, qd, check):
-    """M (N, 3, 3) and b (N, 3) from one inverse-dynamics call on 4N states, and the kinematics."""
+    """M (N, 3, 3) and b (N, 3) from one inverse-dynamics call on 4N (moving: 5N) states, and the kinematics.
+
+    M does not depend on the rates: its columns are differenced at rest, where the
+    velocity terms (at huge rates far larger than the inertial forces) cannot swamp them.
+    """
     n = q.shape[0]
-    Q = np.tile(q, (4, 1))
-    Qd = np.tile(qd, (4, 1))
-    Qdd = np.zeros((4 * n, 3))
+    blocks = 5 if qd.any() else 4
+    Q = np.tile(q, (blocks, 1))
+    Qd = np.zeros((blocks * n, 3))
+    Qd[(blocks - 1) * n:] = qd                   # the last block: b at the given rates
+    Qdd = np.zeros((blocks * n, 3))
     for k in range(3):
         Qdd[k * n:(k + 1) * n, k] = 1.0
     f, kin = _forces(robot, Q, Qd, Qdd, check)
-    f = f.reshape(4, n, 3)
-    b = f[3]
-    M = np.transpose(f[:3] - b, (1, 2, 0))       # M[:, i, k] = f10_i(e_k) - b_i
+    f = f.reshape(blocks, n, 3)
+    b = f[-1]
+    M = np.transpose(f[:3] - f[3], (1, 2, 0))    # M[:, i, k] = f10_i(e_k) - f10_i(0), at rest
     return M, b, kin
 
 
@@ -482,7 +488,13 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
     qd = _as_states("qd", qd, n)
     f10 = _as_states("f10", f10, n)
     M, b, _ = _model(robot, q, qd, check)
-    return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+    try:
+        return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+    except np.linalg.LinAlgError:       # only at a singular pose, with check=False
+        k = int(np.argmin(np.abs(np.linalg.det(M))))
+        raise SingularityError(f"forward_dynamics: the mass matrix is singular at sample {k} "
+                               f"(pose {q[k].tolist()}): no unique accelerations",
+                               index=k) from None
 
 
 def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=1e-6):
