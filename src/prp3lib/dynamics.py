@@ -511,7 +511,7 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
 
     where :math:`f(q, \dot q, \ddot q)` is the inverse dynamics at fixed
     :math:`\ddot q`. The derivatives are central finite differences of step
-    ``h``.
+    ``h`` (a finite float > 0; ValueError if the differences are not finite).
 
     Notes
     -----
@@ -663,13 +663,19 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     f10 : array_like (N, 3) or callable
         Actuator forces of legs A, B, C (N): samples at the times ``t``
         (interpolated by a cubic spline), or a force law (a controller)
-        ``f10(t, q, qd) -> (3,)`` with ``q``, ``qd`` of shape (3,).
+        ``f10(t, q, qd) -> (3,)`` with ``q``, ``qd`` of shape (3,). A law
+        with an ``unchecked`` method (the controllers of
+        :mod:`prp3lib.control`) is called through it: the events below watch
+        the strokes and singularities that the checked call refuses.
     t : array_like (N,)
         Increasing output times (s); the integration runs from ``t[0]`` to ``t[-1]``.
     q0, qd0 : sequence of 3 floats
         Initial pose (xG, yG, phi) and its rates.
     method, rtol, atol, max_step
-        Passed to ``scipy.integrate.solve_ivp``.
+        Passed to ``scipy.integrate.solve_ivp``; ``rtol`` and ``atol`` finite
+        and > 0, ``max_step`` > 0 (``inf`` allowed) and at most
+        ``prp3lib.checks.MAX_SAMPLES`` steps over ``t`` (ValueError otherwise:
+        a zero or NaN tolerance would never let the integrator end).
     rhs : {"fast", "vectorised"}
         How the right-hand side evaluates the model at each state: ``"fast"``
         (default) with plain floats at one state (the private ``_OneState``),

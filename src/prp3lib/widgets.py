@@ -179,7 +179,7 @@ def simulation_figure(x_amp=0.0, y_amp=0.025, phi_amp=0.0, duration=3.0, robot=N
     robot : Robot, optional
         Default ``Robot()`` (the paper's data).
     n : int
-        Number of time samples, >= 2.
+        Number of time samples, >= 2 and at most ``prp3lib.checks.MAX_PLOT_SAMPLES``.
     fig : matplotlib Figure, optional
         Cleared and reused; otherwise a new figure, not managed by pyplot
         (nothing piles up in ``plt.get_fignums()``; show it by displaying it).
