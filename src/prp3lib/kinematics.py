@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from . import _kernel
-from .checks import checked as _checked, first_mismatch, sorted_times
+from .checks import checked as _checked, finite_array, first_mismatch, sorted_times
 from .accelerations import eps21 as _eps21
 from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
                        phi21 as _phi21)
@@ -363,7 +363,6 @@ def _orientation_bounds(traj, t, q, qd, qdd):
 
 def _law_bounds(own, t, phi):
     """A law's ``phi_bounds(t, phi)``, checked: two real, finite (N - 1,) arrays."""
-    from .checks import finite_array
     try:
         lo, hi = own(t, phi)
     except (TypeError, ValueError) as exc:
