@@ -81,6 +81,18 @@ def test_mujoco_tracking_refuses_nan_gains_and_stops_where_the_robot_leaves_the_
     rec = err.result
     assert rec.t.size >= 1 and rec.t[-1] <= err.time
     inverse_kinematics(R, PoseTrajectory(rec.q[-1]), [0.0])
+    # a rotation planned to pi/3 - 0.03 rad (the plan clear of both singularities), with the
+    # feedforward of a model ten times too light and a soft PD loop: MuJoCo's platform turns
+    # past the plan into the type II tolerance, and is stopped there
+    turn = CosineTrajectory(phi_amp=(math.pi / 3 - 0.03) / 2, duration=1.0)
+    inverse_kinematics(R, turn, np.linspace(0.0, 1.0, 1001))
+    light = R.replace(m3=0.1 * R.m3, J2=0.1 * R.J2, J3=0.1 * R.J3)
+    with pytest.raises(SingularityError) as info:
+        pm.track(R, turn, 1.0, kp=300.0, kd=10.0, timestep=1e-4, every=100, model=light)
+    err = info.value
+    assert err.kind in ("type I", "type II") and 0.0 < err.time < 1.0
+    assert abs(err.value) < err.limit and f"t = {err.time:.6g} s" in str(err)
+    inverse_kinematics(R, PoseTrajectory(err.result.q[-1]), [0.0])      # the last record passes
     # gains far too large for the step: MuJoCo flags its state; track says so
     with pytest.raises(PRP3Error, match="unstable"):
         pm.track(R, LIFT, 0.01, kp=1e30, timestep=1e-4, every=10)
