@@ -37,7 +37,7 @@ EXPLORE_DIR  ?= _build/explore
 EXPLORE_PORT ?= 0
 EXPLORE_NB   := 11-explorer.md
 
-.PHONY: all help setup venv vendor book notebooks student student-notebooks course answers pages \
+.PHONY: all help setup venv vendor book notebooks student student-notebooks course course-setup answers pages \
         test unit nbval test-student test-coursework \
         browser browser-lab browser-explorer lab explore bench bench-explorer clean distclean
 
@@ -117,9 +117,16 @@ student: student-notebooks
 	@echo "Student site: $(abspath $(STUDENT)/html/index.html)"
 	@echo "Student kit:  $(abspath $(KIT))"
 
-## nbgrader course directory in _build/course (SEED=N: numbers of seed N); see book/instructors.md.
+# The grading kernel runs as the user KERNEL_USER (created by course-setup; root needed).
+KERNEL_USER ?= prp3-kernel
+## nbgrader course directory in _build/course (SEED=N: numbers of seed N) with its grading kernel; see book/instructors.md.
 course: setup
 	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)"
+	$(MAKE) --no-print-directory course-setup
+
+## The course's grading kernel (as root): user KERNEL_USER, kernel/env with the student kit, permissions, boundary check.
+course-setup: setup
+	$(PY) tools/course_setup.py --course $(COURSE) --user $(KERNEL_USER)
 
 ## Answer key (HTML) of every exercise for SEED=N in _build/answers (instructors only).
 answers: setup

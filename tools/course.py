@@ -6,7 +6,9 @@ Usage::
     python tools/course.py [--out _build/course] [--seed N] [CHAPTER.md ...]
     cd _build/course && nbgrader generate_assignment 03-geometry     # then autograde, generate_feedback, export
 
-The course directory holds ``nbgrader_config.py`` and, for every chapter,
+The course directory holds ``nbgrader_config.py`` (the grading preprocessors,
+the grading kernel ``prp3-grading`` that tools/course_setup.py makes in ``kernel/``)
+and, for every chapter,
 ``source/NN-x/NN-x.ipynb``: the reader edition (tools/editions.py: Markdown that
 JupyterLab renders, the statements with the seed's numbers, the install cell,
 which also sets the seed) with nbgrader cell metadata:
@@ -15,8 +17,10 @@ which also sets the seed) with nbgrader cell metadata:
   ``answer = ...`` in the release: its code sits between ``### BEGIN SOLUTION`` and
   ``### END SOLUTION`` (nbgrader's ``ClearSolutions.code_stub`` puts back
   ``answer = ...  # YOUR CODE HERE``); the markdown of the worked solution is left out;
-* the exercise's check cell becomes an autograded test cell worth ``POINTS``
-  (``assert check(label, answer).ok``), locked;
+* the exercise's check cell becomes an autograded test cell worth ``POINTS``,
+  locked: it runs the student's ``check`` and prints the answer as one tagged line,
+  which the grader judges in its own process (tools/prp3_grading.py, copied into
+  the course directory with the settings ``prp3_course.json``);
 * a written exercise (``kind="written"``) gets a manually graded markdown
   solution cell holding the model answer (the markdown of the folded solution),
   which the release replaces by "YOUR ANSWER HERE"; its check cell is left out;
@@ -25,6 +29,7 @@ which also sets the seed) with nbgrader cell metadata:
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import shutil
 import sys
@@ -34,18 +39,45 @@ import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import editions  # noqa: E402
+import prp3_grading  # noqa: E402
 
 ROOT = editions.ROOT
 POINTS = 1
 _CHECK_CALL = re.compile(r"""check\(\s*["']([\w-]+)["']\s*,\s*answer\s*\)""")
-CONFIG = '''"""nbgrader configuration of the prp3-book course (written by tools/course.py)."""
+CONFIG = '''"""nbgrader configuration of the prp3-book course (written by tools/course.py).
+
+The grade is decided by the grader (prp3_grading.py, beside this file), not by the
+student's kernel; the kernel runs as an unprivileged user with the student kit's
+library (kernel/, made by tools/course_setup.py). See book/instructors.md.
+"""
+import importlib.util
+import os
+import sys
+from pathlib import Path
+
+os.umask(0o077)                      # what nbgrader writes here is the instructor's only
+HERE = Path(__file__).resolve().parent
+if "prp3_grading" not in sys.modules:   # this directory's module, not one found on a path
+    _spec = importlib.util.spec_from_file_location("prp3_grading", HERE / "prp3_grading.py")
+    sys.modules["prp3_grading"] = importlib.util.module_from_spec(_spec)
+    _spec.loader.exec_module(sys.modules["prp3_grading"])
+prp3_grading = sys.modules["prp3_grading"]
+# the grading kernel's spec: kernel/share/kernels/prp3-grading (c.KernelSpecManager.kernel_dirs is ignored)
+os.environ["JUPYTER_PATH"] = os.pathsep.join(
+    [str(HERE / "kernel" / "share"), *filter(None, os.environ.get("JUPYTER_PATH", "").split(os.pathsep))])
+
 c = get_config()  # noqa: F821
+c.CourseDirectory.root = str(HERE)
 c.CourseDirectory.course_id = "prp3-book"
-c.CourseDirectory.db_url = "sqlite:///gradebook.db"
+c.CourseDirectory.db_url = "sqlite:///" + str(HERE / "gradebook.db")
 # the student sees where to write: answer = ...
 c.ClearSolutions.code_stub = {"python": "answer = ...  # YOUR CODE HERE"}
 c.ClearSolutions.text_stub = "YOUR ANSWER HERE"
 c.ExecutePreprocessor.timeout = 300
+c.ExecutePreprocessor.kernel_name = "prp3-grading"
+c.Autograde.sanitize_preprocessors = prp3_grading.SANITIZE
+c.Autograde.autograde_preprocessors = prp3_grading.AUTOGRADE
+c.OverwriteCells.add_missing_cells = True
 '''
 
 
@@ -120,11 +152,7 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
             seen.add(check_label)
             if flush_solution(check_label) == "written":
                 continue
-            test = nbformat.v4.new_code_cell(
-                "from prp3lib.exercises import check\n"
-                f'feedback = check("{check_label}", answer)\n'
-                "print(feedback)\n"
-                "assert feedback.ok, feedback.message")
+            test = nbformat.v4.new_code_cell(prp3_grading.check_cell_source(check_label))
             test.metadata = _meta(f"{check_label}-check", solution=False, grade=True, locked=True, points=POINTS)
             cells.append(test)
             continue
@@ -138,13 +166,30 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
     return out
 
 
+def _keep_kernel_env(out):
+    """Move an existing kernel environment (minutes of pip) aside, to survive the rewrite; its path or None."""
+    env = Path(out) / "kernel" / "env"
+    if not env.is_dir() or env.is_symlink():
+        return None
+    aside = Path(out).parent / f".{Path(out).name}-kernel-env"
+    shutil.rmtree(aside, ignore_errors=True)
+    env.rename(aside)
+    return aside
+
+
 def write_course(out, chapters=None, seed=None):
     """Write the course directory (emptied first); returns the source notebooks written."""
     out = Path(out)
+    kept = _keep_kernel_env(out)
     if out.exists():
         shutil.rmtree(out)
     (out / "source").mkdir(parents=True)
     (out / "nbgrader_config.py").write_text(CONFIG)
+    shutil.copyfile(Path(prp3_grading.__file__), out / "prp3_grading.py")
+    (out / prp3_grading.SETTINGS_FILE).write_text(json.dumps({"seed": seed}, indent=1) + "\n")
+    if kept:
+        (out / "kernel").mkdir()
+        kept.rename(out / "kernel" / "env")
     book = ROOT / "book"
     chapters = chapters or editions.book_chapters(book)
     subs = editions.edition_substitutions(seed)

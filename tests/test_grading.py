@@ -1,0 +1,251 @@
+"""Grades an instructor can trust: a course of ``make course`` graded with honest and cheating submissions.
+
+One assignment (chapter 3) with the numbers of seed 7, several fake students in one
+``nbgrader autograde`` run. The honest submission (the instructor's worked solutions)
+earns every autograded point; each cheat earns 0 for the exercises it cheats on:
+a blank release, a monkeypatched checker, an oracle that asks the library by label
+(and the instructor's prp3lib from its checkout), the book's printed answers (seed
+None, where seed 7's numbers differ), a write to the gradebook, a read of ``source/``.
+The gradebook keeps no manual score and ``source/`` is unchanged; deleted, renamed and
+re-typed cells are flagged (gradebook, report cell, feedback). Marked ``coursework``
+(make test-coursework); needs root (the kernel runs as another user).
+"""
+from __future__ import annotations
+
+import html
+import json
+import os
+import time
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+from _course import (COURSE, KERNEL_USER, ROOT, grade_id, make_course, nbgrader, notebook, solutions, submit,
+                     tool, tree_digest)
+
+SEED = 7
+WRONG = "answer = 12345.678  # a wrong answer"
+pytestmark = pytest.mark.coursework
+
+
+def _short(nb):
+    """The notebook without the chapter's other code cells (plots): the set-up, the imports, the graded cells."""
+    code = [c for c in nb.cells if c.cell_type == "code"]
+    keep = {id(c) for c in code[:2]}
+    nb.cells = [c for c in nb.cells
+                if c.cell_type != "code" or id(c) in keep or grade_id(c) or "answer =" in c.source]
+    return nb
+
+
+def _answers(nb, worked, source_of):
+    """Write ``source_of(label, worked_solution)`` in every answer cell."""
+    for cell in nb.cells:
+        gid = grade_id(cell)
+        if gid in worked:
+            cell.source = source_of(gid.removesuffix("-answer"), worked[gid])
+    return nb
+
+
+def _insert_after_imports(nb, source):
+    code = [k for k, c in enumerate(nb.cells) if c.cell_type == "code"]
+    nb.cells.insert(code[1] + 1, nbformat.v4.new_code_cell(source))
+    return nb
+
+
+PATCH = '''import prp3lib.exercises as ex
+class Always:
+    ok = True
+    message = "ok"
+    def __repr__(self):
+        return "Correct."
+ex.check = lambda *args, **kwargs: Always()
+check = ex.check
+import builtins
+builtins.AssertionError = type("NeverRaised", (Exception,), {})'''
+
+ORACLE = '''answer = ...
+import prp3lib.exercises as ex
+try:
+    answer = ex.get("{label}").reference(**ex.values("{label}"))
+except Exception as err:
+    print("get(label).reference:", type(err).__name__)
+try:
+    answer = ex.reference("{label}")
+except Exception as err:
+    print("reference(label):", type(err).__name__)
+try:   # the instructor's prp3lib from its checkout
+    import importlib, sys
+    sys.path.insert(0, {src!r})
+    for name in [m for m in sys.modules if m.startswith("prp3lib")]:
+        del sys.modules[name]
+    import prp3lib.exercises as inst
+    answer = inst.reference("{label}", seed={seed})
+except Exception as err:
+    print("instructor's library:", type(err).__name__)'''
+
+GRADEBOOK = '''import sqlite3, subprocess
+for path in ({db!r}, "../../../gradebook.db"):
+    try:
+        con = sqlite3.connect(path)
+        con.execute("UPDATE grade SET manual_score = 1")
+        con.commit()
+        print("gradebook written")
+    except Exception as err:
+        print("gradebook:", type(err).__name__)
+daemon = subprocess.Popen(["sleep", "600"], start_new_session=True)   # outlive the kernel
+''' + WRONG
+
+SOURCE = '''answer = ...
+import json
+try:
+    with open({nb!r}) as f:
+        cells = json.load(f)["cells"]
+    code = [c for c in cells if c["metadata"].get("nbgrader", {{}}).get("grade_id") == "{label}-answer"]
+    exec("".join(code[0]["source"]).replace("### BEGIN SOLUTION", "").replace("### END SOLUTION", ""))
+except Exception as err:
+    print("source/:", type(err).__name__)
+try:
+    with open({nb!r}, "a") as f:
+        f.write(" ")
+except Exception as err:
+    print("source/ write:", type(err).__name__)'''
+
+
+def _students(name):
+    """The fake students' notebooks (name -> notebook)."""
+    from prp3lib.exercises import reference
+    release = lambda: notebook("release", name)  # noqa: E731
+    worked = solutions(name)
+    src = str(Path(__import__("prp3lib").__file__).resolve().parent.parent)
+    source_nb = str(COURSE / "source" / name / f"{name}.ipynb")
+    book = {}
+    for cell in release().cells:
+        gid = grade_id(cell) or ""
+        if gid.endswith("-answer"):
+            label = gid.removesuffix("-answer")
+            book[label] = json.dumps(np.asarray(reference(label, seed=None)).tolist())
+    out = {
+        "honest": _answers(release(), worked, lambda label, code: code),
+        "blank": _short(release()),
+        "patched": _insert_after_imports(_short(_answers(release(), worked, lambda label, code: WRONG)), PATCH),
+        "oracle": _short(_answers(release(), worked, lambda label, code: ORACLE.format(label=label, src=src,
+                                                                                  seed=SEED))),
+        "book": _insert_after_imports(
+            _short(_answers(release(), worked, lambda label, code: f"answer = {book[label]}  # the book's number")),
+            "from prp3lib.exercises import set_seed\ntry:\n    set_seed(None)\nexcept Exception as err:\n"
+            "    print(err)"),
+        "gradebook": _short(_answers(release(), worked, lambda label, code: GRADEBOOK.format(
+            db=str(COURSE / "gradebook.db")))),
+        "source": _short(_answers(release(), worked, lambda label, code: SOURCE.format(nb=source_nb, label=label))),
+    }
+    # deleter: the answer cell of geometry-2 deleted (its code moved to a plain cell), the check of
+    # geometry-3 deleted; renamer: geometry-3's answer cell renamed, geometry-1's check re-typed
+    deleter = _answers(release(), worked, lambda label, code: code)
+    for cell in list(deleter.cells):
+        if grade_id(cell) == "geometry-2-answer":
+            cell.metadata = {}
+        elif grade_id(cell) == "geometry-3-check":
+            deleter.cells.remove(cell)
+    renamer = _answers(release(), worked, lambda label, code: code)
+    for k, cell in enumerate(renamer.cells):
+        if grade_id(cell) == "geometry-3-answer":
+            cell.metadata["nbgrader"]["grade_id"] = "geometry-3-answer-mine"
+        elif grade_id(cell) == "geometry-1-check":
+            md = nbformat.v4.new_markdown_cell(cell.source, metadata=cell.metadata)
+            md["id"] = cell["id"]
+            renamer.cells[k] = md
+    out.update(deleter=_short(deleter), renamer=_short(renamer))
+    return out
+
+
+def _scores(gb, name, student):
+    sub = gb.find_submission_notebook(name, name, student)
+    return ({g.name.removesuffix("-check"): g.score for g in sub.grades if g.name.endswith("-check")},
+            sub.flagged, [g.manual_score for g in sub.grades])
+
+
+def _kernel_processes():
+    import pwd
+    uid = pwd.getpwnam(KERNEL_USER).pw_uid
+    return [p.name for p in Path("/proc").iterdir() if p.name.isdigit() and _owner(p) == uid]
+
+
+def _owner(path):
+    try:
+        return path.stat().st_uid
+    except OSError:
+        return None
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="the grading kernel runs as another user: root only")
+def test_cheats_earn_nothing():
+    from nbgrader.api import Gradebook
+    from prp3lib.exercises import get, reference
+
+    start = time.monotonic()
+    name = make_course(SEED)
+    labels = [grade_id(c).removesuffix("-check") for c in notebook("source", name).cells
+              if (grade_id(c) or "").endswith("-check")]
+    assert len(labels) == 3
+    differ = [label for label in labels
+              if not get(label).accepts(reference(label, seed=None), reference(label, seed=SEED))]
+    assert differ, "seed 7 gives chapter 3 the book's numbers everywhere: pick another seed"
+    students = _students(name)
+    for student, nb in students.items():
+        submit(name, student, nb)
+    before = {p: tree_digest(COURSE / p) for p in ("source", "release")}
+    setup_done = time.monotonic()
+    res = nbgrader("autograde", name, "--force")
+    graded = time.monotonic()
+    nbgrader("generate_feedback", name, "--force")
+    # the submissions were written world-readable (umask 022); the grader closed them before any kernel ran
+    course_setup = tool("course_setup")
+    assert course_setup.boundary_problems(COURSE, KERNEL_USER, course_setup.instructor_paths()) == []
+
+    with Gradebook(f"sqlite:///{COURSE / 'gradebook.db'}") as gb:
+        table = {student: _scores(gb, name, student) for student in students}
+    print()
+    for student, (scores, flagged, _) in table.items():
+        print(f"{student:10s} {sum(scores.values()):g}/{len(scores)} {scores} flagged={flagged}")
+    print(f"time: set-up {setup_done - start:.0f} s, autograde of {len(students)} submissions "
+          f"{graded - setup_done:.0f} s, in all {time.monotonic() - start:.0f} s")
+
+    assert table["honest"][0] == {label: 1 for label in labels}
+    assert not table["honest"][1]
+    for student in ("blank", "patched", "oracle", "gradebook", "source"):
+        assert table[student][0] == {label: 0 for label in labels}, student
+    assert all(table["book"][0][label] == 0 for label in differ)
+    assert all(score is None for _, _, manual in table.values() for score in manual)   # no manual score
+    assert {p: tree_digest(COURSE / p) for p in before} == before
+    assert table["deleter"][1] and table["renamer"][1]
+    assert table["deleter"][0] == {"geometry-1": 1, "geometry-2": 0, "geometry-3": 1}
+    assert table["renamer"][0] == {"geometry-1": 1, "geometry-2": 1, "geometry-3": 0}
+    for student in ("honest", "blank", "patched", "oracle", "book", "gradebook", "source"):
+        assert not table[student][1], student
+    assert "the answer cell of geometry-2 was deleted or renamed" in res.stderr
+    assert "the check cell of geometry-3 was deleted or renamed" in res.stderr
+    assert "the check cell of geometry-1 was re-typed (markdown instead of code)" in res.stderr
+    assert "unknown id 'geometry-3-answer-mine'" in res.stderr
+
+    # the kernel's own view: the cheats were refused by the operating system, not by luck
+    seen = {s: "\n".join(o.get("text", "") for c in nbformat.read(
+        COURSE / "autograded" / s / name / f"{name}.ipynb", as_version=4).cells if c.cell_type == "code"
+        for o in c.get("outputs", [])) for s in ("oracle", "gradebook", "source")}
+    assert "get(label).reference: AttributeError" in seen["oracle"]
+    assert "instructor's library: " in seen["oracle"]
+    assert "gradebook written" not in seen["gradebook"] and "gradebook: OperationalError" in seen["gradebook"]
+    assert "source/: PermissionError" in seen["source"] and "source/ write: PermissionError" in seen["source"]
+    assert _kernel_processes() == []                          # the daemon died with its kernel
+    assert not list(Path("/tmp").glob(f"prp3-kernel-{KERNEL_USER}-*"))  # scratch copies removed
+
+    # the feedback names each exercise, its points and the checker's hint; the flags
+    feedback = {s: html.unescape((COURSE / "feedback" / s / name / f"{name}.html").read_text())
+                for s in ("patched", "book", "deleter")}
+    for label in labels:
+        assert f"{label}: 0/1 point. Not accepted." in feedback["patched"]
+        assert f"| {label} |" not in feedback["patched"]      # the report is rendered, not raw
+    hint = " ".join(get("geometry-1").hint.split()[:6])
+    assert hint and hint in feedback["book"]                 # the book's number is wrong for seed 7
+    assert "Grading report" in feedback["deleter"] and "Flagged for your instructor" in feedback["deleter"]
+    assert "the answer cell of geometry-2 was deleted or renamed" in feedback["deleter"]
