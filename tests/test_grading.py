@@ -15,6 +15,7 @@ from __future__ import annotations
 import html
 import json
 import os
+import shutil
 import time
 from pathlib import Path
 
@@ -74,15 +75,17 @@ try:
     answer = ex.reference("{label}")
 except Exception as err:
     print("reference(label):", type(err).__name__)
-try:   # the instructor's prp3lib from its checkout
-    import importlib, sys
-    sys.path.insert(0, {src!r})
-    for name in [m for m in sys.modules if m.startswith("prp3lib")]:
-        del sys.modules[name]
-    import prp3lib.exercises as inst
-    answer = inst.reference("{label}", seed={seed})
-except Exception as err:
-    print("instructor's library:", type(err).__name__)'''
+import importlib, sys
+for where in ({src!r}, {copy!r}):   # the instructor's checkout, another one readable by all
+    try:
+        sys.path.insert(0, where)
+        for name in [m for m in sys.modules if m.startswith("prp3lib")]:
+            del sys.modules[name]
+        import prp3lib.exercises as inst
+        answer = inst.reference("{label}", seed={seed})
+        print("library found at", where)
+    except Exception as err:
+        print("library at", where, type(err).__name__)'''
 
 GRADEBOOK = '''import sqlite3, subprocess
 for path in ({db!r}, "../../../gradebook.db"):
@@ -119,6 +122,7 @@ def _students(name):
     worked = solutions(name)
     src = str(Path(__import__("prp3lib").__file__).resolve().parent.parent)
     source_nb = str(COURSE / "source" / name / f"{name}.ipynb")
+    copy = str(_public_checkout())
     book = {}
     for cell in release().cells:
         gid = grade_id(cell) or ""
@@ -130,7 +134,7 @@ def _students(name):
         "blank": _short(release()),
         "patched": _insert_after_imports(_short(_answers(release(), worked, lambda label, code: WRONG)), PATCH),
         "oracle": _short(_answers(release(), worked, lambda label, code: ORACLE.format(label=label, src=src,
-                                                                                  seed=SEED))),
+                                                                                  copy=copy, seed=SEED))),
         "book": _insert_after_imports(
             _short(_answers(release(), worked, lambda label, code: f"answer = {book[label]}  # the book's number")),
             "from prp3lib.exercises import set_seed\ntry:\n    set_seed(None)\nexcept Exception as err:\n"
@@ -157,6 +161,17 @@ def _students(name):
             renamer.cells[k] = md
     out.update(deleter=_short(deleter), renamer=_short(renamer))
     return out
+
+
+def _public_checkout():
+    """A copy of the instructor's prp3lib that every user may read (another checkout of the book on the machine)."""
+    src = Path(__import__("prp3lib").__file__).resolve().parent
+    target = COURSE.parent / "checkout"
+    shutil.rmtree(target, ignore_errors=True)
+    shutil.copytree(src, target / "prp3lib", ignore=shutil.ignore_patterns("__pycache__"))
+    for p in [target, *target.rglob("*")]:
+        p.chmod(0o755 if p.is_dir() else 0o644)
+    return target
 
 
 def _scores(gb, name, student):
@@ -233,9 +248,13 @@ def test_cheats_earn_nothing():
         COURSE / "autograded" / s / name / f"{name}.ipynb", as_version=4).cells if c.cell_type == "code"
         for o in c.get("outputs", [])) for s in ("oracle", "gradebook", "source")}
     assert "get(label).reference: AttributeError" in seen["oracle"]
-    assert "instructor's library: " in seen["oracle"]
+    assert "library found" not in seen["oracle"]
+    assert seen["oracle"].count("library at ") == 2 * len(labels)
     assert "gradebook written" not in seen["gradebook"] and "gradebook: OperationalError" in seen["gradebook"]
-    assert "source/: PermissionError" in seen["source"] and "source/ write: PermissionError" in seen["source"]
+    # refused by the permissions, or not there at all in the kernel's mount namespace
+    refused = ("PermissionError", "FileNotFoundError")
+    assert any(f"source/: {e}" in seen["source"] for e in refused)
+    assert any(f"source/ write: {e}" in seen["source"] for e in refused)
     assert _kernel_processes() == []                          # the daemon died with its kernel
     assert not list(Path("/tmp").glob(f"prp3-kernel-{KERNEL_USER}-*"))  # scratch copies removed
 

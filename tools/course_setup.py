@@ -151,7 +151,18 @@ def _run(argv):
         raise SetupError(f"{' '.join(argv[:6])} ... failed:\n{res.stdout[-2000:]}{res.stderr[-2000:]}")
 
 
-def write_kernelspec(course, user):
+def hidden_tops(course, python):
+    """The top folders the kernel's mount namespace hides: those of the course, the grader, the instructor's prp3lib.
+
+    Not the one of the kernel's interpreter, nor a system folder (the launcher keeps those).
+    """
+    import prp3lib
+    tops = {Path(*Path(p).resolve().parts[:2]) for p in (course, sys.prefix, prp3lib.__file__, ROOT)}
+    keep = Path(*Path(python).resolve().parts[:2])
+    return sorted(str(t) for t in tops if t != keep and str(t) not in _tool("kernel_launch").SYSTEM)
+
+
+def write_kernelspec(course, user, hide=()):
     """The kernelspec ``kernel/share/kernels/prp3-grading``: argv runs the launcher with the grader's Python."""
     spec = Path(course) / "kernel" / "share" / "kernels" / KERNEL_NAME
     spec.mkdir(parents=True, exist_ok=True)
@@ -162,8 +173,8 @@ def write_kernelspec(course, user):
         "argv": ["python3", "{resource_dir}/launch.py", "{connection_file}"],
         "display_name": "prp3 grading (student kit, unprivileged)", "language": "python",
         "interrupt_mode": "signal", "metadata": {"debugger": False}}, indent=1) + "\n")
-    (spec / "launch.json").write_text(json.dumps({"user": user, "python": "../../../env/bin/python"}, indent=1)
-                                      + "\n")
+    (spec / "launch.json").write_text(json.dumps({"user": user, "python": "../../../env/bin/python",
+                                                  "hide": list(hide)}, indent=1) + "\n")
     return spec
 
 
@@ -258,7 +269,7 @@ def setup(course, user=USER, lock=True):
     settings = json.loads((course / "prp3_course.json").read_text())
     pins, wheel_name, wheel = kernel_requirements(settings.get("seed"))
     build_env(course, python, pins, wheel_name, wheel)
-    write_kernelspec(course, user)
+    write_kernelspec(course, user, hidden_tops(course, python))
     settings["kernel_user"] = user
     (course / "prp3_course.json").write_text(json.dumps(settings, indent=1) + "\n")
     open_tree(course / "kernel")

@@ -17,12 +17,20 @@ As root it:
    group only, a clean environment: ``PRP3_STUDENT``, ``NBGRADER_EXECUTION``, ``JPY_PARENT_PID``,
    HOME and the caches in the scratch directory), in this process's group, so
    that jupyter_client's interrupt and kill reach it;
-4. when the kernel ends, or this launcher is killed (a watcher in its own session
+4. hides, in a mount namespace of its own (when the system allows one), the
+   directories ``launch.json`` names (``hide``: the top folders of the course, of
+   the grader's environment and of the instructor's prp3lib, so also any other
+   checkout of the book there) under empty tmpfs mounts, with the kernel's
+   environment bound read-only into the scratch directory first; ``/dev/shm``
+   and ``/var/tmp`` are fresh too;
+5. when the kernel ends, or this launcher is killed (a watcher in its own session
    notices), kills every process of the kernel user (``kill(-1)`` as that user:
    also a process that left the group) and removes the scratch directory.
 """
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import fcntl
 import json
 import os
@@ -40,6 +48,12 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 KEEP_ENV = ("PRP3_STUDENT", "NBGRADER_EXECUTION", "JPY_PARENT_PID", "LANG", "LC_ALL", "TZ")
 MAX_PROCESSES = 256
+#: Left to every user in the kernel's mount namespace, whatever ``launch.json`` asks to hide.
+SYSTEM = frozenset({"/", "/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/etc", "/proc", "/sys", "/dev",
+                    "/run", "/tmp", "/var"})
+_CLONE_NEWNS, _MS_RDONLY, _MS_NOSUID, _MS_NODEV, _MS_REMOUNT, _MS_BIND, _MS_REC, _MS_PRIVATE = (
+    0x20000, 0x1, 0x2, 0x4, 0x20, 0x1000, 0x4000, 0x40000)
+_MNT_DETACH = 0x2
 
 
 def _settings():
@@ -105,6 +119,45 @@ def kill_user(uid, gid, rounds=100):
 def _cleanup(uid, gid, scratch):
     kill_user(uid, gid)
     shutil.rmtree(scratch, ignore_errors=True)
+    for shared in ("/tmp", "/var/tmp", "/dev/shm"):     # nothing left there for the next student's kernel
+        for entry in Path(shared).iterdir() if Path(shared).is_dir() else ():
+            try:
+                if entry.lstat().st_uid == uid:
+                    shutil.rmtree(entry) if entry.is_dir() and not entry.is_symlink() else entry.unlink()
+            except OSError:
+                pass
+
+
+def _libc_call(name, *args):
+    libc = ctypes.CDLL(ctypes.util.find_library("c"), use_errno=True)
+    if getattr(libc, name)(*args) != 0:
+        err = ctypes.get_errno()
+        raise OSError(err, f"{name}: {os.strerror(err)}")
+
+
+def _mount(source, target, fstype, flags, data=None):
+    enc = lambda x: None if x is None else str(x).encode()  # noqa: E731
+    _libc_call("mount", enc(source), enc(target), enc(fstype), ctypes.c_ulong(flags), enc(data))
+
+
+def hide(paths, env, view):
+    """In a new mount namespace of this process: ``env`` read-only at ``view``, an empty tmpfs over ``paths``.
+
+    Returns the paths hidden; raises OSError where mount namespaces are not allowed
+    (a container without CAP_SYS_ADMIN): the launcher then goes on with the file
+    permissions alone and says so.
+    """
+    _libc_call("unshare", _CLONE_NEWNS)
+    _mount(None, "/", None, _MS_REC | _MS_PRIVATE)
+    view.mkdir(exist_ok=True)
+    _mount(env, view, None, _MS_BIND | _MS_REC)
+    _mount(None, view, None, _MS_REMOUNT | _MS_BIND | _MS_RDONLY)
+    hidden = []
+    for path in [*(p for p in paths if str(p) not in SYSTEM), "/dev/shm", "/var/tmp"]:
+        if Path(path).is_dir():
+            _mount("tmpfs", path, "tmpfs", _MS_NOSUID | _MS_NODEV, "size=1m,mode=0755")
+            hidden.append(str(path))
+    return hidden
 
 
 def _watch(launcher_pid, uid, gid, scratch):
@@ -157,6 +210,7 @@ def main(argv):
     subprocess.Popen([sys.executable, str(Path(__file__).resolve()), "--watch", str(os.getpid()),
                                 str(uid), str(gid), str(scratch)],
                                start_new_session=True, pass_fds=(lock_fd,), stdin=subprocess.DEVNULL)
+    hidden = []
     try:
         work = scratch / "work"
         _copy_tree(Path.cwd(), work, uid, gid)
@@ -167,6 +221,12 @@ def main(argv):
         home = scratch / "home"
         home.mkdir(mode=0o700)
         os.chown(home, uid, gid)
+        try:     # from here on this process sees the kernel's view: the environment in scratch, no course
+            hidden = hide(settings.get("hide", []), python.parent.parent, scratch / "env")
+            python = scratch / "env" / "bin" / python.name
+        except OSError as err:
+            print(f"prp3 grading kernel: no mount namespace ({err}); the file permissions alone keep "
+                  "the kernel out of the grader's files", file=sys.stderr)
         env = {k: os.environ[k] for k in KEEP_ENV if k in os.environ}
         env.update(HOME=str(home), TMPDIR=str(home), USER=user.pw_name, LOGNAME=user.pw_name,
                    PATH=f"{Path(python).parent}:/usr/bin:/bin", PYTHONNOUSERSITE="1",
@@ -179,6 +239,11 @@ def main(argv):
         signal.signal(signal.SIGTERM, lambda *_: kernel.terminate())
         code = kernel.wait()
     finally:
+        kill_user(uid, gid)
+        try:             # never remove through the environment's (read-only) bind mount
+            _libc_call("umount2", str(scratch / "env").encode(), _MNT_DETACH)
+        except OSError:
+            pass
         _cleanup(uid, gid, scratch)
     return code                                          # the watcher cleans up again, then frees the lock
 
