@@ -237,6 +237,7 @@ def boundary_problems(course, user, instructor=()):
     probes = {"the gradebook": course / "gradebook.db", "source/": course / "source",
               "submitted/": course / "submitted", "autograded/": course / "autograded",
               "feedback/": course / "feedback", "the course settings": course / "prp3_course.json",
+              "the course secret": course / "prp3-secret.txt",
               "the nbgrader config": course / "nbgrader_config.py"}
     for sub in sorted((course / "submitted").glob("*/*/*.ipynb")) if os.geteuid() == 0 else []:
         probes[f"a submission ({sub.relative_to(course)})"] = sub

@@ -144,7 +144,10 @@ def judge(label, answer, student):
     """The verdict (``prp3lib.exercises.Feedback``) on ``answer`` to ``label`` for ``student``'s numbers.
 
     The one place that knows where the reference comes from: the instructor's
-    prp3lib, in the grader's process, with the course's seed.
+    prp3lib, in the grader's process, with the course's seed. With personal
+    numbers (``prp3lib.exercises.grade`` and the course secret ``prp3-secret.txt``
+    in this directory) the last line becomes
+    ``return exercises.grade(label, answer, student=student, secret=exercises.read_secret(HERE))``.
     """
     from prp3lib import exercises
     exercises.set_seed(settings().get("seed"))
