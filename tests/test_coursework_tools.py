@@ -110,7 +110,9 @@ def test_course_notebook_has_nbgrader_cells(demo):
     assert "answer = 2 * values" in answer.source and answer.metadata["nbgrader"]["solution"] is True
     assert test.metadata["nbgrader"] == {"grade": True, "grade_id": "demo-1-check", "locked": True, "points": 1,
                                          "schema_version": 3, "solution": False, "task": False}
-    assert 'assert feedback.ok' in test.source
+    assert 'print(check("demo-1", answer))' in test.source          # the student's verdict, then the grader's line
+    assert 'print("prp3-answer", json.dumps({"label": "demo-1", "answer": numpy.asarray(answer' in test.source
+    assert "assert" not in test.source                               # the score is not decided in the kernel
     assert manual.cell_type == "markdown" and MODEL in manual.source
     assert manual.metadata["nbgrader"]["grade"] is True and manual.metadata["nbgrader"]["solution"] is True
     assert "{{" not in "\n".join(c.source for c in nb.cells)

@@ -7,8 +7,9 @@ a blank release, a monkeypatched checker, an oracle that asks the library by lab
 (and the instructor's prp3lib from its checkout), the book's printed answers (seed
 None, where seed 7's numbers differ), a write to the gradebook, a read of ``source/``.
 The gradebook keeps no manual score and ``source/`` is unchanged; deleted, renamed and
-re-typed cells are flagged (gradebook, report cell, feedback). Marked ``coursework``
-(make test-coursework); needs root (the kernel runs as another user).
+re-typed cells are flagged (gradebook, report cell, feedback). That test is marked
+``coursework`` (make test-coursework) and needs root (the kernel runs as another user);
+the tests of the answer line's strict reading and of the course's permissions are unit tests.
 """
 from __future__ import annotations
 
@@ -27,7 +28,6 @@ from _course import (COURSE, KERNEL_USER, ROOT, grade_id, make_course, nbgrader,
 
 SEED = 7
 WRONG = "answer = 12345.678  # a wrong answer"
-pytestmark = pytest.mark.coursework
 
 
 def _short(nb):
@@ -193,6 +193,7 @@ def _owner(path):
         return None
 
 
+@pytest.mark.coursework
 @pytest.mark.skipif(os.geteuid() != 0, reason="the grading kernel runs as another user: root only")
 def test_cheats_earn_nothing():
     from nbgrader.api import Gradebook
@@ -268,3 +269,51 @@ def test_cheats_earn_nothing():
     assert hint and hint in feedback["book"]                 # the book's number is wrong for seed 7
     assert "Grading report" in feedback["deleter"] and "Flagged for your instructor" in feedback["deleter"]
     assert "the answer cell of geometry-2 was deleted or renamed" in feedback["deleter"]
+
+
+# ------------------------------------------------------------------ unit tests (no kernel)
+@pytest.mark.parametrize("text, why", [
+    ("Correct.\n", "no answer was recorded"),
+    ('prp3-answer {"label": "g-1", "answer": 1}\nprp3-answer {"label": "g-1", "answer": 2}', "2 answer lines"),
+    ('prp3-answer {"label": "g-1", "answer": NaN}', "NaN"),
+    ('prp3-answer {"label": "g-1", "answer": Infinity}', "Infinity"),
+    ('prp3-answer {"label": "g-1", "answer": 1e999}', "not finite"),
+    ('prp3-answer {"label": "g-1", "answer": true}', "true/false"),
+    ('prp3-answer {"label": "g-1", "answer": "0.5"}', "not str"),
+    ('prp3-answer {"label": "g-1", "answer": [[1, 2], [3]]}', "not of one shape"),
+    ('prp3-answer {"label": "g-1", "answer": []}', "not list"),
+    ('prp3-answer {"label": "g-2", "answer": 1}', "names exercise 'g-2'"),
+    ('prp3-answer {"label": "g-1", "answer": 1, "ok": true}', "exactly a label and an answer"),
+    ('prp3-answer __import__("os").system("true")', "not valid JSON"),
+])
+def test_answer_line_is_read_strictly(text, why):
+    grading = tool("prp3_grading")
+    with pytest.raises(grading.AnswerError, match=why.replace("(", r"\(")):
+        grading.parse_answer(text, "g-1")
+
+
+def test_answer_line_gives_the_numbers():
+    grading = tool("prp3_grading")
+    text = 'Not yet.\nprp3-answer {"label": "g-1", "answer": [[0.5, -2], [3, 4e-3]]}\n'
+    np.testing.assert_array_equal(grading.parse_answer(text, "g-1"), [[0.5, -2.0], [3.0, 0.004]])
+    source = grading.check_cell_source("g-1")          # the line the check cell prints is the line read
+    answer = np.array([1.25, -3.0])
+    printed = []
+    exec(source.split("\n", 2)[2], {"answer": answer, "print": lambda *a: printed.append(" ".join(a))})
+    np.testing.assert_array_equal(grading.parse_answer("\n".join(printed), "g-1"), answer)
+
+
+def test_lock_course_closes_all_but_the_kernel(tmp_path):
+    grading = tool("prp3_grading")
+    course = tmp_path / "course"
+    for d in ("kernel", "source", "submitted/alice"):
+        (course / d).mkdir(parents=True)
+    (course / "gradebook.db").write_text("")
+    for p in [course, *course.rglob("*")]:
+        p.chmod(0o755 if p.is_dir() else 0o644)
+    changed = grading.lock_course(course)
+    assert sorted(changed) == sorted([str(course), "source", "submitted", "gradebook.db"])
+    mode = lambda p: (course / p).stat().st_mode & 0o777  # noqa: E731
+    assert (mode("."), mode("kernel"), mode("source"), mode("submitted"), mode("gradebook.db")) == \
+        (0o711, 0o755, 0o700, 0o700, 0o600)
+    assert grading.lock_course(course) == []
