@@ -168,8 +168,9 @@ test-student: student-notebooks
 
 # test_student_site.py searches _build/student and the kit for every reference answer;
 # test_student_kit.py installs the kit in a fresh python3.11 venv (minutes: pip's cache
-# helps); test_nbgrader.py is the round trip; test_launch.py builds a small site.
-## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader, launch links.
+# helps); test_nbgrader.py is the round trip and test_grading.py the cheats (both as root: the
+# grading kernel runs as the user prp3-kernel-test); test_launch.py builds a small site.
+## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader and its cheats, launch links.
 test-coursework: student
 	$(PYTEST) -v -p no:cacheprovider -m coursework tests/
 
