@@ -17,6 +17,19 @@ gives every parameter its default value, the numbers of the reader edition.
 A statement shows the values with MyST substitutions named by
 :func:`substitutions` and a worked solution reads them with :func:`values`.
 
+Personal numbers: in a course every student has numbers of their own, drawn
+for each exercise and parameter from ``HMAC-SHA256(secret, student | label |
+name)``, where ``secret`` is the course's secret (the file ``prp3-secret.txt``
+of the course directory, :func:`read_secret`) and ``student`` the student's id
+(the JupyterHub user name, the nbgrader student id). A student's draw never
+takes a parameter's default: the book's numbers belong to nobody. The
+instructor's side is :func:`student_values`, :func:`answer_key` and
+:func:`grade`; the student's kernel has no secret, it reads its own values from
+the course's parameter table (:func:`params_table`, the file
+``prp3-params.json`` released with every assignment), found by
+:func:`personal_values` for the user named by ``PRP3_STUDENT`` or
+``JUPYTERHUB_USER``. Parameters are not secret; answers and the secret are.
+
 The acceptance rule (:meth:`Exercise.accepts`): unless an exercise sets its
 own ``rtol``/``atol``, every element of the answer may differ from the
 reference by one unit in the reference element's third significant figure,
@@ -45,7 +58,10 @@ False
 from __future__ import annotations
 
 import difflib
+import hashlib
+import hmac
 import html
+import json
 import importlib
 import math
 import numbers
@@ -58,18 +74,52 @@ from typing import Callable
 import numpy as np
 
 __all__ = ["Param", "Exercise", "Feedback", "register", "check", "exercises", "get", "reference",
-           "values", "substitutions", "set_seed", "get_seed"]
+           "values", "substitutions", "set_seed", "get_seed", "student_values", "answer_key", "grade",
+           "read_secret", "params_table", "personal_values", "current_student", "numbers_table",
+           "STUDENT_ENV", "SECRET_FILE", "PARAMS_FILE", "BOOK"]
 
 _REGISTRY: dict[str, "Exercise"] = {}
 _LOADED = False
 _UNSET = object()
 _SEED = _UNSET
 KINDS = ("numeric", "written")
-#: The slips tried on a wrong scalar or array answer: (factor, what it looks like).
-_UNIT_SLIPS = ((1e3, "millimetres instead of metres, or N instead of kN"),
-               (1e-3, "kilometres or kN instead of metres or N"),
-               (180.0 / math.pi, "degrees instead of radians"),
-               (math.pi / 180.0, "radians instead of degrees"))
+#: The student id of the book's own numbers (they belong to nobody).
+BOOK = "book"
+#: The environment variable naming the student at autograde (the nbgrader student id).
+STUDENT_ENV = "PRP3_STUDENT"
+#: The course secret's file, in the course directory (never released to students).
+SECRET_FILE = "prp3-secret.txt"
+#: The parameter table of a course (student id -> label -> values), released with every assignment.
+PARAMS_FILE = "prp3-params.json"
+#: The unit slips tried on a wrong answer, per unit of the answer: (factor, what it looks like).
+#: A unit not listed gets only the degree/radian slip when it is an angle.
+_SLIPS_BY_UNIT = {
+    "m": ((1e3, "millimetres instead of metres"), (1e-3, "kilometres instead of metres")),
+    "m/s": ((1e3, "mm/s instead of m/s"),),
+    "m/s^2": ((1e3, "mm/s^2 instead of m/s^2"),),
+    "N": ((1e-3, "kN instead of N"), (1e3, "mN instead of N")),
+    "N m": ((1e-3, "kN m instead of N m"), (1e3, "N mm instead of N m")),
+    "N/m": ((1e-3, "kN/m instead of N/m"), (1e-6, "N/mm... or kN/mm instead of N/m")),
+    "W": ((1e-3, "kW instead of W"),),
+    "kg m^2": ((1e6, "kg mm^2 instead of kg m^2"),),
+    "rad": ((180.0 / math.pi, "degrees instead of radians"),),
+    "rad/s": ((180.0 / math.pi, "degrees per second instead of radians per second"),),
+    "rad/s^2": ((180.0 / math.pi, "degrees per s^2 instead of radians per s^2"),),
+    "deg": ((math.pi / 180.0, "radians instead of degrees"),),
+}
+
+
+def unit_slips(unit):
+    """The unit slips tried on a wrong answer in ``unit``: pairs (factor, what it looks like).
+
+    Examples
+    --------
+    >>> [name for _, name in unit_slips("m")]
+    ['millimetres instead of metres', 'kilometres instead of metres']
+    >>> unit_slips("degrees of freedom")
+    ()
+    """
+    return _SLIPS_BY_UNIT.get(str(unit).strip(), ())
 
 
 # ------------------------------------------------------------------ parameters
@@ -86,6 +136,9 @@ class Param:
     step : float
         The grid spacing; it also sets how the value is written in a statement
         (as many decimals as ``step`` has).
+    text : str
+        What the value is, with its unit, as the student's table of numbers
+        shows it ("the platform's mass m3 (kg)").
 
     Examples
     --------
@@ -100,8 +153,11 @@ class Param:
     high: float
     default: float
     step: float
+    text: str = ""
 
     def __post_init__(self):
+        if not isinstance(self.text, str):
+            raise TypeError(f"Param.text must be a string, got {self.text!r}")
         for name in ("low", "high", "default", "step"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
@@ -131,6 +187,10 @@ class Param:
         """The value as a statement shows it (with the decimals of ``step``)."""
         return f"{value:.{self.decimals}f}"
 
+    def personal_grid(self) -> list:
+        """The values a student can draw: the grid without the default (the book's value)."""
+        return [v for v in self.grid() if abs(v - self.default) > 1e-9 * max(1.0, abs(self.step))]
+
 
 # ------------------------------------------------------------------ exercises
 @dataclass
@@ -158,8 +218,8 @@ class Exercise:
     params : dict of str to Param, optional
         The exercise's own numbers.
     kind : {"numeric", "written"}
-        "numeric" answers are checked; "written" ones are compared with the model
-        answer of the folded solution and graded by the instructor.
+        "numeric" answers are checked; "written" ones are graded by the instructor
+        against the model answer of the instructor's edition.
     resolution : float, optional
         The spacing of the values the answer can take (a slider step, a sample
         spacing); the tolerance is kept below half of it.
@@ -198,6 +258,9 @@ class Exercise:
                 raise ValueError(f"exercise {self.label!r}: {name} must be a non-negative number, got {v!r}")
         if self.rtol is not None and self.rtol >= 0.03:
             raise ValueError(f"exercise {self.label!r}: rtol {self.rtol} would accept an answer 3 % off")
+        for name, p in self.params.items():
+            if len(p.personal_grid()) < 1:
+                raise ValueError(f"exercise {self.label!r}: parameter {name!r} has no value but its default")
 
     # -- the rule
     def tolerance(self, ref) -> np.ndarray:
@@ -406,6 +469,216 @@ def reference(label, seed=None):
     return value if ex.kind == "written" else np.asarray(value, dtype=float)
 
 
+# ------------------------------------------------------------------ personal numbers
+def _student_id(student, where="student"):
+    if not isinstance(student, str) or not student.strip() or student != student.strip():
+        raise ValueError(f"{where} must be a non-empty student id without surrounding spaces, got {student!r}")
+    return student
+
+
+def _secret_bytes(secret):
+    if isinstance(secret, str):
+        secret = secret.strip().encode()
+    if not isinstance(secret, (bytes, bytearray)) or len(secret) < 8:
+        raise ValueError("secret must be the course secret, a string or bytes of at least 8 characters "
+                         f"(got {type(secret).__name__} of length {len(secret) if hasattr(secret, '__len__') else '?'})")
+    return bytes(secret)
+
+
+def read_secret(course_dir=".") -> str:
+    """The course secret from ``course_dir/prp3-secret.txt`` (FileNotFoundError naming the file if missing)."""
+    path = os.path.join(os.fspath(course_dir), SECRET_FILE)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"no course secret {path!r}: tools/course.py writes one, or pass the secret")
+    text = open(path, encoding="utf-8").read().strip()
+    _secret_bytes(text)
+    return text
+
+
+def student_values(label, student, secret) -> dict:
+    """The parameter values of exercise ``label`` for a student of the course with ``secret``.
+
+    Each value is drawn on the parameter's grid without its default, from
+    ``HMAC-SHA256(secret, student | label | name)``; ``student="book"`` gives the
+    book's numbers (the defaults) and ignores the secret.
+
+    Examples
+    --------
+    >>> student_values("robot-2", "book", None)
+    {'m3': 4.0}
+    >>> a = student_values("robot-2", "jdoe", "course secret")
+    >>> a == student_values("robot-2", "jdoe", "course secret") != student_values("robot-2", "book", None)
+    True
+    """
+    ex = get(label)
+    student = _student_id(student)
+    if student == BOOK:
+        return {name: p.default for name, p in ex.params.items()}
+    key = _secret_bytes(secret)
+    out = {}
+    for name, p in ex.params.items():
+        digest = hmac.new(key, "\x1f".join((student, label, name)).encode(), hashlib.sha256).digest()
+        grid = p.personal_grid()
+        out[name] = grid[int.from_bytes(digest[:8], "big") % len(grid)]
+    return out
+
+
+def _as_key_list(value):
+    return [float(x) for x in np.asarray(value, dtype=float).ravel()]
+
+
+def answer_key(student, secret) -> dict:
+    """The reference answer of every numeric exercise for one student: ``{label: [numbers]}``.
+
+    ``student="book"`` gives the answers of the book's numbers (the secret is ignored).
+    The same numbers as :func:`grade` judges against and ``make answers`` prints.
+
+    Examples
+    --------
+    >>> key = answer_key("book", None)
+    >>> key["geometry-1"] == [float(x) for x in reference("geometry-1")]
+    True
+    """
+    _load_all()
+    out = {}
+    for label in sorted(_REGISTRY):
+        ex = _REGISTRY[label]
+        if ex.kind == "numeric":
+            out[label] = _as_key_list(ex.reference(**student_values(label, student, secret)))
+    return out
+
+
+def grade(label, answer, *, student, secret) -> Feedback:
+    """Judge ``answer`` to exercise ``label`` against the reference of ``student``'s own numbers.
+
+    The acceptance rule and the hints of :func:`check`; never raises for a bad
+    answer (it says what is wrong), but an unknown student id or a bad secret is
+    a ValueError: that is the grader's mistake, not the student's.
+
+    Examples
+    --------
+    >>> key = answer_key("s001", "course secret")
+    >>> grade("robot-2", key["robot-2"][0], student="s001", secret="course secret").ok
+    True
+    >>> grade("robot-2", key["robot-2"][0], student="s002", secret="course secret").ok
+    False
+    """
+    _load_all()
+    if not isinstance(label, str) or label not in _REGISTRY:
+        return Feedback(False, _unknown(label))
+    return _judge(_REGISTRY[label], answer, student_values(label, student, secret))
+
+
+def params_table(students, secret) -> dict:
+    """The parameter table of a course: ``{"students": {id: {label: {name: value}}}}``.
+
+    Written to ``prp3-params.json`` next to every released assignment: the
+    student's kernel reads its own numbers there (no secret, no answers).
+    """
+    _load_all()
+    table = {}
+    for student in students:
+        _student_id(student, "a roster id")
+        if student == BOOK:
+            raise ValueError(f"the student id {BOOK!r} is reserved for the book's numbers")
+        table[student] = {label: student_values(label, student, secret)
+                          for label in sorted(_REGISTRY) if _REGISTRY[label].params}
+    return {"format": "prp3-params 1", "students": table}
+
+
+def current_student():
+    """The student of this kernel: ``PRP3_STUDENT`` (autograde), else ``JUPYTERHUB_USER``, else None."""
+    for name in (STUDENT_ENV, "JUPYTERHUB_USER"):
+        text = os.environ.get(name, "").strip()
+        if text:
+            return text
+    return None
+
+
+_TABLE_CACHE: dict = {}
+
+
+def _find_table():
+    """The course's parameter table: ``PRP3_PARAMS``, else prp3-params.json here or in a parent folder."""
+    path = os.environ.get("PRP3_PARAMS", "").strip()
+    if not path:
+        here = os.path.abspath(os.getcwd())
+        for _ in range(4):
+            candidate = os.path.join(here, PARAMS_FILE)
+            if os.path.isfile(candidate):
+                path = candidate
+                break
+            here = os.path.dirname(here)
+    if not path or not os.path.isfile(path):
+        return None
+    stamp = (path, os.path.getmtime(path))
+    if stamp not in _TABLE_CACHE:
+        with open(path, encoding="utf-8") as fh:
+            data = json.load(fh)
+        if not isinstance(data, dict) or not isinstance(data.get("students"), dict):
+            raise ValueError(f"{path}: not a prp3 parameter table (no 'students' mapping)")
+        _TABLE_CACHE.clear()
+        _TABLE_CACHE[stamp] = data["students"]
+    return _TABLE_CACHE[stamp]
+
+
+def personal_values(label, student=None):
+    """This kernel's values of ``label``: the student's row of the course table, else None.
+
+    ``student`` defaults to :func:`current_student`. With a course secret in
+    ``PRP3_SECRET`` (the instructor's kernel at autograde) the values are drawn
+    directly (:func:`student_values`).
+    """
+    ex = get(label)
+    student = student or current_student()
+    if not student or student == BOOK:
+        return None
+    secret = os.environ.get("PRP3_SECRET", "").strip()
+    if secret:
+        return student_values(label, student, secret)
+    table = _find_table()
+    if table is None or student not in table:
+        return None
+    row = table[student].get(label, {})
+    missing = set(ex.params) - set(row)
+    if missing:
+        raise ValueError(f"the parameter table has no {sorted(missing)} of {label!r} for {student!r}: "
+                         "ask your instructor for the course's current prp3-params.json")
+    return {name: row[name] for name in ex.params}
+
+
+def _live_values(label):
+    mine = personal_values(label)
+    return mine if mine is not None else values(label)
+
+
+def numbers_table(labels=None, student=None):
+    """The statement values of this kernel's student, as Markdown (a notebook's set-up cell shows it).
+
+    One line per exercise of ``labels`` that has parameters: the label, then
+    every parameter's text and value. Without personal numbers (no student, or
+    none in the table) it says that the statements' numbers are the book's.
+    """
+    _load_all()
+    labels = sorted(_REGISTRY) if labels is None else list(labels)
+    student = student or current_student()
+    rows, mine = [], False
+    for label in labels:
+        ex = get(label)
+        if not ex.params:
+            continue
+        own = personal_values(label, student)
+        mine = mine or own is not None
+        vals = own if own is not None else values(label)
+        items = "; ".join(f"{p.text or name} = {p.format(vals[name])}" for name, p in ex.params.items())
+        rows.append(f"* **{label}**: {items}")
+    if not rows:
+        return ""
+    head = (f"**Your own numbers** ({student}): they replace the numbers of the statements below."
+            if mine else "**The numbers of the exercises** (the book's; a course gives you your own):")
+    return head + "\n\n" + "\n".join(rows)
+
+
 # ------------------------------------------------------------------ checking
 def _as_numbers(answer):
     """``(array, None)`` for a real finite numeric answer, else ``(None, why)``."""
@@ -441,8 +714,8 @@ def _as_numbers(answer):
 
 
 def _written(ex):
-    return Feedback(None, f"Written answer ({ex.label}): compare yours with the model answer in the "
-                          "folded solution; it is graded by your instructor.")
+    return Feedback(None, f"Written answer ({ex.label}): there is nothing to check automatically; "
+                          "your instructor grades it.")
 
 
 def check(label, answer) -> Feedback:
@@ -468,6 +741,16 @@ def check(label, answer) -> Feedback:
     if not isinstance(label, str) or label not in _REGISTRY:
         return Feedback(False, _unknown(label))
     ex = _REGISTRY[label]
+    try:
+        params = _live_values(label)
+    except Exception as err:                # a bad parameter table: say so, do not raise
+        return Feedback(False, f"Your numbers of {label!r} could not be read ({err}).")
+    return _judge(ex, answer, params)
+
+
+def _judge(ex, answer, params) -> Feedback:
+    """The verdict on ``answer`` to ``ex`` with parameter values ``params`` (the one rule of check and grade)."""
+    label = ex.label
     if ex.kind == "written":
         return _written(ex)
     unit = f" {ex.unit}" if ex.unit else ""
@@ -475,7 +758,6 @@ def check(label, answer) -> Feedback:
     if why:
         return Feedback(False, why)
     try:
-        params = values(label)
         ref = np.asarray(ex.reference(**params), dtype=float)
     except Exception as err:                # a bug of the book, not of the student
         return Feedback(False, f"The checker of {label!r} failed ({type(err).__name__}: {err}); "
@@ -500,7 +782,7 @@ def check(label, answer) -> Feedback:
     if ref.size > 1 and np.any(ref != 0) and ex.accepts(np.abs(a), np.abs(ref)):
         return Feedback(False, "The sizes are right but some signs are not (the direction convention)." + tail)
     if np.any(ref != 0):
-        for factor, name in _UNIT_SLIPS:
+        for factor, name in unit_slips(ex.unit):
             if ex.accepts(a, ref * factor):
                 return Feedback(False, f"Looks like a unit slip ({name}): answer in{unit or ' SI units'}." + tail)
     return Feedback(False, f"Not within {ex.describe_tolerance()}; answer in{unit or ' SI units'}.{tail}")
