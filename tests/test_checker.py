@@ -12,6 +12,8 @@ import math
 import numpy as np
 import pytest
 
+from prp3lib.errors import PRP3Error
+
 from prp3lib import exercises as ex_pkg
 from prp3lib.exercises import (Exercise, Param, check, exercises, get, get_seed, reference, register,
                                set_seed, substitutions, values)
@@ -131,8 +133,8 @@ def test_known_mistake_sign_and_unit_hints(demo):
     assert "sign" in check("zz-scalar", -SCALAR).message.lower()
     assert "sign" in check("zz-array", -ARRAY).message.lower()                   # whole array flipped
     assert "signs" in check("zz-array", ARRAY * [1, 1, -1, 1]).message          # one component flipped
-    assert "unit slip" in check("zz-scalar", SCALAR * 1e3).message
-    assert "degrees" in check("zz-scalar", math.degrees(SCALAR)).message
+    assert "unit slip (kN instead of N)" in check("zz-scalar", SCALAR * 1e-3).message
+    assert "degrees" not in check("zz-scalar", math.degrees(SCALAR)).message     # a force is no angle
     fb = check("zz-scalar", 12.0)
     assert "Sum the forces." in fb.message and "N" in fb.message
     assert "40.3" not in fb.message and "40.4" not in fb.message                 # never leaks the answer
@@ -249,14 +251,19 @@ def test_substitutions_name_and_format(demo):
 
 # ---------------------------------------------------------------- the shipped exercises
 def _every_parameter_set(ex):
+    """The book's values, every corner of the parameters' box, and 30 students' draws."""
     import itertools
+    from prp3lib.exercises import student_values
     names = list(ex.params)
-    for combo in itertools.product(*(ex.params[n].grid() for n in names)):
+    yield {n: ex.params[n].default for n in names}
+    for combo in itertools.product(*((ex.params[n].low, ex.params[n].high) for n in names)):
         yield dict(zip(names, combo))
+    for k in range(30):
+        yield student_values(ex.label, f"s{k:03d}", "soundness-secret")
 
 
 def test_every_shipped_exercise_is_sound():
-    """At every value its parameters can take: the reference is finite and accepted, and no
+    """At the book's values, the corners of the parameters and 30 students' draws: the reference is finite and accepted, and no
     registered mistake is accepted as right (two quantities that coincide would both pass);
     every exercise has a hint."""
     for label in exercises():
@@ -270,7 +277,10 @@ def test_every_shipped_exercise_is_sound():
             assert np.all(np.isfinite(ref)), label
             assert ex.accepts(ref, ref), label
             for wrong, hint in ex.mistakes:
-                w = np.asarray(wrong(**p), dtype=float).reshape(ref.shape)
+                try:
+                    w = np.asarray(wrong(**p), dtype=float).reshape(ref.shape)
+                except PRP3Error:               # a slip out of the workspace: check() skips it too
+                    continue
                 assert not ex.accepts(w, ref), (label, p, hint)
 
 
@@ -291,3 +301,21 @@ def test_a_static_substitution_block_in_the_config_matches_the_defaults():
         used |= set(re.findall(r"\{\{\s*([a-z0-9_]+)\s*\}\}", path.read_text()))
     assert used <= set(substitutions(None)), sorted(used - set(substitutions(None)))
     assert len(used) >= 11
+
+
+def test_unit_slips_are_those_of_the_answer_unit():
+    from prp3lib.exercises import Exercise, register, unit_slips
+    assert all("kN" not in name for _, name in unit_slips("m"))                   # a length is no force
+    assert [f for f, _ in unit_slips("m")] == [1e3, 1e-3]
+    assert "radians" in unit_slips("rad")[0][1] and unit_slips("degrees of freedom") == ()
+    ex = Exercise("zz-length", lambda: 0.125, unit="m")
+    from prp3lib.exercises import _judge  # noqa: F401  (the one rule of check and grade)
+    msg = _judge(ex, 125.0, {}).message
+    assert "millimetres instead of metres" in msg and "kN" not in msg
+    assert "kN" not in _judge(ex, 0.000125, {}).message
+
+
+def test_a_written_answer_names_no_folded_solution():
+    label = next(lb for lb in exercises() if get(lb).kind == "written")
+    msg = check(label, "text").message
+    assert "folded" not in msg and "model answer" not in msg and "instructor" in msg

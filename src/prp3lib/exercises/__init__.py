@@ -101,6 +101,8 @@ _SLIPS_BY_UNIT = {
     "N m": ((1e-3, "kN m instead of N m"), (1e3, "N mm instead of N m")),
     "N/m": ((1e-3, "kN/m instead of N/m"), (1e-6, "N/mm... or kN/mm instead of N/m")),
     "W": ((1e-3, "kW instead of W"),),
+    "J": ((1e-3, "kJ instead of J"),),
+    "s": ((1e3, "milliseconds instead of seconds"),),
     "kg m^2": ((1e6, "kg mm^2 instead of kg m^2"),),
     "rad": ((180.0 / math.pi, "degrees instead of radians"),),
     "rad/s": ((180.0 / math.pi, "degrees per second instead of radians per second"),),
@@ -499,8 +501,11 @@ def student_values(label, student, secret) -> dict:
     """The parameter values of exercise ``label`` for a student of the course with ``secret``.
 
     Each value is drawn on the parameter's grid without its default, from
-    ``HMAC-SHA256(secret, student | label | name)``; ``student="book"`` gives the
-    book's numbers (the defaults) and ignores the secret.
+    ``HMAC-SHA256(secret, student | label | name | k)``; ``student="book"`` gives the
+    book's numbers (the defaults) and ignores the secret. The draw ``k = 0`` is
+    kept unless the reference answer of the values drawn would be accepted for
+    the book's (or the book's for it): then ``k = 1, 2, ...`` are drawn in turn, so
+    that the answer printed by the book is never a student's.
 
     Examples
     --------
@@ -515,12 +520,35 @@ def student_values(label, student, secret) -> dict:
     if student == BOOK:
         return {name: p.default for name, p in ex.params.items()}
     key = _secret_bytes(secret)
-    out = {}
-    for name, p in ex.params.items():
-        digest = hmac.new(key, "\x1f".join((student, label, name)).encode(), hashlib.sha256).digest()
-        grid = p.personal_grid()
-        out[name] = grid[int.from_bytes(digest[:8], "big") % len(grid)]
-    return out
+    if not ex.params:
+        return {}
+    for k in range(_MAX_DRAWS):
+        out = {}
+        for name, p in ex.params.items():
+            message = "\x1f".join((student, label, name, str(k))).encode()
+            digest = hmac.new(key, message, hashlib.sha256).digest()
+            grid = p.personal_grid()
+            out[name] = grid[int.from_bytes(digest[:8], "big") % len(grid)]
+        if ex.kind != "numeric" or not _like_book(ex, out):
+            return out
+    raise RuntimeError(f"exercise {label!r}: {_MAX_DRAWS} draws for {student!r} all give the book's "
+                       "answer; its parameters do not change the answer enough")
+
+
+_MAX_DRAWS = 64
+_BOOK_REFS: dict = {}
+
+
+def _like_book(ex, params):
+    """True if the reference of ``params`` and the book's accept each other (or the draw fails)."""
+    if ex.label not in _BOOK_REFS:
+        _BOOK_REFS[ex.label] = np.asarray(ex.reference(**{n: p.default for n, p in ex.params.items()}), float)
+    book = _BOOK_REFS[ex.label]
+    try:
+        mine = np.asarray(ex.reference(**params), dtype=float)
+    except Exception:                       # a draw outside what the exercise can compute: draw again
+        return True
+    return mine.shape != book.shape or ex.accepts(mine, book) or ex.accepts(book, mine)
 
 
 def _as_key_list(value):

@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("robot-1", 1).ok, check("robot-1", 3).ok      # two sliders welded to the base
-(True, False)
+>>> check("robot-1", 3).ok      # the count of the robot with no slider welded
+False
 """
 
 import math
@@ -14,8 +14,6 @@ import numpy as np
 from ..robot import Robot, mobility_planar
 from . import Exercise, Param, register
 
-#: The rotation range of the collar-triangle study (rad).
-PHI_RANGE = (-math.pi / 6, math.pi / 6)
 
 
 def _collar_side(phi):
@@ -34,7 +32,7 @@ register(Exercise(
     label="robot-1",
     reference=lambda locked: mobility_planar(8 - locked, [1] * (9 - locked)),
     unit="degrees of freedom",
-    params={"locked": Param(1, 3, 2, 1)},
+    params={"locked": Param(1, 3, 2, 1, "the number of legs whose slider is welded")},
     hint="Gruebler for a planar linkage: dof = 3(N_L - 1) - 2 N_J, where N_L counts every link, "
          "the fixed base included, and N_J the one-freedom joints. A slider welded to the base "
          "becomes part of the base: one link and one joint fewer.",
@@ -55,7 +53,7 @@ register(Exercise(
     label="robot-2",
     reference=lambda m3: Robot(m3=m3).J3_A3,
     unit="kg m^2",
-    params={"m3": Param(3.5, 6.0, 4.0, 0.5)},
+    params={"m3": Param(3.5, 6.5, 4.0, 0.002, "the platform's mass m3 (kg)")},
     hint="Parallel-axis theorem: the inertia about A3 is the inertia about G plus m3 times the "
          "squared distance |GA3|; the plate's edge is sqrt(3) l0 and G is its centre.",
     mistakes=[
@@ -72,14 +70,17 @@ register(Exercise(
 
 register(Exercise(
     label="robot-3",
-    reference=lambda: max(_collar_side(PHI_RANGE[0]), _collar_side(PHI_RANGE[1])),
+    reference=lambda phi_max_deg: max(_collar_side(-math.radians(phi_max_deg)),
+                                      _collar_side(math.radians(phi_max_deg))),
     unit="m",
+    params={"phi_max_deg": Param(10.0, 45.0, 30.0, 0.02, "the half range of the orientation phi (deg)")},
     hint="Draw the robot at several orientations with G = O and measure the distance between "
          "two collars each time; look where in the range the side is largest.",
     mistakes=[
-        (lambda: _collar_side(0.0),
+        (lambda phi_max_deg: _collar_side(0.0),
          "That is the side at the central configuration; the side changes with phi."),
-        (lambda: min(_collar_side(PHI_RANGE[0]), _collar_side(PHI_RANGE[1])),
+        (lambda phi_max_deg: min(_collar_side(-math.radians(phi_max_deg)),
+                                 _collar_side(math.radians(phi_max_deg))),
          "That is the smallest side of the range; the question asks for the largest."),
     ],
 ))

@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("frames-2", [0, 0.5, 0.866]).ok, check("frames-2", [0, -0.5, -0.866]).ok
-(True, False)
+>>> check("frames-2", [0, 0, 1]).ok
+False
 """
 
 import math
@@ -29,7 +29,7 @@ register(Exercise(
     label="frames-1",
     reference=_edge,
     unit="(unit vector)",
-    params={"phi_deg": Param(5, 40, 15, 5)},      # not 0: there phi plays no part
+    params={"phi_deg": Param(5, 40, 15, 0.02, "the platform's orientation phi (deg)")},      # not 0: there phi plays no part
     hint="The edge of a leg is turned from its rail by phi - pi/3 (theta_phi, then theta_2), and "
          "the rail of leg C makes alpha_C = -pi/3 with x0: add the angles, take cos and sin.",
     mistakes=[
@@ -48,36 +48,39 @@ register(Exercise(
 
 register(Exercise(
     label="frames-2",
-    reference=lambda: a10(ALPHA[0]) @ u2,
+    reference=lambda alpha_deg: a10(math.radians(alpha_deg)) @ u2,
     unit="(unit vector)",
+    params={"alpha_deg": Param(20, 80, 60, 0.05, "the rail angle alpha_A of leg A (deg)")},
     hint="Components in T1 of a base vector: multiply by a10 = theta_1 theta_alpha (base to T1); "
          "do it in two steps, theta_alpha first, with alpha_A = pi/3.",
     mistakes=[
-        (lambda: a10(ALPHA[0]).T @ u2,
+        (lambda alpha_deg: a10(math.radians(alpha_deg)).T @ u2,
          "That is y1 written in the base (a10 transposed): the question asks for y0 written in T1."),
-        (lambda: a10(ALPHA[1]) @ u2,
+        (lambda alpha_deg: a10(ALPHA[1]) @ u2,
          "That is leg B (alpha_B = pi); the question is about leg A."),
-        (lambda: a10(ALPHA[0]) @ u1,
+        (lambda alpha_deg: a10(math.radians(alpha_deg)) @ u1,
          "That is x0 in T1; the question asks for y0."),
-        (lambda: theta_alpha(ALPHA[0]) @ u2,
+        (lambda alpha_deg: theta_alpha(math.radians(alpha_deg)) @ u2,
          "You applied theta_alpha only; theta_1 then exchanges the axes (x -> z, z -> -x)."),
     ],
 ))
 
 register(Exercise(
     label="frames-3",
-    reference=lambda: math.pi / 3,
+    reference=lambda delta_deg: math.pi / 3 + math.radians(delta_deg),
     unit="rad",
+    params={"delta_deg": Param(0, 60, 0, 0.05, "the angle from the rail to the edge asked for, "
+                                                "0 for parallel (deg)")},
     hint="Plot the dot product of rail and edge (and their 2-D cross product) against phi for the "
          "three legs; parallel means a cross product of zero with the dot product at +1.",
     mistakes=[
-        (lambda: -2 * math.pi / 3,
+        (lambda delta_deg: -2 * math.pi / 3 + math.radians(delta_deg),
          "At -2 pi/3 the rail and the edge are antiparallel (dot product -1), and the angle is "
          "outside (0, pi)."),
-        (lambda: math.pi / 6,
+        (lambda delta_deg: math.pi / 6 + math.radians(delta_deg),
          "At pi/6 the rail and the edge still make an angle of pi/6: read where the cross "
          "product vanishes."),
-        (lambda: 5 * math.pi / 6,
+        (lambda delta_deg: 5 * math.pi / 6 + math.radians(delta_deg),
          "At 5 pi/6 the rail and the edge are perpendicular (dot product 0)."),
     ],
 ))

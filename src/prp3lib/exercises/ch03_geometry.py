@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("geometry-2", -0.15).ok, check("geometry-2", 0.15).ok
-(True, False)
+>>> check("geometry-2", 0.5).ok
+False
 """
 
 import math
@@ -35,7 +35,8 @@ register(Exercise(
     label="geometry-1",
     reference=lambda y_amp, t: _joints((0.0, _height(y_amp, t), 0.0), "lam10"),
     unit="m",
-    params={"y_amp": Param(0.010, 0.040, 0.020, 0.010), "t": Param(2.0, 3.0, 2.0, 0.5)},
+    params={"y_amp": Param(0.010, 0.040, 0.020, 0.0001, "the amplitude y* (m)"),
+            "t": Param(2.0, 3.0, 2.0, 0.01, "the time t (s)")},
     hint="First the height of G from the cosine law of eq. (4) at that time; then, with phi = 0 and "
          "x = 0, each rail equation of eq. (10) gives lambda10 from the rail angle alone.",
     mistakes=[
@@ -53,16 +54,18 @@ register(Exercise(
 
 register(Exercise(
     label="geometry-2",
-    reference=lambda: -reach(Robot(), (0.0, -1.0), 0.0),
+    reference=lambda phi_deg, x0: -reach(Robot(), (0.0, -1.0), math.radians(phi_deg), start=(x0, 0.0)),
     unit="m",
+    params={"phi_deg": Param(0.0, 30.0, 0.0, 0.01, "the platform's fixed orientation phi (deg)"),
+            "x0": Param(-0.05, 0.05, 0.0, 0.0001, "the vertical line x = x0 along which G moves (m)")},
     hint="Along x = 0, phi = 0 every joint value is linear in y (eq. 10): plot the six joint "
          "values against y with the stroke limits and find the first crossing on the way down.",
     mistakes=[
-        (lambda: -Robot().l0,
+        (lambda phi_deg, x0: -Robot().l0,
          "y = -l0 is the base vertex A0; a joint reaches its stroke end well before that."),
-        (lambda: -Robot().l0 / S3,
+        (lambda phi_deg, x0: -Robot().l0 / S3,
          "-l0/sqrt(3) is a stroke limit of lambda, not a position of G."),
-        (lambda: reach(Robot(), (0.0, 1.0), 0.0),
+        (lambda phi_deg, x0: reach(Robot(), (0.0, 1.0), math.radians(phi_deg), start=(x0, 0.0)),
          "That is the highest point (moving up); the question asks how far down G can go."),
     ],
 ))
@@ -71,7 +74,7 @@ register(Exercise(
     label="geometry-3",
     reference=lambda x: _joints((x, 0.0, PHI_3), "lam32"),
     unit="m",
-    params={"x": Param(0.025, 0.045, 0.035, 0.005)},
+    params={"x": Param(0.025, 0.045, 0.035, 0.00002, "the position x of G (m)")},
     hint="Eq. (10) for each leg is a 2x2 linear system in (lambda10, lambda32): the platform "
          "point on the edge must coincide with the point on the rail.",
     mistakes=[

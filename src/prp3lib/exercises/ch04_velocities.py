@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("velocities-2", 1.45).ok, check("velocities-2", 1.0).ok
-(True, False)
+>>> check("velocities-2", 1.0).ok
+False
 """
 
 import math
@@ -30,8 +30,8 @@ def _pose(phi_deg):
     return np.array([[0.05], [-0.03], [math.radians(phi_deg)]])
 
 
-def _kappas(length=None):
-    q = rotation().evaluate(samples())[0]
+def _kappas(length=None, phi_amp_deg=15.0):
+    q = rotation(math.radians(phi_amp_deg)).evaluate(samples())[0]
     return condition_number(Robot(), q, length)
 
 
@@ -39,7 +39,8 @@ register(Exercise(
     label="velocities-1",
     reference=_v10_vertical,
     unit="m/s",
-    params={"y_amp": Param(0.010, 0.040, 0.020, 0.010), "t": Param(0.5, 2.5, 1.0, 0.5)},
+    params={"y_amp": Param(0.010, 0.040, 0.020, 0.0001, "the amplitude y* (m)"),
+            "t": Param(0.5, 2.5, 1.0, 0.01, "the time t (s)")},
     hint="Differentiate the slider displacements of the vertical translation (chapter 3: linear "
          "in y) with respect to time, and the cosine law of eq. (4) with the chain rule.",
     mistakes=[
@@ -56,7 +57,7 @@ register(Exercise(
     label="velocities-2",
     reference=lambda phi_deg: float(type_ii_measure(Robot(), _pose(phi_deg))[0]),
     unit="(dimensionless)",
-    params={"phi_deg": Param(-40, -5, -20, 5)},
+    params={"phi_deg": Param(-40, -5, -20, 0.02, "the platform's orientation phi (deg)")},
     hint="The text's closed form at G = O holds at every position of G: the type II measure "
          "depends on phi only. Mind the half angle and the radians.",
     mistakes=[
@@ -73,17 +74,19 @@ register(Exercise(
 
 register(Exercise(
     label="velocities-3",
-    reference=lambda: float(_kappas().max()),
+    reference=lambda phi_amp_deg: float(_kappas(None, phi_amp_deg).max()),
     unit="(dimensionless)",
+    params={"phi_amp_deg": Param(5.0, 25.0, 15.0, 0.01, "the rotation's amplitude phi* (deg)")},
     hint="Compute the condition number of the inverse Jacobian at every sample of the rotation, "
          "with its rotation column divided by l0 so that the columns share units; plot it.",
     mistakes=[
-        (lambda: float(max(np.linalg.cond(inverse_jacobian(Robot(), rotation().evaluate([t])[0])[0])
+        (lambda phi_amp_deg: float(max(np.linalg.cond(inverse_jacobian(
+            Robot(), rotation(math.radians(phi_amp_deg)).evaluate([t])[0])[0])
                            for t in (0.0, 3.0))),
          "Divide the rotation column by l0 first, so that the three columns share units."),
-        (lambda: math.sqrt(6.0),
+        (lambda phi_amp_deg: math.sqrt(6.0),
          "sqrt(6) is the value at the central configuration, the smallest of the motion."),
-        (lambda: float(_kappas(length=1.0 / Robot().l0).max()),
+        (lambda phi_amp_deg: float(_kappas(1.0 / Robot().l0, phi_amp_deg).max()),
          "Divide the rotation column by l0 (multiply by 1/l0), not multiply by l0."),
     ],
 ))

@@ -42,7 +42,7 @@ register(Exercise(
     label="virtual-velocities-1",
     reference=lambda l0: float(_vv((0.0, 0.0, 0.0), Robot(l0=l0)).omega["a"][0, 0]),
     unit="rad/s per m/s",
-    params={"l0": Param(0.20, 0.40, 0.25, 0.05)},
+    params={"l0": Param(0.20, 0.40, 0.25, 0.0002, "the robot's size l0 (m)")},
     hint=("Add the three rows of K [vG; omega] = [n_i . u_i]: the normals n_i always add up to "
           "zero, and at the central configuration every (A1 - G) . d_i has the same value."),
     mistakes=[
@@ -61,7 +61,7 @@ register(Exercise(
     label="virtual-velocities-2",
     reference=lambda phi_deg: _vG("y", 1, _pose(phi_deg)),
     unit="m/s",
-    params={"phi_deg": Param(-20, 20, 10, 10)},      # not 15: there sets Y and A coincide
+    params={"phi_deg": Param(-20, 12, 10, 0.02, "the platform's orientation phi (deg)")},      # not 15: there sets Y and A coincide
     hint=("Compute the virtual twists of the three sets for an input at leg B, draw G's virtual "
           "velocities as arrows, and compare the directions: set Y pushes the joint B2 across "
           "its rail."),
@@ -76,12 +76,13 @@ register(Exercise(
 
 register(Exercise(
     label="virtual-velocities-3",
-    reference=lambda: _ratio(2),
+    reference=lambda phi: _ratio(2, POSE[:2] + (phi,)),
     unit="(dimensionless)",
+    params={"phi": Param(0.05, 0.20, 0.1, 0.0001, "the orientation phi of the chapter's pose (rad)")},
     hint=("Both twists solve K x = (right side) with the same K; only the right side differs, "
           "and it is the component of the input direction along the edge normal."),
     mistakes=[
-        (lambda: 1.0 / _ratio(2),
+        (lambda phi: 1.0 / _ratio(2, POSE[:2] + (phi,)),
          "That is omega_a / omega_y, the inverse ratio."),
     ],
 ))

@@ -23,23 +23,23 @@ def _F1z_A(m3=None):
     return float(wrench_tree(robot, _rest(robot), "A")[0][0][0, 2])
 
 
-def _F1z_A_motion(duration):
-    """F1 . z1 of leg A along the vertical motion of 3 s replaced by ``duration`` (N), (N,)."""
+def _F1z_A_motion(duration, y_amp=0.025):
+    """F1 . z1 of leg A along the vertical motion of amplitude ``y_amp`` and ``duration`` (N), (N,)."""
     from ..wrenches import wrench_tree
-    k = kin(vertical(0.025, duration), samples(duration))
+    k = kin(vertical(y_amp, duration), samples(duration))
     return wrench_tree(Robot(), k, "A")[0][0][:, 2]
 
 
-def _eps0():
+def _eps0(phi_amp_deg=15.0):
     """phi''(0) of the rotation motion, phi* (pi/3)^2."""
-    return (math.pi / 12.0) * (math.pi / 3.0) ** 2
+    return math.radians(phi_amp_deg) * (math.pi / 3.0) ** 2
 
 
-def _M3in_z():
+def _M3in_z(phi_amp_deg=15.0):
     from ..kinematics import inverse_kinematics
     from ..wrenches import body_wrenches_base
     from ..trajectory import CosineTrajectory
-    kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=math.pi / 12.0), [0.0])
+    kin = inverse_kinematics(Robot(), CosineTrajectory(phi_amp=math.radians(phi_amp_deg)), [0.0])
     return float(body_wrenches_base(Robot(), kin, "A", "inertia")[2][1][0, 2])
 
 
@@ -60,7 +60,7 @@ register(Exercise(
     label="wrenches-1",
     reference=_F1z_A,
     unit="N",
-    params={"m3": Param(3.5, 6.0, 4.0, 0.5)},
+    params={"m3": Param(3.5, 6.5, 4.0, 0.002, "the platform's mass m3 (kg)")},
     hint=("At rest every required force is the body's weight turned upwards, m g y0; leg A's tree "
           "carries slider A, collar A and the platform. Take the component along z1 = e_A."),
     mistakes=[
@@ -79,14 +79,15 @@ register(Exercise(
     label="wrenches-2",
     reference=_M3in_z,
     unit="N m",
+    params={"phi_amp_deg": Param(5.0, 25.0, 15.0, 0.01, "the rotation's amplitude phi* (deg)")},
     hint=("In eq. (20) the moment about A3 has two parts, the transfer term of the mass centre and "
           "the inertia about A3; with G fixed, A3 accelerates, and the two parts combine."),
     mistakes=[
-        (lambda: -Robot().J3_A3 * _eps0(),
+        (lambda phi_amp_deg: -Robot().J3_A3 * _eps0(phi_amp_deg),
          "You dropped the term -m3 rC x gamma of eq. (20): A3 accelerates even though G does not."),
-        (lambda: (Robot().m3 * Robot().l0 ** 2 / 3.0 - Robot().J3) * _eps0(),
+        (lambda phi_amp_deg: (Robot().m3 * Robot().l0 ** 2 / 3.0 - Robot().J3) * _eps0(phi_amp_deg),
          "You used J3 about G where eq. (20) needs the inertia about A3, J3 + m3 l0^2 / 3."),
-        (lambda: -Robot().m3 * Robot().J3 * _eps0(),
+        (lambda phi_amp_deg: -Robot().m3 * Robot().J3 * _eps0(phi_amp_deg),
          "m3 multiplies only the rC x gamma term of the moment, not J eps (an erratum of the printed "
          "eq. 20)."),
     ],
@@ -96,7 +97,7 @@ register(Exercise(
     label="wrenches-3",
     reference=_M2sum,
     unit="N m",
-    params={"m3": Param(3.5, 6.0, 5.0, 0.5)},
+    params={"m3": Param(3.5, 6.5, 5.0, 0.002, "the platform's mass m3 (kg)")},
     hint=("At rest only the platform's weight has a moment about a joint A2, and only in leg A's "
           "tree: the moment about A2 of leg A of m3 g y0 applied at G."),
     mistakes=[
@@ -109,18 +110,19 @@ register(Exercise(
 
 register(Exercise(
     label="wrenches-4",
-    reference=lambda duration: float(_F1z_A_motion(duration).max()),
+    reference=lambda duration, y_amp: float(_F1z_A_motion(duration, y_amp).max()),
     unit="N",
-    params={"duration": Param(1.0, 2.0, 1.5, 0.5)},
+    params={"duration": Param(0.5, 2.0, 1.5, 0.001, "the duration of the lift (s)"),
+            "y_amp": Param(0.010, 0.050, 0.025, 0.0001, "the amplitude y* of the lift (m)")},
     hint=("Accumulate the required wrenches of leg A's tree at every sample of the faster lift and "
           "plot the component of F1 along the rail; compare it with its value at rest."),
     mistakes=[
-        (lambda duration: _F1z_A(),
+        (lambda duration, y_amp: _F1z_A(),
          "That is the value at rest (the weights alone); the lift adds the inertia forces, "
          "largest when the acceleration is."),
-        (lambda duration: float(_F1z_A_motion(duration).min()),
+        (lambda duration, y_amp: float(_F1z_A_motion(duration, y_amp).min()),
          "That is the smallest value, at the end of the motion (the deceleration)."),
-        (lambda duration: float(_F1z_A_motion(duration).max()) - _F1z_A(),
+        (lambda duration, y_amp: float(_F1z_A_motion(duration, y_amp).max()) - _F1z_A(),
          "That is the inertial part only; the question asks for the whole component."),
     ],
 ))

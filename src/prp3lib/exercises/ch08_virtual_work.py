@@ -30,18 +30,18 @@ def _central_parts(m3=3.0):
     return r.m3 * r.g * J[1], (r.m1 + r.m2) * r.g * np.sin(r.alpha)
 
 
-def _inertial_part(leg=0):
+def _inertial_part(leg=0, y_amp=0.025):
     """f10 minus its static value, at every sample of the vertical motion (N), (N,)."""
     from ..virtual_work import inverse_dynamics, static_actuator_forces
     r, t = Robot(), samples()
-    dyn = inverse_dynamics(r, vertical(), t)
+    dyn = inverse_dynamics(r, vertical(y_amp), t)
     static = np.array([static_actuator_forces(r, q) for q in dyn.kin.q.T])
     return dyn.f10[:, leg] - static[:, leg]
 
 
-def _pose3(rad=True):
-    x, y, phi = POSE3_DEG
-    return (x, y, math.radians(phi) if rad else phi)
+def _pose3(phi_deg=POSE3_DEG[2], rad=True):
+    x, y, _ = POSE3_DEG
+    return (x, y, math.radians(phi_deg) if rad else phi_deg)
 
 
 def _static_parts(q):
@@ -55,7 +55,7 @@ register(Exercise(
     label="virtual-work-1",
     reference=lambda m3: _rest_f10((0.0, 0.0, 0.0), Robot(m3=m3)),
     unit="N",
-    params={"m3": Param(4.0, 6.5, 5.0, 0.5)},
+    params={"m3": Param(4.0, 6.5, 5.0, 0.002, "the platform's mass m3 (kg)")},
     hint=("Three numbers, legs A, B, C. At rest the virtual work of the actuators balances that "
           "of the weights: the platform's share goes through the y_G row of the Jacobian, and "
           "each slider and collar hangs on its own rail."),
@@ -75,31 +75,33 @@ register(Exercise(
 
 register(Exercise(
     label="virtual-work-2",
-    reference=lambda: float(np.abs(_inertial_part()).max()),
+    reference=lambda y_amp: float(np.abs(_inertial_part(0, y_amp)).max()),
     unit="N",
+    params={"y_amp": Param(0.010, 0.040, 0.025, 0.00002, "the amplitude y* of the lift (m)")},
     hint=("Along the motion, subtract from each actuator force the static force that would hold "
           "the robot at rest at the same pose; plot what is left and find its largest size."),
     mistakes=[
-        (lambda: float(abs(_inertial_part()[-1])),
+        (lambda y_amp: float(abs(_inertial_part(0, y_amp)[-1])),
          "That is the value at the end of the motion; look over the whole motion."),
-        (lambda: float(np.abs(_inertial_part(1)).max()),
+        (lambda y_amp: float(np.abs(_inertial_part(1, y_amp)).max()),
          "That is leg B; the question is about leg A."),
     ],
 ))
 
 register(Exercise(
     label="virtual-work-3",
-    reference=lambda: _rest_f10(_pose3()),
+    reference=lambda phi_deg: _rest_f10(_pose3(phi_deg)),
     unit="N",
+    params={"phi_deg": Param(2.0, 10.0, 6.0, 0.005, "the orientation phi of the pose (deg)")},
     hint=("The statics formula needs the y_G row of the Jacobian J, the inverse of J^-1 at the "
           "pose (angles in radians)."),
     mistakes=[
-        (lambda: _rest_f10(_pose3(rad=False)),
+        (lambda phi_deg: _rest_f10(_pose3(phi_deg, rad=False)),
          "phi = 6 degrees was used as 6 rad: convert it to radians."),
-        (lambda: (lambda J, a, b: a * J[:, 1] + b)(*_static_parts(_pose3())),
+        (lambda phi_deg: (lambda J, a, b: a * J[:, 1] + b)(*_static_parts(_pose3(phi_deg))),
          "You used the column J[:, 1]; the virtual work f . dlam = m3 g dyG needs the row J[1] "
          "(dyG = J[1] . dlam)."),
-        (lambda: (lambda J, a, b: a * J[1])(*_static_parts(_pose3())),
+        (lambda phi_deg: (lambda J, a, b: a * J[1])(*_static_parts(_pose3(phi_deg))),
          "Only the platform's weight: add (m1 + m2) g sin(alpha_i) for the slider and collar of each leg."),
     ],
 ))

@@ -31,15 +31,15 @@ def _peak_pA(duration):
     return float(np.abs(_dyn(Robot(), traj, duration).p10[:, 0]).max())
 
 
-def _peak_f10_rotation(g):
-    return np.abs(_dyn(Robot(g=g), CosineTrajectory(phi_amp=math.pi / 12)).f10).max(axis=0)
+def _peak_f10_rotation(g, phi_amp_deg=15.0):
+    return np.abs(_dyn(Robot(g=g), CosineTrajectory(phi_amp=math.radians(phi_amp_deg))).f10).max(axis=0)
 
 
 register(Exercise(
     label="simulations-1",
     reference=_delta_v_vertical,
     unit="J",
-    params={"y_amp": Param(0.010, 0.040, 0.020, 0.010)},
+    params={"y_amp": Param(0.010, 0.040, 0.020, 0.00002, "the amplitude y* (m)")},
     hint=("The motion starts and ends at rest and the joints do no work: the actuators' work is "
           "the change of potential energy. Find how high each body rises (G by 2 y*, each slider "
           "by its displacement times the sine of its rail angle)."),
@@ -56,27 +56,29 @@ register(Exercise(
 
 register(Exercise(
     label="simulations-2",
-    reference=lambda: _peak_pA(0.5),
+    reference=lambda duration: _peak_pA(duration),
     unit="W",
+    params={"duration": Param(0.35, 0.8, 0.5, 0.0005, "the duration of the fast lift (s)")},
     hint=("Simulate the faster motion itself on its own time span: the speeds scale as 1/dt, "
           "the inertia forces as 1/dt^2, the weights not at all."),
     mistakes=[
-        (lambda: 6.0 * _peak_pA(3.0),
-         "Scaling the 3 s peak by 6 counts the faster velocities (1/dt) but not the inertial "
+        (lambda duration: 3.0 / duration * _peak_pA(3.0),
+         "Scaling the 3 s peak by 3 s / duration counts the faster velocities (1/dt) but not the inertial "
          "forces, which grow as 1/dt^2: simulate the faster motion."),
-        (lambda: _peak_pA(3.0),
+        (lambda duration: _peak_pA(3.0),
          "That is the peak of the 3 s motion; the exercise asks for dt = 0.5 s."),
     ],
 ))
 
 register(Exercise(
     label="simulations-3",
-    reference=lambda: _peak_f10_rotation(0.0),
+    reference=lambda phi_amp_deg: _peak_f10_rotation(0.0, phi_amp_deg),
     unit="N",
+    params={"phi_amp_deg": Param(5.0, 25.0, 15.0, 0.01, "the rotation's amplitude phi* (deg)")},
     hint=("Run the rotation with gravity switched off and take, for each leg, the largest size of "
           "its actuator force over the motion (A, B, C)."),
     mistakes=[
-        (lambda: _peak_f10_rotation(Robot().g),
+        (lambda phi_amp_deg: _peak_f10_rotation(Robot().g, phi_amp_deg),
          "Those are the peaks with gravity: switch it off."),
     ],
 ))

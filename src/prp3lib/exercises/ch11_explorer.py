@@ -44,20 +44,27 @@ def _f10_at(robot, t=1.5, y_amp=0.025):
     return inverse_dynamics(robot, vertical(y_amp, T_MOTION), [t]).f10[0]
 
 
+def _slider_below(exact):
+    """The last slider value below ``exact``; NaN when it is within 1.1 % of it (the answer would pass)."""
+    below = math.floor(exact / SLIDER_STEP) * SLIDER_STEP
+    return below if exact - below > 0.011 * abs(exact) else float("nan")
+
+
 register(Exercise(
     label="explorer-1",
-    reference=lowest_feasible_y_amp,
+    reference=lambda l0: lowest_feasible_y_amp(Robot(l0=l0)),
     unit="m",
     resolution=SLIDER_STEP,
+    params={"l0": Param(0.20, 0.36, 0.30, 0.0002, "the robot's size l0 (m)")},
     hint=("Keep x* = 0, phi* = 0 and the cosine law; lower y* step by step until the message "
           "reports a workspace exit, and give the last value without a message."),
     mistakes=[
-        (lambda: lowest_feasible_y_amp() - SLIDER_STEP,
+        (lambda l0: lowest_feasible_y_amp(Robot(l0=l0)) - SLIDER_STEP,
          "At that value the explorer reports a workspace exit: give the last value without a message."),
-        (lambda: 2 * lowest_feasible_y_amp(),
+        (lambda l0: 2 * lowest_feasible_y_amp(Robot(l0=l0)),
          "That is where G ends up (2 y*): the law of eq. (4) ends at twice the amplitude. "
          "Give the amplitude y*."),
-        (lambda: -lowest_feasible_y_amp(),
+        (lambda l0: -lowest_feasible_y_amp(Robot(l0=l0)),
          "That is upwards; the exercise asks how far down (y* < 0)."),
     ],
 ))
@@ -66,7 +73,7 @@ register(Exercise(
     label="explorer-2",
     reference=lambda m3: _f10_at(Robot(m3=m3)),
     unit="N",
-    params={"m3": Param(4.0, 8.0, 6.0, 0.5)},
+    params={"m3": Param(4.0, 8.0, 6.0, 0.002, "the platform's mass m3 (kg)")},
     hint=("Set the platform mass of the statement (the other sliders at their defaults: "
           "y* = 0.025 m, 3 s), put the time cursor at t = 1.5 s and read f10 of legs A, B and C."),
     mistakes=[
@@ -80,17 +87,18 @@ register(Exercise(
 
 register(Exercise(
     label="explorer-3",
-    reference=lambda: reach(Robot(), (1.0, 0.0), 0.0) / 2,
+    reference=lambda l0: reach(Robot(l0=l0), (1.0, 0.0), 0.0) / 2,
     unit="m",
+    params={"l0": Param(0.20, 0.40, 0.30, 0.0002, "the robot's size l0 (m)")},
     hint=("At phi = 0 the workspace of G is the platform's own triangle (chapter 3); the motion "
           "ends at twice its amplitude. Find where the line y = 0 leaves the triangle."),
     mistakes=[
-        (lambda: reach(Robot(), (1.0, 0.0), 0.0),
+        (lambda l0: reach(Robot(l0=l0), (1.0, 0.0), 0.0),
          "That is where G ends up (2 x*), on the edge of the workspace; give the amplitude x*."),
-        (lambda: 0.085,
+        (lambda l0: _slider_below(reach(Robot(l0=l0), (1.0, 0.0), 0.0) / 2),
          "That is the last feasible value of the slider (steps of 0.0025 m); the exact limit lies "
          "between two steps."),
-        (lambda: Robot().l0 / 4,
+        (lambda l0: l0 / 4,
          "You used the perpendicular distance l0/2 from O to an edge of the triangle; along x0 "
          "the edge is farther."),
     ],

@@ -8,10 +8,10 @@ from . import Exercise, Param, register
 WN = 20.0
 
 
-def _growth_at_top():
+def _growth_at_top(y_top=0.05):
     """Largest open-loop eigenvalue (1/s) at rest at the end pose of the vertical lift."""
     from ..dynamics import open_loop_eigenvalues
-    return float(open_loop_eigenvalues(Robot(), [0.0, 0.05, 0.0])[0, 0].real)
+    return float(open_loop_eigenvalues(Robot(), [0.0, y_top, 0.0])[0, 0].real)
 
 
 def _growth_at_centre():
@@ -29,29 +29,30 @@ def _sag(wn, model_mass):
     return float(np.linalg.solve(Mq, dQ)[1] / wn ** 2)
 
 
-def _kp_for_1mm():
-    """Slider stiffness (N/m) that keeps slider A within 1 mm of its plan at rest, PD alone."""
+def _kp_for_1mm(error_mm=1.0):
+    """Slider stiffness (N/m) that keeps slider A within ``error_mm`` of its plan at rest, PD alone."""
     from ..dynamics import bias_forces
-    return float(bias_forces(Robot(), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])[0, 0] / 1e-3)
+    return float(bias_forces(Robot(), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])[0, 0] / (1e-3 * error_mm))
 
 
 register(Exercise(
     label="control-1",
     reference=_growth_at_top,
     unit="1/s",
+    params={"y_top": Param(0.010, 0.100, 0.050, 0.00002, "the height y of the end pose (m)")},
     hint=("Linearise the motion with the static forces held at the end pose of the lift, at rest: "
           "the growth rate is the largest real part among the eigenvalues of the state matrix."),
     mistakes=[
-        (_growth_at_centre,
+        (lambda y_top: _growth_at_centre(),
          "That is the value at the central configuration; the exercise asks at the end pose of "
-         "the lift, y_G = 0.05 m."),
+         "the lift, at the height of the statement."),
     ],
 ))
 
 register(Exercise(
     label="control-2",
     reference=lambda wn: _sag(wn, True),
-    params={"wn": Param(10.0, 40.0, WN, 5.0)},
+    params={"wn": Param(10.0, 40.0, WN, 0.02, "the bandwidth omega_n (rad/s)")},
     unit="m",
     hint=("At rest the feedback must make up the weight that the model misses, 0.2 m3 g, through "
           "the model's mass along y_G times wn squared."),
@@ -69,10 +70,11 @@ register(Exercise(
     label="control-3",
     reference=_kp_for_1mm,
     unit="N/m",
+    params={"error_mm": Param(0.5, 2.0, 1.0, 0.001, "the allowed error of slider A (mm)")},
     hint=("Without a model the PD loop alone carries the static force of slider A: its stiffness "
           "times the error equals that force at rest."),
     mistakes=[
-        (lambda: Robot().mass * Robot().g / 3 / 1e-3,
+        (lambda error_mm: Robot().mass * Robot().g / 3 / (1e-3 * error_mm),
          "A third of the total weight is not slider A's share: its rail is inclined and the "
          "legs share the weight unequally (compute the static forces)."),
     ],
