@@ -121,9 +121,11 @@ student: student-notebooks
 course: setup
 	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)"
 
-## Answer key (HTML) of every exercise for SEED=N in _build/answers (instructors only).
+## Answer sheets (HTML + JSON) in _build/answers, instructors only: STUDENT=id, or ROSTER=file.csv (header id),
+## or the book's numbers; the course secret from COURSE=dir (default _build/course), SECRET= or SECRET_FILE=.
 answers: setup
-	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)"
+	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)" --student "$(if $(filter _build/student,$(STUDENT)),,$(STUDENT))" --roster "$(ROSTER)" \
+	  --secret "$(SECRET)" --secret-file "$(SECRET_FILE)" --course "$(COURSE)"
 
 ## Assemble the published site in _build/pages: the reader site, the student site under student/.
 pages:

@@ -1,20 +1,29 @@
 #!/usr/bin/env python3
-"""Write the answer key of every exercise, for one seed, as one HTML page (instructors only).
+"""Write the instructor's answer sheets: a student's (or the book's) answer key as HTML and JSON.
 
 Usage::
 
-    python tools/answers.py [--out _build/answers] [--seed N]     # make answers SEED=N
+    python tools/answers.py [--out _build/answers] --student ID [--secret S | --secret-file F | --course DIR]
+    python tools/answers.py [--out _build/answers] --roster roster.csv [secret options]
+    python tools/answers.py [--out _build/answers]                 # the book's numbers ("book")
+    python tools/answers.py [--out _build/answers] --seed N        # the older per-seed key
 
-Writes ``OUT/answers-seed-N.html`` (``answers-default.html`` without a seed): for each
-exercise, in the book's order, its parameters for that seed, the reference answer
-(six significant figures), its unit, the acceptance rule, and the mistakes the checker
-recognises. The numbers come from ``prp3lib.exercises.reference``: the same as the
-checker and the autograder of that seed use.
+(``make answers STUDENT=id``, ``make answers ROSTER=file.csv``, ``make answers``; ``SECRET=``,
+``SECRET_FILE=`` or ``COURSE=`` give the course secret, by default ``_build/course/prp3-secret.txt``.)
+
+For each student, ``OUT/<id>.html`` (parameters, reference answer to six significant
+figures, unit, acceptance rule, recognised mistakes) and ``OUT/<id>.json``,
+``{"student": id, "answers": {label: [numbers]}}`` for every numeric exercise. The roster
+is the CSV nbgrader's ``db student import`` takes: a header with an ``id`` column, one
+student per line. The numbers come from ``prp3lib.exercises.answer_key``, the function
+whose references ``grade`` (the autograder) judges against.
 """
 from __future__ import annotations
 
 import argparse
+import csv
 import html
+import json
 import sys
 from pathlib import Path
 
@@ -35,16 +44,27 @@ def _chapter_of(ex):
     return str(getattr(ex.reference, "__module__", "") or "").rsplit(".", 1)[-1]
 
 
-def answer_key(seed=None):
-    """The rows of the key: dicts with label, chapter, params, answer, unit, rule, mistakes."""
-    from prp3lib.exercises import exercises, get, reference, values
+def answer_key(seed=None, student=None, secret=None):
+    """The rows of the key: dicts with label, chapter, params, answer, unit, rule, mistakes.
+
+    For ``student`` (an id, or "book") the numbers are ``prp3lib.exercises.answer_key``'s;
+    otherwise those of ``seed``.
+    """
+    from prp3lib.exercises import answer_key as key_of, exercises, get, reference, student_values, values
+    key = key_of(student, secret) if student is not None else None
     rows = []
     for label in exercises():
         ex = get(label)
-        ref = reference(label, seed)
+        if key is not None:
+            vals = student_values(label, student, secret)
+            ref = np.array(key[label]) if label in key else reference(label)
+        else:
+            vals = values(label, seed)
+            ref = reference(label, seed)
         rows.append({
             "label": label, "chapter": _chapter_of(ex), "kind": ex.kind,
-            "params": {k: ex.params[k].format(v) for k, v in values(label, seed).items()},
+            "key": key.get(label) if key is not None else None,
+            "params": {k: ex.params[k].format(v) for k, v in vals.items()},
             "answer": (_fmt(ref) if ex.kind == "numeric" else
                        (str(ref) if ref is not None else "model answer: the folded solution of the reader edition")),
             "unit": ex.unit, "rule": ex.describe_tolerance() if ex.kind == "numeric" else "graded by hand",
@@ -53,8 +73,11 @@ def answer_key(seed=None):
     return rows
 
 
-def page(rows, seed):
-    title = f"Answer key, seed {seed}" if seed is not None else "Answer key, the book's numbers"
+def page(rows, seed, student=None):
+    if student is not None:
+        title = "Answer key, the book's numbers" if student == "book" else f"Answer key of {student}"
+    else:
+        title = f"Answer key, seed {seed}" if seed is not None else "Answer key, the book's numbers"
     out = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{title}</title>",
            "<style>body{font-family:sans-serif;margin:2em}td,th{border:1px solid #ccc;padding:4px 8px;"
            "vertical-align:top}table{border-collapse:collapse}</style></head><body>",
@@ -80,14 +103,65 @@ def write_key(out, seed=None):
     return target, rows
 
 
+def read_roster(path):
+    """The student ids of an nbgrader roster CSV (header with an ``id`` column)."""
+    with open(path, newline="", encoding="utf-8") as fh:
+        reader = csv.DictReader(fh)
+        if not reader.fieldnames or "id" not in [f.strip() for f in reader.fieldnames]:
+            raise ValueError(f"{path}: the roster needs a header line with an 'id' column")
+        ids = [(row.get("id") or row.get(" id") or "").strip() for row in reader]
+    ids = [i for i in ids if i]
+    dup = sorted({i for i in ids if ids.count(i) > 1})
+    if dup:
+        raise ValueError(f"{path}: student ids listed twice: {dup}")
+    if not ids:
+        raise ValueError(f"{path}: no student ids")
+    return ids
+
+
+def write_sheet(out, student, secret=None):
+    """Write ``OUT/<student>.html`` and ``OUT/<student>.json``; returns the JSON's path and its data."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = answer_key(student=student, secret=secret)
+    (out / f"{student}.html").write_text(page(rows, None, student))
+    data = {"student": student, "answers": {r["label"]: r["key"] for r in rows if r["kind"] == "numeric"}}
+    target = out / f"{student}.json"
+    target.write_text(json.dumps(data, indent=1) + "\n")
+    return target, data
+
+
+def course_secret(secret=None, secret_file=None, course=None):
+    """The course secret: given, from a file, or from the course directory's prp3-secret.txt."""
+    from prp3lib.exercises import read_secret
+    if secret:
+        return secret
+    if secret_file:
+        return Path(secret_file).read_text().strip()
+    return read_secret(course or ROOT / "_build" / "course")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "_build" / "answers")
-    ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
+    ap.add_argument("--seed", default="", help="the older per-seed key (default: none)")
+    ap.add_argument("--student", default="", help="one student id ('book': the book's numbers)")
+    ap.add_argument("--roster", default="", help="an nbgrader roster CSV (header 'id')")
+    ap.add_argument("--secret", default="", help="the course secret itself")
+    ap.add_argument("--secret-file", default="", help="a file holding the course secret")
+    ap.add_argument("--course", default="", help="the course directory (its prp3-secret.txt)")
     args = ap.parse_args(argv)
-    seed = int(args.seed) if args.seed.strip() else None
-    target, rows = write_key(args.out, seed)
-    print(f"answer key: {len(rows)} exercises in {target}")
+    if args.seed.strip():
+        target, rows = write_key(args.out, int(args.seed))
+        print(f"answer key: {len(rows)} exercises in {target}")
+        return 0
+    students = read_roster(args.roster) if args.roster.strip() else [args.student.strip() or "book"]
+    secret = None
+    if students != ["book"]:
+        secret = course_secret(args.secret.strip(), args.secret_file.strip(), args.course.strip() or None)
+    for student in students:
+        target, data = write_sheet(args.out, student, secret)
+    print(f"answer sheets: {len(students)} student(s), {len(data['answers'])} numeric exercises each, in {args.out}")
     return 0
 
 

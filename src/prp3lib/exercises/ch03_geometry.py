@@ -56,7 +56,7 @@ register(Exercise(
     label="geometry-2",
     reference=lambda phi_deg, x0: -reach(Robot(), (0.0, -1.0), math.radians(phi_deg), start=(x0, 0.0)),
     unit="m",
-    params={"phi_deg": Param(0.0, 30.0, 0.0, 0.01, "the platform's fixed orientation phi (deg)"),
+    params={"phi_deg": Param(0.0, 45.0, 0.0, 0.01, "the platform's fixed orientation phi (deg)"),
             "x0": Param(-0.05, 0.05, 0.0, 0.0001, "the vertical line x = x0 along which G moves (m)")},
     hint="Along x = 0, phi = 0 every joint value is linear in y (eq. 10): plot the six joint "
          "values against y with the stroke limits and find the first crossing on the way down.",
