@@ -37,6 +37,7 @@ import math
 
 import numpy as np
 
+from .checks import MAX_SAMPLES, positive, real_array
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .geometry import TOL_TYPE_I, _leg_constants, _raise_type_i, check_strokes
 from .kinematics import _solve
@@ -63,11 +64,11 @@ class _States:
 
 
 def _as_states(name, a, n=None):
-    """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong."""
-    try:
-        arr = np.asarray(a, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be an array of real numbers of shape (N, 3)") from None
+    """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong.
+
+    Strings, booleans and complex numbers are refused (TypeError), not converted.
+    """
+    arr = real_array(a, name) if not (type(a) is np.ndarray and a.dtype == np.float64) else a
     if arr.ndim == 1 and arr.shape[0] == 3:
         arr = arr[None, :]
     if arr.ndim != 2 or arr.shape[1] != 3:
@@ -138,17 +139,23 @@ def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
 
 
 def _model(robot, q, qd, check):
-    """M (N, 3, 3) and b (N, 3) from one inverse-dynamics call on 4N states, and the kinematics."""
+    """M (N, 3, 3) and b (N, 3) from one inverse-dynamics call on 4N (moving: 5N) states, and the kinematics.
+
+    M does not depend on the rates: its columns are differenced at rest, where the
+    velocity terms (at huge rates far larger than the inertial forces) cannot swamp them.
+    """
     n = q.shape[0]
-    Q = np.tile(q, (4, 1))
-    Qd = np.tile(qd, (4, 1))
-    Qdd = np.zeros((4 * n, 3))
+    blocks = 5 if qd.any() else 4
+    Q = np.tile(q, (blocks, 1))
+    Qd = np.zeros((blocks * n, 3))
+    Qd[(blocks - 1) * n:] = qd                   # the last block: b at the given rates
+    Qdd = np.zeros((blocks * n, 3))
     for k in range(3):
         Qdd[k * n:(k + 1) * n, k] = 1.0
     f, kin = _forces(robot, Q, Qd, Qdd, check)
-    f = f.reshape(4, n, 3)
-    b = f[3]
-    M = np.transpose(f[:3] - b, (1, 2, 0))       # M[:, i, k] = f10_i(e_k) - b_i
+    f = f.reshape(blocks, n, 3)
+    b = f[-1]
+    M = np.transpose(f[:3] - f[3], (1, 2, 0))    # M[:, i, k] = f10_i(e_k) - f10_i(0), at rest
     return M, b, kin
 
 
@@ -481,7 +488,13 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
     qd = _as_states("qd", qd, n)
     f10 = _as_states("f10", f10, n)
     M, b, _ = _model(robot, q, qd, check)
-    return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+    try:
+        return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+    except np.linalg.LinAlgError:       # only at a singular pose, with check=False
+        k = int(np.argmin(np.abs(np.linalg.det(M))))
+        raise SingularityError(f"forward_dynamics: the mass matrix is singular at sample {k} "
+                               f"(pose {q[k].tolist()}): no unique accelerations",
+                               index=k) from None
 
 
 def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=1e-6):
@@ -511,6 +524,7 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
     ((1, 6, 6), [1.0, 0.0, 0.0])
     """
     _check_robot(robot)
+    h = positive(h, "h", "state_matrix")
     q = _as_states("q", q)
     n = q.shape[0]
     qd = _as_states("qd", qd, n)
@@ -527,6 +541,9 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
     A = np.zeros((n, 6, 6))
     A[:, :3, 3:] = np.eye(3)
     A[:, 3:, :] = -np.linalg.solve(M, dfdx)
+    if not np.isfinite(A).all() or not (np.abs(dfdx) > 0).any():
+        raise ValueError(f"state_matrix: the finite differences of step h = {h!r} are not finite "
+                         "or all zero (a step beyond the precision of the states); use h ~ 1e-6")
     return A
 
 
@@ -590,7 +607,12 @@ def _force_law(f10, t):
     """A callable (t, q, qd) -> 3 floats from an (N, 3) array sampled at t (cubic spline) or a callable."""
     if callable(f10):
         def law(tk, q, qd):
-            f = np.asarray(f10(tk, q, qd), dtype=float)
+            f = np.asarray(f10(tk, q, qd))
+            if f.dtype != np.float64:
+                if f.dtype.kind not in "iuf":     # complex, strings, booleans, objects: refused
+                    raise TypeError(f"the force law f10(t, q, qd) must return 3 real forces, got "
+                                    f"{f.tolist()!r} (dtype {f.dtype}) at t = {tk:.6g} s")
+                f = f.astype(np.float64)
             if f.shape != (3,):
                 raise ValueError(f"the force law f10(t, q, qd) must return 3 forces, got shape "
                                  f"{f.shape} at t = {tk:.6g} s")
@@ -693,9 +715,19 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     _check_robot(robot)
     if rhs not in ("fast", "vectorised"):
         raise ValueError(f"rhs must be 'fast' or 'vectorised', got {rhs!r}")
+    # tolerances positive and finite: atol = 0 or NaN would make solve_ivp's error norm NaN
+    # and its step search never end
+    rtol, atol = positive(rtol, "rtol", "simulate"), positive(atol, "atol", "simulate")
+    max_step = positive(max_step, "max_step", "simulate", allow_inf=True)
     t = as_time(t)
     if t.shape[0] < 2 or not (np.diff(t) > 0).all():
-        raise ValueError("t must hold at least 2 increasing times")
+        raise ValueError("simulate: t must hold at least 2 increasing times")
+    if (t[-1] - t[0]) / max_step > MAX_SAMPLES:
+        raise ValueError(f"simulate: max_step = {max_step!r} s asks for more than {MAX_SAMPLES} "
+                         f"steps over t = {t[0]:.6g}..{t[-1]:.6g} s")
+    # a controller that checks its poses itself has an unchecked form: the events below
+    # watch the same limits, and the integrator's trial stages may step just past them
+    f10 = getattr(f10, "unchecked", f10)
     y0 = np.concatenate([_as_states("q0", q0)[0], _as_states("qd0", qd0)[0]])
     law = _force_law(f10, t)
     _check_kin(robot, _solve(robot, _States(y0[:3, None], y0[3:, None], np.zeros((3, 1))),
@@ -774,7 +806,7 @@ def _event_error(robot, k, te, ye):
                       ("lam32", "collar reaches the end of its platform edge"))[r]
         return WorkspaceError(
             f"simulate: leg {LEGS[j]}: {what} at t = {te:.6g} s: {name} = {lam[r, j]:.4g} m, "
-            f"stroke [{lo:.4f}, {hi:.4f}] m (pose {pose})",
+            f"stroke [{lo:.4g}, {hi:.4g}] m (pose {pose})",
             leg=LEGS[j], time=te, value=float(lam[r, j]), limit=(lo, hi))
     kind = "type I" if k == 1 else "type II"
     tol = TOL_TYPE_I if k == 1 else TOL_TYPE_II
