@@ -131,3 +131,52 @@ def test_no_solution_and_answer_cells_ready():
         assert nb.metadata["prp3_edition"] == "student"
     assert not (STUDENT / "html" / "book" / "instructors.html").exists()
     assert "instructor" not in (STUDENT / "html" / "book" / "intro.html").read_text().lower()
+
+
+def accepted_forms(value):
+    """The accepted ways of writing ``value`` the search looks for: 3 to 6 significant figures,
+    with at least three significant digits (fewer would match unrelated numbers)."""
+    out = set()
+    v = abs(float(value))
+    if v == 0 or not np.isfinite(v):
+        return out
+    for p in range(3, 7):
+        s = f"{v:.{p}g}"
+        if "e" not in s and len(s.replace(".", "").lstrip("0").rstrip("0")) >= 3:
+            out.add(s)
+    return out
+
+
+LEAK_STUDENTS = ("s001", "s002", "s003")
+LEAK_SECRET = "leak-search secret"
+
+
+def test_no_accepted_answer_in_the_student_pages():
+    """The book's answers and three students', as the checker accepts them (three significant
+    figures up) and scaled by 1e3 and 1e-3 (mm for m, kN for N), in no student page."""
+    _built()
+    from prp3lib.exercises import answer_key
+    keys = {"book": answer_key("book", None)}
+    keys.update({s: answer_key(s, LEAK_SECRET) for s in LEAK_STUDENTS})
+    wanted = {}
+    for who, key in keys.items():
+        for label, answer in key.items():
+            for x in answer:
+                for scale in (1.0, 1e3, 1e-3):
+                    for f in accepted_forms(x * scale):
+                        wanted.setdefault(f, set()).add(f"{who}/{label}")
+    assert len(wanted) > 300
+    rx = re.compile(r"(?<![\d.])(" + "|".join(re.escape(f) for f in sorted(wanted, key=len, reverse=True))
+                    + r")(?![\d])")
+    hits, pages = [], 0
+    for path in sorted((STUDENT / "html").rglob("*.html")):
+        soup = BeautifulSoup(path.read_text(errors="replace"), "html.parser")
+        for tag in soup(["script", "style"]):
+            tag.decompose()
+        text = soup.get_text(" ")
+        pages += 1
+        for m in rx.finditer(text):
+            hits.append(f"{sorted(wanted[m.group(1)])[:2]}: {m.group(1)!r} in {path.name}: "
+                        f"...{text[max(0, m.start() - 60):m.end() + 30]!r}")
+    assert pages > 15
+    assert not hits, f"{len(hits)} accepted answers in the student pages:\n" + "\n".join(hits[:60])
