@@ -54,18 +54,19 @@ def _legs(q, l0=L0):
     return lam10, lam32, e, d, r
 
 
-def _coriolis_peak_time(phi_amp_deg, h=1e-6):
+def _coriolis_peak_time(phi_amp_deg, duration=3.0, h=1e-6):
     """argmax over the 301 samples of |gamma10^A share of -2 v32 phi' k x d|, v32 by finite differences."""
-    amp, w = math.radians(phi_amp_deg), math.pi / 3
+    amp, w = math.radians(phi_amp_deg), math.pi / duration
     share = []
-    for t in T:
+    times = np.linspace(0.0, duration, 301)
+    for t in times:
         pose = lambda s: (0.0, 0.0, amp * (1 - math.cos(w * s)))      # noqa: E731
         v32 = (_legs(pose(t + h))[1] - _legs(pose(t - h))[1]) / (2 * h)
         phid = amp * w * math.sin(w * t)
         _, _, e, d, _ = _legs(pose(t))
         b = -2 * v32[0] * phid * np.array([-d[0, 1], d[0, 0]])
         share.append(np.linalg.solve(np.column_stack([e[0], d[0]]), b)[0])
-    return float(T[int(np.argmax(np.abs(share)))])
+    return float(times[int(np.argmax(np.abs(share)))])
 
 
 def _virtual_G_velocity(q, leg, key):
@@ -97,15 +98,15 @@ def _statics_fd(q0, h=1e-6):
     return np.linalg.solve(Jinv.T, gradV)
 
 
-def _F1_lift_peak(duration):
+def _F1_lift_peak(duration, y_amp=0.025):
     """F1 . e_A of leg A at t = 0 of the lift, where the upward acceleration is largest."""
-    ydd = 0.025 * (math.pi / duration) ** 2
+    ydd = y_amp * (math.pi / duration) ** 2
     return ((M1 + M2) * (2 / S3 * ydd + G * S3 / 2) + M3 * (ydd + G) * S3 / 2)
 
 
-def _inertial_part_newton_euler():
+def _inertial_part_newton_euler(y_amp=0.025):
     """max |f10^A - static| along the vertical motion: Newton-Euler minus the statics of the potential energy."""
-    traj = CosineTrajectory(y_amp=0.025)
+    traj = CosineTrajectory(y_amp=y_amp)
     f10 = newton_euler(R, traj, T).f10
     static = np.array([_statics_fd(q)[0] for q in traj.evaluate(T)[0].T])
     return float(np.abs(f10[:, 0] - static).max())
@@ -114,17 +115,17 @@ def _inertial_part_newton_euler():
 HAND = {
     "accelerations-1": lambda y_amp: 2.0 / S3 * y_amp * (math.pi / 3) ** 2,
     "accelerations-2": _coriolis_peak_time,
-    "accelerations-3": lambda: L0 / 3.0 * (math.pi / 12) * (math.pi / 3) ** 2,
+    "accelerations-3": lambda phi_amp_deg: L0 / 3.0 * math.radians(phi_amp_deg) * (math.pi / 3) ** 2,
     "virtual-velocities-1": lambda l0: 1.0 / l0,
     "virtual-velocities-2": lambda phi_deg: _virtual_G_velocity((0.0, 0.0, math.radians(phi_deg)), 1, "y"),
-    "virtual-velocities-3": lambda: math.cos(0.1 - math.pi / 3) / (-math.sin(0.1 - math.pi / 3)),
+    "virtual-velocities-3": lambda phi: math.cos(phi - math.pi / 3) / (-math.sin(phi - math.pi / 3)),
     "wrenches-1": lambda m3: (M1 + M2 + m3) * G * math.sin(math.pi / 3),
-    "wrenches-2": lambda: -M3 * (S3 * L0) ** 2 / 12 * (math.pi / 12) * (math.pi / 3) ** 2,
+    "wrenches-2": lambda phi_amp_deg: -M3 * (S3 * L0) ** 2 / 12 * math.radians(phi_amp_deg) * (math.pi / 3) ** 2,
     "wrenches-3": lambda m3: -m3 * G * L0 / (2 * S3),
     "wrenches-4": _F1_lift_peak,
     "virtual-work-1": _statics_central,
     "virtual-work-2": _inertial_part_newton_euler,
-    "virtual-work-3": lambda: _statics_fd(np.array([0.01, 0.02, math.radians(6.0)])),
+    "virtual-work-3": lambda phi_deg: _statics_fd(np.array([0.01, 0.02, math.radians(phi_deg)])),
 }
 WRITTEN = ["accelerations-4", "virtual-velocities-4", "wrenches-5", "virtual-work-4"]
 TOLERANCE = {"virtual-work-3": 1e-5, "virtual-work-2": 1e-4}
@@ -164,10 +165,10 @@ def test_the_lift_peak_is_at_the_start_and_above_the_static_value():
 
 
 def test_sign_and_degree_slips_are_named():
-    ref = HAND["accelerations-3"]()
+    ref = HAND["accelerations-3"](15.0)
     assert "sign" in check("accelerations-3", -ref).message.lower()
     assert "radians" in check("accelerations-3", ref * 180 / math.pi).message
-    assert "sign" in check("virtual-work-3", -HAND["virtual-work-3"]()).message.lower()
+    assert "sign" in check("virtual-work-3", -HAND["virtual-work-3"](6.0)).message.lower()
 
 
 @pytest.mark.parametrize("name", ["05-accelerations", "06-virtual-velocities", "07-wrenches",

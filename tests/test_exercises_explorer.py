@@ -21,11 +21,12 @@ from _shared import chapter_cells, run_worked_solutions  # noqa: E402
 
 L0 = Robot().l0
 HAND = {
-    # G ends at 2 y* = -l0/2 (bottom edge of the workspace triangle): y* = -l0/4, a slider value
-    "explorer-1": lambda: -L0 / 4,
+    # G ends at 2 y* = -l0/2 (bottom edge of the workspace triangle): y* = -l0/4, or the
+    # slider value just above it
+    "explorer-1": lambda l0: -math.floor(l0 / 4 / 0.0025 + 1e-9) * 0.0025,
     "explorer-2": lambda m3: newton_euler(Robot(m3=m3), CosineTrajectory(y_amp=0.025), [1.5]).f10[0],
     # the right edge of the triangle crosses y = 0 at x = l0 / sqrt3; x* is half of it
-    "explorer-3": lambda: L0 / math.sqrt(3) / 2,
+    "explorer-3": lambda l0: l0 / math.sqrt(3) / 2,
 }
 
 

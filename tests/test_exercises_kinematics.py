@@ -57,28 +57,39 @@ def _kappa_hand(phi):
     return np.linalg.cond(Jinv)
 
 
+def _lowest_y(phi, x0, l0=L0):
+    """The lowest y of G along x = x0 at fixed phi: every joint value of eq. (10) is linear in y;
+    the first to reach its stroke [-l0/sqrt3, 2 l0/sqrt3] on the way down stops G."""
+    lo, hi = -l0 / S3, 2 * l0 / S3
+    at0 = np.concatenate(hand_eq10(x0, 0.0, phi, l0))
+    slope = at0 - np.concatenate(hand_eq10(x0, -1.0, phi, l0))        # d(joint)/dy
+    s = [((j - lo) / k if k > 0 else (hi - j) / -k) for j, k in zip(at0, slope) if abs(k) > 1e-12]
+    return -min(s)
+
+
 HAND = {
     # dof = 3 (n - 1) - 2 j with n = 8 - k links and j = 9 - k joints: dof = 3 - k
     "robot-1": lambda locked: 3 - locked,
     # m3 (sqrt3 l0)^2 / 12 + m3 (l0 / sqrt3)^2 = 7 m3 l0^2 / 12
     "robot-2": lambda m3: 7.0 * m3 * L0 ** 2 / 12.0,
     # the side falls with phi on [-pi/6, pi/6]: the largest at -pi/6
-    "robot-3": lambda: _collar_side(-math.pi / 6),
+    "robot-3": lambda phi_max_deg: max(_collar_side(-math.radians(phi_max_deg)),
+                                       _collar_side(math.radians(phi_max_deg))),
     # the edge of leg C makes alpha_C + phi - pi/3 with x0
     "frames-1": lambda phi_deg: [math.cos(-2 * math.pi / 3 + math.radians(phi_deg)),
                                  math.sin(-2 * math.pi / 3 + math.radians(phi_deg)), 0.0],
     # theta_alpha y0 = (sin a, cos a, 0), theta_1: (x, y, z) -> (-z, y, x)... gives (0, cos a, sin a)
-    "frames-2": lambda: [0.0, 0.5, S3 / 2],
-    # cos(phi - pi/3) = 1
-    "frames-3": lambda: math.pi / 3,
+    "frames-2": lambda alpha_deg: [0.0, math.cos(math.radians(alpha_deg)), math.sin(math.radians(alpha_deg))],
+    # the edge makes phi - pi/3 with the rail: phi = pi/3 + delta
+    "frames-3": lambda delta_deg: math.pi / 3 + math.radians(delta_deg),
     "geometry-1": lambda y_amp, t: _y(y_amp, t) * SHARES,
     # at phi = 0 the workspace is the platform triangle, bottom edge y = -l0 / 2
-    "geometry-2": lambda: -L0 / 2,
+    "geometry-2": lambda phi_deg, x0: _lowest_y(math.radians(phi_deg), x0),
     "geometry-3": lambda x: hand_eq10(x, 0.0, math.pi / 12)[1],
     "velocities-1": lambda y_amp, t: y_amp * math.pi / 3 * math.sin(math.pi * t / 3) * SHARES,
     "velocities-2": lambda phi_deg: -S3 * math.tan((math.radians(phi_deg) - math.pi / 3) / 2),
-    # kappa grows with phi: the largest at the end of the rotation, phi = pi/6
-    "velocities-3": lambda: _kappa_hand(math.pi / 6),
+    # kappa grows with phi: the largest at the end of the rotation, phi = 2 phi*
+    "velocities-3": lambda phi_amp_deg: _kappa_hand(2 * math.radians(phi_amp_deg)),
 }
 WRITTEN = ["robot-4", "frames-4", "geometry-4", "velocities-4"]
 

@@ -41,7 +41,7 @@ def _peak_power_A_newton_euler(duration=0.5):
     return float(np.abs(f10 * 2 / S3 * ydot).max())
 
 
-def _forward_error(h=1e-3, t=1.0, d=1e-3):
+def _forward_error(t=1.0, h=1e-3, d=1e-3):
     """(E(t+h) - E(t)) / h - E'(t) = (h/2) P' + (h^2/6) P'' + O(h^3), P = dE/dt the actuators' power."""
     P = inverse_dynamics(R, GENERAL, [t - d, t, t + d]).p10.sum(axis=1)
     return h / 2 * (P[2] - P[0]) / (2 * d) + h * h / 6 * (P[2] - 2 * P[1] + P[0]) / d ** 2
@@ -55,13 +55,13 @@ HAND = {
     # sliders A and C (and collars) rise by 2 y* and y*, B not; the platform by 2 y*
     "simulations-1": lambda y_amp: G * (M12 * 3 * y_amp + M3 * 2 * y_amp),
     "simulations-2": _peak_power_A_newton_euler,
-    "simulations-3": lambda: np.abs(newton_euler(R.replace(g=0.0), CosineTrajectory(phi_amp=math.pi / 12),
-                                                 T).f10).max(axis=0),
+    "simulations-3": lambda phi_amp_deg: np.abs(newton_euler(
+        R.replace(g=0.0), CosineTrajectory(phi_amp=math.radians(phi_amp_deg)), T).f10).max(axis=0),
     "validation-1": _forward_error,
-    # second-order central difference: halving h divides the error by 4
-    "validation-2": lambda: 4.0,
+    # second-order central difference: dividing h by r divides the error by r^2
+    "validation-2": lambda r: r ** 2,
     # max |3 J2 phi' phi''| for phi = phi* (1 - cos w t): 3 J2 phi*^2 w^3 / 2
-    "validation-3": lambda: 3.0 * R.J2 * (math.pi / 12) ** 2 * W ** 3 / 2.0,
+    "validation-3": lambda phi_amp_deg: 3.0 * R.J2 * math.radians(phi_amp_deg) ** 2 * W ** 3 / 2.0,
     # (1/2) m3 ydot^2 + (1/2)(m1 + m2) sum (v10_i)^2, sum of the squares 2 ydot^2
     "validation-4": lambda y_amp, t: (0.5 * M3 + M12) * _ydot(y_amp, t) ** 2,
 }
@@ -93,7 +93,7 @@ def test_the_fast_lift_is_more_than_six_times_the_slow_one():
 
 
 def test_legs_alike_without_gravity():
-    peaks = HAND["simulations-3"]()
+    peaks = HAND["simulations-3"](15.0)
     np.testing.assert_allclose(peaks, peaks[0], rtol=1e-9)
 
 
