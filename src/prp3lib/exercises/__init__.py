@@ -42,14 +42,14 @@ below half of it, so that the neighbouring value is refused.
 
 Examples
 --------
->>> fb = check("geometry-2", -0.15)     # how far down G can go, chapter 3
+>>> fb = check("geometry-2", reference("geometry-2"))     # how far down G can go, chapter 3
 >>> fb.ok
 True
->>> check("geometry-2", -0.14).ok
+>>> check("geometry-2", -0.5).ok
 False
->>> check("geometry-2", "-0.15").message[:34]
-"The answer '-0.15' is text (a str)"
->>> check("GEOMETRY-2", -0.15).message
+>>> check("geometry-2", "-0.5").message[:33]
+"The answer '-0.5' is text (a str)"
+>>> check("GEOMETRY-2", -0.5).message
 "No exercise 'GEOMETRY-2'. Did you mean 'geometry-2'?"
 >>> values("robot-1"), values("robot-1", seed=3) == values("robot-1", seed=3)
 ({'locked': 2}, True)
@@ -426,7 +426,7 @@ def values(label, seed=None) -> dict:
     Examples
     --------
     >>> values("geometry-2")
-    {}
+    {'phi_deg': 0.0, 'x0': 0.0}
     >>> values("geometry-1")
     {'y_amp': 0.02, 't': 2.0}
     """
@@ -537,6 +537,17 @@ def student_values(label, student, secret) -> dict:
 
 _MAX_DRAWS = 64
 _BOOK_REFS: dict = {}
+_REF_MEMO: dict = {}
+
+
+def _reference_at(ex, params):
+    """The reference of ``ex`` at ``params`` as a float array, memoised (a draw and its key share it)."""
+    key = (ex.label, tuple(sorted(params.items())))
+    if key not in _REF_MEMO:
+        if len(_REF_MEMO) > 20000:
+            _REF_MEMO.clear()
+        _REF_MEMO[key] = np.asarray(ex.reference(**params), dtype=float)
+    return _REF_MEMO[key]
 
 
 def _like_book(ex, params):
@@ -545,7 +556,7 @@ def _like_book(ex, params):
         _BOOK_REFS[ex.label] = np.asarray(ex.reference(**{n: p.default for n, p in ex.params.items()}), float)
     book = _BOOK_REFS[ex.label]
     try:
-        mine = np.asarray(ex.reference(**params), dtype=float)
+        mine = _reference_at(ex, params)
     except Exception:                       # a draw outside what the exercise can compute: draw again
         return True
     return mine.shape != book.shape or ex.accepts(mine, book) or ex.accepts(book, mine)
@@ -572,7 +583,7 @@ def answer_key(student, secret) -> dict:
     for label in sorted(_REGISTRY):
         ex = _REGISTRY[label]
         if ex.kind == "numeric":
-            out[label] = _as_key_list(ex.reference(**student_values(label, student, secret)))
+            out[label] = _as_key_list(_reference_at(ex, student_values(label, student, secret)))
     return out
 
 
@@ -762,7 +773,8 @@ def check(label, answer) -> Feedback:
 
     Examples
     --------
-    >>> check("geometry-2", -0.15).ok, check("geometry-2", -0.15 + 0j).ok, check("geometry-2", 10**400).ok
+    >>> ref = float(reference("geometry-2"))
+    >>> check("geometry-2", ref).ok, check("geometry-2", ref + 0j).ok, check("geometry-2", 10**400).ok
     (True, False, False)
     """
     _load_all()

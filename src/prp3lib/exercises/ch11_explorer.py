@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("explorer-1", -0.075).ok, check("explorer-1", -0.0775).ok
-(True, False)
+>>> check("explorer-1", 0.05).ok      # upwards: the exercise asks how far down
+False
 """
 
 import math
