@@ -94,7 +94,7 @@ def test_the_answer_sheet_is_what_grade_accepts(tmp_path, student):
         assert fb.ok, (label, fb.message)
         rounded = [float(f"{x:.3g}") for x in answer]
         assert grade(label, rounded, student=student, secret=SECRET).ok, label
-        off = [1.03 * x for x in answer]
+        off = [1.03 * x if x else 1.0 for x in answer]          # 3 % off (a zero becomes 1)
         assert not grade(label, off, student=student, secret=SECRET).ok, label
 
 
