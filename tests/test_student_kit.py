@@ -9,6 +9,7 @@ and calls check().
 from __future__ import annotations
 
 import importlib.util
+import math
 import json
 import os
 import re
@@ -66,11 +67,14 @@ def test_the_wheel_has_no_answer_source(kit):
     for label, entry in data["exercises"].items():     # only hashes, grid decades, shapes and texts
         if entry["kind"] == "written":
             continue
-        assert all(isinstance(e, int) for e in entry["exp"]), label
-        sets = entry["ref"] + (entry["abs"] or []) + [s for m in entry["mistakes"] for s in m["sets"]]
-        assert all(re.fullmatch(r"[0-9a-f]{16}", h) for s in sets for h in s), label
-        assert sorted(entry) == ["abs", "exp", "hint", "kind", "mistakes", "nonzero", "ref", "rule", "shape",
-                                 "unit"], label
+        assert len(entry["step"]) == int(np.prod(entry["shape"])) and all(s > 0 for s in entry["step"]), label
+        hashes = entry["ref"] + (entry["abs"] or []) + [h for m in entry["mistakes"] for h in m["set"]]
+        assert hashes and all(re.fullmatch(r"[0-9a-f]{16}", h) for h in hashes), label
+        assert re.fullmatch(r"[0-9a-f]{32}", entry["salt"]), label
+        assert sorted(entry) == ["abs", "hint", "kind", "mistakes", "nonzero", "ref", "rule", "salt", "shape",
+                                 "step", "unit"], label
+    salts = [e["salt"] for e in data["exercises"].values() if e["kind"] == "numeric"]
+    assert len(set(salts)) == len(salts)                  # a salt per exercise
     req = (folder / "requirements.txt").read_text()
     assert re.search(r"^numpy==[\d.]+$", req, re.M) and req.rstrip().endswith(".whl")
     assert (folder / "README.md").read_text().count("pip install -r requirements.txt") >= 1
@@ -158,3 +162,28 @@ def test_the_kit_works_alone_in_a_fresh_venv(tmp_path):
               "assert not hasattr(e, 'reference')\n"
               f"print(e.check('robot-2', {right!r}).ok, e.check('robot-2', {right * 1.05!r}).ok)")
     assert out.split() == ["True", "False"]
+
+
+def search_space(label):
+    """The grid points an attacker scans (by increasing size) to reach the answer of ``label``:
+    the product over its elements of 2|k| + 1, k the element in steps of its tolerance."""
+    from prp3lib.exercises import get, reference
+    ref = np.asarray(reference(label), dtype=float)
+    tol = get(label).tolerance(ref)
+    return math.prod(2 * abs(round(x / t)) + 1 for x, t in zip(ref.ravel(), tol.ravel()))
+
+
+def test_the_kit_hashes_the_whole_answer_slowly():
+    """One PBKDF2 hash per whole answer, with a salt per exercise and the kit's iterations;
+    every answer of three numbers or more spans at least 1e5 grid points (the time per hash
+    and the days they make are measured by benchmarks/bench_kit_hash.py)."""
+    kit_tool = _tool("kit")
+    digest = kit_tool._kit_digest().digest
+    salt = bytes(16)
+    assert kit_tool.ITERATIONS >= 100_000
+    assert digest(salt, 50, "x", (1, 2, 3)) != digest(salt, 50, "x", (1, 2, 4))      # the whole answer
+    assert digest(salt, 50, "x", (1, 2, 3)) != digest(bytes([1]) * 16, 50, "x", (1, 2, 3))
+    from prp3lib.exercises import exercises, get, reference
+    sizes = {lb: search_space(lb) for lb in exercises()
+             if get(lb).kind == "numeric" and np.size(reference(lb)) >= 3}
+    assert len(sizes) >= 8 and min(sizes.values()) >= 1e5, min(sizes.items(), key=lambda kv: kv[1])

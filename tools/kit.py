@@ -3,7 +3,7 @@
 
 Usage::
 
-    python tools/kit.py [--out _build/student-kit.zip] [--seed N] [--iterations 5000]
+    python tools/kit.py [--out _build/student-kit.zip] [--seed N] [--iterations 1000000]
 
 The zip holds one folder, ``prp3-student-kit/``:
 
@@ -12,7 +12,7 @@ The zip holds one folder, ``prp3-student-kit/``:
 * ``prp3lib-VERSION-py3-none-any.whl``: the library without the chapters' checker
   modules (``exercises/chNN_*.py``, which compute the reference answers) and
   without ``reference``: its ``exercises`` package is tools/kit_checker.py, which
-  judges an answer from salted hashes on the tolerance grid (``kit_answers.json``,
+  judges a whole answer from salted, slow hashes on the tolerance grid (``kit_answers.json``,
   for the kit's seed; see kit_checker's docstring for what that hides and what it
   does not);
 * ``requirements.txt`` (the exact pins of the book for what the notebooks import,
@@ -24,6 +24,7 @@ import argparse
 import base64
 import hashlib
 import io
+import itertools
 import json
 import math
 import re
@@ -45,20 +46,22 @@ KIT_DIR = "prp3-student-kit"
 #: What the notebooks need besides prp3lib's own dependencies.
 NOTEBOOK_PACKAGES = ("ipykernel", "jupyterlab", "ipywidgets", "matplotlib")
 _CHECKERS = re.compile(r"^exercises/ch\d\d_[\w]+\.py$")
-MAX_GRID = 400          # a mistake far larger than the answer gets no hash set (too many points)
+MAX_POINTS = 81         # a mistake far larger than the answer gets no hash set (too many points)
+#: PBKDF2-SHA256 iterations of each hash of the kit (tests/test_student_kit.py measures the time).
+ITERATIONS = 1_000_000
 
 
-def _grid_sets(label, value, tol, exps, digest):
-    sets = []
-    for i, (x, t, e) in enumerate(zip(value.ravel(), tol.ravel(), exps)):
-        step = 10.0 ** e
-        kmin, kmax = math.ceil((x - t) / step - 1e-9), math.floor((x + t) / step + 1e-9)
+def _grid_set(label, value, tol, steps, digest):
+    """The hashes of every whole-answer grid point within ``tol`` of ``value`` (None if too many)."""
+    ranges = []
+    for x, t, s in zip(value.ravel(), tol.ravel(), steps):
+        kmin, kmax = math.ceil((x - t) / s - 1e-9), math.floor((x + t) / s + 1e-9)
         if kmax < kmin:
-            kmin = kmax = int(round(x / step))
-        if kmax - kmin > MAX_GRID:
-            return None
-        sets.append(sorted(digest(label, i, k) for k in range(kmin, kmax + 1)))
-    return sets
+            kmin = kmax = int(round(x / s))
+        ranges.append(range(kmin, kmax + 1))
+    if math.prod(len(r) for r in ranges) > MAX_POINTS:
+        return None
+    return sorted(digest(label, ks) for ks in itertools.product(*ranges))
 
 
 def _kit_digest():
@@ -73,13 +76,11 @@ def _kit_digest():
     return module
 
 
-def answer_data(seed=None, iterations=5000, salt=None):
+def answer_data(seed=None, iterations=ITERATIONS):
     """What the kit's checker needs to judge every exercise for ``seed``, and no reference value."""
     from prp3lib.exercises import exercises, get, substitutions, values
     kd = _kit_digest()
-    salt = salt or secrets.token_bytes(16)
-    digest = lambda label, i, k: kd.digest(salt, iterations, label, i, k)  # noqa: E731
-    out = {"seed": seed, "salt": salt.hex(), "iterations": iterations, "exercises": {},
+    out = {"seed": seed, "iterations": iterations, "exercises": {},
            "values": {}, "substitutions": substitutions(seed)}
     for label in exercises():
         ex = get(label)
@@ -90,21 +91,24 @@ def answer_data(seed=None, iterations=5000, salt=None):
             continue
         ref = np.asarray(ex.reference(**params), dtype=float)
         tol = ex.tolerance(ref)
-        exps = [int(math.floor(math.log10(t / 2))) if t > 0 else -15 for t in tol.ravel()]
+        steps = [float(t) if t > 0 else 1e-15 for t in tol.ravel()]
+        salt = secrets.token_bytes(16)                       # the exercise's own salt
+        digest = lambda label, ks, salt=salt: kd.digest(salt, iterations, label, ks)  # noqa: E731
         mistakes = []
         for wrong, hint in ex.mistakes:
             try:
                 w = np.asarray(wrong(**params), dtype=float).reshape(ref.shape)
             except Exception:
                 continue
-            sets = _grid_sets(label, w, ex.tolerance(w), exps, digest) if np.all(np.isfinite(w)) else None
-            if sets:
-                mistakes.append({"hint": hint, "sets": sets})
+            hashes = _grid_set(label, w, ex.tolerance(w), steps, digest) if np.all(np.isfinite(w)) else None
+            if hashes:
+                mistakes.append({"hint": hint, "set": hashes})
         out["exercises"][label] = {
             "kind": "numeric", "shape": list(ref.shape), "unit": ex.unit, "hint": ex.hint,
-            "rule": ex.describe_tolerance(), "exp": exps, "nonzero": bool(np.any(ref != 0)),
-            "ref": _grid_sets(label, ref, tol, exps, digest),
-            "abs": _grid_sets(label, np.abs(ref), tol, exps, digest) if ref.size > 1 else None,
+            "rule": ex.describe_tolerance(), "step": steps, "salt": salt.hex(),
+            "nonzero": bool(np.any(ref != 0)),
+            "ref": _grid_set(label, ref, tol, steps, digest),
+            "abs": _grid_set(label, np.abs(ref), tol, steps, digest) if ref.size > 1 else None,
             "mistakes": mistakes}
     return out
 
@@ -223,15 +227,14 @@ instructor grades those.
 
 ## How the checker works, and its limits
 
-The kit does not contain the answers. For each number of each answer it holds the
-order of magnitude of a grid (its step is between a twentieth and a half of the
-tolerance) and salted, slow hashes
-(PBKDF2-SHA256) of the grid points within the tolerance; `check` hashes your rounded
-answer and looks it up. This keeps the answers out of sight, not secret: the grid
-reveals each answer's order of magnitude, and anyone can find an answer by trying all
-the grid points of that decade (a minute or so of computing) or by calling `check` in a loop;
-a whole-number answer is found at once. The point of the exercises is the work: the
-checker is there to tell you when you got it.
+The kit does not contain the answers. For each number of an answer it holds a grid
+step (the tolerance), and for the whole answer the salted, slow hashes (PBKDF2-SHA256,
+1,000,000 iterations, a salt per exercise) of the grid points within the tolerance;
+`check` hashes your rounded answer, all its numbers together, and looks it up. This
+keeps the answers out of sight. An answer of one number can still be found by trying
+grid points (minutes of computing): hashing cannot protect it. An answer of several
+numbers takes days or more. The point of the exercises is the work: the checker is there
+to tell you when you got it, and your course grades your own numbers, not the kit's.
 
 ## Licence
 
@@ -239,7 +242,7 @@ Text and figures: CC BY 4.0 (LICENSE). Code: MIT (LICENSE-CODE).
 """
 
 
-def write_kit(out, seed=None, iterations=5000):
+def write_kit(out, seed=None, iterations=ITERATIONS):
     """Write the kit's zip to ``out``; returns the wheel's name."""
     import tempfile
     out = Path(out)
@@ -270,7 +273,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "_build" / "student-kit.zip")
     ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
-    ap.add_argument("--iterations", type=int, default=5000, help="PBKDF2 iterations of each hash")
+    ap.add_argument("--iterations", type=int, default=ITERATIONS, help="PBKDF2 iterations of each hash")
     args = ap.parse_args(argv)
     seed = int(args.seed) if args.seed.strip() else None
     wheel = write_kit(args.out, seed, args.iterations)

@@ -6,22 +6,25 @@ machinery: :class:`Feedback`, the parsing of an answer and of a seed) and the
 chapters' checker modules, which compute the reference answers, are left out.
 
 What the kit knows of an answer (``kit_answers.json``, written for one seed):
-for each element of each answer, the decade ``e`` of a grid step ``10**e``
-(the power of ten at or below half the tolerance) and the salted, slow hashes
-(PBKDF2-SHA256, truncated to 64 bits) of every grid point ``k`` with
-``|k 10**e - reference| <= tolerance``. An answer is accepted when, element by
-element, the hash of ``round(answer / 10**e)`` is in that set: the accepted
-region holds every answer within 3/4 of the tolerance and none beyond 5/4 of it
-(half a grid step either way). The usual
-mistakes, the sign and the unit slips are judged the same way.
+for each element of each answer a grid step ``s`` (its tolerance), and, for the
+WHOLE answer, the hashes of every grid point ``(k_1, ..., k_n)`` with
+``|k_i s_i - reference_i| <= tolerance_i`` for every element: PBKDF2-HMAC-SHA256
+(``hashlib.pbkdf2_hmac``) of the label and the n integers, with a salt of the
+exercise's own and many iterations, truncated to 64 bits. An answer is accepted
+when the hash of ``(round(a_1 / s_1), ..., round(a_n / s_n))`` is in that set:
+every answer within half the tolerance is accepted (an answer rounded to three
+significant figures is), none beyond 3/2 of it. The usual mistakes, the sign and
+the unit slips are judged the same way, one hash each.
 
-Honest limits: the data give away the order of magnitude of each answer (the
-decade of its grid), and an answer can be brute-forced, by hashing every
-grid point of that decade (a few thousand points, about a minute of CPU) or by calling
-:func:`check` in a loop; integer or otherwise low-entropy answers (a count of
-degrees of freedom) fall at once. The hashes keep answers out of sight; they
-do not make them secret. Per-student numbers (``make student SEED=N``) make a
-copied answer useless.
+Honest limits: the steps give away the order of magnitude of each element, and
+an answer can be brute-forced by hashing grid points until one is in the set.
+For a one-number answer that is a few thousand hashes, minutes: a one-number
+answer cannot be protected by hashing. For an answer of several numbers the
+grid points multiply (tests/test_student_kit.py estimates the days for the
+weakest of them), unless the elements are related (three equal peaks are one
+number). Calling :func:`check` in a loop is as slow as the hashes. Grading never
+relies on the kit: it runs on the instructor's side against each student's own
+numbers.
 """
 from __future__ import annotations
 
@@ -32,18 +35,18 @@ from importlib import resources
 
 import numpy as np
 
-from ._core import _UNIT_SLIPS, Feedback, _as_numbers, _parse_seed
+from ._core import Feedback, _as_numbers, _parse_seed, unit_slips
 
 __all__ = ["Feedback", "check", "exercises", "values", "substitutions", "set_seed", "get_seed"]
 
 _DATA = json.loads(resources.files(__name__).joinpath("kit_answers.json").read_text())
-_SALT = bytes.fromhex(_DATA["salt"])
 _SEED = _DATA["seed"]
 
 
-def digest(salt, iterations, label, index, k):
-    """The hash of grid point ``k`` of element ``index`` of exercise ``label`` (hex, 64 bits)."""
-    return hashlib.pbkdf2_hmac("sha256", f"{label}|{index}|{k}".encode(), salt, iterations)[:8].hex()
+def digest(salt, iterations, label, ks):
+    """The hash of the grid point ``ks`` (one integer per element) of a whole answer to ``label`` (hex, 64 bits)."""
+    word = label + "|" + ",".join(str(int(k)) for k in ks)
+    return hashlib.pbkdf2_hmac("sha256", word.encode(), salt, iterations)[:8].hex()
 
 
 def exercises():
@@ -79,16 +82,15 @@ def substitutions(seed=None):
     return dict(_DATA["substitutions"])
 
 
-def _codes(label, entry, a):
-    out = []
-    for i, (x, e) in enumerate(zip(a.ravel(), entry["exp"])):
-        q = x / 10.0 ** e
-        out.append(digest(_SALT, _DATA["iterations"], label, i, int(round(q))) if math.isfinite(q) else "")
-    return out
-
-
-def _within(codes, sets):
-    return all(c in s for c, s in zip(codes, sets))
+def _code(label, entry, a):
+    """The hash of the grid point of answer ``a`` ("" if it is off any grid)."""
+    ks = []
+    for x, s in zip(np.ravel(a), entry["step"]):
+        q = float(x) / s
+        if not math.isfinite(q) or abs(q) > 1e15:
+            return ""
+        ks.append(int(round(q)))
+    return digest(bytes.fromhex(entry["salt"]), _DATA["iterations"], label, ks)
 
 
 def check(label, answer) -> Feedback:
@@ -107,19 +109,19 @@ def check(label, answer) -> Feedback:
         return Feedback(False, f"Expected {want}, got {a.size}.")
     unit = f" {entry['unit']}" if entry["unit"] else " SI units"
     tail = f" {entry['hint']}" if entry["hint"] else ""
-    ref = [set(s) for s in entry["ref"]]
-    codes = _codes(label, entry, a)
-    if _within(codes, ref):
+    ref = set(entry["ref"])
+    code = _code(label, entry, a)
+    if code in ref:
         return Feedback(True, f"Within {entry['rule']}.")
     for mistake in entry["mistakes"]:
-        if _within(codes, [set(s) for s in mistake["sets"]]):
+        if code in set(mistake["set"]):
             return Feedback(False, mistake["hint"])
-    if entry["nonzero"] and _within(_codes(label, entry, -a), ref):
+    if entry["nonzero"] and _code(label, entry, -a) in ref:
         return Feedback(False, "Check the sign (the direction convention)." + tail)
-    if entry["abs"] and _within(_codes(label, entry, np.abs(a)), [set(s) for s in entry["abs"]]):
+    if entry["abs"] and _code(label, entry, np.abs(a)) in set(entry["abs"]):
         return Feedback(False, "The sizes are right but some signs are not (the direction convention)." + tail)
     if entry["nonzero"]:
-        for factor, name in _UNIT_SLIPS:
-            if _within(_codes(label, entry, a / factor), ref):
+        for factor, name in unit_slips(entry["unit"]):
+            if _code(label, entry, a / factor) in ref:
                 return Feedback(False, f"Looks like a unit slip ({name}): answer in{unit}." + tail)
     return Feedback(False, f"Not within {entry['rule']}; answer in{unit}.{tail}")
