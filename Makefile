@@ -119,7 +119,7 @@ student: student-notebooks
 
 ## nbgrader course directory in _build/course (SEED=N: numbers of seed N); see book/instructors.md.
 course: setup
-	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)"
+	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)"
 
 ## Answer sheets (HTML + JSON) in _build/answers, instructors only: STUDENT=id, or ROSTER=file.csv (header id),
 ## or the book's numbers; the course secret from COURSE=dir (default _build/course), SECRET= or SECRET_FILE=.

@@ -21,11 +21,23 @@ which also sets the seed) with nbgrader cell metadata:
   solution cell holding the model answer (the markdown of the folded solution),
   which the release replaces by "YOUR ANSWER HERE"; its check cell is left out;
 * every other cell is kept, read-only for nbgrader (no metadata).
+
+Personal numbers (one course directory for the whole class): the course secret
+is ``prp3-secret.txt`` at the top of the course directory (random, written once,
+kept when the directory is written again; never under ``source/``, so never
+released). With ``--roster roster.csv`` (nbgrader's roster CSV, header ``id``)
+every assignment gets ``prp3-params.json``, the parameter values (not the
+answers) of every student, drawn from the secret: nbgrader releases it with the
+notebook, and the student's kernel reads its own row (``JUPYTERHUB_USER``) to
+show and check the student's numbers. The grader computes the references from
+the secret and the student id (``prp3lib.exercises.answer_key``).
 """
 from __future__ import annotations
 
 import argparse
+import json
 import re
+import secrets
 import shutil
 import sys
 from pathlib import Path
@@ -132,18 +144,50 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
     out = nbformat.v4.new_notebook(cells=cells, metadata={
         "kernelspec": {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"},
         "language_info": {"name": "python"}, "prp3_edition": "course"})
-    editions.finish(out, name, config, seed=seed, substitutions=substitutions, bibfile=bibfile)
+    editions.finish(out, name, config, seed=seed, substitutions=substitutions, bibfile=bibfile, numbers=True)
     for k, c in enumerate(out.cells):
         c["id"] = f"c{k:03d}"
     return out
 
 
-def write_course(out, chapters=None, seed=None):
-    """Write the course directory (emptied first); returns the source notebooks written."""
+# ------------------------------------------------------------------ personal numbers
+def keep_secret(out, secret=None):
+    """The course secret of ``out``: the one given, else the existing prp3-secret.txt, else a new one."""
+    from prp3lib.exercises import SECRET_FILE
+    path = Path(out) / SECRET_FILE
+    if secret is None and path.is_file():
+        secret = path.read_text().strip()
+    return secret or secrets.token_hex(32)
+
+
+def write_secret(out, secret):
+    from prp3lib.exercises import SECRET_FILE
+    path = Path(out) / SECRET_FILE
+    path.write_text(secret + "\n")
+    path.chmod(0o600)
+    return path
+
+
+def write_params(assignment_dir, roster, secret):
+    """Write ``prp3-params.json`` (every roster student's parameter values) into an assignment."""
+    from prp3lib.exercises import PARAMS_FILE, params_table
+    path = Path(assignment_dir) / PARAMS_FILE
+    path.write_text(json.dumps(params_table(roster, secret), indent=0, sort_keys=True) + "\n")
+    return path
+
+
+# ------------------------------------------------------------------ the course
+def write_course(out, chapters=None, seed=None, roster=None, secret=None):
+    """Write the course directory (emptied first, its secret kept); returns the source notebooks written.
+
+    ``roster``: student ids; each assignment then gets their parameter table.
+    """
     out = Path(out)
+    secret = keep_secret(out, secret)
     if out.exists():
         shutil.rmtree(out)
     (out / "source").mkdir(parents=True)
+    write_secret(out, secret)
     (out / "nbgrader_config.py").write_text(CONFIG)
     book = ROOT / "book"
     chapters = chapters or editions.book_chapters(book)
@@ -155,6 +199,8 @@ def write_course(out, chapters=None, seed=None):
         target = out / "source" / path.stem / f"{path.stem}.ipynb"
         target.parent.mkdir(parents=True)
         nbformat.write(nb, target)
+        if roster:
+            write_params(target.parent, roster, secret)
         written.append(target)
     return written
 
@@ -164,9 +210,14 @@ def main(argv=None):
     ap.add_argument("chapters", nargs="*", type=Path)
     ap.add_argument("--out", type=Path, default=ROOT / "_build" / "course")
     ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
+    ap.add_argument("--roster", default="", help="nbgrader's roster CSV (header id): personal numbers")
     args = ap.parse_args(argv)
     seed = int(args.seed) if args.seed.strip() else None
-    written = write_course(args.out, args.chapters, seed)
+    roster = None
+    if args.roster.strip():
+        import answers
+        roster = answers.read_roster(args.roster.strip())
+    written = write_course(args.out, args.chapters, seed, roster)
     print(f"nbgrader course: {len(written)} assignment(s) in {args.out}/source (seed {seed})")
     return 0
 

@@ -136,6 +136,15 @@ def _gate_labels(lines):
     return out
 
 
+def _has_params(label):
+    """Has ``label`` parameters (numbers a student gets their own of)? Unknown labels have none."""
+    try:
+        from prp3lib.exercises import get
+        return bool(get(label).params)
+    except (ImportError, KeyError):
+        return False
+
+
 def _is_written(label):
     """Is ``label`` a written exercise (graded by hand)? Unknown labels are not."""
     try:
@@ -248,11 +257,27 @@ EDITIONS = {"reader": reader_notebook, "student": student_notebook}
 INSTALL_TAG = "remove-cell"
 
 
-def install_cell(config, seed=None, kit=False):
+#: A check call of a notebook: ``check("label", answer)``.
+_CHECK_LABEL = re.compile(r"""check\(\s*["']([\w-]+)["']""")
+
+
+def exercise_labels(nb):
+    """The labels of the exercises a notebook checks, in order of appearance."""
+    out = []
+    for cell in nb.cells:
+        if cell.get("cell_type") == "code":
+            out += [m for m in _CHECK_LABEL.findall(cell.source) if m not in out]
+    return out
+
+
+def install_cell(config, seed=None, kit=False, labels=None):
     """The first cell of a notebook edition: install prp3lib when it is not importable.
 
     From the configured repository (``config.pip_source()``), or, in the student
     kit (``kit=True``), from the kit's wheel; for a seed it also sets the seed.
+    With ``labels`` (the chapter's exercises) it then shows the numbers of the
+    statements for the user of the kernel (``prp3lib.exercises.numbers_table``:
+    the student's own in a course, else the book's).
     """
     lines = ["# Set-up for Colab, a JupyterHub or Binder: install prp3lib if it is missing.",
              "import importlib.util, subprocess, sys",
@@ -272,21 +297,30 @@ def install_cell(config, seed=None, kit=False):
                      'repository (pip install -e . in a clone)")')
     if seed is not None:
         lines += ["from prp3lib.exercises import set_seed", f"set_seed({int(seed)})  # your own numbers"]
+    if labels:
+        lines += ["from IPython.display import Markdown, display",
+                  "from prp3lib.exercises import numbers_table",
+                  f"display(Markdown(numbers_table({list(labels)!r})))  # the numbers of your statements"]
     cell = nbformat.v4.new_code_cell("\n".join(lines))
     cell["metadata"] = {"tags": [INSTALL_TAG]}
     cell["id"] = "prp3-setup"
     return cell
 
 
-def finish(nb, name, config, seed=None, substitutions=None, bibfile=None, fmt="ipynb", kit=False):
+def finish(nb, name, config, seed=None, substitutions=None, bibfile=None, fmt="ipynb", kit=False,
+           numbers=False):
     """Add the install cell; for ``fmt="ipynb"`` also turn the MyST markup into Markdown.
+
+    ``numbers=True``: the install cell also shows the numbers of the chapter's
+    statements for the kernel's user (the student's own in a course).
 
     Raises
     ------
     myst2md.MystError
         For an unknown citation key or substitution.
     """
-    nb.cells.insert(0, install_cell(config, seed, kit=kit))
+    labels = [lb for lb in exercise_labels(nb) if _has_params(lb)] if numbers else None
+    nb.cells.insert(0, install_cell(config, seed, kit=kit, labels=labels))
     if fmt == "ipynb":
         for k, cell in enumerate(nb.cells):
             if cell.get("cell_type") == "markdown":
@@ -348,7 +382,8 @@ def write_edition(chapters, book, out, edition="student", seed=None, config=None
         path = Path(path)
         try:
             nb = finish(make(read_chapter(path), name=str(path)), str(path), config, seed, subs,
-                        bibfile if bibfile.is_file() else None, fmt, kit=kit)
+                        bibfile if bibfile.is_file() else None, fmt, kit=kit,
+                        numbers=edition == "student" and fmt == "ipynb" and not kit)
         except (EditionError, myst2md.MystError) as exc:
             problems.append(str(exc))
             continue

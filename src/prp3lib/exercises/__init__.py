@@ -420,8 +420,10 @@ def values(label, seed=None) -> dict:
     """The parameter values of exercise ``label`` for a seed.
 
     ``seed=None`` uses the global seed (:func:`get_seed`); when that is None too,
-    every parameter takes its default. A seed draws each parameter uniformly on
-    its grid, independently of the other exercises and parameters.
+    the kernel's student's own values if the course gave them
+    (:func:`personal_values`), else every parameter's default (the book's). A
+    seed draws each parameter uniformly on its grid, independently of the other
+    exercises and parameters.
 
     Examples
     --------
@@ -430,6 +432,15 @@ def values(label, seed=None) -> dict:
     >>> values("geometry-1")
     {'y_amp': 0.02, 't': 2.0}
     """
+    if seed is None and get_seed() is None:
+        mine = personal_values(label)
+        if mine is not None:
+            return mine
+    return _seed_values(label, seed)
+
+
+def _seed_values(label, seed=None) -> dict:
+    """The values of a seed (None: the global seed, else the book's), never a student's."""
     ex = get(label)
     seed = _parse_seed(seed) if seed is not None else get_seed()
     out = {}
@@ -453,7 +464,7 @@ def substitutions(seed=None) -> dict:
     out = {}
     for label in sorted(_REGISTRY):
         ex = _REGISTRY[label]
-        for name, v in values(label, seed).items():
+        for name, v in _seed_values(label, seed).items():
             out[f"{label.replace('-', '_')}__{name}"] = ex.params[name].format(v)
     return out
 
@@ -687,8 +698,7 @@ def personal_values(label, student=None):
 
 
 def _live_values(label):
-    mine = personal_values(label)
-    return mine if mine is not None else values(label)
+    return values(label)
 
 
 def numbers_table(labels=None, student=None):
@@ -708,7 +718,7 @@ def numbers_table(labels=None, student=None):
             continue
         own = personal_values(label, student)
         mine = mine or own is not None
-        vals = own if own is not None else values(label)
+        vals = own if own is not None else _seed_values(label)
         items = "; ".join(f"{p.text or name} = {p.format(vals[name])}" for name, p in ex.params.items())
         rows.append(f"* **{label}**: {items}")
     if not rows:
