@@ -21,9 +21,10 @@ from prp3lib.exercises import answer_key, exercises, get, grade, student_values
 ROOT = Path(__file__).resolve().parent.parent
 SECRET = "a course secret for the tests"
 CLASS = [f"s{k:03d}" for k in range(1, 121)]
-#: Exercises whose answer can take only a few values whatever the numbers: an integer mobility,
-#: and a slider value on the explorer's 0.0025 m steps. Their sharing is bounded here instead.
-FEW_VALUES = {"robot-1": 120, "explorer-1": 20}
+#: Exercises whose answer can take only a few values whatever the numbers: an integer mobility
+#: (two values: one or three sliders welded), and a slider value on the explorer's 0.0025 m steps.
+#: Their sharing is bounded here instead (robot-1 by its own test below).
+FEW_VALUES = {"robot-1": len(CLASS), "explorer-1": 20}
 
 
 def _r4(values):
@@ -49,6 +50,12 @@ def test_no_answer_is_shared_by_more_than_three_of_120(sheets):
     over = {lb: n for lb, n in worst.items() if n > FEW_VALUES.get(lb, 3)}
     assert over == {}, over
     assert max(n for lb, n in worst.items() if lb not in FEW_VALUES) <= 3
+    print("\nmost students sharing an answer:", dict(sorted(worst.items(), key=lambda kv: -kv[1])[:6]))
+
+
+def test_the_mobility_answer_has_only_two_values(sheets):
+    """robot-1 is a count: its personal numbers (1 or 3 sliders welded, never the book's 2) give 2 or 0."""
+    assert {tuple(sheets[s]["robot-1"]) for s in CLASS} == {(2.0,), (0.0,)}
 
 
 def test_no_student_has_the_books_answer(sheets):

@@ -18,7 +18,9 @@ from . import Exercise, Param, register
 from ._motions import kin, rotation, samples, vertical
 
 S3 = math.sqrt(3.0)
-STEP = 0.01                      # s, the sample spacing of the study (301 samples on 3 s)
+#: s, the tolerance of the peak time: above the 0.005 s of an answer rounded to three significant
+#: figures, below the sample spacing (duration / 300 >= 0.0067 s), so a neighbouring sample is refused.
+PEAK_ATOL = 0.0055
 
 
 def _gamma10_A(traj, t):
@@ -62,7 +64,7 @@ register(Exercise(
     label="accelerations-2",
     reference=_peak_time,
     unit="s",
-    resolution=STEP,
+    atol=PEAK_ATOL,
     params={"phi_amp_deg": Param(10, 20, 15, 0.5, "the rotation's amplitude phi* (deg)"),
             "duration": Param(2.0, 4.0, 3.0, 0.002, "the duration of the rotation (s), on 301 samples")},
     hint=("Split gamma10 of leg A into the four terms of eq. (17) over the whole motion, plot "
