@@ -121,16 +121,18 @@ student: student-notebooks
 KERNEL_USER ?= prp3-kernel
 ## nbgrader course directory in _build/course (SEED=N: numbers of seed N) with its grading kernel; see book/instructors.md.
 course: setup
-	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)"
+	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)"
 	$(MAKE) --no-print-directory course-setup
 
 ## The course's grading kernel (as root): user KERNEL_USER, kernel/env with the student kit, permissions, boundary check.
 course-setup: setup
 	$(PY) tools/course_setup.py --course $(COURSE) --user $(KERNEL_USER)
 
-## Answer key (HTML) of every exercise for SEED=N in _build/answers (instructors only).
+## Answer sheets (HTML + JSON) in _build/answers, instructors only: STUDENT=id, or ROSTER=file.csv (header id),
+## or the book's numbers; the course secret from COURSE=dir (default _build/course), SECRET= or SECRET_FILE=.
 answers: setup
-	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)"
+	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)" --student "$(if $(filter _build/student,$(STUDENT)),,$(STUDENT))" --roster "$(ROSTER)" \
+	  --secret "$(SECRET)" --secret-file "$(SECRET_FILE)" --course "$(COURSE)"
 
 ## Assemble the published site in _build/pages: the reader site, the student site under student/.
 pages:

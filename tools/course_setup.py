@@ -110,18 +110,25 @@ def kernel_requirements(seed=None):
     return lines, name, data
 
 
+def _no_hashes(value):
+    """``value`` with every list of hashes emptied (a list of lists keeps one empty list per element)."""
+    if isinstance(value, list) and value and all(isinstance(v, list) for v in value):
+        return [_no_hashes(v) for v in value]
+    if isinstance(value, list) and all(isinstance(v, str) for v in value):
+        return []
+    return value
+
+
 def grading_data(kit, seed=None):
     """The kit's exercise data for ``seed`` with every answer hash removed: the kernel's check accepts nothing."""
     data = kit.answer_data(seed, iterations=1)
     for entry in data["exercises"].values():
         if entry["kind"] != "numeric":
             continue
-        size = 1
-        for n in entry["shape"]:
-            size *= n
-        entry.update(ref=[[] for _ in range(size)], abs=None, mistakes=[], nonzero=False,
-                     hint="This kernel does not judge answers: the grader does.")
-    data["salt"] = "00" * 16
+        for key in ("ref", "abs"):
+            if entry.get(key) is not None:
+                entry[key] = _no_hashes(entry[key])
+        entry.update(mistakes=[], nonzero=False, hint="This kernel does not judge answers: the grader does.")
     return data
 
 

@@ -144,12 +144,14 @@ def judge(label, answer, student):
     """The verdict (``prp3lib.exercises.Feedback``) on ``answer`` to ``label`` for ``student``'s numbers.
 
     The one place that knows where the reference comes from: the instructor's
-    prp3lib, in the grader's process, with the course's seed. With personal
-    numbers (``prp3lib.exercises.grade`` and the course secret ``prp3-secret.txt``
-    in this directory) the last line becomes
-    ``return exercises.grade(label, answer, student=student, secret=exercises.read_secret(HERE))``.
+    prp3lib, in the grader's process. A course with personal numbers (written with
+    a roster: ``"personal": true`` in the settings) judges against the student's own
+    reference, from the course secret ``prp3-secret.txt`` of this directory
+    (``prp3lib.exercises.grade``); any other course against the course's seed.
     """
     from prp3lib import exercises
+    if settings().get("personal"):
+        return exercises.grade(label, answer, student=student, secret=exercises.read_secret(HERE))
     exercises.set_seed(settings().get("seed"))
     return exercises.check(label, answer)
 
