@@ -317,3 +317,36 @@ def test_lock_course_closes_all_but_the_kernel(tmp_path):
     assert (mode("."), mode("kernel"), mode("source"), mode("submitted"), mode("gradebook.db")) == \
         (0o711, 0o755, 0o700, 0o700, 0o600)
     assert grading.lock_course(course) == []
+
+
+def _course_module(tmp_path, settings, secret=None):
+    """prp3_grading as a course imports it: copied into a course directory with its settings."""
+    import importlib.util
+    course = tmp_path / "course"
+    course.mkdir()
+    shutil.copyfile(ROOT / "tools" / "prp3_grading.py", course / "prp3_grading.py")
+    (course / "prp3_course.json").write_text(json.dumps(settings))
+    if secret:
+        (course / "prp3-secret.txt").write_text(secret + "\n")
+    spec = importlib.util.spec_from_file_location("prp3_grading_course", course / "prp3_grading.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_judge_uses_the_students_own_numbers(tmp_path):
+    from prp3lib.exercises import answer_key, reference, set_seed
+    secret = "a course secret for the test"
+    grading = _course_module(tmp_path, {"seed": None, "personal": True}, secret)
+    mine, theirs = answer_key("s001", secret)["geometry-1"], answer_key("s002", secret)["geometry-1"]
+    assert grading.judge("geometry-1", np.array(mine), "s001").ok is True
+    assert grading.judge("geometry-1", np.array(theirs), "s001").ok is False       # a classmate's number
+    book = np.asarray(reference("geometry-1", seed=None))
+    assert grading.judge("geometry-1", book, "s001").ok is False                    # the book's number
+    (tmp_path / "seeded").mkdir()
+    seeded = _course_module(tmp_path / "seeded", {"seed": SEED})
+    try:
+        assert seeded.judge("geometry-1", np.asarray(reference("geometry-1", seed=SEED)), "anyone").ok is True
+        assert seeded.judge("geometry-1", book, "anyone").ok is False
+    finally:
+        set_seed(None)
