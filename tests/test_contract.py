@@ -55,7 +55,7 @@ def test_simulate_refuses_degenerate_tolerances_instead_of_hanging():
         with time_limit(10.0), pytest.raises(ValueError, match=f"simulate: {name} must be"):
             simulate(R, held_statics, [0.0, 0.5], [0, 0, 0], [0, 0, 0], **kw)
     # a tiny but positive tolerance still ends (in an answer or a PRP3Error), it does not hang
-    with time_limit(60.0):
+    with time_limit(60.0), np.errstate(over="ignore"):     # (scipy's error norm of 1e300 terms)
         try:
             simulate(R, held_statics, [0.0, 0.01], [0, 0, 0], [0, 0, 0], atol=1e-300, rtol=1e-12)
         except PRP3Error:
