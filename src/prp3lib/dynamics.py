@@ -430,7 +430,11 @@ def pose_mass_matrix(robot: Robot, q):
 
     Examples
     --------
-    At the centre the platform's translations carry the whole moving mass, 6.5 kg:
+    At the centre a translation of the platform at unit speed drives the three
+    sliders, with their collars, at speeds whose squares add up to 2 (each
+    translation column of :math:`J^{-1}` has squared norm 2), so the
+    translations carry :math:`m_3 + 2(m_1 + m_2)` = 6.5 kg, not the whole
+    moving mass :math:`m_3 + 3(m_1 + m_2)` = 8.25 kg:
 
     >>> pose_mass_matrix(Robot(), [0, 0, 0])[0].round(4).tolist()
     [[6.5, 0.0, 0.0], [0.0, 6.5, 0.0], [0.0, 0.0, 0.1219]]

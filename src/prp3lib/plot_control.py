@@ -34,7 +34,7 @@ _COLORS = ("#0072B2", "#E69F00", "#009E73", "#CC79A7", "#D55E00")
 
 
 def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
-    r"""An error norm on a log scale and the growth :math:`e^{\lambda t}` that the eigenvalue predicts.
+    r"""An error norm on a log scale and the growth :math:`e^{\sigma t}` that the eigenvalue predicts.
 
     Parameters
     ----------
@@ -42,7 +42,7 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     error : (N,) array
         Positive error norm (m).
     rate : float
-        The eigenvalue :math:`\lambda` (1/s); the reference line passes through
+        The eigenvalue :math:`\sigma` (1/s); the reference line passes through
         the last sample.
 
     Returns
@@ -59,7 +59,7 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     >>> matplotlib.use("Agg")
     >>> t = np.linspace(0, 1, 11)
     >>> [l.get_label() for l in plot_growth(t, 1e-8 * np.exp(6 * t), 6.0)]
-    ['simulated error', '$e^{\\lambda t}$, $\\lambda$ = 6 1/s']
+    ['simulated error', '$e^{\\sigma t}$, $\\sigma$ = 6 1/s']
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     ax = _axes(ax)
@@ -67,7 +67,7 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     (a,) = ax.semilogy(t, error, color=_COLORS[0], lw=2, label=label)
     ref = error[-1] * np.exp(rate * (t - t[-1]))
     (b,) = ax.semilogy(t, ref, "--", color=_COLORS[4], lw=1.5,
-                       label=rf"$e^{{\lambda t}}$, $\lambda$ = {rate:.3g} 1/s")
+                       label=rf"$e^{{\sigma t}}$, $\sigma$ = {rate:.3g} 1/s")
     ax.set_xlabel("$t$ (s)")
     ax.set_ylabel("error (m)")
     ax.grid(True, which="both", alpha=0.3)

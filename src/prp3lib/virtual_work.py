@@ -5,12 +5,13 @@ wrenches of all bodies equals the virtual power of the one unknown force that
 the motion exposes: the actuator force :math:`f_{10}` of a leg (set :math:`\mathcal A`), or a
 component :math:`f_{21y}`, :math:`f_{21z}` of the force in a revolute joint
 :math:`A_2` (sets :math:`\mathcal Y` and :math:`\mathcal Z`, in which the joint is given a fictitious
-translation). With leg A's tree carrying the platform,
+translation). With leg A's tree carrying the platform, and :math:`\mathcal S`
+the set of the force (:math:`\mathcal A`, :math:`\mathcal Y` or :math:`\mathcal Z`),
 
 .. math::
 
-   f = (\text{direct term}) + \omega^v_{21} \sum_i u_3^T\vec M^i_2
-       + v^{Av}_{32}\, u_3^T\vec F^A_3 ,
+   f = (\text{direct term}) + \omega^v_{\mathcal S} \sum_i u_3^T\vec M^i_2
+       + v^{Av}_{32,\mathcal S}\, u_3^T\vec F^A_3 ,
 
 where the direct term is :math:`u_3^T\vec F_1` (eq. 23), :math:`u_2^T a_{21}^T\vec F_2`
 (eq. 24) or :math:`u_3^T a_{21}^T\vec F_2` (eq. 25) of the leg concerned.
@@ -224,9 +225,9 @@ def virtual_work_terms(robot: Robot, kin: Kinematics):
         the accumulated force of the leg along the virtual translation:
         :math:`u_3^T\vec F_1`, :math:`u_2^T a_{21}^T\vec F_2` or :math:`u_3^T a_{21}^T\vec F_2`;
     ``rotation``
-        :math:`\omega^v_{21}\sum_i u_3^T\vec M_2^i` (all collars turn with the platform);
+        :math:`\omega^v_{\mathcal S}\sum_i u_3^T\vec M_2^i` (all collars turn with the platform);
     ``sliding``
-        :math:`v^{Av}_{32}\,u_3^T\vec F^A_3` (the platform slides along edge A).
+        :math:`v^{Av}_{32,\mathcal S}\,u_3^T\vec F^A_3` (the platform slides along edge A).
 
     Their sum is ``inverse_dynamics(...).f10``, ``.f21y``, ``.f21z``.
 

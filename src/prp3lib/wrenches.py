@@ -77,7 +77,8 @@ def weight_wrench(robot: Robot, kin, leg):
 
     Notes
     -----
-    Eq. (19), sign corrected for :math:`y_0` up (see the errata).
+    Eq. (19), with the sign of the book's convention, :math:`y_0` up (a convention, not an
+    erratum: see "Conventions that differ" in the errata).
 
     Examples
     --------
