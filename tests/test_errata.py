@@ -114,7 +114,14 @@ def test_convention_gravity_along_minus_y0(q):
 
 
 def test_eq20_mass_factor_on_inertia_moment():
-    """Eq. (20): m_k multiplies only r~ gamma in M_in; applied to J eps it breaks the power balance."""
+    """Eq. (20): m_k multiplies only r~ gamma in M_in; applied to J eps it breaks the power balance.
+
+    The printed eq. (20) is emulated, without a second implementation, by handing
+    inverse_dynamics a robot whose inertias are J2 -> m2 J2 and J3 -> m3 J3: the term
+    J_k eps_k0 then becomes m_k J_k eps_k0, as printed. The printed gyroscopic term
+    m_k omega~ J omega is not emulated, and needs not be: in plane motion omega and
+    J omega are both normal to the plane, so it vanishes in both readings.
+    """
     traj = CosineTrajectory(phi_amp=0.2)
     t = np.linspace(0.1, 2.9, 15)
     robot = ROBOT.replace(m3=3.0)
@@ -139,11 +146,28 @@ def test_eq24_25_use_their_own_virtual_sets():
     dyn = inverse_dynamics(ROBOT, traj, T)
     ne = newton_euler(ROBOT, traj, T)
     assert np.abs(dyn.f21y - ne.f21y).max() < 1e-9 * max(1.0, np.abs(ne.f21y).max())
-    kin = dyn.kin
-    w = planar_wrenches(ROBOT, kin)
-    vv = virtual_velocities(kin.geom, cof=kin.cof, v32_legs=(0,))
-    printed = w.F2y + vv.omega["a"] * w.M2sum[:, None] + vv.v32["a"][:, :, 0] * w.F3z[:, None]
+    printed = _literal_eq24(ROBOT, dyn.kin)
     assert np.abs(printed - ne.f21y).max() > 1e-2
+
+
+def _literal_eq24(robot, kin):
+    """Eq. (24) as transcribed: f21y from the virtual velocities of set a (built here from the wrenches)."""
+    w = planar_wrenches(robot, kin)
+    vv = virtual_velocities(kin.geom, cof=kin.cof, v32_legs=(0,))
+    return w.F2y + vv.omega["a"] * w.M2sum[:, None] + vv.v32["a"][:, :, 0] * w.F3z[:, None]
+
+
+def test_eq24_literal_reading_ranges_quoted_in_the_errata():
+    """The errata's figures: |literal - corrected| is 3.6-4.8 N on the lift, 0-16.9 N on the rotation."""
+    from prp3lib.newton_euler import newton_euler
+    t = np.linspace(0.0, 3.0, 121)
+    ranges = {}
+    for name, traj in (("lift", CosineTrajectory(y_amp=0.025)),
+                       ("rotation", CosineTrajectory(phi_amp=math.pi / 12))):
+        gap = np.abs(_literal_eq24(ROBOT, inverse_kinematics(ROBOT, traj, t))
+                     - newton_euler(ROBOT, traj, t).f21y)
+        ranges[name] = (round(gap.min(), 1), round(gap.max(), 1))
+    assert ranges == {"lift": (3.6, 4.8), "rotation": (0.0, 16.9)}
 
 
 def test_sect3_actuator_axis_is_u3():
