@@ -158,3 +158,86 @@ def test_animation_html_has_alt_and_a_labelled_slider():
     with pytest.raises(ValueError, match="caption"):
         plotting.animation_html(plotting.animate_motion(ROBOT, kin, frames=2), "turns", caption="")
     plt.close("all")
+
+
+def _label_boxes(fig):
+    """The window extents of every non-empty text of a drawn figure, slightly shrunk (ink, not padding)."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    boxes = []
+    for t in _texts(fig):
+        if not t.get_visible():
+            continue
+        bb = t.get_window_extent(renderer)
+        boxes.append((t.get_text(), bb.expanded(0.92, 0.85)))
+    return boxes
+
+
+def _arrow_segments(fig, samples=40):
+    """Points along every annotation arrow of a figure, in display coordinates, with its label."""
+    out = []
+    for ax in fig.axes:
+        for child in ax.get_children():
+            if isinstance(child, matplotlib.text.Annotation) and child.arrow_patch is not None:
+                p = ax.transData.transform(np.asarray(child.xyann, float))
+                q = ax.transData.transform(np.asarray(child.xy, float))
+                out.append(p + np.linspace(0.0, 1.0, samples)[:, None] * (q - p))
+    return out
+
+
+def crowding(fig):
+    """(label, label) pairs that overlap, and labels that an arrow runs through."""
+    boxes = _label_boxes(fig)
+    pairs = [(a, b) for i, (a, ba) in enumerate(boxes) for b, bb in boxes[i + 1:] if ba.overlaps(bb)]
+    crossed = [name for name, bb in boxes for pts in _arrow_segments(fig)
+               if any(bb.contains(*pt) for pt in pts)]
+    return pairs, crossed
+
+
+def test_crowding_detects_overlaps():
+    """The check can fail: two labels on one spot, and an arrow through a label."""
+    fig, ax = plt.subplots()
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    ax.text(0.5, 0.5, "first label", fontsize=10)
+    ax.text(0.52, 0.5, "second label", fontsize=10)
+    ax.text(0.2, 0.2, "crossed", fontsize=10, ha="center", va="center")
+    ax.annotate("", xy=(0.3, 0.2), xytext=(0.1, 0.2), arrowprops=dict(arrowstyle="-|>"))
+    pairs, crossed = crowding(fig)
+    assert ("first label", "second label") in pairs and crossed == ["crossed"]
+    plt.close(fig)
+
+
+SKETCHES = {
+    "incline": lambda: plotting.draw_incline() and plt.gcf(),
+    "incline steep": lambda: plotting.draw_incline(beta=math.radians(45)) and plt.gcf(),
+    "incline flat": lambda: plotting.draw_incline(beta=math.radians(10)) and plt.gcf(),
+    "trammel": lambda: (lambda f, ax: plotting.draw_trammel(ax=ax) and f)(
+        *plt.subplots(figsize=(4.6, 4.0), layout="constrained")),
+    "trammel 40": lambda: (lambda f, ax: plotting.draw_trammel(psi=math.radians(40), ax=ax) and f)(
+        *plt.subplots(figsize=(4.6, 4.0), layout="constrained")),
+    "trammel 70": lambda: (lambda f, ax: plotting.draw_trammel(psi=math.radians(70), ax=ax) and f)(
+        *plt.subplots(figsize=(4.6, 4.0), layout="constrained")),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SKETCHES))
+def test_sketches_are_not_crowded(name):
+    fig = SKETCHES[name]()
+    pairs, crossed = crowding(fig)
+    assert not pairs and not crossed, (name, pairs, crossed)
+    assert min(t.get_fontsize() for t in _texts(fig)) >= 9
+    plt.close(fig)
+
+
+def test_the_sketches_say_which_forces_work():
+    out = plotting.draw_incline()
+    assert out["works"] == {"s": ["I", "Q", "W"], "n": ["N", "W"]}
+    plt.close("all")
+    # the drawn virtual displacements of the two blocks keep the ratio of the rod's kinematics
+    out = plotting.draw_trammel(psi=math.radians(50))
+    (dx_arrow, _), (dy_arrow, _) = out["arrows"]["dx"], out["arrows"]["dy"]
+    dx = np.subtract(dx_arrow.xy, dx_arrow.xyann)[0]
+    dy = np.subtract(dy_arrow.xy, dy_arrow.xyann)[1]
+    assert dy / dx == pytest.approx(-1.0 / math.tan(math.radians(50)), rel=1e-12)
+    plt.close("all")

@@ -118,6 +118,8 @@ HAND = {
     "virtual-velocities-1": lambda l0: 1.0 / l0,
     "virtual-velocities-2": lambda phi_deg: _virtual_G_velocity((0.0, 0.0, math.radians(phi_deg)), 1, "y"),
     "virtual-velocities-3": lambda: math.cos(0.1 - math.pi / 3) / (-math.sin(0.1 - math.pi / 3)),
+    # set A, input at leg A, at the centre, by hand: vG = (0, 1/sqrt3), omega = 1/l0, slips (0, 1, 0)
+    "virtual-velocities-5": lambda l0: np.array([0.0, 1.0 / S3, 1.0 / l0, 0.0, 1.0, 0.0]),
     "wrenches-1": lambda m3: (M1 + M2 + m3) * G * math.sin(math.pi / 3),
     "wrenches-2": lambda: -M3 * (S3 * L0) ** 2 / 12 * (math.pi / 12) * (math.pi / 3) ** 2,
     "wrenches-3": lambda m3: -m3 * G * L0 / (2 * S3),
@@ -125,6 +127,8 @@ HAND = {
     "virtual-work-1": _statics_central,
     "virtual-work-2": _inertial_part_newton_euler,
     "virtual-work-3": lambda: _statics_fd(np.array([0.01, 0.02, math.radians(6.0)])),
+    # two blocks joined by a rod, at rest: Q = m_V g cot(psi), by hand
+    "virtual-work-5": lambda m_v, psi_deg: m_v * G / math.tan(math.radians(psi_deg)),
 }
 WRITTEN = ["accelerations-4", "virtual-velocities-4", "wrenches-5", "virtual-work-4"]
 TOLERANCE = {"virtual-work-3": 1e-5, "virtual-work-2": 1e-4}
@@ -143,11 +147,12 @@ def test_written_exercises(label):
 def test_every_chapter_has_each_kind():
     assert_chapter_mix("accelerations", pencil=["accelerations-1", "accelerations-3"],
                        study=["accelerations-2"], written=["accelerations-4"])
-    assert_chapter_mix("virtual-velocities", pencil=["virtual-velocities-1", "virtual-velocities-3"],
+    assert_chapter_mix("virtual-velocities", pencil=["virtual-velocities-1", "virtual-velocities-3",
+                                                     "virtual-velocities-5"],
                        study=["virtual-velocities-2"], written=["virtual-velocities-4"])
     assert_chapter_mix("wrenches", pencil=["wrenches-1", "wrenches-2", "wrenches-3"],
                        study=["wrenches-4"], written=["wrenches-5"])
-    assert_chapter_mix("virtual-work", pencil=["virtual-work-1"], study=["virtual-work-2"],
+    assert_chapter_mix("virtual-work", pencil=["virtual-work-1", "virtual-work-5"], study=["virtual-work-2"],
                        written=["virtual-work-4"])
 
 

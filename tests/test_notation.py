@@ -27,7 +27,7 @@ APPENDIX = BOOK / "appendix-notation.md"
 LAYOUT = frozenset(r"""
 \frac \tfrac \dfrac \sqrt \left \right \big \Big \bigg \Bigg \begin \end \cdot \cdots \ldots \dots
 \vdots \ddots \times \pm \mp \le \leq \ge \geq \ne \neq \approx \equiv \sim \propto \to \mapsto
-\rightarrow \Rightarrow \infty \partial \sum \prod \int \max \min \sup \det \cos \sin \tan \arctan
+\rightarrow \Rightarrow \infty \partial \sum \prod \int \max \min \sup \det \cos \sin \tan \cot \arctan
 \atan \exp \log \ln \lim \quad \qquad \, \; \: \! \\ \vec \dot \ddot \hat \tilde \bar \mathring
 \overline \underline \mathbf \boldsymbol \mathcal \mathsf \mathit \text \mathrm \rm \operatorname
 \displaystyle \tag \label \nonumber \notag \pi \circ \prime \deg \mathbb \in \cap \cup \perp

@@ -20,6 +20,7 @@ from .trajectory import PoseTrajectory
 from .velocities import virtual_twist, virtual_velocities
 
 __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure", "draw_leg_dimensions",
+           "draw_incline", "draw_trammel",
            "leg_figure", "free_body_loads", "draw_free_body", "pose_at", "draw_virtual_displacement",
            "plot_workspace_area", "legend_above", "plot_dynamics", "animation_html", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
@@ -1339,6 +1340,214 @@ def plot_workspace_area(robot: Robot, ax=None, *, n=720):
     ax.grid(True, alpha=0.3)
     ax.legend(loc="center left", fontsize=9)
     return ln
+
+
+# ---------------------------------------------------------------------------
+# the worked examples of chapters 6 and 8: the incline and the two blocks
+# ---------------------------------------------------------------------------
+#: Colour of a force that works in the drawn virtual motion, and of one that does not.
+WORKS, IDLE = "#000000", "#8C8C8C"
+
+
+def _force(ax, start, vec, label, works, at=None):
+    """A force arrow from ``start`` along ``vec``, its label at ``at`` (default: past the tip).
+
+    A force that does no work in the drawn virtual motion is grey and dotted.
+    """
+    start, vec = np.asarray(start, dtype=float), np.asarray(vec, dtype=float)
+    color = WORKS if works else IDLE
+    arr = ax.annotate("", xy=start + vec, xytext=start,
+                      arrowprops=dict(arrowstyle="-|>", color=color, lw=1.8, ls="-" if works else ":",
+                                      shrinkA=0, shrinkB=0, mutation_scale=14), zorder=7)
+    at = start + vec + 0.3 * vec / np.linalg.norm(vec) if at is None else np.asarray(at, dtype=float)
+    txt = ax.text(*at, label, color=color, fontsize=10, ha="center", va="center", zorder=8)
+    return arr, txt
+
+
+def _virtual(ax, start, vec, label, at=None):
+    """A virtual displacement: a thick dashed blue arrow and its label."""
+    start, vec = np.asarray(start, dtype=float), np.asarray(vec, dtype=float)
+    arr = ax.annotate("", xy=start + vec, xytext=start,
+                      arrowprops=dict(arrowstyle="-|>", color=LEG_COLORS[0], lw=2.6, ls="--",
+                                      shrinkA=0, shrinkB=0, mutation_scale=16), zorder=9)
+    at = start + vec + 0.3 * vec / np.linalg.norm(vec) if at is None else np.asarray(at, dtype=float)
+    txt = ax.text(*at, label, color=LEG_COLORS[0], fontsize=11, ha="center", va="center", zorder=9)
+    return arr, txt
+
+
+def _sketch_axes(ax, xlim, ylim):
+    ax.set_aspect("equal")
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    for side in ax.spines.values():
+        side.set_visible(False)
+
+
+def draw_incline(m=2.0, beta=math.radians(30.0), s_ddot=1.0, ax=None, *, g=9.81):
+    r"""The slider on an incline of chapter 6, drawn for its two virtual motions.
+
+    Two panels. Left, the virtual displacement :math:`\delta s` along the incline:
+    the push :math:`Q`, the weight :math:`m g` and the inertia force
+    :math:`-m\ddot s` work, the normal force :math:`N` does not (grey, dotted).
+    Right, the contact cut (red cross) and the virtual displacement :math:`\delta n`
+    off the incline: :math:`N` and the weight work, :math:`Q` and :math:`-m\ddot s`
+    do not. Each panel's title gives the one equation of its motion solved,
+    with the value of :func:`prp3lib.incline.incline_virtual_work`.
+
+    Parameters
+    ----------
+    m, beta, s_ddot, g : float
+        As :func:`prp3lib.incline.incline_newton`; ``beta`` between 10 and 45
+        degrees keeps the labels apart.
+    ax : pair of matplotlib Axes, optional
+        The two panels; a new figure of the book's width when None.
+
+    Returns
+    -------
+    dict
+        ``values`` (Q, N) in N; ``arrows``, per panel (``"s"``, ``"n"``), the pairs
+        (arrow, label) by name (``"Q"``, ``"N"``, ``"W"``, ``"I"``, ``"delta"``);
+        ``works``, per panel, the names of the forces drawn as working.
+
+    Notes
+    -----
+    Beyond the paper: the principle behind eq. (23)-(25) on one body (the worked
+    example of chapter 6).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> out = draw_incline()
+    >>> [round(v, 2) for v in out["values"]], out["works"]["n"]
+    ([11.81, 16.99], ['N', 'W'])
+    """
+    import matplotlib.patches as mpatches
+    from .incline import incline_virtual_work
+    Q, N = incline_virtual_work(m, beta, s_ddot, g)
+    if not math.radians(10.0) <= beta <= math.radians(45.0):
+        raise ValueError(f"beta must be between 10 and 45 degrees for the sketch, got {beta!r} rad")
+    if ax is None:
+        ax = book_figure(2, 3.5)[1]
+    t = np.array([math.cos(beta), math.sin(beta)])
+    n = np.array([-math.sin(beta), math.cos(beta)])
+    base = 2.4 * t                       # middle of the block's face on the incline
+    C = base + 0.45 * n                  # the block's centre
+    out = {"values": (Q, N), "arrows": {}, "works": {}}
+    panels = (("s", r"$\delta s$ along the plane", rf"$Q = m(g\sin\beta + \ddot s)$ = {Q:.2f} N"),
+              ("n", r"contact cut, $\delta n$ off the plane", rf"$N = m g\cos\beta$ = {N:.2f} N"))
+    foot = -0.4 * t
+    for a, (key, title, result) in zip(ax, panels):
+        ground = np.array([foot, 5.4 * t, 5.4 * t + np.array([0.0, -1.4]), foot + np.array([0.0, -1.4])])
+        a.add_patch(mpatches.Polygon(ground, closed=True, fc="#EBEBEB", ec="none", zorder=1))
+        a.plot(*np.stack([foot, 5.4 * t]).T, "k-", lw=1.5, zorder=2)
+        a.plot([foot[0], foot[0] + 1.5], [foot[1]] * 2, "k-", lw=0.8, zorder=2)
+        _angle_arc(a, foot, 1.1, 0.0, beta, r"$\beta$", label_r=1.3)
+        corners = np.array([base - 0.45 * t, base + 0.45 * t, base + 0.45 * t + 0.9 * n,
+                            base - 0.45 * t + 0.9 * n])
+        a.add_patch(mpatches.Polygon(corners, closed=True, fc="white", ec="k", lw=1.5, zorder=5))
+        a.text(*(C + 0.24 * t + 0.12 * n), "$m$", ha="center", va="center", fontsize=10, zorder=6)
+        along = key == "s"
+        works = {"Q": along, "I": along, "W": True, "N": not along}
+        arrows = {"Q": _force(a, C + 0.45 * t, 1.0 * t, "$Q$", works["Q"]),
+                  "I": _force(a, C - 0.45 * t, -0.7 * t, r"$-m\ddot s$", works["I"],
+                              at=C - 1.15 * t + 0.42 * n),
+                  "W": _force(a, C, np.array([0.0, -1.25]), "$mg$", works["W"],
+                              at=C + np.array([-0.42, -1.2])),
+                  "N": _force(a, C + 0.45 * n, 0.9 * n, "$N$", works["N"])}
+        if along:
+            arrows["delta"] = _virtual(a, base + 0.75 * t - 0.45 * n, 1.2 * t, r"$\delta s$",
+                                       at=base + 1.45 * t - 0.85 * n)
+        else:
+            arrows["delta"] = _virtual(a, base + 2.15 * t, 0.9 * n, r"$\delta n$")
+            a.plot(*base, "x", ms=11, mew=2.5, color="#B00020", zorder=10)
+        a.set_title(f"{title}\n{result}", fontsize=10)
+        top = max(3.6, float((base + 2.15 * t + 1.3 * n)[1]) + 0.3, float(5.4 * t[1]) + 0.2)
+        _sketch_axes(a, (-0.9, 5.0), (-1.1, top))
+        out["arrows"][key] = arrows
+        out["works"][key] = sorted(k for k, w in works.items() if w)
+    return out
+
+
+def draw_trammel(m_h=1.0, m_v=2.0, L=0.5, psi=math.radians(60.0), ax=None, *, g=9.81):
+    r"""The two blocks joined by a rod of chapter 8, with their forces and a virtual motion.
+
+    Block H on the horizontal rail, block V on the vertical one, the rod at the angle
+    :math:`\psi`. Drawn: the push :math:`Q`, the weight :math:`m_V g` of block V, the
+    rails' normal forces :math:`N_H`, :math:`N_V` (grey and dotted: they never work),
+    and the virtual displacements of the rod-intact motion, :math:`\delta x_H` and
+    :math:`\delta y_V`, in proportion (:func:`prp3lib.trammel.trammel_virtual_displacements`).
+    The title gives :math:`Q` at rest by :func:`prp3lib.trammel.trammel_newton`. The
+    arrows' lengths are not to scale of the forces.
+
+    Parameters
+    ----------
+    m_h, m_v, L, g : float
+        As :func:`prp3lib.trammel.trammel_virtual_work` (at rest).
+    psi : float
+        Rod angle (rad); between 40 and 70 degrees keeps the labels apart.
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    dict
+        ``values`` (Q, f_r, N_H, N_V) in N; ``arrows`` the pairs (arrow, label) by name
+        (``"Q"``, ``"W"``, ``"N_H"``, ``"N_V"``, ``"dx"``, ``"dy"``).
+
+    Notes
+    -----
+    Beyond the paper: the worked example of chapter 8.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> out = draw_trammel()
+    >>> [round(v, 2) for v in out["values"]]
+    [11.33, 22.65, 29.43, 11.33]
+    """
+    import matplotlib.patches as mpatches
+    from .trammel import trammel_newton, trammel_virtual_displacements
+    values = trammel_newton(m_h, m_v, L, psi, g=g)
+    if not math.radians(40.0) <= psi <= math.radians(70.0):
+        raise ValueError(f"psi must be between 40 and 70 degrees for the sketch, got {psi!r} rad")
+    dx, dy = trammel_virtual_displacements(L, psi)
+    ax = _axes(ax, (4.0, 3.6))
+    u = 1.0 / L                                         # the sketch is drawn for L = 1
+    H = np.array([math.cos(psi), 0.0])
+    V = np.array([0.0, math.sin(psi)])
+    s = 0.09                                            # half side of a block
+    ax.add_patch(mpatches.Rectangle((-0.45, -0.45), 1.95, 0.45 - s, fc="#EBEBEB", ec="none", zorder=1))
+    ax.add_patch(mpatches.Rectangle((-0.45, -0.45), 0.45 - s, 1.65, fc="#EBEBEB", ec="none", zorder=1))
+    ax.plot([-s, 1.5], [-s, -s], "k-", lw=1.2, zorder=2)
+    ax.plot([-s, -s], [-s, 1.2], "k-", lw=1.2, zorder=2)
+    ax.plot(*np.stack([H, V]).T, "-", color="#555555", lw=3, zorder=3)
+    for P, name in ((H, "H"), (V, "V")):
+        ax.add_patch(mpatches.Rectangle(P - s, 2 * s, 2 * s, fc="white", ec="k", lw=1.5, zorder=5))
+        ax.text(*P, name, ha="center", va="center", fontsize=10, zorder=6)
+    _angle_arc(ax, H, 0.24, math.pi - psi, math.pi, r"$\psi$", label_r=1.5)
+    ax.text(*(0.5 * (H + V) + 0.09 * np.array([math.sin(psi), math.cos(psi)])), "$L$",
+            fontsize=10, ha="center", va="center")
+    arrows = {
+        "Q": _force(ax, H + np.array([s + 0.32, 0.0]), np.array([-0.32, 0.0]), "$Q$", True,
+                    at=H + np.array([s + 0.2, 0.08])),
+        "W": _force(ax, V - np.array([0.0, s]), np.array([0.0, -0.3]), "$m_V g$", True,
+                    at=V + np.array([0.0, -s - 0.4])),
+        "N_H": _force(ax, H - np.array([0.0, s + 0.3]), np.array([0.0, 0.3]), "$N_H$", False,
+                      at=H + np.array([0.2, -s - 0.22])),
+        "N_V": _force(ax, V - np.array([s + 0.3, 0.0]), np.array([0.3, 0.0]), "$N_V$", False,
+                      at=V + np.array([-s - 0.2, 0.1])),
+        "dx": _virtual(ax, np.array([H[0] - s, -s - 0.12]), 0.55 * u * np.array([dx, 0.0]),
+                       r"$\delta x_H$", at=np.array([H[0] - s + 0.27 * u * dx, -s - 0.24])),
+        "dy": _virtual(ax, V + np.array([s + 0.1, 0.0]), 0.55 * u * np.array([0.0, dy]),
+                       r"$\delta y_V$", at=V + np.array([s + 0.3, 0.32 * u * dy])),
+    }
+    ax.set_title(rf"rod intact: $\delta x_H = -L\sin\psi\,\delta\psi$, $\delta y_V = L\cos\psi\,\delta\psi$"
+                 "\n" rf"at rest, $Q = m_V g\cot\psi$ = {values[0]:.2f} N", fontsize=10)
+    _sketch_axes(ax, (-0.45, 1.5), (-0.45, 1.2))
+    return {"values": values, "arrows": arrows}
 
 
 def legend_above(ax):

@@ -1,6 +1,6 @@
 """Answer checkers for chapter 6, Virtual velocities (eq. 15-16).
 
-Labels ``virtual-velocities-1`` ... ``virtual-velocities-4``.
+Labels ``virtual-velocities-1`` ... ``virtual-velocities-5``.
 """
 
 from __future__ import annotations
@@ -87,3 +87,32 @@ register(Exercise(
 ))
 
 register(Exercise(label="virtual-velocities-4", kind="written"))
+
+
+def _row(key, leg, l0):
+    """(vGx, vGy, omega, v32 A, v32 B, v32 C) of one set and input leg at the centre, (6,)."""
+    vv = _vv((0.0, 0.0, 0.0), Robot(l0=l0))
+    return np.array([vv.vG[key][0][0, leg], vv.vG[key][1][0, leg], vv.omega[key][0, leg],
+                     *vv.v32[key][0, leg]])
+
+
+register(Exercise(
+    label="virtual-velocities-5",
+    reference=lambda l0: _row("a", 0, l0),
+    unit="m/s, m/s, rad/s, m/s, m/s, m/s (per m/s of slider A)",
+    rtol=2e-3, atol=2e-3,
+    params={"l0": Param(0.15, 0.60, 0.30, 0.01)},
+    hint=("Six numbers in the order of the table. Solve the three rows of K [vG; omega] = "
+          "(n_A . e_A) e_A by hand: add them for omega, then rows B and C give n_B . vG and "
+          "n_C . vG. Each slip is v32_i = d_i . (vG + omega k x r_i - eta_i), with eta_A = e_A "
+          "and eta_B = eta_C = 0."),
+    mistakes=[
+        (lambda l0: _row("y", 0, l0),
+         "That is set Y's row (the collar pushed across the rail); set A moves slider A along it."),
+        (lambda l0: _row("a", 1, l0),
+         "That is the row of an input at leg B; the input is slider A."),
+        (lambda l0: _row("a", 0, l0) + np.array([0.0, 0.0, 0.0, 0.5, 0.0, 0.0]),
+         "The slip of collar A forgets the input: subtract eta_A = e_A in v32_A = d_A . (vG + "
+         "omega k x r_A - eta_A)."),
+    ],
+))

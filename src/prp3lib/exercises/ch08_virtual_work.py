@@ -1,6 +1,6 @@
 """Answer checkers for chapter 8, Virtual work (eq. 23-25).
 
-Labels ``virtual-work-1`` ... ``virtual-work-4``.
+Labels ``virtual-work-1`` ... ``virtual-work-5``.
 """
 
 from __future__ import annotations
@@ -105,3 +105,28 @@ register(Exercise(
 ))
 
 register(Exercise(label="virtual-work-4", kind="written"))
+
+
+def _push(m_v, psi_deg, route="vw"):
+    from ..trammel import trammel_newton, trammel_virtual_work
+    f = trammel_virtual_work if route == "vw" else trammel_newton
+    return f(1.0, m_v, 0.5, math.radians(psi_deg))[0]
+
+
+register(Exercise(
+    label="virtual-work-5",
+    reference=lambda m_v, psi_deg: _push(m_v, psi_deg),
+    unit="N",
+    params={"m_v": Param(0.5, 8.0, 2.0, 0.25), "psi_deg": Param(20, 75, 60, 1)},
+    hint=("One virtual motion with the rod intact, d psi: write dx_H and dy_V from x_H = L cos psi "
+          "and y_V = L sin psi, and the virtual work of Q (along -x) and of the weight m_V g "
+          "(along -y). The rails' and the rod's forces do no work in total."),
+    mistakes=[
+        (lambda m_v, psi_deg: m_v * 9.81 * math.tan(math.radians(psi_deg)),
+         "tan instead of cot: the ratio dy_V / dx_H is -cos psi / sin psi."),
+        (lambda m_v, psi_deg: m_v * 9.81 / math.sin(math.radians(psi_deg)),
+         "That is the force in the rod (the motion with the rod cut); Q is the push on block H."),
+        (lambda m_v, psi_deg: -_push(m_v, psi_deg),
+         "The sign: Q is counted positive towards the corner, along -x, where it holds block V up."),
+    ],
+))
