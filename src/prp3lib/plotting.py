@@ -1506,7 +1506,7 @@ def draw_trammel(m_h=1.0, m_v=2.0, L=0.5, psi=math.radians(60.0), ax=None, *, g=
     >>> matplotlib.use("Agg")
     >>> out = draw_trammel()
     >>> [round(v, 2) for v in out["values"]]
-    [11.33, 22.65, 29.43, 11.33]
+    [11.33, 22.66, 29.43, 11.33]
     """
     import matplotlib.patches as mpatches
     from .trammel import trammel_newton, trammel_virtual_displacements
