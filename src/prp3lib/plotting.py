@@ -20,7 +20,7 @@ from .trajectory import PoseTrajectory
 from .velocities import virtual_twist, virtual_velocities
 
 __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure", "draw_leg_dimensions",
-           "draw_incline", "draw_trammel",
+           "draw_incline", "draw_trammel", "plot_force_residuals",
            "leg_figure", "free_body_loads", "draw_free_body", "pose_at", "draw_virtual_displacement",
            "plot_workspace_area", "legend_above", "plot_dynamics", "animation_html", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
@@ -302,19 +302,24 @@ def plot_f21z(dyn, ax=None, title="Joint forces along the rails"):
     return plot_legs(dyn.kin.t, dyn.f21z, ax, symbol="f_{21z}", unit="N", title=title)
 
 
-def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True):
+def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True, legend=True):
     r"""Constant-orientation workspace: the positions of G reachable within the strokes.
+
+    With ``legend=False`` no legend is drawn in the axes and its entries are
+    returned as ``handles``, for one legend of a figure of several panels
+    (outside the maps, where it hides no joint).
 
     Returns
     -------
-    dict with the filled contour ``region`` and, if ``outline``, the robot drawing ``robot``.
+    dict with the filled contour ``region``, the legend entries ``handles``, the
+    ``legend`` (None if ``legend=False``) and, if ``outline``, the robot drawing ``robot``.
 
     Examples
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> sorted(plot_workspace(Robot(), 0.0, n=41))
-    ['boundary', 'legend', 'region', 'robot']
+    ['boundary', 'handles', 'legend', 'region', 'robot']
     """
     from .singularities import workspace_map
     ax = _axes(ax, (5.5, 5.5))
@@ -327,7 +332,8 @@ def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True):
     handles = [Patch(fc="#56B4E9", alpha=0.45, ec="#0072B2", label="workspace of $G$")]
     if outline:
         handles.append(Patch(fc="#F0E442", alpha=0.55, ec="k", label="platform with $G$ at $O$"))
-    art["legend"] = ax.legend(handles=handles, loc="upper right", fontsize="small")
+    art["handles"] = handles
+    art["legend"] = ax.legend(handles=handles, loc="upper right", fontsize=9) if legend else None
     ax.set_title(rf"Workspace of $G$ at $\phi$ = {math.degrees(phi):.0f}$^\circ$")
     return art
 
@@ -494,6 +500,59 @@ def plot_residual(t, residual, ax=None, *, label="", ylabel="residual"):
     ax.grid(True, which="both", alpha=0.3)
     _legend_outside(ax)
     return lines
+
+
+def plot_force_residuals(t, residuals, *, ylabel, floor=1e-17, height=6.6):
+    r"""Three stacked log panels, one per force :math:`f_{10}, f_{21y}, f_{21z}`, of a residual.
+
+    One y label for the three panels (a long label never runs into the next
+    panel), the time axis labelled once at the bottom, one legend of the legs
+    above the top panel; exact zeros drawn at ``floor``.
+
+    Parameters
+    ----------
+    t : array (N,)
+    residuals : dict
+        ``"f10"``, ``"f21y"``, ``"f21z"`` -> array (N, 3), per leg.
+    ylabel : str
+        The quantity drawn, with its unit.
+    floor : float
+        Where exact zeros are drawn (a log axis cannot show 0).
+    height : float
+        Figure height (in); the width is :data:`BOOK_WIDTH`.
+
+    Returns
+    -------
+    (Figure, array of 3 Axes)
+
+    Notes
+    -----
+    Beyond the paper: the residual figures of chapter 10.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> zero = np.zeros((4, 3))
+    >>> fig, axes = plot_force_residuals(np.arange(4.0), dict(f10=zero, f21y=zero, f21z=zero),
+    ...                                  ylabel="r (N)")
+    >>> [ax.get_title() for ax in axes], fig.get_supylabel()
+    (['$f_{10}$', '$f_{21y}$', '$f_{21z}$'], 'r (N)')
+    """
+    import matplotlib.pyplot as plt
+    from .crosschecks import with_floor
+    fig, axes = plt.subplots(3, 1, figsize=(BOOK_WIDTH, height), layout="constrained",
+                             sharex=True, sharey=True)
+    for ax, name in zip(axes, ("f10", "f21y", "f21z")):
+        shown = with_floor(residuals[name], floor)
+        plot_residual(t, shown, ax, ylabel="")
+        ax.get_legend().remove()
+        ax.set_title(f"${name[0]}_{{{name[1:]}}}$", fontsize=10)
+    for ax in axes[:-1]:
+        ax.set_xlabel("")
+    fig.supylabel(ylabel, fontsize=10)
+    legend_above(axes[0])
+    return fig, axes
 
 
 # ---------------------------------------------------------------------------
@@ -1107,7 +1166,7 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
         As :func:`free_body_loads`.
     ax : matplotlib Axes, optional
     length : float, optional
-        Drawn length of the largest force (m); default ``0.12 l0`` for a
+        Drawn length of the largest force (m); default ``0.18 l0`` for a
         slider or collar, ``0.35 l0`` for the platform.
 
     Returns
@@ -1128,7 +1187,7 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     >>> from prp3lib import CosineTrajectory
     >>> fb = draw_free_body(Robot(), CosineTrajectory(y_amp=0.025), 1.0, "collar")
     >>> len(fb["arrows"]), round(float(fb["scale"]) * 1e3, 3)      # forces, mm per N
-    (4, 1.587)
+    (4, 2.381)
     """
     import matplotlib.patches as mpatches
     ax = _axes(ax, (3.5, 3.5))
@@ -1136,7 +1195,7 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     l0 = robot.l0
     fmax = max(np.linalg.norm(L["force"]) for L in loads if L["force"] is not None)
     if length is None:
-        length = (0.35 if body == "platform" else 0.12) * l0
+        length = (0.35 if body == "platform" else 0.18) * l0
     scale = length / fmax
     q = pose_at(robot, traj, t)
     P = robot_points(robot, q)
@@ -1164,20 +1223,52 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     small = []
     label_kw = dict(fontsize=9, ha="center", va="center", zorder=10, clip_on=False,
                     bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.3))
-    for L in loads:
+    forces = [L for L in loads if L["force"] is not None]
+    tips = {id(L): np.asarray(L["point"], float) + scale * L["force"] for L in forces}
+    pts = [np.asarray(L["point"]) for L in loads] + list(tips.values())
+    if body == "platform":
+        pts += list(P["platform"])
+    pts = np.array(pts)
+    pad = 0.2 * l0
+    ax.set_xlim(pts[:, 0].min() - pad, pts[:, 0].max() + pad)
+    ax.set_ylim(pts[:, 1].min() - pad, pts[:, 1].max() + pad)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    drawn = []                                           # (start, tip) of every drawn arrow
+    for L in forces:
         col = next((c for k, c in colors.items() if f"^{k}" in L["symbol"]), "k")
         p = np.asarray(L["point"], dtype=float)
+        u = L["force"] / max(np.linalg.norm(L["force"]), 1e-300)
+        # a force along another one at the same point is drawn beside it, not on top of it
+        start = p
+        for s0, t0 in drawn:
+            v = t0 - s0
+            if np.allclose(s0, p) and np.linalg.norm(v) > 0 and u @ v / np.linalg.norm(v) > 0.98:
+                start = p + 0.06 * l0 * np.array([-u[1], u[0]])
+        if start is not p:                               # a thin leader back to the point
+            ax.plot(*np.stack([p, start]).T, "-", color=col, lw=0.8, zorder=8)
+        tip = start + scale * L["force"]
+        a = ax.annotate("", xy=tip, xytext=start, arrowprops=dict(
+            arrowstyle="-|>", color=col, lw=1.6, shrinkA=0, shrinkB=0, mutation_scale=12), zorder=8)
+        art["arrows"].append((a, L))
+        drawn.append((start, tip))
+    for (a, L), (start, tip) in zip(art["arrows"], drawn):
+        col = a.arrow_patch.get_edgecolor()
+        if L["symbol"].startswith("$-"):
+            # the reaction of the other body: name it, and give the value of the action
+            action = "$" + L["symbol"][2:]
+            text = f"{L['symbol']} (reaction)\n{action} = {-L['value']:.2f} N"
+        else:
+            text = f"{L['symbol']} = {L['value']:.2f} N"
+        art["labels"].append(ax.text(*tip, text, color=col, **label_kw))
+    _place_labels(ax, art["labels"], drawn, l0)
+    for L in loads:
         if L["force"] is not None:
-            tip = p + scale * L["force"]
-            a = ax.annotate("", xy=tip, xytext=p, arrowprops=dict(
-                arrowstyle="-|>", color=col, lw=1.6, shrinkA=0, shrinkB=0, mutation_scale=12),
-                zorder=8)
-            art["arrows"].append((a, L))
-            u = L["force"] / max(np.linalg.norm(L["force"]), 1e-300)
-            pos = tip + 0.06 * l0 * u
-            art["labels"].append(ax.text(*pos, f"{L['symbol']} = {L['value']:.2f} N", color=col,
-                                         **label_kw))
-        elif abs(L["value"]) < 5e-4:
+            continue
+        col = next((c for k, c in colors.items() if f"^{k}" in L["symbol"]), "k")
+        p = np.asarray(L["point"], dtype=float)
+        if abs(L["value"]) < 5e-4:
             small.append(f"{L['symbol']} = 0")
         else:
             r = 0.035 * l0 if body != "platform" else 0.05 * l0
@@ -1190,18 +1281,40 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     if small:
         art["labels"].append(ax.text(0.02, 0.02, ", ".join(small) + " (N m)", transform=ax.transAxes,
                                      fontsize=9, ha="left", va="bottom"))
-    pts = [np.asarray(L["point"]) for L in loads]
-    pts += [np.asarray(L["point"]) + scale * L["force"] for L in loads if L["force"] is not None]
-    if body == "platform":
-        pts += list(P["platform"])
-    pts = np.array(pts)
-    pad = 0.12 * l0
-    ax.set_xlim(pts[:, 0].min() - pad, pts[:, 0].max() + pad)
-    ax.set_ylim(pts[:, 1].min() - pad, pts[:, 1].max() + pad)
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
     return art
+
+
+def _place_labels(ax, labels, arrows, size):
+    """Move each label of ``arrows`` (start, tip pairs, same order) to the first free spot.
+
+    Candidates: beyond the tip, then beside the tip on either side, then beside the
+    middle of the arrow, at growing distances; a spot is free when the label's box
+    meets no label placed before it and no arrow. The last candidate is kept when
+    none is free.
+    """
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    to_disp = ax.transData.transform
+    samples = [to_disp(s + np.linspace(0.0, 1.0, 30)[:, None] * (t - s)) for s, t in arrows]
+    placed = []
+    for text, (s, t) in zip(labels, arrows):
+        v = t - s
+        u = v / max(np.linalg.norm(v), 1e-300)
+        w = np.array([-u[1], u[0]])
+        candidates = []
+        for k in (1.0, 1.6, 2.4):
+            d = 0.09 * size * k
+            candidates += [t + d * u, t + d * w, t - d * w, s + 0.5 * v + d * w, s + 0.5 * v - d * w,
+                           t + d * (u + w), t + d * (u - w)]
+        for c in candidates:
+            text.set_position(c)
+            bb = text.get_window_extent(renderer).expanded(1.04, 1.1)
+            if any(bb.overlaps(o) for o in placed):
+                continue
+            if any(bb.contains(*pt) for pts in samples for pt in pts):
+                continue
+            break
+        placed.append(text.get_window_extent(renderer).expanded(1.04, 1.1))
 
 
 def pose_at(robot: Robot, traj, t):
@@ -1281,12 +1394,17 @@ def draw_virtual_displacement(robot: Robot, q, key, leg="A", ax=None, *, step=0.
     ax.annotate("", xy=A2, xytext=A1, arrowprops=dict(arrowstyle="-|>", color=col, lw=2,
                                                       shrinkA=0, shrinkB=0), zorder=9)
     cut = key in ("y", "z")
+    away = np.array([e[1], -e[0]])                  # the rail's normal pointing away from G
+    if away @ (A1 - G) < 0:
+        away = -away
     if cut:
         ax.plot(*A1, "x", ms=12, mew=3, color="#B00020", zorder=10)
-        ax.text(*(A1 - 0.12 * robot.l0 * u), "cut", color="#B00020", fontsize=10, ha="center",
-                va="center", fontweight="bold")
+        # beside the rail, outside the platform, clear of the cross and of A2'
+        ax.text(*(A1 + 0.3 * robot.l0 * away), "cut", color="#B00020", fontsize=10, ha="center",
+                va="center", fontweight="bold", bbox=dict(fc="white", ec="none", pad=0.3), zorder=11)
     name = LEGS[j]
-    ax.text(*(A2 + 0.08 * robot.l0 * u), f"${name}_2'$", fontsize=10, ha="center", va="center")
+    ax.text(*(A2 + 0.22 * robot.l0 * u), f"${name}_2'$", fontsize=10, ha="center", va="center",
+            bbox=dict(fc="white", ec="none", pad=0.3, alpha=0.85), zorder=11)
     what = {"a": f"slider {name} moves,\npin whole", "y": f"collar {name} leaves its\nslider across the rail",
             "z": f"collar {name} leaves its\nslider along the rail"}[key]
     ax.set_title(f"set {SET_LABELS[key]}: {what}", fontsize=10)
