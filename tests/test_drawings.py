@@ -218,7 +218,30 @@ SKETCHES = {
         *plt.subplots(figsize=(4.6, 4.0), layout="constrained")),
     "trammel 70": lambda: (lambda f, ax: plotting.draw_trammel(psi=math.radians(70), ax=ax) and f)(
         *plt.subplots(figsize=(4.6, 4.0), layout="constrained")),
+    "displaced robots": lambda: (lambda f, ax: [plotting.draw_virtual_displacement(ROBOT, (0, 0, 0), k, ax=a)
+                                                for k, a in zip("ayz", ax)] and f)(*plotting.book_figure(3, 3.0)),
+    "free bodies of leg A": lambda: (lambda f, ax: [plotting.draw_free_body(ROBOT, MOTIONS["vertical"], 1.0, b,
+                                                                            "A", a)
+                                                    for b, a in zip(("slider", "collar"), ax)] and f)(
+        *plotting.book_figure(2, 3.6)),
+    "free bodies, rotation": lambda: (lambda f, ax: [plotting.draw_free_body(ROBOT, MOTIONS["rotation"], 2.2, b,
+                                                                             "B", a)
+                                                     for b, a in zip(("slider", "collar"), ax)] and f)(
+        *plotting.book_figure(2, 3.6)),
+    "free body of the platform": lambda: plotting.draw_free_body(
+        ROBOT, MOTIONS["vertical"], 1.0, "platform", ax=plotting.book_figure(1, 4.4, width=5.0)[1]) and plt.gcf(),
+    "residual panels": lambda: plotting.plot_force_residuals(
+        np.linspace(0, 3, 31), {k: np.full((31, 3), 1e-14) for k in ("f10", "f21y", "f21z")},
+        ylabel="|virtual work - Newton-Euler| (N)")[0],
 }
+
+
+def test_free_body_labels_have_no_double_negative():
+    fb = plotting.draw_free_body(ROBOT, MOTIONS["vertical"], 1.0, "slider", "A")
+    texts = [t.get_text() for t in fb["labels"] if hasattr(t, "get_text")]
+    assert texts and not any("= -" in t and t.startswith("$-") for t in texts)
+    assert any("reaction" in t for t in texts)
+    plt.close("all")
 
 
 @pytest.mark.parametrize("name", sorted(SKETCHES))
