@@ -167,6 +167,10 @@ def test_eq24_literal_reading_ranges_quoted_in_the_errata():
         gap = np.abs(_literal_eq24(ROBOT, inverse_kinematics(ROBOT, traj, t))
                      - newton_euler(ROBOT, traj, t).f21y)
         ranges[name] = (round(gap.min(), 1), round(gap.max(), 1))
+        if name == "rotation":
+            # legs B and C agree at mid-motion; leg A's gap is largest at the end
+            assert np.abs(gap[60, 1:]).max() < 1e-9
+            assert np.unravel_index(gap.argmax(), gap.shape) == (120, 0)
     assert ranges == {"lift": (3.6, 4.8), "rotation": (0.0, 16.9)}
 
 
