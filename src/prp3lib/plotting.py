@@ -20,6 +20,7 @@ from .trajectory import PoseTrajectory
 from .velocities import virtual_twist, virtual_velocities
 
 __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure", "draw_leg_dimensions",
+           "draw_incline", "draw_trammel", "plot_force_residuals",
            "leg_figure", "free_body_loads", "draw_free_body", "pose_at", "draw_virtual_displacement",
            "plot_workspace_area", "legend_above", "plot_dynamics", "animation_html", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
@@ -301,19 +302,24 @@ def plot_f21z(dyn, ax=None, title="Joint forces along the rails"):
     return plot_legs(dyn.kin.t, dyn.f21z, ax, symbol="f_{21z}", unit="N", title=title)
 
 
-def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True):
+def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True, legend=True):
     r"""Constant-orientation workspace: the positions of G reachable within the strokes.
+
+    With ``legend=False`` no legend is drawn in the axes and its entries are
+    returned as ``handles``, for one legend of a figure of several panels
+    (outside the maps, where it hides no joint).
 
     Returns
     -------
-    dict with the filled contour ``region`` and, if ``outline``, the robot drawing ``robot``.
+    dict with the filled contour ``region``, the legend entries ``handles``, the
+    ``legend`` (None if ``legend=False``) and, if ``outline``, the robot drawing ``robot``.
 
     Examples
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> sorted(plot_workspace(Robot(), 0.0, n=41))
-    ['boundary', 'legend', 'region', 'robot']
+    ['boundary', 'handles', 'legend', 'region', 'robot']
     """
     from .singularities import workspace_map
     ax = _axes(ax, (5.5, 5.5))
@@ -326,7 +332,8 @@ def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True):
     handles = [Patch(fc="#56B4E9", alpha=0.45, ec="#0072B2", label="workspace of $G$")]
     if outline:
         handles.append(Patch(fc="#F0E442", alpha=0.55, ec="k", label="platform with $G$ at $O$"))
-    art["legend"] = ax.legend(handles=handles, loc="upper right", fontsize="small")
+    art["handles"] = handles
+    art["legend"] = ax.legend(handles=handles, loc="upper right", fontsize=9) if legend else None
     ax.set_title(rf"Workspace of $G$ at $\phi$ = {math.degrees(phi):.0f}$^\circ$")
     return art
 
@@ -493,6 +500,59 @@ def plot_residual(t, residual, ax=None, *, label="", ylabel="residual"):
     ax.grid(True, which="both", alpha=0.3)
     _legend_outside(ax)
     return lines
+
+
+def plot_force_residuals(t, residuals, *, ylabel, floor=1e-17, height=6.6):
+    r"""Three stacked log panels, one per force :math:`f_{10}, f_{21y}, f_{21z}`, of a residual.
+
+    One y label for the three panels (a long label never runs into the next
+    panel), the time axis labelled once at the bottom, one legend of the legs
+    above the top panel; exact zeros drawn at ``floor``.
+
+    Parameters
+    ----------
+    t : array (N,)
+    residuals : dict
+        ``"f10"``, ``"f21y"``, ``"f21z"`` -> array (N, 3), per leg.
+    ylabel : str
+        The quantity drawn, with its unit.
+    floor : float
+        Where exact zeros are drawn (a log axis cannot show 0).
+    height : float
+        Figure height (in); the width is :data:`BOOK_WIDTH`.
+
+    Returns
+    -------
+    (Figure, array of 3 Axes)
+
+    Notes
+    -----
+    Beyond the paper: the residual figures of chapter 10.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> zero = np.zeros((4, 3))
+    >>> fig, axes = plot_force_residuals(np.arange(4.0), dict(f10=zero, f21y=zero, f21z=zero),
+    ...                                  ylabel="r (N)")
+    >>> [ax.get_title() for ax in axes], fig.get_supylabel()
+    (['$f_{10}$', '$f_{21y}$', '$f_{21z}$'], 'r (N)')
+    """
+    import matplotlib.pyplot as plt
+    from .crosschecks import with_floor
+    fig, axes = plt.subplots(3, 1, figsize=(BOOK_WIDTH, height), layout="constrained",
+                             sharex=True, sharey=True)
+    for ax, name in zip(axes, ("f10", "f21y", "f21z")):
+        shown = with_floor(residuals[name], floor)
+        plot_residual(t, shown, ax, ylabel="")
+        ax.get_legend().remove()
+        ax.set_title(f"${name[0]}_{{{name[1:]}}}$", fontsize=10)
+    for ax in axes[:-1]:
+        ax.set_xlabel("")
+    fig.supylabel(ylabel, fontsize=10)
+    legend_above(axes[0])
+    return fig, axes
 
 
 # ---------------------------------------------------------------------------
@@ -1106,7 +1166,7 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
         As :func:`free_body_loads`.
     ax : matplotlib Axes, optional
     length : float, optional
-        Drawn length of the largest force (m); default ``0.12 l0`` for a
+        Drawn length of the largest force (m); default ``0.18 l0`` for a
         slider or collar, ``0.35 l0`` for the platform.
 
     Returns
@@ -1127,7 +1187,7 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     >>> from prp3lib import CosineTrajectory
     >>> fb = draw_free_body(Robot(), CosineTrajectory(y_amp=0.025), 1.0, "collar")
     >>> len(fb["arrows"]), round(float(fb["scale"]) * 1e3, 3)      # forces, mm per N
-    (4, 1.587)
+    (4, 2.381)
     """
     import matplotlib.patches as mpatches
     ax = _axes(ax, (3.5, 3.5))
@@ -1135,7 +1195,7 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     l0 = robot.l0
     fmax = max(np.linalg.norm(L["force"]) for L in loads if L["force"] is not None)
     if length is None:
-        length = (0.35 if body == "platform" else 0.12) * l0
+        length = (0.35 if body == "platform" else 0.18) * l0
     scale = length / fmax
     q = pose_at(robot, traj, t)
     P = robot_points(robot, q)
@@ -1163,20 +1223,52 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     small = []
     label_kw = dict(fontsize=9, ha="center", va="center", zorder=10, clip_on=False,
                     bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.3))
-    for L in loads:
+    forces = [L for L in loads if L["force"] is not None]
+    tips = {id(L): np.asarray(L["point"], float) + scale * L["force"] for L in forces}
+    pts = [np.asarray(L["point"]) for L in loads] + list(tips.values())
+    if body == "platform":
+        pts += list(P["platform"])
+    pts = np.array(pts)
+    pad = 0.2 * l0
+    ax.set_xlim(pts[:, 0].min() - pad, pts[:, 0].max() + pad)
+    ax.set_ylim(pts[:, 1].min() - pad, pts[:, 1].max() + pad)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    drawn = []                                           # (start, tip) of every drawn arrow
+    for L in forces:
         col = next((c for k, c in colors.items() if f"^{k}" in L["symbol"]), "k")
         p = np.asarray(L["point"], dtype=float)
+        u = L["force"] / max(np.linalg.norm(L["force"]), 1e-300)
+        # a force along another one at the same point is drawn beside it, not on top of it
+        start = p
+        for s0, t0 in drawn:
+            v = t0 - s0
+            if np.allclose(s0, p) and np.linalg.norm(v) > 0 and u @ v / np.linalg.norm(v) > 0.98:
+                start = p + 0.06 * l0 * np.array([-u[1], u[0]])
+        if start is not p:                               # a thin leader back to the point
+            ax.plot(*np.stack([p, start]).T, "-", color=col, lw=0.8, zorder=8)
+        tip = start + scale * L["force"]
+        a = ax.annotate("", xy=tip, xytext=start, arrowprops=dict(
+            arrowstyle="-|>", color=col, lw=1.6, shrinkA=0, shrinkB=0, mutation_scale=12), zorder=8)
+        art["arrows"].append((a, L))
+        drawn.append((start, tip))
+    for (a, L), (start, tip) in zip(art["arrows"], drawn):
+        col = a.arrow_patch.get_edgecolor()
+        if L["symbol"].startswith("$-"):
+            # the reaction of the other body: name it, and give the value of the action
+            action = "$" + L["symbol"][2:]
+            text = f"{L['symbol']} (reaction)\n{action} = {-L['value']:.2f} N"
+        else:
+            text = f"{L['symbol']} = {L['value']:.2f} N"
+        art["labels"].append(ax.text(*tip, text, color=col, **label_kw))
+    _place_labels(ax, art["labels"], drawn, l0)
+    for L in loads:
         if L["force"] is not None:
-            tip = p + scale * L["force"]
-            a = ax.annotate("", xy=tip, xytext=p, arrowprops=dict(
-                arrowstyle="-|>", color=col, lw=1.6, shrinkA=0, shrinkB=0, mutation_scale=12),
-                zorder=8)
-            art["arrows"].append((a, L))
-            u = L["force"] / max(np.linalg.norm(L["force"]), 1e-300)
-            pos = tip + 0.06 * l0 * u
-            art["labels"].append(ax.text(*pos, f"{L['symbol']} = {L['value']:.2f} N", color=col,
-                                         **label_kw))
-        elif abs(L["value"]) < 5e-4:
+            continue
+        col = next((c for k, c in colors.items() if f"^{k}" in L["symbol"]), "k")
+        p = np.asarray(L["point"], dtype=float)
+        if abs(L["value"]) < 5e-4:
             small.append(f"{L['symbol']} = 0")
         else:
             r = 0.035 * l0 if body != "platform" else 0.05 * l0
@@ -1189,18 +1281,40 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     if small:
         art["labels"].append(ax.text(0.02, 0.02, ", ".join(small) + " (N m)", transform=ax.transAxes,
                                      fontsize=9, ha="left", va="bottom"))
-    pts = [np.asarray(L["point"]) for L in loads]
-    pts += [np.asarray(L["point"]) + scale * L["force"] for L in loads if L["force"] is not None]
-    if body == "platform":
-        pts += list(P["platform"])
-    pts = np.array(pts)
-    pad = 0.12 * l0
-    ax.set_xlim(pts[:, 0].min() - pad, pts[:, 0].max() + pad)
-    ax.set_ylim(pts[:, 1].min() - pad, pts[:, 1].max() + pad)
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
     return art
+
+
+def _place_labels(ax, labels, arrows, size):
+    """Move each label of ``arrows`` (start, tip pairs, same order) to the first free spot.
+
+    Candidates: beyond the tip, then beside the tip on either side, then beside the
+    middle of the arrow, at growing distances; a spot is free when the label's box
+    meets no label placed before it and no arrow. The last candidate is kept when
+    none is free.
+    """
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    to_disp = ax.transData.transform
+    samples = [to_disp(s + np.linspace(0.0, 1.0, 30)[:, None] * (t - s)) for s, t in arrows]
+    placed = []
+    for text, (s, t) in zip(labels, arrows):
+        v = t - s
+        u = v / max(np.linalg.norm(v), 1e-300)
+        w = np.array([-u[1], u[0]])
+        candidates = []
+        for k in (1.0, 1.6, 2.4):
+            d = 0.09 * size * k
+            candidates += [t + d * u, t + d * w, t - d * w, s + 0.5 * v + d * w, s + 0.5 * v - d * w,
+                           t + d * (u + w), t + d * (u - w)]
+        for c in candidates:
+            text.set_position(c)
+            bb = text.get_window_extent(renderer).expanded(1.04, 1.1)
+            if any(bb.overlaps(o) for o in placed):
+                continue
+            if any(bb.contains(*pt) for pts in samples for pt in pts):
+                continue
+            break
+        placed.append(text.get_window_extent(renderer).expanded(1.04, 1.1))
 
 
 def pose_at(robot: Robot, traj, t):
@@ -1280,12 +1394,17 @@ def draw_virtual_displacement(robot: Robot, q, key, leg="A", ax=None, *, step=0.
     ax.annotate("", xy=A2, xytext=A1, arrowprops=dict(arrowstyle="-|>", color=col, lw=2,
                                                       shrinkA=0, shrinkB=0), zorder=9)
     cut = key in ("y", "z")
+    away = np.array([e[1], -e[0]])                  # the rail's normal pointing away from G
+    if away @ (A1 - G) < 0:
+        away = -away
     if cut:
         ax.plot(*A1, "x", ms=12, mew=3, color="#B00020", zorder=10)
-        ax.text(*(A1 - 0.12 * robot.l0 * u), "cut", color="#B00020", fontsize=10, ha="center",
-                va="center", fontweight="bold")
+        # beside the rail, outside the platform, clear of the cross and of A2'
+        ax.text(*(A1 + 0.3 * robot.l0 * away), "cut", color="#B00020", fontsize=10, ha="center",
+                va="center", fontweight="bold", bbox=dict(fc="white", ec="none", pad=0.3), zorder=11)
     name = LEGS[j]
-    ax.text(*(A2 + 0.08 * robot.l0 * u), f"${name}_2'$", fontsize=10, ha="center", va="center")
+    ax.text(*(A2 + 0.22 * robot.l0 * u), f"${name}_2'$", fontsize=10, ha="center", va="center",
+            bbox=dict(fc="white", ec="none", pad=0.3, alpha=0.85), zorder=11)
     what = {"a": f"slider {name} moves,\npin whole", "y": f"collar {name} leaves its\nslider across the rail",
             "z": f"collar {name} leaves its\nslider along the rail"}[key]
     ax.set_title(f"set {SET_LABELS[key]}: {what}", fontsize=10)
@@ -1339,6 +1458,214 @@ def plot_workspace_area(robot: Robot, ax=None, *, n=720):
     ax.grid(True, alpha=0.3)
     ax.legend(loc="center left", fontsize=9)
     return ln
+
+
+# ---------------------------------------------------------------------------
+# the worked examples of chapters 6 and 8: the incline and the two blocks
+# ---------------------------------------------------------------------------
+#: Colour of a force that works in the drawn virtual motion, and of one that does not.
+WORKS, IDLE = "#000000", "#8C8C8C"
+
+
+def _force(ax, start, vec, label, works, at=None):
+    """A force arrow from ``start`` along ``vec``, its label at ``at`` (default: past the tip).
+
+    A force that does no work in the drawn virtual motion is grey and dotted.
+    """
+    start, vec = np.asarray(start, dtype=float), np.asarray(vec, dtype=float)
+    color = WORKS if works else IDLE
+    arr = ax.annotate("", xy=start + vec, xytext=start,
+                      arrowprops=dict(arrowstyle="-|>", color=color, lw=1.8, ls="-" if works else ":",
+                                      shrinkA=0, shrinkB=0, mutation_scale=14), zorder=7)
+    at = start + vec + 0.3 * vec / np.linalg.norm(vec) if at is None else np.asarray(at, dtype=float)
+    txt = ax.text(*at, label, color=color, fontsize=10, ha="center", va="center", zorder=8)
+    return arr, txt
+
+
+def _virtual(ax, start, vec, label, at=None):
+    """A virtual displacement: a thick dashed blue arrow and its label."""
+    start, vec = np.asarray(start, dtype=float), np.asarray(vec, dtype=float)
+    arr = ax.annotate("", xy=start + vec, xytext=start,
+                      arrowprops=dict(arrowstyle="-|>", color=LEG_COLORS[0], lw=2.6, ls="--",
+                                      shrinkA=0, shrinkB=0, mutation_scale=16), zorder=9)
+    at = start + vec + 0.3 * vec / np.linalg.norm(vec) if at is None else np.asarray(at, dtype=float)
+    txt = ax.text(*at, label, color=LEG_COLORS[0], fontsize=11, ha="center", va="center", zorder=9)
+    return arr, txt
+
+
+def _sketch_axes(ax, xlim, ylim):
+    ax.set_aspect("equal")
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    for side in ax.spines.values():
+        side.set_visible(False)
+
+
+def draw_incline(m=2.0, beta=math.radians(30.0), s_ddot=1.0, ax=None, *, g=9.81):
+    r"""The slider on an incline of chapter 6, drawn for its two virtual motions.
+
+    Two panels. Left, the virtual displacement :math:`\delta s` along the incline:
+    the push :math:`Q`, the weight :math:`m g` and the inertia force
+    :math:`-m\ddot s` work, the normal force :math:`N` does not (grey, dotted).
+    Right, the contact cut (red cross) and the virtual displacement :math:`\delta n`
+    off the incline: :math:`N` and the weight work, :math:`Q` and :math:`-m\ddot s`
+    do not. Each panel's title gives the one equation of its motion solved,
+    with the value of :func:`prp3lib.incline.incline_virtual_work`.
+
+    Parameters
+    ----------
+    m, beta, s_ddot, g : float
+        As :func:`prp3lib.incline.incline_newton`; ``beta`` between 10 and 45
+        degrees keeps the labels apart.
+    ax : pair of matplotlib Axes, optional
+        The two panels; a new figure of the book's width when None.
+
+    Returns
+    -------
+    dict
+        ``values`` (Q, N) in N; ``arrows``, per panel (``"s"``, ``"n"``), the pairs
+        (arrow, label) by name (``"Q"``, ``"N"``, ``"W"``, ``"I"``, ``"delta"``);
+        ``works``, per panel, the names of the forces drawn as working.
+
+    Notes
+    -----
+    Beyond the paper: the principle behind eq. (23)-(25) on one body (the worked
+    example of chapter 6).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> out = draw_incline()
+    >>> [round(v, 2) for v in out["values"]], out["works"]["n"]
+    ([11.81, 16.99], ['N', 'W'])
+    """
+    import matplotlib.patches as mpatches
+    from .incline import incline_virtual_work
+    Q, N = incline_virtual_work(m, beta, s_ddot, g)
+    if not math.radians(10.0) <= beta <= math.radians(45.0):
+        raise ValueError(f"beta must be between 10 and 45 degrees for the sketch, got {beta!r} rad")
+    if ax is None:
+        ax = book_figure(2, 3.5)[1]
+    t = np.array([math.cos(beta), math.sin(beta)])
+    n = np.array([-math.sin(beta), math.cos(beta)])
+    base = 2.4 * t                       # middle of the block's face on the incline
+    C = base + 0.45 * n                  # the block's centre
+    out = {"values": (Q, N), "arrows": {}, "works": {}}
+    panels = (("s", r"$\delta s$ along the plane", rf"$Q = m(g\sin\beta + \ddot s)$ = {Q:.2f} N"),
+              ("n", r"contact cut, $\delta n$ off the plane", rf"$N = m g\cos\beta$ = {N:.2f} N"))
+    foot = -0.4 * t
+    for a, (key, title, result) in zip(ax, panels):
+        ground = np.array([foot, 5.4 * t, 5.4 * t + np.array([0.0, -1.4]), foot + np.array([0.0, -1.4])])
+        a.add_patch(mpatches.Polygon(ground, closed=True, fc="#EBEBEB", ec="none", zorder=1))
+        a.plot(*np.stack([foot, 5.4 * t]).T, "k-", lw=1.5, zorder=2)
+        a.plot([foot[0], foot[0] + 1.5], [foot[1]] * 2, "k-", lw=0.8, zorder=2)
+        _angle_arc(a, foot, 1.1, 0.0, beta, r"$\beta$", label_r=1.3)
+        corners = np.array([base - 0.45 * t, base + 0.45 * t, base + 0.45 * t + 0.9 * n,
+                            base - 0.45 * t + 0.9 * n])
+        a.add_patch(mpatches.Polygon(corners, closed=True, fc="white", ec="k", lw=1.5, zorder=5))
+        a.text(*(C + 0.24 * t + 0.12 * n), "$m$", ha="center", va="center", fontsize=10, zorder=6)
+        along = key == "s"
+        works = {"Q": along, "I": along, "W": True, "N": not along}
+        arrows = {"Q": _force(a, C + 0.45 * t, 1.0 * t, "$Q$", works["Q"]),
+                  "I": _force(a, C - 0.45 * t, -0.7 * t, r"$-m\ddot s$", works["I"],
+                              at=C - 1.15 * t + 0.42 * n),
+                  "W": _force(a, C, np.array([0.0, -1.25]), "$mg$", works["W"],
+                              at=C + np.array([-0.42, -1.2])),
+                  "N": _force(a, C + 0.45 * n, 0.9 * n, "$N$", works["N"])}
+        if along:
+            arrows["delta"] = _virtual(a, base + 0.75 * t - 0.45 * n, 1.2 * t, r"$\delta s$",
+                                       at=base + 1.45 * t - 0.85 * n)
+        else:
+            arrows["delta"] = _virtual(a, base + 2.15 * t, 0.9 * n, r"$\delta n$")
+            a.plot(*base, "x", ms=11, mew=2.5, color="#B00020", zorder=10)
+        a.set_title(f"{title}\n{result}", fontsize=10)
+        top = max(3.6, float((base + 2.15 * t + 1.3 * n)[1]) + 0.3, float(5.4 * t[1]) + 0.2)
+        _sketch_axes(a, (-0.9, 5.0), (-1.1, top))
+        out["arrows"][key] = arrows
+        out["works"][key] = sorted(k for k, w in works.items() if w)
+    return out
+
+
+def draw_trammel(m_h=1.0, m_v=2.0, L=0.5, psi=math.radians(60.0), ax=None, *, g=9.81):
+    r"""The two blocks joined by a rod of chapter 8, with their forces and a virtual motion.
+
+    Block H on the horizontal rail, block V on the vertical one, the rod at the angle
+    :math:`\psi`. Drawn: the push :math:`Q`, the weight :math:`m_V g` of block V, the
+    rails' normal forces :math:`N_H`, :math:`N_V` (grey and dotted: they never work),
+    and the virtual displacements of the rod-intact motion, :math:`\delta x_H` and
+    :math:`\delta y_V`, in proportion (:func:`prp3lib.trammel.trammel_virtual_displacements`).
+    The title gives :math:`Q` at rest by :func:`prp3lib.trammel.trammel_newton`. The
+    arrows' lengths are not to scale of the forces.
+
+    Parameters
+    ----------
+    m_h, m_v, L, g : float
+        As :func:`prp3lib.trammel.trammel_virtual_work` (at rest).
+    psi : float
+        Rod angle (rad); between 40 and 70 degrees keeps the labels apart.
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    dict
+        ``values`` (Q, f_r, N_H, N_V) in N; ``arrows`` the pairs (arrow, label) by name
+        (``"Q"``, ``"W"``, ``"N_H"``, ``"N_V"``, ``"dx"``, ``"dy"``).
+
+    Notes
+    -----
+    Beyond the paper: the worked example of chapter 8.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> out = draw_trammel()
+    >>> [round(v, 2) for v in out["values"]]
+    [11.33, 22.66, 29.43, 11.33]
+    """
+    import matplotlib.patches as mpatches
+    from .trammel import trammel_newton, trammel_virtual_displacements
+    values = trammel_newton(m_h, m_v, L, psi, g=g)
+    if not math.radians(40.0) <= psi <= math.radians(70.0):
+        raise ValueError(f"psi must be between 40 and 70 degrees for the sketch, got {psi!r} rad")
+    dx, dy = trammel_virtual_displacements(L, psi)
+    ax = _axes(ax, (4.0, 3.6))
+    u = 1.0 / L                                         # the sketch is drawn for L = 1
+    H = np.array([math.cos(psi), 0.0])
+    V = np.array([0.0, math.sin(psi)])
+    s = 0.09                                            # half side of a block
+    ax.add_patch(mpatches.Rectangle((-0.45, -0.45), 1.95, 0.45 - s, fc="#EBEBEB", ec="none", zorder=1))
+    ax.add_patch(mpatches.Rectangle((-0.45, -0.45), 0.45 - s, 1.65, fc="#EBEBEB", ec="none", zorder=1))
+    ax.plot([-s, 1.5], [-s, -s], "k-", lw=1.2, zorder=2)
+    ax.plot([-s, -s], [-s, 1.2], "k-", lw=1.2, zorder=2)
+    ax.plot(*np.stack([H, V]).T, "-", color="#555555", lw=3, zorder=3)
+    for P, name in ((H, "H"), (V, "V")):
+        ax.add_patch(mpatches.Rectangle(P - s, 2 * s, 2 * s, fc="white", ec="k", lw=1.5, zorder=5))
+        ax.text(*P, name, ha="center", va="center", fontsize=10, zorder=6)
+    _angle_arc(ax, H, 0.24, math.pi - psi, math.pi, r"$\psi$", label_r=1.5)
+    ax.text(*(0.5 * (H + V) + 0.09 * np.array([math.sin(psi), math.cos(psi)])), "$L$",
+            fontsize=10, ha="center", va="center")
+    arrows = {
+        "Q": _force(ax, H + np.array([s + 0.32, 0.0]), np.array([-0.32, 0.0]), "$Q$", True,
+                    at=H + np.array([s + 0.2, 0.08])),
+        "W": _force(ax, V - np.array([0.0, s]), np.array([0.0, -0.3]), "$m_V g$", True,
+                    at=V + np.array([0.0, -s - 0.4])),
+        "N_H": _force(ax, H - np.array([0.0, s + 0.3]), np.array([0.0, 0.3]), "$N_H$", False,
+                      at=H + np.array([0.2, -s - 0.22])),
+        "N_V": _force(ax, V - np.array([s + 0.3, 0.0]), np.array([0.3, 0.0]), "$N_V$", False,
+                      at=V + np.array([-s - 0.2, 0.1])),
+        "dx": _virtual(ax, np.array([H[0] - s, -s - 0.12]), 0.55 * u * np.array([dx, 0.0]),
+                       r"$\delta x_H$", at=np.array([H[0] - s + 0.27 * u * dx, -s - 0.24])),
+        "dy": _virtual(ax, V + np.array([s + 0.1, 0.0]), 0.55 * u * np.array([0.0, dy]),
+                       r"$\delta y_V$", at=V + np.array([s + 0.3, 0.32 * u * dy])),
+    }
+    ax.set_title(rf"rod intact: $\delta x_H = -L\sin\psi\,\delta\psi$, $\delta y_V = L\cos\psi\,\delta\psi$"
+                 "\n" rf"at rest, $Q = m_V g\cot\psi$ = {values[0]:.2f} N", fontsize=10)
+    _sketch_axes(ax, (-0.45, 1.5), (-0.45, 1.2))
+    return {"values": values, "arrows": arrows}
 
 
 def legend_above(ax):
