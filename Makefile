@@ -30,6 +30,9 @@ KIT       := _build/student-kit.zip
 COURSE    ?= _build/course
 ANSWERS   ?= _build/answers
 PAGES     := _build/pages
+PDF       := _build/pdf
+READER_PDF  := $(PDF)/prp3-book.pdf
+STUDENT_PDF := $(PDF)/prp3-book-student.pdf
 # SEED=N: the exercises' own numbers of seed N (student, course, answers); empty: the book's numbers
 SEED      ?=
 LAB_PORT  ?= 8888
@@ -38,7 +41,8 @@ EXPLORE_PORT ?= 0
 EXPLORE_NB   := 11-explorer.md
 
 .PHONY: all help setup venv vendor book notebooks student student-notebooks course answers pages \
-        test unit nbval test-student test-coursework \
+        pdf student-pdf \
+        test unit nbval test-student test-coursework test-pdf \
         browser browser-lab browser-explorer lab explore bench bench-explorer clean distclean
 
 all: book
@@ -125,6 +129,22 @@ course: setup
 answers: setup
 	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)"
 
+# The PDF editions print the single-page HTML build (tools/pdf.py) with Debian's Chromium.
+# That build shares the Sphinx environment of the HTML build of the same book (_build/.doctrees,
+# _build/student-src/_build/.doctrees): after `make book` / `make student` no chapter is executed
+# again (without them, the chapters are executed once here).
+## The reader's book as one PDF (A4, outline, solutions printed open): _build/pdf/prp3-book.pdf.
+pdf: setup
+	$(PY) tools/pdf.py --book . --out $(READER_PDF)
+
+## The student edition as one PDF (no solutions): _build/pdf/prp3-book-student.pdf.
+student-pdf: setup $(STUDENT_SRC)/_config.yml
+	PRP3_SEED="$(SEED)" $(PY) tools/pdf.py --book $(STUDENT_SRC) --out $(STUDENT_PDF)
+
+# the student site's sources, rewritten only when a source of theirs is newer (`make student` writes them too)
+$(STUDENT_SRC)/_config.yml: $(wildcard book/*.md book/*.bib) _config.yml _toc.yml tools/student_site.py tools/editions.py
+	$(PY) tools/student_site.py --out $(STUDENT_SRC) --seed "$(SEED)"
+
 ## Assemble the published site in _build/pages: the reader site, the student site under student/.
 pages:
 	@test -f $(HTML)/index.html || { echo "run make book first"; exit 1; }
@@ -134,7 +154,7 @@ pages:
 	@echo "Publish with: $(BIN)/ghp-import -n -p -f -b gh-pages $(PAGES)"
 
 # ---------------------------------------------------------------- tests
-## Everything CI runs: unit tests, nbval of both editions, both sites, the kit, nbgrader, the browser tests.
+## Everything CI runs: unit tests, nbval of both editions, both sites, the kit, nbgrader, the browser tests, both PDFs.
 test: setup
 	$(MAKE) --no-print-directory unit
 	$(MAKE) --no-print-directory nbval
@@ -142,11 +162,12 @@ test: setup
 	$(MAKE) --no-print-directory browser
 	$(MAKE) --no-print-directory test-student
 	$(MAKE) --no-print-directory test-coursework
+	$(MAKE) --no-print-directory test-pdf
 	$(MAKE) --no-print-directory browser-lab
 
 ## Unit tests and the doctests of prp3lib.
 unit: setup
-	$(PYTEST) -m "not browser and not coursework" --doctest-modules src/prp3lib tests
+	$(PYTEST) -m "not browser and not coursework and not pdf" --doctest-modules src/prp3lib tests
 
 ## Execute every chapter of the reader edition under nbval.
 nbval: setup
@@ -165,6 +186,10 @@ test-student: student-notebooks
 ## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader, launch links.
 test-coursework: student
 	$(PYTEST) -v -p no:cacheprovider -m coursework tests/
+
+## Build both PDFs, then check them (tests/test_pdf.py): pages, outline, math, chapters, links, solutions.
+test-pdf: pdf student-pdf
+	$(PYTEST) -v -p no:cacheprovider -m pdf tests/test_pdf.py
 
 ## Browser test of the built book (needs `make book` first).
 browser: setup

@@ -92,6 +92,8 @@ sphinx:
     prp3_offline: book/_ext  # dedupe scripts, no thebe CDN loader (book/_ext/prp3_offline.py)
     # statements' numbers for PRP3_SEED, launch buttons from repository.url, edition notebooks
     prp3_course: book/_ext
+    # print CSS; the single-page build of the PDF edition (tools/pdf.py, book/_ext/prp3_print.py)
+    prp3_print: book/_ext
   # merge the settings below into jupyter-book's (keeps repository/launch options)
   recursive_update: true
   config:
