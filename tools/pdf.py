@@ -33,10 +33,12 @@ import contextlib
 import functools
 import http.server
 import os
+import re
 import subprocess
 import sys
 import threading
 import time
+import unicodedata
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -101,6 +103,7 @@ def serve(folder: Path):
 _WAIT_MATHJAX = """async () => {
   if (!window.MathJax || !MathJax.startup) return {typeset: 0, errors: 0};
   await MathJax.startup.promise;
+  await document.fonts.ready;
   return {typeset: document.querySelectorAll('mjx-container').length,
           errors: document.querySelectorAll('mjx-merror, mjx-container [data-mjx-error]').length};
 }"""
@@ -216,6 +219,70 @@ _PREPARE = """([title, edition, meta, note]) => {
 }"""
 
 
+# the headings as the outline should name them, in document order (the printed ones only: run
+# under print media); a formula by its assistive MathML text (MathJax draws glyphs with CSS)
+_HEADINGS = """() => Array.from(document.querySelectorAll('h1, h2, h3, h4, h5, h6'))
+  .filter(h => h.getClientRects().length && getComputedStyle(h).visibility !== 'hidden')
+  .map(h => {
+    const copy = h.cloneNode(true);
+    copy.querySelectorAll('.headerlink').forEach(x => x.remove());
+    copy.querySelectorAll('mjx-container').forEach(m => {
+      const mml = m.querySelector('mjx-assistive-mml');
+      m.replaceWith(mml ? mml.textContent : '');
+    });
+    return copy.textContent.replace(/\\s+/g, ' ').trim();
+  })"""
+
+
+def _squash(text: str) -> str:
+    return re.sub(r"\s+", "", unicodedata.normalize("NFKC", text))
+
+
+def fix_outline(path: Path, headings: list[str]) -> int:
+    """Set the outline's titles to the headings' text; returns how many titles changed.
+
+    Chromium builds each title from the heading's printed lines: it drops the
+    space where a heading wraps ("joint" + "forces" gives "jointforces") and
+    repeats a heading that a page break pushed to the next page ("How to read
+    itHow to read it"). The outline items and ``headings`` run in document order;
+    an item takes the first heading, from the last one matched on, whose text
+    (without white space) it contains. The file is updated incrementally.
+    """
+    from pypdf import PdfWriter
+    from pypdf.generic import NameObject, TextStringObject
+
+    path = Path(path)
+    writer = PdfWriter(path, incremental=True)
+    outlines = writer.root_object.get("/Outlines")
+    items = []
+
+    def walk(node):
+        while node is not None:
+            node = node.get_object()
+            items.append(node)
+            walk(node.get("/First"))
+            node = node.get("/Next")
+
+    if outlines is not None:
+        walk(outlines.get_object().get("/First"))
+    j = changed = 0
+    for item in items:
+        got = _squash(str(item.get("/Title", "")))
+        for k in range(j, len(headings)):
+            want = _squash(headings[k])
+            if want and want in got:
+                if str(item.get("/Title")) != headings[k]:
+                    item[NameObject("/Title")] = TextStringObject(headings[k])
+                    changed += 1
+                j = k + 1
+                break
+    if changed:
+        tmp = path.with_suffix(".tmp.pdf")
+        writer.write(tmp)
+        os.replace(tmp, path)
+    return changed
+
+
 def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "",
               chromium: str = CHROMIUM) -> dict:
     """Print the single page ``index`` to ``out``; returns what was found on the page.
@@ -242,7 +309,6 @@ def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "
             page.route("**/*", lambda route: route.continue_() if route.request.url.startswith(base)
                        else route.abort())
             page.goto(f"{base}/{index.name}", wait_until="load")
-            page.wait_for_load_state("networkidle")
             math = page.evaluate(_WAIT_MATHJAX)
             if math["errors"]:
                 raise PdfError(f"{math['errors']} formulas have a MathJax error")
@@ -255,12 +321,15 @@ def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "
             if images["broken"]:
                 raise PdfError(f"{len(images['broken'])} images do not load: {images['broken'][:5]}")
             page.emulate_media(media="print")
+            headings = page.evaluate(_HEADINGS)
             page.pdf(path=str(out), format="A4", outline=True, tagged=True, print_background=True,
                      display_header_footer=True, header_template=HEADER, footer_template=FOOTER,
                      margin=MARGIN)
         finally:
             browser.close()
-    return {"formulas": math["typeset"], "images": images["count"], "unfolded": unfolded, **layout}
+    titles = fix_outline(out, headings)
+    return {"formulas": math["typeset"], "images": images["count"], "unfolded": unfolded,
+            "titles": titles, **layout}
 
 
 def render_png(pdf: Path, folder: Path, pages: list[int], dpi: int = 80) -> list[Path]:
@@ -299,6 +368,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     book = args.book.resolve()
     title, edition, meta = title_page(book)
+    args.out.unlink(missing_ok=True)      # a failed run leaves no PDF of an earlier one
     try:
         t0 = time.perf_counter()
         index = book / "_build" / "singlehtml" / "index.html"
@@ -315,8 +385,9 @@ def main(argv=None) -> int:
     from pypdf import PdfReader
     pages = len(PdfReader(args.out).pages)
     size = args.out.stat().st_size / 1e6
-    print(f"{args.out}: {pages} pages, {size:.1f} MB; {found['chapters']} chapters, {found['formulas']} formulas, {found['images']} images, "
-          f"{found['unfolded']} folded blocks opened; single page {t1 - t0:.0f} s, print {t2 - t1:.0f} s")
+    print(f"{args.out}: {pages} pages, {size:.1f} MB; {found['chapters']} chapters, "
+          f"{found['formulas']} formulas, {found['images']} images, {found['unfolded']} folded blocks "
+          f"opened, {found['titles']} outline titles mended; single page {t1 - t0:.0f} s, print {t2 - t1:.0f} s")
     if args.png:
         for png in render_png(args.out, args.png, [int(p) for p in args.pages.split(",") if p.strip()]):
             print(png)
