@@ -34,6 +34,7 @@ import functools
 import http.server
 import os
 import re
+import shutil
 import subprocess
 import sys
 import threading
@@ -71,6 +72,9 @@ def single_page(book: Path, jupyter_book: Path | None = None) -> Path:
     jb = jupyter_book or Path(sys.executable).with_name("jupyter-book")
     cmd = [str(jb), "build", str(book), "--builder", "custom", "--custom-builder", "singlehtml",
            "-W", "-n", "--keep-going"]
+    # a fresh output folder (Sphinx warns, -W fails, when a changed static file overwrites an
+    # old copy); the environment in _build/.doctrees, with the executed chapters, is kept
+    shutil.rmtree(book / "_build" / "singlehtml", ignore_errors=True)
     print("+", " ".join(cmd), flush=True)
     done = subprocess.run(cmd, cwd=book)
     index = book / "_build" / "singlehtml" / "index.html"
