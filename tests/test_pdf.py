@@ -99,11 +99,14 @@ def _printed_lines(block):
 @lru_cache(maxsize=None)
 def solution_snippets():
     """``{exercise label: [normalised lines]}``: lines of each folded solution of the chapters
-    that appear in no other solution and nowhere else in the book's sources (so that finding
-    one proves that this solution is printed)."""
+    that appear in no other solution, nowhere else in the book's pages and nowhere in the
+    library (the API appendix prints its docstrings), so that finding one proves that this
+    solution is printed."""
     sources = sorted((ROOT / "book").glob("*.md"))
     texts = {p: p.read_text() for p in sources}
-    outside = norm("".join(_SOLUTION.sub("", t) for t in texts.values()))
+    # the pages outside the solutions, and the library whose docstrings the API appendix prints
+    outside = norm("".join(_SOLUTION.sub("", t) for t in texts.values())
+                   + "".join(p.read_text() for p in sorted((ROOT / "src" / "prp3lib").rglob("*.py"))))
     lines = {}
     for text in texts.values():
         for block in _SOLUTION.findall(text):

@@ -36,9 +36,10 @@ def test_links_to_the_single_page_itself_become_anchors():
 def test_outline_titles_are_mended_from_the_headings(tmp_path):
     # titles as Chromium writes them: a space lost at a wrap, a heading repeated after a page break
     chromium = ["8. Virtual work: actuator and jointforces", "8.1. 8.1. The principleThe principle",
-                "8.2. One unknown per virtual motion"]
+                "8.2. One unknown per virtual motion",
+                "8.3. 8.3. From body powers (paper From body powers (paper eq. 23)"]
     headings = ["Preface", "8. Virtual work: actuator and joint forces", "8.1. The principle",
-                "8.2. One unknown per virtual motion"]
+                "8.2. One unknown per virtual motion", "8.3. From body powers (paper eq. 23)"]
     writer = PdfWriter()
     writer.add_blank_page(595, 842)
     top = writer.add_outline_item(title=chromium[0], page_number=0)
@@ -46,7 +47,7 @@ def test_outline_titles_are_mended_from_the_headings(tmp_path):
         writer.add_outline_item(title=title, page_number=0, parent=top)
     path = tmp_path / "book.pdf"
     writer.write(path)
-    assert pdf_tool.fix_outline(path, headings) == 2
+    assert pdf_tool.fix_outline(path, headings) == 3
     outline = PdfReader(path).outline
     assert outline[0].title == headings[1]
     assert [item.title for item in outline[1]] == headings[2:]

@@ -248,9 +248,12 @@ def fix_outline(path: Path, headings: list[str]) -> int:
     Chromium builds each title from the heading's printed lines: it drops the
     space where a heading wraps ("joint" + "forces" gives "jointforces") and
     repeats a heading that a page break pushed to the next page ("How to read
-    itHow to read it"). The outline items and ``headings`` run in document order;
-    an item takes the first heading, from the last one matched on, whose text
-    (without white space) it contains. The file is updated incrementally.
+    itHow to read it", or in pieces: "2.4. 2.4. The platform's orientation (paper
+    The platform's orientation (paper eq. 5-7)"). The outline items and
+    ``headings`` run in document order; an item takes the first heading, from
+    the last one matched on, whose text (without white space) it contains, or
+    else the next heading if that one's characters all appear in it in order.
+    The file is updated incrementally.
     """
     from pypdf import PdfWriter
     from pypdf.generic import NameObject, TextStringObject
@@ -269,17 +272,23 @@ def fix_outline(path: Path, headings: list[str]) -> int:
 
     if outlines is not None:
         walk(outlines.get_object().get("/First"))
+    def within(want, got):            # want's characters appear in got, in order
+        rest = iter(got)
+        return all(c in rest for c in want)
+
     j = changed = 0
     for item in items:
         got = _squash(str(item.get("/Title", "")))
-        for k in range(j, len(headings)):
-            want = _squash(headings[k])
-            if want and want in got:
-                if str(item.get("/Title")) != headings[k]:
-                    item[NameObject("/Title")] = TextStringObject(headings[k])
-                    changed += 1
-                j = k + 1
-                break
+        k = next((k for k in range(j, len(headings)) if _squash(headings[k]) and _squash(headings[k]) in got),
+                 None)
+        if k is None and j < len(headings) and within(_squash(headings[j]), got):
+            k = j                       # the next heading, its lines repeated in pieces
+        if k is None:
+            continue
+        if str(item.get("/Title")) != headings[k]:
+            item[NameObject("/Title")] = TextStringObject(headings[k])
+            changed += 1
+        j = k + 1
     if changed:
         tmp = path.with_suffix(".tmp.pdf")
         writer.write(tmp)
