@@ -23,5 +23,7 @@ try:  # the kinematics and dynamics layers
     from .kinematics import Kinematics, inverse_kinematics
     from .virtual_work import Dynamics, inverse_dynamics
     __all__ += ["Kinematics", "inverse_kinematics", "Dynamics", "inverse_dynamics"]
+    from .direct_kinematics import ForwardKinematics, forward_kinematics
+    __all__ += ["ForwardKinematics", "forward_kinematics"]
 except ImportError:  # pragma: no cover - during bootstrap only
     pass

@@ -117,3 +117,35 @@ def checked(fn):
                         kw[n] = _CHECKS[n](v, name, n)
         return fn(*args, **kw)
     return wrapper
+
+
+# ---------------------------------------------------------------- direct kinematics
+def robot_argument(v, fn, name="robot"):
+    """``v`` if it is a :class:`~prp3lib.robot.Robot`, else a TypeError naming ``fn`` and ``name``.
+
+    Examples
+    --------
+    >>> robot_argument(None, "f")
+    Traceback (most recent call last):
+    ...
+    TypeError: f: robot must be a prp3lib.Robot, got NoneType
+    """
+    return _robot(v, fn, name)
+
+
+def leg_states(v, fn, name):
+    """One state ``(3,)`` or N states ``(N, 3)`` of leg values as an (N, 3) float64 array, and whether it was one.
+
+    Examples
+    --------
+    >>> arr, one = leg_states([0.0, 0.1, 0.2], "f", "lam10")
+    >>> arr.shape, one
+    ((1, 3), True)
+    >>> leg_states("0.1", "f", "lam10")
+    Traceback (most recent call last):
+    ...
+    TypeError: f: lam10 must be an array of real numbers, got a string '0.1'
+    """
+    arr = _real_array(v, f"{fn}: {name}")
+    one = arr.ndim == 1 and arr.shape[0] == 3
+    return _legcols(arr.reshape(1, 3) if one else arr, fn, name), one
