@@ -24,7 +24,8 @@ __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure
            "plot_workspace_area", "legend_above", "plot_dynamics", "animation_html", "robot_points", "draw_robot", "update_robot", "plot_legs",
            "plot_powers", "plot_f21y", "plot_f21z", "plot_workspace", "plot_singularity_measures",
            "plot_condition_map",
-           "animate_motion", "show_message", "plot_residual", "draw_platform_frame", "draw_leg_frames", "draw_force_lines", "plot_acceleration_terms", "draw_virtual_motion"]
+           "animate_motion", "show_message", "plot_residual", "draw_platform_frame", "draw_leg_frames", "draw_force_lines", "plot_acceleration_terms", "draw_virtual_motion",
+           "draw_assembly"]
 
 #: One colour per leg, A, B, C (colour-blind safe).
 LEG_COLORS = ("#0072B2", "#D55E00", "#009E73")
@@ -1451,3 +1452,81 @@ def animation_html(anim, alt, caption=None):
         text = (f'<figure class="prp3-animation">{text}'
                 f"<figcaption>{_html.escape(caption)}</figcaption></figure>")
     return text
+
+
+def draw_assembly(robot: Robot, lam10, mode=0, ax=None, *, labels=True):
+    r"""Draw one of the two assemblies of the robot for given slider positions.
+
+    Parameters
+    ----------
+    robot : Robot
+    lam10 : sequence of 3 floats
+        Slider positions (m), inside the strokes.
+    mode : {0, 1}
+        0: the robot's own pose (:func:`prp3lib.forward_kinematics`); 1: the other
+        root of :math:`a\cos\phi + b\sin\phi = c`, the degenerate assembly at
+        :math:`\phi = \pi/3` (the platform on the base, every edge on its rail).
+    ax : matplotlib Axes, optional
+    labels : bool
+        Name the sliders and G, and give the orientation in the title.
+
+    Returns
+    -------
+    dict of artists: ``base``, ``platform``, ``sliders``, ``collars``, ``G``, ``labels``, ``title``.
+
+    Notes
+    -----
+    The sliders are drawn at their own positions (eq. 9), not from the pose, so that
+    the degenerate assembly, where eq. (10) gives no unique joint values, is drawn too.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> art = draw_assembly(Robot(), (0.05, 0.0, -0.03), mode=1)
+    >>> on_base = art["platform"].get_xy()[:3]              # the base triangle itself
+    >>> bool(np.allclose(np.sort(on_base, axis=0), np.sort(Robot().r00, axis=0)))
+    True
+    """
+    import matplotlib.patches as mpatches
+    from .direct_kinematics import assembly_modes
+    if mode not in (0, 1):
+        raise ValueError(f"draw_assembly: mode must be 0 (the robot's pose) or 1 (the other root), got {mode!r}")
+    lam = np.asarray(lam10, dtype=float).reshape(3)
+    m = assembly_modes(robot, lam)
+    q = m.q[0, mode]
+    P = robot_points(robot, q)
+    joints = robot.r00 + (robot.l0 / math.sqrt(3.0) + lam)[:, None] * robot.e
+    ax = _axes(ax, (4.5, 4.5))
+    art = {"base": mpatches.Polygon(robot.r00, closed=True, fill=False, lw=2.5, ec="0.35")}
+    ax.add_patch(art["base"])
+    style = (dict(fc="#F0E442", ec="k", lw=1.5, alpha=0.55) if mode == 0 else
+             dict(fc="none", ec="k", lw=1.5, ls="--", hatch="//"))
+    art["platform"] = mpatches.Polygon(P["platform"], closed=True, **style)
+    ax.add_patch(art["platform"])
+    art["sliders"], art["collars"] = [], []
+    for i in range(3):
+        sl = mpatches.Polygon(_slider_corners(robot, i, joints[i]), closed=True, fc=LEG_COLORS[i],
+                              ec="k", lw=0.8, zorder=4)
+        ax.add_patch(sl)
+        art["sliders"].append(sl)
+        (cl,) = ax.plot([joints[i, 0]], [joints[i, 1]], LEG_MARKERS[i], ms=7, mfc="white",
+                        mec=LEG_COLORS[i], mew=2, zorder=5)
+        art["collars"].append(cl)
+    (art["G"],) = ax.plot([q[0]], [q[1]], "k+", ms=10, mew=2, zorder=6)
+    art["labels"], art["title"] = [], None
+    if labels:
+        off = 0.1 * robot.l0
+        for i, name in enumerate(LEGS):
+            n = np.array([-E_RAIL[i][1], E_RAIL[i][0]])
+            art["labels"].append(ax.text(*(joints[i] - off * n), f"${name}_1$", color=LEG_COLORS[i],
+                                         ha="center", va="center", fontweight="bold"))
+        art["labels"].append(ax.text(q[0] + 0.4 * off, q[1] + 0.4 * off, "$G$", ha="left"))
+        what = "the robot's pose" if mode == 0 else "the other root"
+        art["title"] = ax.set_title(f"{what}: $\\phi$ = {math.degrees(q[2]):.1f}°", fontsize=10)
+    ax.set_xlim(-1.2 * robot.l0, 1.2 * robot.l0)
+    ax.set_ylim(-1.25 * robot.l0, 1.15 * robot.l0)
+    ax.set_aspect("equal")
+    ax.set_xlabel("$x_0$ (m)")
+    ax.set_ylabel("$y_0$ (m)")
+    return art

@@ -88,3 +88,68 @@ register(Exercise(
 ))
 
 register(Exercise(label="geometry-4", kind="written"))
+
+
+# ---------------------------------------------------------------- the direct problem
+def _pose_of_sliders(a, b, c):
+    """The robot's pose (xG, yG, phi) for the slider positions (a, b, c), by forward_kinematics."""
+    from ..direct_kinematics import forward_kinematics
+    return forward_kinematics(Robot(), [a, b, c]).q
+
+
+def _pose_with_g_at_o(a, b, c):
+    q = _pose_of_sliders(a, b, c).copy()
+    q[:2] = 0.0
+    return q
+
+
+register(Exercise(
+    label="geometry-5",
+    reference=_pose_of_sliders,
+    unit="m, m, rad",
+    params={"a": Param(0.040, 0.080, 0.060, 0.005), "b": Param(-0.010, 0.030, 0.010, 0.005),
+            "c": Param(-0.010, 0.030, -0.005, 0.005)},
+    hint="The sum of the three closures, each crossed with its edge, gives one equation in phi "
+         "alone, whose useful root is tan((phi - pi/3)/2) = (2 sum lambda10 - sqrt3 l0) / (3 l0); "
+         "then the closures of legs A and B crossed with their edges are two linear equations in G.",
+    mistakes=[
+        (lambda a, b, c: np.array([0.0, 0.0, math.pi / 3]),
+         "That is the other root, phi = pi/3: the platform lying on the base, a singular assembly "
+         "that every slider position has. The robot's own root is the other one."),
+        (_pose_with_g_at_o,
+         "phi is right, but G is not at O: the sliders are not equal, so solve the closures of two "
+         "legs, crossed with their edges, for the position of G."),
+    ],
+))
+
+
+def _slider_a_limit(b):
+    """The largest lambda10 of slider A, B and C held at b, for which every collar is on its edge."""
+    from scipy.optimize import brentq
+    from ..direct_kinematics import assembly_modes
+    robot = Robot()
+    lo, hi = robot.lam_min, robot.lam_max
+
+    def margin(la):
+        lam32 = assembly_modes(robot, [la, b, b]).lam32[0, 0]
+        return float(min((lam32 - lo).min(), (hi - lam32).min()))
+
+    return brentq(margin, b, hi, xtol=1e-14)   # at la = b the sliders are equal and G = O
+
+
+register(Exercise(
+    label="geometry-6",
+    reference=_slider_a_limit,
+    unit="m",
+    params={"b": Param(-0.120, -0.060, -0.100, 0.005)},
+    hint="Sweep lambda10 of slider A over its stroke with assembly_modes (or forward_kinematics, "
+         "catching WorkspaceError), plot the three collar positions lambda32 of the robot's root with "
+         "the stroke limits, and find where the first collar leaves its edge.",
+    mistakes=[
+        (lambda b: Robot().lam_max,
+         "That is the end of slider A's own stroke; a collar leaves its platform edge before it."),
+        (lambda b: Robot().lam_min,
+         "That is the lower end of slider A's stroke, where the sweep starts; the question asks "
+         "where the poses stop on the way up."),
+    ],
+))
