@@ -32,7 +32,8 @@ from .dynamics import _one_state
 from .robot import Robot
 from .trajectory import evaluate_motion
 
-__all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers"]
+__all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers",
+           "SliderFeedback"]
 
 
 def gains(wn, zeta=1.0, mass=1.0):
@@ -269,3 +270,118 @@ def compare_controllers(robot: Robot, traj, wn=20.0, *, mass_error=0.2, disturba
     }
     return {label: simulate(robot, ctl, t, q[:, 0], qd[:, 0], rtol=rtol, atol=atol)
             for label, ctl in cases.items()}
+
+
+# ---------------------------------------------------------------- slider encoders only
+class SliderFeedback:
+    r"""A sampled controller that measures only the three slider positions and rebuilds the state.
+
+    At each control instant :math:`t_k` it
+
+    1. reads the sliders: :math:`\tilde\lambda_{10} = Q(\lambda_{10}(q) + n_k)`, the true
+       positions (eq. 10) plus Gaussian noise :math:`n_k` of standard deviation ``noise``,
+       rounded to a multiple of ``quantum`` by :math:`Q` (an encoder's step);
+    2. rebuilds the pose with :func:`prp3lib.direct_kinematics.forward_kinematics`,
+       :math:`\hat q_k = \mathrm{FK}(\tilde\lambda_{10})`;
+    3. estimates the rates by a backward difference passed through a first-order
+       low-pass filter of time constant :math:`\tau` (``tau``), discretised by the
+       backward Euler rule:
+       :math:`\hat{\dot q}_k = \hat{\dot q}_{k-1} + \alpha\big((\hat q_k - \hat q_{k-1})/\Delta t
+       - \hat{\dot q}_{k-1}\big)`, :math:`\alpha = \Delta t/(\tau + \Delta t)`,
+       :math:`\Delta t = t_k - t_{k-1}` (``tau = 0``: the plain difference);
+    4. returns ``controller(t_k, q_hat, qd_hat)``.
+
+    It keeps state from call to call, so it must be called once per instant, at
+    increasing times: use it with ``simulate(..., control_period=T)`` or
+    :func:`prp3lib.mujoco.run`. A fresh one (or :meth:`reset`) per run.
+
+    Parameters
+    ----------
+    robot : Robot
+        The geometry of the sensors and of the reconstruction.
+    controller : callable
+        ``controller(t, q, qd) -> (3,)``, e.g. :class:`ComputedForce`.
+    noise : float
+        Standard deviation of the slider noise (m), >= 0.
+    quantum : float
+        Encoder step (m), >= 0 (0: no quantisation).
+    tau : float
+        Time constant of the velocity filter (s), >= 0.
+    seed : int, optional
+        Seed of the noise generator.
+    qd0 : sequence of 3 floats
+        The rate estimate before the first instant (default: at rest).
+
+    Attributes
+    ----------
+    log : dict of lists
+        ``t``, ``lam10`` (the readings), ``q`` and ``qd`` (the estimates) at every instant.
+
+    Notes
+    -----
+    Beyond the paper: eq. (10) as the sensor model, its closed-form inverse as the
+    reconstruction.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot
+    >>> fb = SliderFeedback(Robot(), lambda t, q, qd: np.asarray(q), quantum=1e-4)
+    >>> fb(0.0, [0.0, 0.02, 0.0], [0.0, 0.0, 0.0]).round(4).tolist()   # the pose rebuilt from 0.1 mm steps
+    [-0.0, 0.0199, 0.0]
+    >>> fb.log["lam10"][0].round(4).tolist()
+    [0.0231, -0.0115, -0.0115]
+    """
+
+    def __init__(self, robot: Robot, controller, *, noise=0.0, quantum=0.0, tau=0.0, seed=None,
+                 qd0=(0.0, 0.0, 0.0)):
+        if not isinstance(robot, Robot):
+            raise TypeError(f"SliderFeedback: robot must be a prp3lib.Robot, got {type(robot).__name__}")
+        if not callable(controller):
+            raise TypeError("SliderFeedback: controller must be a callable controller(t, q, qd) -> (3,), "
+                            f"got {type(controller).__name__}")
+        for name, v in (("noise", noise), ("quantum", quantum), ("tau", tau)):
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+                raise TypeError(f"SliderFeedback: {name} must be a real number, got {type(v).__name__}")
+            if not (math.isfinite(v) and v >= 0):
+                raise ValueError(f"SliderFeedback: {name} must be finite and >= 0, got {v}")
+        self.robot, self.controller = robot, controller
+        self.noise, self.quantum, self.tau = float(noise), float(quantum), float(tau)
+        self.seed, self.qd0 = seed, _measured("qd0", qd0)
+        self.reset()
+
+    def reset(self):
+        """Forget the previous instants (and restart the noise from its seed)."""
+        self._rng = np.random.default_rng(self.seed)
+        self._last = None
+        self.log = {"t": [], "lam10": [], "q": [], "qd": []}
+
+    def measure(self, q):
+        """The slider readings (3,) at the true pose ``q``: eq. (10), noise, then the encoder step."""
+        from .geometry import leg_geometry
+        lam = leg_geometry(self.robot, np.asarray(_measured("q", q)).reshape(3, 1)).lam10[0]
+        if self.noise > 0.0:
+            lam = lam + self._rng.normal(0.0, self.noise, 3)
+        if self.quantum > 0.0:
+            lam = self.quantum * np.round(lam / self.quantum)
+        return lam
+
+    def __call__(self, t, q, qd=None):
+        from .direct_kinematics import forward_kinematics
+        t = float(t)
+        if self._last is not None and not t > self._last[0]:
+            raise ValueError(f"SliderFeedback is a sampled controller: called at t = {t:.9g} s after "
+                             f"t = {self._last[0]:.9g} s; call it once per instant at increasing times "
+                             "(simulate(..., control_period=T) or prp3lib.mujoco.run), or reset() it")
+        lam = self.measure(q)
+        q_hat = forward_kinematics(self.robot, lam).q
+        if self._last is None:
+            qd_hat = np.array(self.qd0)
+        else:
+            t0, q0, qd0 = self._last
+            dt = t - t0
+            raw = (q_hat - q0) / dt
+            qd_hat = qd0 + dt / (self.tau + dt) * (raw - qd0)
+        self._last = (t, q_hat, qd_hat)
+        for key, v in zip(("t", "lam10", "q", "qd"), (t, lam, q_hat, qd_hat)):
+            self.log[key].append(v)
+        return np.asarray(self.controller(t, q_hat, qd_hat), dtype=float)

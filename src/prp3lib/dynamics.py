@@ -47,7 +47,7 @@ from .velocities import (TOL_TYPE_II, _det_scale, check_type_ii, inverse_jacobia
 
 __all__ = ["actuator_forces", "mass_matrix", "bias_forces", "pose_mass_matrix",
            "forward_dynamics", "state_matrix", "open_loop_eigenvalues", "Simulation",
-           "simulate"]
+           "simulate", "sample_times"]
 
 _COORDS = ("xG", "yG", "phi")
 
@@ -632,7 +632,7 @@ def _margins(robot, q):
 
 
 def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e-10,
-             max_step=math.inf, rhs="fast"):
+             max_step=math.inf, rhs="fast", control_period=None):
     r"""Integrate the forward dynamics under given actuator forces.
 
     Parameters
@@ -654,6 +654,13 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         ten to fifty times cheaper per call; ``"vectorised"`` with the vectorised
         kernels of :func:`mass_matrix` and :func:`bias_forces` on one sample
         (the cross-check). They agree to rounding.
+    control_period : float, optional
+        A sampled-data controller (s): the law is called once at each instant
+        :math:`t_k = t_0 + kT` with the state it measures there, and its forces
+        are held (zero-order hold) until :math:`t_{k+1}`; the integration restarts
+        at every instant. ``None`` (the default): the law is evaluated at every
+        stage of the integrator, a continuous controller. ``stats`` then also
+        holds ``law_calls`` and ``control_period``. See :func:`sample_times`.
 
     Returns
     -------
@@ -690,6 +697,9 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     (True, (2, 3))
     """
     from scipy.integrate import solve_ivp
+    if control_period is not None:
+        return _simulate_sampled(robot, f10, t, q0, qd0, control_period,
+                                 dict(method=method, rtol=rtol, atol=atol, max_step=max_step, rhs=rhs))
     _check_robot(robot)
     if rhs not in ("fast", "vectorised"):
         raise ValueError(f"rhs must be 'fast' or 'vectorised', got {rhs!r}")
@@ -757,6 +767,97 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         err = _event_error(robot, k, te, ye)
         err.result = res
         raise err
+    return res
+
+
+# ---------------------------------------------------------------- sampled-data control
+def sample_times(t0, t1, period):
+    r"""The control instants :math:`t_k = t_0 + kT` of a sampled controller on :math:`[t_0, t_1)`.
+
+    Parameters
+    ----------
+    t0, t1 : float
+        Start and end of the simulation (s), ``t1 > t0``.
+    period : float
+        Sampling period :math:`T` (s), finite and > 0.
+
+    Returns
+    -------
+    ndarray (K,)
+        :math:`K = \lceil (t_1 - t_0)/T \rceil` instants (an instant within
+        :math:`10^{-9} T` of :math:`t_1` is not one: its force would act on no time).
+
+    Notes
+    -----
+    Beyond the paper: a zero-order hold of the law's output between two instants.
+
+    Examples
+    --------
+    >>> sample_times(0.0, 0.01, 0.002).round(12).tolist()
+    [0.0, 0.002, 0.004, 0.006, 0.008]
+    >>> sample_times(0.0, 0.005, 0.002).tolist()     # the last interval is shorter
+    [0.0, 0.002, 0.004]
+    """
+    if isinstance(period, bool) or not isinstance(period, (int, float, np.integer, np.floating)):
+        raise TypeError(f"control_period must be a real number (s), got {type(period).__name__}")
+    T = float(period)
+    if not (math.isfinite(T) and T > 0.0):
+        raise ValueError(f"control_period must be finite and > 0 (s), got {period}")
+    n = max(1, math.ceil((t1 - t0) / T - 1e-9))
+    if n > 10_000_000:
+        raise ValueError(f"control_period = {T:g} s gives {n} control instants over "
+                         f"[{t0:g}, {t1:g}] s (more than 1e7); choose a longer period")
+    return t0 + T * np.arange(n)
+
+
+def _simulate_sampled(robot, f10, t, q0, qd0, period, options):
+    """:func:`simulate` under a zero-order hold: one continuous integration per sample interval."""
+    _check_robot(robot)
+    t = as_time(t)
+    if t.shape[0] < 2 or not (np.diff(t) > 0).all():
+        raise ValueError("t must hold at least 2 increasing times")
+    law = _force_law(f10, t)
+    tk = sample_times(float(t[0]), float(t[-1]), period)
+    ends = np.append(tk[1:], t[-1])
+    q = _as_states("q0", q0)[0]
+    qd = _as_states("qd0", qd0)[0]
+    out_q, out_qd, out_f = [], [], []
+    nfev = 0
+    j = 0                                           # next output time to record
+    for k in range(tk.shape[0]):
+        a, b = float(tk[k]), float(ends[k])
+        u = np.array(law(a, q, qd))                 # the one call of instant k
+        last = k == tk.shape[0] - 1
+        stop = np.searchsorted(t, b, side="right" if last else "left")
+        outs = t[j:stop]
+        ts = np.unique(np.concatenate([[a], outs, [b]]))
+        try:
+            part = simulate(robot, lambda s, x, xd: u, ts, q, qd, **options)
+        except PRP3Error as err:
+            part = getattr(err, "result", None)
+            if part is not None:
+                keep = np.isin(part.t, outs)
+                out_q += list(part.q[keep])
+                out_qd += list(part.qd[keep])
+                out_f += [u] * int(keep.sum())
+            err.result = _sampled_result(t[:len(out_q)], out_q, out_qd, out_f, nfev, k + 1, period)
+            raise
+        nfev += part.stats["nfev"]
+        keep = np.isin(ts, outs)
+        out_q += list(part.q[keep])
+        out_qd += list(part.qd[keep])
+        out_f += [u] * int(keep.sum())
+        j = stop
+        q, qd = part.q[-1].copy(), part.qd[-1].copy()
+    return _sampled_result(t, out_q, out_qd, out_f, nfev, tk.shape[0], period, options["method"])
+
+
+def _sampled_result(t, q, qd, f, nfev, calls, period, method=None):
+    res = Simulation()
+    res.t = np.asarray(t, dtype=float).copy()
+    res.q, res.qd, res.f10 = (np.array(v, dtype=float).reshape(-1, 3) for v in (q, qd, f))
+    res.stats = dict(nfev=nfev, njev=0, nlu=0, status=0, message="sampled-data control",
+                     method=method, law_calls=calls, control_period=float(period))
     return res
 
 

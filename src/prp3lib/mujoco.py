@@ -38,7 +38,7 @@ from .robot import ALPHA, LEGS, Robot
 from .trajectory import PoseTrajectory
 
 __all__ = ["model_xml", "load", "joint_state", "set_pose", "platform_pose", "pin_forces",
-           "rigid_forces", "Tracking", "track"]
+           "rigid_forces", "Tracking", "track", "run"]
 
 #: Joints in the order of the model's degrees of freedom (the tree's order).
 JOINTS = ("lam10_A", "phi21_A", "lam32_A", "lam32_B", "lam32_C", "lam10_B", "lam10_C")
@@ -357,7 +357,7 @@ class Tracking:
 
 
 def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None, feedforward=True,
-          **options):
+          control_period=None, **options):
     r"""Drive MuJoCo with inverse-dynamics feedforward and a PD loop on the sliders.
 
     In the step from :math:`t_k` to :math:`t_k + h` the sliders receive
@@ -383,6 +383,11 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
         ``robot``), to show a model error.
     feedforward : bool
         False leaves the PD loop alone.
+    control_period : float, optional
+        A sampled controller (s), a whole number of time steps: the forces
+        (feedforward at the instant and PD on the state measured then) are
+        computed at :math:`t_k = kT` and held until :math:`t_{k+1}`. ``None``:
+        every step, with the mid-step feedforward.
     **options
         Passed to :func:`model_xml`.
 
@@ -408,7 +413,9 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
     h = m.opt.timestep
     nsteps = int(round(duration / h))
     ts = np.arange(nsteps + 1) * h
-    ff = inverse_dynamics(robot if model is None else model, traj, ts[:-1] + 0.5 * h).f10
+    hold = 1 if control_period is None else _steps(control_period, h, "control_period", "track")
+    ff = inverse_dynamics(robot if model is None else model, traj,
+                          ts[:-1] + 0.5 * h if hold == 1 else ts[:-1]).f10
     if not feedforward:
         ff[:] = 0.0
     plan = inverse_kinematics(robot, traj, ts)
@@ -424,9 +431,10 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
     out.pins = np.zeros((len(rec), 2, 2))
     r = 0
     for k in range(nsteps + 1):
-        pd = kp * (lam_d[k] - d.qpos[sl]) + kd * (v_d[k] - d.qvel[sl])
-        f = pd + ff[min(k, nsteps - 1)]
-        d.ctrl[:] = f
+        if hold == 1 or k == 0 or (k % hold == 0 and k < nsteps):     # a control instant
+            pd = kp * (lam_d[k] - d.qpos[sl]) + kd * (v_d[k] - d.qvel[sl])
+            f = pd + ff[min(k, nsteps - 1)]
+            d.ctrl[:] = f
         if k % every == 0:
             mujoco.mj_forward(m, d)
             out.q[r] = platform_pose(m, d)[0]
@@ -434,4 +442,102 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
             r += 1
         if k < nsteps:
             mujoco.mj_step(m, d)
+    return out
+
+
+# ---------------------------------------------------------------- any force law, sampled
+def _steps(value, h, what, fn="run"):
+    """``value`` (s) as a whole number of MuJoCo steps of ``h`` s; ValueError if it is not one."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) \
+            or not math.isfinite(value) or value < 0 or (what == "control_period" and value == 0):
+        raise ValueError(f"{fn}: {what} must be a finite time > 0 (s), got {value!r}")
+    n = value / h
+    k = int(round(n))
+    if abs(n - k) > 1e-6 or (what == "control_period" and k == 0):
+        raise ValueError(f"{fn}: {what} = {value:.9g} s is not a whole number of MuJoCo time steps "
+                         f"({h:g} s); choose the timestep to divide it")
+    return k
+
+
+def run(robot: Robot, law, t, q0, qd0, *, control_period=None, **options):
+    r"""Drive the MuJoCo model with any force law that :func:`prp3lib.dynamics.simulate` takes.
+
+    Parameters
+    ----------
+    robot : Robot
+    law : callable
+        ``law(t, q, qd) -> (3,)`` slider forces (N) for the pose and rates measured
+        on the model (:func:`platform_pose`), the same callable as simulate's.
+    t : array_like (N,)
+        Increasing output times (s), each a whole number of time steps from ``t[0]``.
+    q0, qd0 : sequence of 3 floats
+        Initial pose and rates (:func:`set_pose`).
+    control_period : float, optional
+        Sampling period T (s), a whole number of time steps: the law is called at
+        :math:`t_k = t_0 + kT` (:func:`prp3lib.dynamics.sample_times`) and its output
+        held until :math:`t_{k+1}`, as ``simulate(..., control_period=T)`` does.
+        ``None``: the law is called at the start of every time step.
+    **options
+        Passed to :func:`model_xml` (``timestep``, ``integrator``, ...).
+
+    Returns
+    -------
+    prp3lib.dynamics.Simulation
+        ``t``, ``q``, ``qd``, ``f10`` (the forces held at ``t``), and ``stats`` with
+        ``law_calls``, ``steps`` and ``control_period``.
+
+    Notes
+    -----
+    Beyond the paper: the forces of a controller applied to an independent model.
+
+    Examples
+    --------
+    >>> from prp3lib.dynamics import bias_forces
+    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])[0]
+    >>> res = run(Robot(), lambda t, q, qd: f, [0.0, 0.01], [0, 0, 0], [0, 0, 0],
+    ...           control_period=0.002, timestep=1e-4)
+    >>> res.stats["law_calls"], bool(abs(res.q).max() < 1e-9)
+    (5, True)
+    """
+    from .dynamics import Simulation, sample_times
+    from .trajectory import as_time
+    if not isinstance(robot, Robot):
+        raise TypeError(f"run: robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    if not callable(law):
+        raise TypeError(f"run: law must be a callable law(t, q, qd) -> (3,), got {type(law).__name__}")
+    t = as_time(t)
+    if t.shape[0] < 2 or not (np.diff(t) > 0).all():
+        raise ValueError("run: t must hold at least 2 increasing times")
+    mujoco = _mujoco()
+    m, d = load(robot, **options)
+    h = m.opt.timestep
+    rec = [_steps(float(tj - t[0]), h, f"t[{j}] - t[0]") for j, tj in enumerate(t)]
+    total = rec[-1]
+    if control_period is None:
+        hold, instants = 1, t[0] + h * np.arange(total)
+    else:
+        instants = sample_times(float(t[0]), float(t[-1]), control_period)
+        hold = _steps(control_period, h, "control_period")
+    set_pose(robot, m, d, q0, qd0)
+    out = Simulation()
+    out.t = t.copy()
+    out.q, out.qd, out.f10 = np.zeros((3, t.shape[0], 3))
+    calls, r = 0, 0
+    for n in range(total + 1):
+        if n < total and n % hold == 0:
+            q, qd = platform_pose(m, d)
+            f = np.asarray(law(float(instants[n // hold]), q, qd), dtype=float)
+            if f.shape != (3,) or not np.isfinite(f).all():
+                raise ValueError(f"run: the law must return 3 finite forces, got {f!r} at "
+                                 f"t = {instants[n // hold]:.6g} s")
+            d.ctrl[:] = f
+            calls += 1
+        while r < len(rec) and rec[r] == n:
+            out.q[r], out.qd[r] = platform_pose(m, d)
+            out.f10[r] = d.ctrl
+            r += 1
+        if n < total:
+            mujoco.mj_step(m, d)
+    out.stats = dict(law_calls=calls, steps=total, timestep=h,
+                     control_period=None if control_period is None else float(control_period))
     return out

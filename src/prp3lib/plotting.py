@@ -1463,7 +1463,7 @@ def draw_assembly(robot: Robot, lam10, mode=0, ax=None, *, labels=True):
     lam10 : sequence of 3 floats
         Slider positions (m), inside the strokes.
     mode : {0, 1}
-        0: the robot's own pose (:func:`prp3lib.forward_kinematics`); 1: the other
+        0: the robot's own pose (:func:`prp3lib.direct_kinematics.forward_kinematics`); 1: the other
         root of :math:`a\cos\phi + b\sin\phi = c`, the degenerate assembly at
         :math:`\phi = \pi/3` (the platform on the base, every edge on its rail).
     ax : matplotlib Axes, optional
