@@ -166,3 +166,13 @@ def test_slider_feedback_tracks_and_noise_costs_accuracy():
 def test_slider_feedback_refuses_bad_parameters(kw, exc):
     with pytest.raises(exc, match="SliderFeedback"):
         SliderFeedback(ROBOT, lambda t, q, qd: np.zeros(3), **kw)
+
+
+def test_sampling_study_finds_the_limit_of_one_axis():
+    from prp3lib.control import largest_stable_period, sampling_study
+    st = sampling_study(ROBOT, LIFT, [0.02, 0.04, 0.06], n=31)
+    assert st.t_max == largest_stable_period(400.0, 40.0) == 0.05
+    assert st.failure[0] is None and st.failure[1] is None and "simulate" in st.failure[2]
+    assert st.continuous[0] < st.error_G[0] < st.error_G[1] < 1e-5 and st.error_G[2] == math.inf
+    with pytest.raises(ValueError, match="control_period"):
+        sampling_study(ROBOT, LIFT, [0.0], n=3)

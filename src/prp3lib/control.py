@@ -33,7 +33,8 @@ from .robot import Robot
 from .trajectory import evaluate_motion
 
 __all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers",
-           "SliderFeedback"]
+           "SliderFeedback", "sampled_pd_matrix", "largest_stable_period", "SamplingStudy",
+           "sampling_study"]
 
 
 def gains(wn, zeta=1.0, mass=1.0):
@@ -385,3 +386,172 @@ class SliderFeedback:
         for key, v in zip(("t", "lam10", "q", "qd"), (t, lam, q_hat, qd_hat)):
             self.log[key].append(v)
         return np.asarray(self.controller(t, q_hat, qd_hat), dtype=float)
+
+
+# ---------------------------------------------------------------- sampling period
+def sampled_pd_matrix(kp, kd, period, mass=1.0):
+    r"""The one-step matrix :math:`\Phi` of a mass under a PD law sampled with a zero-order hold.
+
+    For :math:`m\ddot e = u`, :math:`u_k = -k_p e_k - k_d \dot e_k` held over
+    :math:`[t_k, t_k + T)`, the state :math:`x = (e, \dot e)` obeys
+    :math:`x_{k+1} = \Phi x_k`, :math:`\Phi = A - B K` with
+    :math:`A = \begin{bmatrix}1 & T\\ 0 & 1\end{bmatrix}`,
+    :math:`B = \tfrac1m[T^2/2,\ T]^T`, :math:`K = [k_p,\ k_d]`.
+
+    Parameters
+    ----------
+    kp, kd : float
+        Gains (N/m, N s/m), or (1/s^2, 1/s) with ``mass=1``, as :func:`gains` gives.
+    period : float
+        Sampling period T (s), > 0.
+    mass : float
+        The mass m (kg), > 0.
+
+    Returns
+    -------
+    ndarray (2, 2)
+
+    Notes
+    -----
+    Beyond the paper: under computed-force control with an exact model each pose
+    coordinate's error is such a unit mass (:class:`ComputedForce`), up to terms of
+    higher order in T.
+
+    Examples
+    --------
+    >>> sampled_pd_matrix(400.0, 40.0, 0.01).round(6).tolist()
+    [[0.98, 0.008], [-4.0, 0.6]]
+    """
+    kp, kd = _nonnegative("kp", kp), _nonnegative("kd", kd)
+    T, m = _positive("period", period), _positive("mass", mass)
+    return np.array([[1.0 - kp * T * T / (2 * m), T - kd * T * T / (2 * m)],
+                     [-kp * T / m, 1.0 - kd * T / m]])
+
+
+def largest_stable_period(kp, kd, mass=1.0):
+    r"""The largest sampling period for which the sampled PD loop of :func:`sampled_pd_matrix` is stable (s).
+
+    The characteristic polynomial of :math:`\Phi` is :math:`z^2 + a_1 z + a_0` with
+    :math:`a_1 = k_pT^2/(2m) + k_dT/m - 2` and :math:`a_0 = 1 - k_dT/m + k_pT^2/(2m)`.
+    Jury's conditions: :math:`P(1) = k_pT^2/m > 0` always; :math:`P(-1) = 4 - 2k_dT/m > 0`,
+    so :math:`T < 2m/k_d`; and :math:`a_0 < 1`, so :math:`T < 2k_d/k_p` (the third,
+    :math:`a_0 > -1`, fails only beyond the first). Hence
+
+    .. math:: T_{\max} = \min\left(\frac{2m}{k_d},\ \frac{2k_d}{k_p}\right),
+
+    :math:`1/\omega_n` for critical damping (:math:`k_p = m\omega_n^2`, :math:`k_d = 2m\omega_n`).
+
+    Parameters
+    ----------
+    kp, kd : float
+        Gains, > 0.
+    mass : float
+        The mass m (kg), > 0.
+
+    Notes
+    -----
+    Beyond the paper: the discrete-time stability of one axis.
+
+    Examples
+    --------
+    >>> largest_stable_period(*gains(20.0))        # 1 / wn
+    0.05
+    """
+    kp, kd, m = _positive("kp", kp), _positive("kd", kd), _positive("mass", mass)
+    return min(2.0 * m / kd, 2.0 * kd / kp)
+
+
+def _nonnegative(name, v):
+    if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a real number, got {type(v).__name__}")
+    if not (math.isfinite(v) and v >= 0):
+        raise ValueError(f"{name} must be finite and >= 0, got {v}")
+    return float(v)
+
+
+def _positive(name, v):
+    v = _nonnegative(name, v)
+    if v == 0.0:
+        raise ValueError(f"{name} must be > 0, got {v}")
+    return v
+
+
+class SamplingStudy:
+    """Result of :func:`sampling_study`.
+
+    Attributes
+    ----------
+    periods : ndarray (K,)
+        Sampling periods (s).
+    error_G, error_phi : ndarray (K,)
+        Largest tracking error of G (m) and of phi (rad) over the motion; ``inf``
+        where the simulation stopped (see ``failure``).
+    failure : list of str or None
+        The error message of a run that left the workspace or met a singularity.
+    continuous : tuple of float
+        The same two errors under the continuous law.
+    t_max : float
+        :func:`largest_stable_period` of one axis for the gains.
+    """
+
+    __slots__ = ("periods", "error_G", "error_phi", "failure", "continuous", "t_max")
+
+
+def sampling_study(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
+    r"""Tracking error of computed-force control against its sampling period.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot, and the controller's (exact) model.
+    traj : trajectory
+        The planned motion, from its planned initial state, over its duration.
+    periods : sequence of float
+        Sampling periods (s), each > 0.
+    wn, zeta : float
+        Bandwidth and damping (:func:`gains`).
+    n : int
+        Output samples of each simulation.
+
+    Returns
+    -------
+    SamplingStudy
+
+    Notes
+    -----
+    Beyond the paper: ``simulate(..., control_period=T)`` under :class:`ComputedForce`.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, CosineTrajectory
+    >>> st = sampling_study(Robot(), CosineTrajectory(y_amp=0.025, duration=0.2), [0.01], n=3)
+    >>> bool(st.error_G[0] > st.continuous[0]), st.t_max
+    (True, 0.05)
+    """
+    from .dynamics import simulate
+    from .errors import PRP3Error
+    if not isinstance(robot, Robot):
+        raise TypeError(f"sampling_study: robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    periods = np.asarray(periods, dtype=float).reshape(-1)
+    t = np.linspace(0.0, traj.duration, n)
+    _, q, qd, _ = evaluate_motion(traj, t[:1])
+
+    def errors(period):
+        sim = simulate(robot, ComputedForce(robot, traj, wn, zeta), t, q[:, 0], qd[:, 0],
+                       control_period=period)
+        e = np.abs(tracking_error(sim, traj))
+        return float(e[:, :2].max()), float(e[:, 2].max())
+
+    out = SamplingStudy()
+    out.periods, out.continuous = periods, errors(None)
+    out.error_G, out.error_phi = np.empty((2, periods.shape[0]))
+    out.failure = []
+    for k, T in enumerate(periods.tolist()):
+        try:
+            out.error_G[k], out.error_phi[k] = errors(T)
+            out.failure.append(None)
+        except PRP3Error as exc:
+            out.error_G[k] = out.error_phi[k] = math.inf
+            out.failure.append(str(exc))
+    out.t_max = largest_stable_period(*gains(wn, zeta))
+    return out

@@ -22,7 +22,7 @@ from .robot import Robot
 from .trajectory import CosineTrajectory
 
 __all__ = ["F_LIMIT", "plot_growth", "plot_errors", "plot_forces", "control_figure",
-           "control_interact"]
+           "control_interact", "plot_sampling_study"]
 
 #: The actuator force limit assumed in the book (N), per slider.
 F_LIMIT = 40.0
@@ -261,3 +261,46 @@ def control_interact(robot=None):
         control_figure(wn, mass_error, disturbance, robot=robot, fig=fig)
 
     return live_figure(draw, controls, figsize=_FIGSIZE)
+
+
+def plot_sampling_study(study, ax=None):
+    r"""Tracking error of G against the sampling period, from :func:`~prp3lib.control.sampling_study`.
+
+    Log-log; the continuous law as a dotted line, the periods whose simulation
+    stopped as crosses at the top, and the one-axis stability limit
+    :math:`T_{\max}` as a vertical dashed line.
+
+    Returns
+    -------
+    list of artists
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from types import SimpleNamespace
+    >>> st = SimpleNamespace(periods=np.array([0.01, 0.1]), error_G=np.array([1e-6, np.inf]),
+    ...                      continuous=(1e-11, 0.0), t_max=0.05)
+    >>> len(plot_sampling_study(st))
+    4
+    """
+    ax = _axes(ax, (6.0, 3.6))
+    T = 1e3 * np.asarray(study.periods, dtype=float)
+    e = np.asarray(study.error_G, dtype=float)
+    ok = np.isfinite(e)
+    art = ax.loglog(T[ok], e[ok], "o-", color=_COLORS[0], label="sampled, held forces")
+    top = (e[ok].max() if ok.any() else 1e-6) * 10.0
+    art.append(ax.plot(T[~ok], np.full((~ok).sum(), top), "x", color=_COLORS[4], ms=9, mew=2,
+                       label="simulation stopped (diverged)")[0])
+    art.append(ax.axhline(max(study.continuous[0], 1e-14), color="0.4", ls=":",
+                          label="continuous law"))
+    art.append(ax.axvline(1e3 * study.t_max, color="k", ls="--", lw=1,
+                          label=r"$T_{\max}$ of one axis"))
+    ax.set_xlabel("sampling period T (ms)")
+    ax.set_ylabel("max error of G (m)")
+    ax.legend(fontsize=8, loc="lower right")
+    return art

@@ -79,3 +79,26 @@ register(Exercise(
 ))
 
 register(Exercise(label="control-4", kind="written"))
+
+
+def _t_max(wn, zeta):
+    """Largest stable sampling period (s) of a unit mass under a held PD law of bandwidth wn, damping zeta."""
+    from ..control import gains, largest_stable_period
+    return largest_stable_period(*gains(wn, zeta))
+
+
+register(Exercise(
+    label="control-5",
+    reference=_t_max,
+    unit="s",
+    params={"wn": Param(10.0, 60.0, 20.0, 5.0), "zeta": Param(0.3, 1.5, 1.0, 0.1)},
+    hint="Write Phi = A - B K for one period of the held force, then Jury's conditions on "
+         "z^2 + a1 z + a0: P(1) > 0, P(-1) > 0 and |a0| < 1; the smallest bound on T is the answer.",
+    mistakes=[
+        (lambda wn, zeta: 1.0 / _t_max(wn, zeta),
+         "That is a sampling rate (1/s), the inverse of the period asked for."),
+        (lambda wn, zeta: 2.0 * np.pi / wn,
+         "That is the period of the undamped oscillation, 2 pi / wn; the limit comes from Jury's "
+         "conditions on the characteristic polynomial of Phi."),
+    ],
+))
