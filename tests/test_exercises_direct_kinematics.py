@@ -20,7 +20,10 @@ LO = -L0 / S3
 def hand_pose(a, b, c):
     """phi from tan((phi - pi/3)/2) = (2 sum - sqrt3 l0)/(3 l0); G from legs A and B of eq. (10)."""
     phi = math.pi / 3 + 2 * math.atan((2 * (a + b + c) - S3 * L0) / (3 * L0))
-    x, y = fsolve(lambda g: hand_eq10(g[0], g[1], phi)[0][:2] - [a, b], [0.0, 0.0], xtol=1e-12)
+    # at fixed phi the printed eq. (10) is affine in G: three evaluations give it exactly
+    base = hand_eq10(0.0, 0.0, phi)[0][:2]
+    cols = [hand_eq10(0.01, 0.0, phi)[0][:2] - base, hand_eq10(0.0, 0.01, phi)[0][:2] - base]
+    x, y = 0.01 * np.linalg.solve(np.column_stack(cols), np.array([a, b]) - base)
     assert abs(hand_eq10(x, y, phi)[0][2] - c) < 1e-12       # the third leg closes too
     return [x, y, phi]
 
