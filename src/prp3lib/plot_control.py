@@ -300,6 +300,9 @@ def plot_sampling_study(study, ax=None):
                           label="continuous law"))
     art.append(ax.axvline(1e3 * study.t_max, color="k", ls="--", lw=1,
                           label=r"$T_{\max}$ of one axis"))
+    from matplotlib.ticker import NullFormatter
+    ax.set_xticks(T, [f"{v:g}" for v in T])
+    ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("sampling period T (ms)")
     ax.set_ylabel("max error of G (m)")
     ax.legend(fontsize=8, loc="lower right")
