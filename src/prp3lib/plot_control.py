@@ -187,7 +187,7 @@ def control_figure(wn=20.0, mass_error=0.2, disturbance=2.0, duration=3.0, *, ro
     >>> len(art["errors"]), art["message"] is None
     (4, True)
     >>> print(control_figure(wn=-1.0)[1]["message"].get_text())
-    gains: wn must be finite and > 0, got -1.0
+    gains: wn must be > 0, got -1.0
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     import matplotlib.pyplot as plt
