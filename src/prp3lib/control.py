@@ -178,7 +178,7 @@ class ComputedForce:
                               f"the gains kp = {self.kp:g}, kd = {self.kd:g} are too large")
 
     def unchecked(self, t, q, qd):
-        """the call (``__call__``) without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
+        """The call (``__call__``) without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
         return np.array(self._law(t, q.tolist(), qd.tolist()))
 
     def _law(self, t, q, qd):
@@ -260,7 +260,7 @@ class JointPD:
         return f
 
     def unchecked(self, t, q, qd):
-        """the call (``__call__``) without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
+        """The call (``__call__``) without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
         f = np.array(self._pd(t, q.tolist(), qd.tolist()))
         if self.feedforward is not None:
             f = f + np.asarray(self.feedforward(t), dtype=float)
@@ -300,7 +300,7 @@ class Disturbed:
                             shape=(3,)) + self.force
 
     def unchecked(self, t, q, qd):
-        """the call (``__call__``) with the controller's ``unchecked`` law if it has one, and no checks."""
+        """The call (``__call__``) with the controller's ``unchecked`` law if it has one, and no checks."""
         law = getattr(self.controller, "unchecked", self.controller)
         return np.asarray(law(t, q, qd), dtype=float) + self.force
 
