@@ -28,16 +28,16 @@ def hand_pose(a, b, c):
     return [x, y, phi]
 
 
-def hand_limit(b):
-    """Pose with sliders B = C = b and collar A at its lower stroke end; slider A's value there."""
+def hand_limit(b, c):
+    """Pose with sliders B = b, C = c and collar A at its lower stroke end; slider A's value there."""
     def eqs(v):
         lam10, lam32 = hand_eq10(*v)
-        return [lam10[1] - b, lam10[2] - b, lam32[0] - LO]
+        return [lam10[1] - b, lam10[2] - c, lam32[0] - LO]
     v = fsolve(eqs, [-0.05, 0.15, 0.3], xtol=1e-12)
     assert np.abs(eqs(v)).max() < 1e-12
     lam10, lam32 = hand_eq10(*v)
     assert (lam32[1:] > LO).all() and (lam32 < 2 * L0 / S3).all()   # the others still inside
-    return lam10[0]
+    return [lam10[0], v[2]]
 
 
 def test_geometry_5_contract():

@@ -126,32 +126,34 @@ register(Exercise(
 ))
 
 
-def _slider_a_limit(b):
-    """The largest lambda10 of slider A, B and C held at b, for which every collar is on its edge."""
+def _slider_a_limit(b, c):
+    """The largest lambda10 of slider A, B and C held at b and c, for which every collar is on its
+    edge, and the orientation phi there: (m, rad)."""
     from scipy.optimize import brentq
     from ..direct_kinematics import assembly_modes
     robot = Robot()
     lo, hi = robot.lam_min, robot.lam_max
 
     def margin(la):
-        lam32 = assembly_modes(robot, [la, b, b]).lam32[0, 0]
+        lam32 = assembly_modes(robot, [la, b, c]).lam32[0, 0]
         return float(min((lam32 - lo).min(), (hi - lam32).min()))
 
-    return brentq(margin, b, hi, xtol=1e-14)   # at la = b the sliders are equal and G = O
+    la = brentq(margin, 0.5 * (b + c), hi, xtol=1e-14)   # near equal sliders: G near O, inside
+    return np.array([la, assembly_modes(robot, [la, b, c]).phi[0, 0]])
 
 
 register(Exercise(
     label="geometry-6",
     reference=_slider_a_limit,
-    unit="m",
-    params={"b": Param(-0.120, -0.060, -0.100, 0.005)},
+    unit="m, rad",
+    params={"b": Param(-0.120, -0.060, -0.100, 0.001), "c": Param(-0.120, -0.060, -0.100, 0.001)},
     hint="Sweep lambda10 of slider A over its stroke with assembly_modes (or forward_kinematics, "
          "catching WorkspaceError), plot the three collar positions lambda32 of the robot's root with "
          "the stroke limits, and find where the first collar leaves its edge.",
     mistakes=[
-        (lambda b: Robot().lam_max,
+        (lambda b, c: np.array([Robot().lam_max, _slider_a_limit(b, c)[1]]),
          "That is the end of slider A's own stroke; a collar leaves its platform edge before it."),
-        (lambda b: Robot().lam_min,
+        (lambda b, c: np.array([Robot().lam_min, _slider_a_limit(b, c)[1]]),
          "That is the lower end of slider A's stroke, where the sweep starts; the question asks "
          "where the poses stop on the way up."),
     ],

@@ -93,7 +93,7 @@ register(Exercise(
     label="control-5",
     reference=_t_max,
     unit="s",
-    params={"wn": Param(10.0, 60.0, 20.0, 5.0), "zeta": Param(0.3, 1.5, 1.0, 0.1)},
+    params={"wn": Param(10.0, 60.0, 20.0, 0.5), "zeta": Param(0.30, 1.50, 1.00, 0.01)},
     hint="Write Phi = A - B K for one period of the held force, then Jury's conditions on "
          "z^2 + a1 z + a0: P(1) > 0, P(-1) > 0 and |a0| < 1; the smallest bound on T is the answer.",
     mistakes=[
