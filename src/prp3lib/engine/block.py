@@ -1,0 +1,252 @@
+r"""The block form of the engine: the stages of :mod:`.stages` over N samples, block by block.
+
+Arrays are component arrays: (N,) rows for the pose and its derivatives,
+leg-major (3, N) arrays for the legs (a leg's row contiguous), the per-leg
+constants (3, 1) columns that broadcast over a block. :func:`run` is the one
+block driver: it slices its inputs by blocks of :data:`BLOCK` samples, calls
+a stage on each block and writes the stage's results into the outputs, so
+that the temporaries of a block stay in the cache.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import types
+
+import numpy as np
+
+from ..robot import Robot
+from . import stages as S
+
+#: Samples per block. The temporaries of a block are allocated, used and freed
+#: while it is in the cache.
+BLOCK = 8192
+
+#: The rows of leg A and the cyclic successors of each leg (for the cofactors of K).
+_NEXT1, _NEXT2 = [1, 2, 0], [2, 0, 1]
+
+
+def blocks(n):
+    """Slices of ``range(n)`` in blocks of :data:`BLOCK` samples."""
+    return [slice(k0, min(n, k0 + BLOCK)) for k0 in range(0, n, BLOCK)]
+
+
+@functools.lru_cache(maxsize=64)
+def constants(l0):
+    """Per-leg constants of eq. (10) for edge parameter ``l0``, as read-only (3, 1) columns.
+
+    ``cb, sb``: cos, sin of the edge angle alpha - pi/3 at phi = 0; ``e0, e1``: the
+    rail e; ``A0x, A0y``: the base vertex; ``px, py``: G -> A3 at phi = 0; and the
+    float ``l0s3 = l0 / sqrt3``.
+    """
+    robot = Robot(l0=l0)
+    beta = robot.alpha - math.pi / 3.0
+    e, A0, p = robot.e, robot.r00, robot.rG3
+    cols = dict(cb=np.cos(beta), sb=np.sin(beta), e0=e[:, 0], e1=e[:, 1], A0x=A0[:, 0],
+                A0y=A0[:, 1], px=p[:, 0], py=p[:, 1])
+    for k, v in cols.items():
+        v = np.ascontiguousarray(v, dtype=float).reshape(3, 1)
+        v.setflags(write=False)
+        cols[k] = v
+    return types.SimpleNamespace(**cols, l0s3=l0 / math.sqrt(3.0))
+
+
+#: The rail directions e_i alone (independent of l0), for the velocity and acceleration levels.
+RAILS = constants(1.0)
+
+
+def det_scale(robot):
+    """det K at the central configuration, (3 sqrt3 / 4) l0 / sqrt3 = 3 l0 / 4: the type II measure's unit."""
+    return 0.75 * robot.l0
+
+
+def legs_of(K):
+    """The leg constants in the order of :func:`prp3lib.engine.stages.leg_position`."""
+    return (K.cb, K.sb, K.e0, K.e1, K.A0x, K.A0y, K.px, K.py, K.l0s3)
+
+
+def run(n, stage, ins, outs, total=()):
+    """The block driver: ``outs[k][..., b] = stage(*ins sliced at b)[k]`` for every block ``b``.
+
+    ``ins`` are arrays whose last axis has length ``n`` (sliced) or anything
+    else (passed whole); ``outs`` arrays with last axis ``n`` (or None for a
+    result not kept). Returns the sum of the outputs numbered in ``total``
+    (finite only if each of them is), taken while the block is in the cache.
+    """
+    sliced = [isinstance(a, np.ndarray) and a.ndim and a.shape[-1] == n for a in ins]
+    acc = 0.0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # checked afterwards
+        for b in blocks(n):
+            res = stage(*[a[..., b] if s else a for a, s in zip(ins, sliced)])
+            for o, r in zip(outs, res):
+                if o is not None:
+                    o[..., b] = r
+            for k in total:
+                acc += np.add.reduce(res[k], axis=None)
+    return acc
+
+
+# ---------------------------------------------------------------------------
+# stages over a block (every argument already sliced)
+# ---------------------------------------------------------------------------
+def geometry(x, y, phi, K):
+    """Eq. (7)-(10) of a block: ``c, s, D, dx, dy, rx, ry, lam10, lam32``."""
+    c, s, D = S.trig(np, phi)
+    return (c, s, D) + S.leg_position(x, y, c, s, 1.0 / D, *legs_of(K))
+
+
+def kinematics(x, y, phi, vx, vy, w, ax, ay, eps, K, all_cofactors):
+    """Eq. (7)-(17) of a block and K's cofactors (row A only unless ``all_cofactors``).
+
+    Returns ``c, s, D, det, dx, dy, rx, ry, lam10, lam32, v10, v32, gamma10,
+    gamma32, cx, cy, cm, m``.
+    """
+    c, s, D = S.trig(np, phi)
+    invD = 1.0 / D
+    e0, e1 = K.e0, K.e1
+    dx, dy, rx, ry, l10, l32 = S.leg_position(x, y, c, s, invD, *legs_of(K))
+    v10, v32 = S.leg_velocity(vx, vy, w, dx, dy, rx, ry, e0, e1, invD)
+    g10, g32 = S.leg_acceleration(ax, ay, eps, w, v32, dx, dy, rx, ry, e0, e1, invD)
+    m = S.lever(dx, dy, rx, ry)
+    if all_cofactors:
+        cx, cy, cm = S.cofactor(dx[_NEXT1], dy[_NEXT1], m[_NEXT1], dx[_NEXT2], dy[_NEXT2], m[_NEXT2])
+        det = S.determinant(dx[0], dy[0], m[0], cx[0], cy[0], cm[0])
+    else:
+        cx, cy, cm = S.cofactor(dx[1], dy[1], m[1], dx[2], dy[2], m[2])
+        det = S.determinant(dx[0], dy[0], m[0], cx, cy, cm)
+    return c, s, D, det, dx, dy, rx, ry, l10, l32, v10, v32, g10, g32, cx, cy, cm, m
+
+
+def forces(c, s, D, det, ax, ay, eps, dx, dy, rx, ry, cx, cy, cm, gamma10, v10, F):
+    """Eq. (19)-(25) of a block for kinematics already solved: ``f10, p10, f21y, f21z`` (3, k) each.
+
+    ``F`` holds the robot's constants (:class:`ForceConstants`).
+    """
+    dx0, dy0, rx0, ry0 = dx[0], dy[0], rx[0], ry[0]
+    F3x, F3y, M2, F3z = S.platform_wrench(ax, ay, eps, dx0, dy0, rx0, ry0, F.m3, F.g, F.Jsum)
+    gA, gY = S.gains(c, s, D, det)
+    P = S.virtual_collar(cx, cy, cm, dx0, dy0, S.edge_moment(dx0, dy0, rx0, ry0))
+    base, f21y, f21z = S.joint_forces(gamma10, P, cm, F3z, M2, gA, gY, F.ge1, F.m2, F.m2ge0)
+    ya, za = S.collar_a(F3x, F3y, F3z, dx0, dy0, F.e00, F.e01)
+    f21y[0] += ya
+    f21z[0] += za
+    f10 = S.actuator_force(base, f21z, F.m1)
+    return f10, f10 * v10, f21y, f21z
+
+
+def dynamics(x, y, phi, vx, vy, w, ax, ay, eps, K, F):
+    """The whole default route of a block: :func:`kinematics`, then :func:`forces`."""
+    kin = kinematics(x, y, phi, vx, vy, w, ax, ay, eps, K, True)
+    c, s, D, det, dx, dy, rx, ry, _, _, v10, _, g10, _, cx, cy, cm, _ = kin
+    return kin[:14] + forces(c, s, D, det, ax, ay, eps, dx, dy, rx, ry, cx, cy, cm, g10, v10, F)
+
+
+class ForceConstants:
+    """The constants of eq. (19)-(25) for a robot, as the block and single-state forms use them."""
+
+    __slots__ = ("m1", "m2", "m3", "g", "Jsum", "ge1", "m2ge0", "e00", "e01")
+
+    def __init__(self, robot, e0, e1):
+        self.m1, self.m2, self.m3, self.g = robot.m1, robot.m2, robot.m3, robot.g
+        self.Jsum = 3.0 * robot.J2 + robot.J3
+        self.ge1 = robot.g * e1
+        self.m2ge0 = robot.m2 * robot.g * e0
+        self.e00, self.e01 = float(RAILS.e0[0, 0]), float(RAILS.e1[0, 0])
+
+
+# ---------------------------------------------------------------------------
+# what the modules call
+# ---------------------------------------------------------------------------
+#: Rows of the buffer of :func:`solve`: (N,) rows, then leg-major (3, N) blocks.
+ROWS = ("c", "s", "D", "det") + tuple(f"{name}{j}" for name in (
+    "dx", "dy", "rx", "ry", "lam10", "lam32", "v10", "v32", "gamma10", "gamma32")
+    for j in range(3))
+
+
+def solve(robot, q, qd, qdd, with_forces):
+    """The whole route over N samples: eq. (10), (14), (17), (15)-(16) and, ``with_forces``, (19)-(25).
+
+    ``q, qd, qdd`` are (3, N) rows (checked finite by the caller). Returns
+    ``(buf, forces, total)``: ``buf`` (34, N) with the rows :data:`ROWS`
+    (``det`` is det K), ``forces`` (4, 3, N) ``f10, p10, f21y, f21z`` or
+    None, and ``total``, a sum that is finite only if every output is (it
+    adds ``lam32``, ``gamma32`` and ``p10, f21y``, or without forces ``v10,
+    gamma10, det K``: the outputs that every intermediate enters; IEEE
+    arithmetic carries a NaN or an infinity from any input to them, and the
+    only divisions are by ``D`` and ``det K``).
+    """
+    n = q.shape[1]
+    buf = np.empty((34, n))
+    rows = [buf[0], buf[1], buf[2], buf[3]] + list(buf[4:].reshape(10, 3, n))
+    K = constants(robot.l0)
+    if with_forces:
+        out = np.empty((4, 3, n))
+        total = run(n, dynamics, [*q, *qd, *qdd, K, ForceConstants(robot, K.e0, K.e1)],
+                    rows + list(out), (9, 13, 15, 16))
+        return buf, out, total
+    total = run(n, kinematics, [*q, *qd, *qdd, K, False], rows, (9, 13, 10, 12, 3))
+    return buf, None, total
+
+
+def geometry_of(robot, q):
+    """Eq. (7)-(10) over N samples: ``c, s, D`` (N,) and ``dx, dy, rx, ry, lam10, lam32`` (3, N)."""
+    n = q.shape[1]
+    buf = np.empty((3 + 18, n))
+    rows = [buf[0], buf[1], buf[2]] + list(buf[3:].reshape(6, 3, n))
+    run(n, geometry, [*q, constants(robot.l0)], rows)
+    return rows
+
+
+def velocities_of(dx, dy, rx, ry, invD, qd):
+    """Eq. (14) over N samples: ``v10, v32`` (3, N)."""
+    n = invD.shape[0]
+    out = np.empty((2, 3, n))
+    vx, vy, w = qd
+    run(n, S.leg_velocity, [vx, vy, w, dx, dy, rx, ry, RAILS.e0, RAILS.e1, invD], list(out))
+    return out
+
+
+def accelerations_of(dx, dy, rx, ry, invD, qd, qdd, v32):
+    """Eq. (17) over N samples: ``gamma10, gamma32`` (3, N)."""
+    n = invD.shape[0]
+    out = np.empty((2, 3, n))
+    ax, ay, eps = qdd
+    run(n, S.leg_acceleration, [ax, ay, eps, qd[2], v32, dx, dy, rx, ry, RAILS.e0, RAILS.e1, invD],
+        list(out))
+    return out
+
+
+def _cofactors(dx, dy, rx, ry):
+    m = S.lever(dx, dy, rx, ry)
+    cx, cy, cm = S.cofactor(dx[_NEXT1], dy[_NEXT1], m[_NEXT1], dx[_NEXT2], dy[_NEXT2], m[_NEXT2])
+    return cx, cy, cm, S.determinant(dx[0], dy[0], m[0], cx[0], cy[0], cm[0])
+
+
+def cofactors_of(dx, dy, rx, ry):
+    """K's cofactor rows ``cx, cy, cm`` (3, N) and det K (N,) over N samples (eq. 15-16)."""
+    n = dx.shape[1]
+    out = np.empty((3, 3, n))
+    det = np.empty(n)
+    run(n, _cofactors, [dx, dy, rx, ry], [out[0], out[1], out[2], det])
+    return out[0], out[1], out[2], det
+
+
+def forces_of(robot, c, s, D, qdd, dx, dy, rx, ry, gamma10, v10):
+    """Eq. (15)-(16) and (19)-(25) for kinematics already solved: (4, 3, N) ``f10, p10, f21y, f21z``."""
+    n = D.shape[0]
+    out = np.empty((4, 3, n))
+    F = ForceConstants(robot, RAILS.e0, RAILS.e1)
+
+    def stage(c, s, D, ax, ay, eps, dx, dy, rx, ry, gamma10, v10):
+        cx, cy, cm, det = _cofactors(dx, dy, rx, ry)
+        return forces(c, s, D, det, ax, ay, eps, dx, dy, rx, ry, cx, cy, cm, gamma10, v10, F)
+
+    run(n, stage, [c, s, D, *qdd, dx, dy, rx, ry, gamma10, v10], list(out))
+    return out
+
+
+def equal_columns(row):
+    r"""A read-only (N, 3) broadcast of an (N,) row: :math:`\varphi_{21}, \omega_{21}, \varepsilon_{21}` (eq. 7, 12, 18)."""
+    row = np.asarray(row, dtype=float)
+    return np.broadcast_to(row[:, None], (row.shape[0], 3))

@@ -1,0 +1,216 @@
+r"""Build the single-state form from the stages: inline them into flat float code.
+
+A Python call costs as much as a dozen float operations, and one state of the
+robot is a few hundred operations spread over some forty stage calls. The
+single-state form is therefore not called stage by stage: :func:`compile_driver`
+takes a driver written as calls of the functions of :mod:`.stages` (one line a
+stage and a leg, per-leg constants as literals), replaces each call by the
+body of the stage (recursively, with fresh names), folds the constants
+(``x * 1.0``, ``x * 0.0``, ``x + 0.0`` and operations on two literals, exact
+for the finite values the checks let through), propagates them and drops what
+is not used, and compiles the result. The arithmetic is the stages' own, in
+their order: nothing is written twice.
+"""
+
+from __future__ import annotations
+
+import ast
+import copy
+import inspect
+import itertools
+import math
+import textwrap
+
+from . import stages as S
+
+_counter = itertools.count()
+
+
+def _stage_defs():
+    defs = {}
+    for name, fn in vars(S).items():
+        if inspect.isfunction(fn) and fn.__module__ == S.__name__:
+            node = ast.parse(textwrap.dedent(inspect.getsource(fn))).body[0]
+            body = [st for st in node.body if not (isinstance(st, ast.Expr)
+                                                    and isinstance(st.value, ast.Constant))]
+            defs[name] = ([a.arg for a in node.args.args], body)
+    return defs
+
+
+_DEFS = None
+
+
+def _stage_name(call):
+    f = call.func
+    if isinstance(f, ast.Attribute) and isinstance(f.value, ast.Name) and f.value.id == "S":
+        return f.attr
+    if isinstance(f, ast.Name) and f.id in _DEFS:
+        return f.id
+    return None
+
+
+class _Sub(ast.NodeTransformer):
+    """Rename a stage's locals and substitute its parameters."""
+
+    def __init__(self, mapping):
+        self.mapping = mapping
+
+    def visit_Name(self, node):
+        new = self.mapping.get(node.id)
+        if new is None:
+            return node
+        if isinstance(new, ast.AST):
+            return ast.copy_location(_clone(new), node)
+        return ast.copy_location(ast.Name(id=new, ctx=node.ctx), node)
+
+
+def _clone(node):
+    return ast.parse(ast.unparse(node), mode="eval").body
+
+
+def _names(target):
+    if isinstance(target, ast.Name):
+        return [target.id]
+    return [e.id for e in target.elts]
+
+
+def _inline(stmts):
+    """Statements with every statement-level stage call (``targets = stage(...)``) replaced by its body."""
+    out = []
+    for st in stmts:
+        call = st.value if isinstance(st, ast.Assign) else None
+        name = _stage_name(call) if isinstance(call, ast.Call) else None
+        if name is None:
+            out.append(st)
+            continue
+        params, body = _DEFS[name]
+        uid = next(_counter)
+        mapping = {}
+        pre = []
+        for p, a in zip(params, call.args):
+            if isinstance(a, (ast.Name, ast.Constant)) or (
+                    isinstance(a, ast.UnaryOp) and isinstance(a.operand, ast.Constant)):
+                mapping[p] = a
+            else:
+                tmp = f"_{p}_{uid}"
+                pre.append(ast.Assign(targets=[ast.Name(id=tmp, ctx=ast.Store())], value=a))
+                mapping[p] = tmp
+        local = {}
+        new = []
+        for bst in copy.deepcopy(body):
+            if isinstance(bst, ast.Assign):
+                for n in _names(bst.targets[0]):
+                    local[n] = f"{n}_{uid}"
+            sub = _Sub({**mapping, **local})
+            if isinstance(bst, ast.Return):
+                value = sub.visit(bst.value)
+                tgt = st.targets[0]
+                if isinstance(value, ast.Tuple) and isinstance(tgt, ast.Tuple):
+                    for t, v in zip(tgt.elts, value.elts):
+                        new.append(ast.Assign(targets=[t], value=v))
+                else:
+                    new.append(ast.Assign(targets=[tgt], value=value))
+            else:
+                new.append(sub.visit(bst))
+        out.extend(_inline(pre + new))
+    return out
+
+
+def _c(node):
+    return isinstance(node, ast.Constant) and isinstance(node.value, float)
+
+
+class _Fold(ast.NodeTransformer):
+    """Fold operations on literals and the identities of 0 and 1; substitute known values."""
+
+    def __init__(self, known):
+        self.known = known
+
+    def visit_Name(self, node):
+        if isinstance(node.ctx, ast.Load) and node.id in self.known:
+            return _clone(self.known[node.id])
+        return node
+
+    def visit_UnaryOp(self, node):
+        self.generic_visit(node)
+        if isinstance(node.op, ast.USub) and _c(node.operand):
+            return ast.Constant(value=-node.operand.value)
+        return node
+
+    def visit_BinOp(self, node):
+        self.generic_visit(node)
+        a, b, op = node.left, node.right, node.op
+        if _c(a) and _c(b):
+            fn = {ast.Add: float.__add__, ast.Sub: float.__sub__, ast.Mult: float.__mul__}.get(type(op))
+            if fn is not None:
+                return ast.Constant(value=fn(a.value, b.value))
+        if isinstance(op, ast.Mult):
+            for x, y in ((a, b), (b, a)):
+                if _c(x) and x.value == 0.0:
+                    return ast.Constant(value=0.0)
+                if _c(x) and x.value == 1.0:
+                    return y
+        if isinstance(op, ast.Add):
+            if _c(b) and b.value == 0.0:
+                return a
+            if _c(a) and a.value == 0.0:
+                return b
+        if isinstance(op, ast.Sub):
+            if _c(b) and b.value == 0.0:
+                return a
+            if _c(a) and a.value == 0.0:
+                return ast.UnaryOp(op=ast.USub(), operand=b)
+        return node
+
+
+def _optimise(stmts, results):
+    """Constant and copy propagation, folding, and removal of unused assignments."""
+    known, out = {}, []
+    for st in stmts:
+        if isinstance(st, ast.Assign) and isinstance(st.targets[0], ast.Name):
+            st.value = _Fold(known).visit(st.value)
+            v = st.value
+            if _c(v) or isinstance(v, ast.Name) or (isinstance(v, ast.UnaryOp) and _c(v.operand)):
+                known[st.targets[0].id] = v
+                continue
+        elif isinstance(st, ast.Assign):
+            st.value = _Fold(known).visit(st.value)
+        out.append(st)
+    res = [_Fold(known).visit(ast.Name(id=r, ctx=ast.Load())) for r in results]
+    used = set()
+    for r in res:
+        used |= {n.id for n in ast.walk(r) if isinstance(n, ast.Name)}
+    kept = []
+    for st in reversed(out):
+        names = _names(st.targets[0]) if isinstance(st, ast.Assign) else []
+        if names and not used.intersection(names):
+            continue
+        used |= {n.id for n in ast.walk(st.value) if isinstance(n, ast.Name)}
+        kept.append(st)
+    return kept[::-1], res
+
+
+def compile_driver(name, args, body, results, namespace=None):
+    """Compile ``def name(*args): <body>; return (results)`` with the stages inlined.
+
+    ``body`` is source text: assignments, one stage call or expression each;
+    ``results`` the names returned (a tuple). Returns the function; its
+    source is kept in its ``source`` attribute.
+    """
+    global _DEFS
+    if _DEFS is None:
+        _DEFS = _stage_defs()
+    stmts = _inline(ast.parse(textwrap.dedent(body)).body)
+    stmts, res = _optimise(stmts, results)
+    fn = ast.FunctionDef(name=name, args=ast.arguments(
+        posonlyargs=[], args=[ast.arg(arg=a) for a in args], kwonlyargs=[], kw_defaults=[],
+        defaults=[]), body=stmts + [ast.Return(value=ast.Tuple(elts=res, ctx=ast.Load()))],
+        decorator_list=[], returns=None, type_params=[])
+    mod = ast.fix_missing_locations(ast.Module(body=[fn], type_ignores=[]))
+    src = ast.unparse(mod)
+    ns = {"math": math, **{k: v for k, v in vars(S).items() if isinstance(v, float)},
+          **(namespace or {})}
+    exec(compile(src, f"<prp3lib.engine {name}>", "exec"), ns)
+    f = ns[name]
+    f.source = src
+    return f
