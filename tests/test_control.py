@@ -114,7 +114,7 @@ def test_controllers_equal_the_vectorised_forces_at_random_states():
         qd = rng.uniform(-0.3, 0.3, 3)
         qp, qdp, qddp = (a[:, 0] for a in VERTICAL.evaluate([tk]))
         v = qddp + cf.kd * (qdp - qd) + cf.kp * (qp - q)
-        ref = actuator_forces(model, q, qd, v)[0]
+        ref = actuator_forces(model, q, qd, v)
         assert np.abs(cf(tk, q, qd) - ref).max() < 1e-12 * np.abs(ref).max()
         ref = (300.0 * (lam10(ROBOT, qp[:, None]) - lam10(ROBOT, q[:, None]))
                + 20.0 * (v10(ROBOT, qp[:, None], qdp[:, None]) - v10(ROBOT, q[:, None], qd[:, None])))[0]

@@ -106,7 +106,7 @@ def test_linearisation_at_the_centre_is_a_saddle_growing_at_about_6_per_second()
 def test_growth_rate_of_a_small_error_matches_the_eigenvalue():
     # independent route: the forces held at their static values, a 1e-8 m error at the start,
     # and the slope of log |error| measured in the simulation over [1, 2] s
-    f0 = bias_forces(ROBOT, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])[0]
+    f0 = bias_forces(ROBOT, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
     t = np.linspace(0.0, 2.0, 201)
     sim = simulate(ROBOT, lambda tk, q, qd: f0, t, [1e-8, 0.0, 0.0], [0.0, 0.0, 0.0],
                    method="DOP853", rtol=1e-11, atol=1e-16)
@@ -158,10 +158,10 @@ def test_simulate_rejects_bad_inputs():
 
 
 # ---------------------------------------------------------------------------
-# the single-state fast path of simulate against the vectorised model
+# one state (3,) against the block route on (1, 3), through the public calls
 # ---------------------------------------------------------------------------
-def test_fast_path_equals_the_vectorised_model_at_random_states():
-    from prp3lib.dynamics import _OneState, _margins
+def test_one_state_equals_the_block_route_at_random_states():
+    from prp3lib.dynamics import slider_states
     from prp3lib.geometry import lam10
     from prp3lib.velocities import v10
     rng = np.random.default_rng(12)
@@ -169,30 +169,54 @@ def test_fast_path_equals_the_vectorised_model_at_random_states():
         robot, state = random_case(rng)
         q, qd, qdd = (a[:, 0] for a in state.evaluate([0.0]))
         f10 = rng.uniform(-50, 50, 3)
-        one = _OneState(robot)
-        M, b = one.model(q.tolist(), qd.tolist())
-        assert rel(np.array(M), mass_matrix(robot, q)[0]) < 1e-12
-        assert rel(np.array(b), bias_forces(robot, q, qd)[0]) < 1e-12
-        assert rel(np.array(one.forces(q.tolist(), qd.tolist(), qdd.tolist())),
-                   actuator_forces(robot, q, qd, qdd)[0]) < 1e-12
-        assert rel(np.array(one.accelerations(q.tolist(), qd.tolist(), f10.tolist())),
-                   forward_dynamics(robot, q, qd, f10)[0]) < 1e-12
-        lam, v = one.joints(q.tolist(), qd.tolist())
-        assert rel(np.array(lam), lam10(robot, q[:, None])[0]) < 1e-12
-        assert rel(np.array(v), v10(robot, q[:, None], qd[:, None])[0]) < 1e-12
-        assert np.array(one.margins(q.tolist())) == pytest.approx(_margins(robot, q), rel=1e-12)
+        M = mass_matrix(robot, q)
+        assert M.shape == (3, 3) and rel(M, mass_matrix(robot, q[None])[0]) < 1e-12
+        b = bias_forces(robot, q, qd)
+        assert b.shape == (3,) and rel(b, bias_forces(robot, q[None], qd[None])[0]) < 1e-12
+        f = actuator_forces(robot, q.tolist(), qd.tolist(), qdd.tolist())
+        assert f.shape == (3,)
+        assert rel(f, actuator_forces(robot, q[None], qd[None], qdd[None])[0]) < 1e-12
+        a = forward_dynamics(robot, q, qd, f10)
+        assert a.shape == (3,)
+        assert rel(a, forward_dynamics(robot, q[None], qd[None], f10[None])[0]) < 1e-12
+        lam, v = slider_states(robot, q, qd)
+        assert rel(lam, lam10(robot, q[:, None])[0]) < 1e-12
+        assert rel(v, v10(robot, q[:, None], qd[:, None])[0]) < 1e-12
 
 
-def test_fast_margins_equal_the_vectorised_ones_outside_and_near_the_limits():
+def _margins_by_arrays(robot, q):
+    from prp3lib.geometry import leg_geometry
+    from prp3lib.velocities import type_ii_measure
+    g = leg_geometry(robot, np.array(q, dtype=float)[:, None], check=False)
+    lam = np.concatenate([g.lam10[0], g.lam32[0]])
+    lo, hi = robot.lam_min, robot.lam_max
+    return (min((lam - lo).min(), (hi - lam).min()), float(g.D[0]),
+            float(type_ii_measure(robot, geom=g)[0]))
+
+
+def test_single_state_margins_equal_the_vectorised_ones_outside_and_near_the_limits():
     # poses beyond a stroke end and near both singularities: the events' measures agree
-    from prp3lib.dynamics import _OneState, _margins
-    one = _OneState(ROBOT)
+    from prp3lib.engine import one_state
+    one = one_state(ROBOT)
     poses = [[0.2, 0.0, 0.0], [0.0, -0.3, 0.1], [0.0, 0.0, math.pi / 3 - 1e-3],
              [0.01, 0.02, math.pi / 3 + 2e-4], [0.0, 0.0, math.pi / 3 - 1.1e-3]]
     for q in poses:
-        assert np.array(one.margins(q)) == pytest.approx(_margins(ROBOT, np.array(q)),
+        assert np.array(one.margins(q)) == pytest.approx(_margins_by_arrays(ROBOT, q),
                                                          rel=1e-12, abs=1e-15)
-    assert one.margins(poses[0])[0] < 0 < _margins(ROBOT, np.zeros(3))[0]
+    assert one.margins(poses[0])[0] < 0 < _margins_by_arrays(ROBOT, np.zeros(3))[0]
+
+
+def test_one_state_checks_as_the_block_route():
+    for q in ([0.0, 0.0, math.pi / 3], [0.0, 0.0, math.pi / 3 - 1.1e-3], [0.2, 0.0, 0.0]):
+        errs = []
+        for arg in (q, [q]):
+            with pytest.raises(PRP3Error) as e:
+                forward_dynamics(ROBOT, arg, [0, 0, 0], [0, 0, 0])
+            errs.append((type(e.value), str(e.value)))
+        assert errs[0] == errs[1]
+    for bad in ([0, math.inf, 0], [0, 0, math.nan], [True, 0, 0], ["0", 0, 0], [0, 0]):
+        with pytest.raises((TypeError, ValueError)):
+            actuator_forces(ROBOT, bad, [0, 0, 0], [0, 0, 0])
 
 
 def test_the_spline_of_the_replayed_forces_is_scipys_cubic_spline():

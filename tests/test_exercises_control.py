@@ -26,7 +26,7 @@ def test_control_1_growth_rate_measured():
     from prp3lib.dynamics import bias_forces
     r = Robot()
     q0 = np.array([0.0, 0.05, 0.0])
-    f0 = bias_forces(r, q0, [0, 0, 0])[0]
+    f0 = bias_forces(r, q0, [0, 0, 0])
     t = np.linspace(0.0, 2.0, 101)
     sim = simulate(r, lambda tk, q, qd: f0, t, q0 + [1e-8, 0, 0], [0, 0, 0], method="DOP853",
                    rtol=1e-11, atol=1e-16)

@@ -262,7 +262,7 @@ def test_statics_by_virtual_power(pose):
 @pytest.mark.parametrize("block", [1, 7, 64])
 def test_results_do_not_depend_on_the_block_size(block, monkeypatch):
     """The kernels work on blocks of samples; several blocks and a short last one change nothing."""
-    import prp3lib._kernel as _kernel
+    from prp3lib.engine import block as _kernel
     from prp3lib.accelerations import gamma10
     from prp3lib.velocities import type_ii_measure, v32
     robot, traj = Robot(l0=0.33, m2=0.9), MOTIONS["quintic"]

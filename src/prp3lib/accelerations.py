@@ -19,12 +19,12 @@ import numpy as np
 
 from typing import TYPE_CHECKING
 
+from . import engine
 from .checks import checked as _checked
 from .frames import a10, a20, a21, a30, a32, u3
-from . import _kernel
-from .geometry import _inv_D, leg_geometry, r32 as _r32
-from .robot import E_RAIL, Robot, leg_index as _leg
-from .velocities import _leg_velocities, angular_velocities
+from .geometry import inv_D, leg_geometry, r32
+from .robot import Robot, leg_index
+from .velocities import angular_velocities, leg_velocities, solve_leg
 
 if TYPE_CHECKING:  # annotations only: kinematics sits above this module
     from .kinematics import Kinematics
@@ -55,33 +55,16 @@ def acceleration_rhs(geom, qd, qdd, v32_):
     return bx, by
 
 
-def _leg_accelerations(geom, qd, qdd, v32_):
+def leg_accelerations(geom, qd, qdd, v32_):
     """gamma10 and gamma32 of eq. (17) as leg-major (3, N) arrays; ``v32_`` is (3, N)."""
-    ax, ay, eps = np.asarray(qdd, dtype=float)
-    w = np.asarray(qd, dtype=float)[2]
-    invD = _inv_D(geom)
-    dx, dy, rx, ry = geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T
-    n = w.shape[0]
-    g10, g32 = np.empty((2, 3, n))
-    m = _kernel.block_len(n)
-    w2, w_2 = np.empty((2, m))
-    bx, by, cor, T = np.empty((4, 3, m))
-    K = _kernel.RAILS                               # rails only: independent of l0
-    for b in _kernel.blocks(n):
-        k = b.stop - b.start
-        wb = w[b]
-        np.multiply(wb, wb, out=w2[:k])
-        np.multiply(wb, 2.0, out=w_2[:k])
-        _kernel.accelerations(K, ax[b], ay[b], eps[b], w2[:k], w_2[:k], invD[b], dx[:, b], dy[:, b],
-                            rx[:, b], ry[:, b], v32_[:, b], g10[:, b], g32[:, b],
-                            bx[:, :k], by[:, :k], cor[:, :k], T[:, :k])
-    return g10, g32
+    return engine.block.accelerations_of(geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T, inv_D(geom),
+                                         np.asarray(qd, dtype=float), np.asarray(qdd, dtype=float),
+                                         v32_)
 
 
 def _accels(robot, q, qd, qdd):
     g = leg_geometry(robot, q)
-    v32_ = _leg_velocities(g, qd)[1]
-    a, b = _leg_accelerations(g, qd, qdd, v32_)
+    a, b = leg_accelerations(g, qd, qdd, leg_velocities(g, qd)[1])
     return a.T, b.T
 
 
@@ -126,8 +109,7 @@ def eps21(qdd):
     >>> eps21(np.array([[0.0], [0.0], [2.0]])).tolist()
     [[2.0, 2.0, 2.0]]
     """
-    e = np.asarray(qdd, dtype=float)[2]
-    return np.broadcast_to(e[:, None], (e.shape[0], 3))
+    return engine.equal_columns(qdd[2])
 
 
 @_checked
@@ -195,7 +177,7 @@ def joint_accelerations(robot, kin, leg):
     phi = kin.q[2]
     n = phi.shape[0]
     A = [np.broadcast_to(a10(robot.alpha[j]), (n, 3, 3)), a21(phi), np.broadcast_to(a32(), (n, 3, 3))]
-    rvec = [np.zeros((n, 3)), np.zeros((n, 3)), _r32(kin.lam32[:, j])]
+    rvec = [np.zeros((n, 3)), np.zeros((n, 3)), r32(kin.lam32[:, j])]
     vrel = [kin.v10[:, j], np.zeros(n), kin.v32[:, j]]
     grel = [kin.gamma10[:, j], np.zeros(n), kin.gamma32[:, j]]
     W = angular_velocities(robot, kin, j)
@@ -217,13 +199,6 @@ def joint_accelerations(robot, kin, leg):
 # ---------------------------------------------------------------------------
 #: Names of the four right-hand terms of eq. (17), in the order of :func:`acceleration_terms`.
 ACCELERATION_TERMS = ("translation", "tangential", "centripetal", "coriolis")
-
-
-def _solve_ab(geom, bx, by):
-    """Solve a e_i + b d_i = (bx, by) leg by leg (the 2x2 system of eq. 10, 14, 17)."""
-    e = E_RAIL
-    invD = (1.0 / geom.D)[:, None]
-    return (bx * geom.dy - by * geom.dx) * invD, (e[:, 0] * by - e[:, 1] * bx) * invD
 
 
 @_checked
@@ -281,7 +256,7 @@ def acceleration_terms(kin: Kinematics):
         "centripetal": (-w * w * g.rx, -w * w * g.ry),
         "coriolis": (2.0 * w * kin.v32 * g.dy, -2.0 * w * kin.v32 * g.dx),
     }
-    return {k: _solve_ab(g, *rhs[k]) for k in ACCELERATION_TERMS}
+    return {k: solve_leg(g, *rhs[k]) for k in ACCELERATION_TERMS}
 
 
 @_checked
@@ -307,7 +282,7 @@ def joint_accelerations_base(robot: Robot, kin: Kinematics, leg):
     >>> G3[0].round(6).tolist()   # A3 moves with the (non-turning) platform
     [0.0, 0.027416, 0.0]
     """
-    j = _leg(leg)
+    j = leg_index(leg)
     phi = kin.q[2]
     al = robot.alpha[j]
     n = phi.shape[0]
@@ -336,7 +311,7 @@ def platform_point_acceleration(robot: Robot, kin: Kinematics, leg):
     >>> platform_point_acceleration(Robot(), kin, "A").round(5).tolist()   # eps k x rho, at rest
     [[0.0329, 0.01899]]
     """
-    j = _leg(leg)
+    j = leg_index(leg)
     phi, w, eps = kin.q[2], kin.qd[2], kin.qdd[2]
     c, s = np.cos(phi), np.sin(phi)
     p = robot.rG3[j]

@@ -5,17 +5,29 @@
 in ``_CHECKS``) are checked before
 it runs, with a :class:`TypeError` or :class:`ValueError` that names the
 function, the argument and what was expected (instead of an AttributeError,
-an IndexError or a "too many values to unpack" from inside). This module
-imports only :mod:`prp3lib.robot` and :mod:`prp3lib.trajectory`.
+an IndexError or a "too many values to unpack" from inside).
+
+The checks of values follow: finiteness, the singularity margins (type I
+and type II) and the strokes, along a motion or at states, with the errors
+that name the sample, time, leg, value and limit. This module imports only
+:mod:`prp3lib.robot`, :mod:`prp3lib.trajectory` and :mod:`prp3lib.errors`.
 """
 
 from __future__ import annotations
 
 import functools
 import inspect
+import math
 
-from .robot import Robot, leg_index
-from .trajectory import _real_array
+import numpy as np
+
+from .errors import PRP3Error, SingularityError, WorkspaceError
+from .robot import LEGS, Robot, leg_index
+from .trajectory import _all_finite, _real_array
+
+#: ``real_array(v, what)``: ``v`` as a float64 array, refusing what is not a real number (the
+#: trajectory module's own test, shared here as the one such test of the library).
+real_array = _real_array
 
 
 def _robot(v, fn, name):
@@ -117,3 +129,348 @@ def checked(fn):
                         kw[n] = _CHECKS[n](v, name, n)
         return fn(*args, **kw)
     return wrapper
+
+
+# ---------------------------------------------------------------------------
+# the library's checks of values: finiteness, singularity margins, strokes
+# (moved here from geometry, velocities, kinematics and dynamics)
+# ---------------------------------------------------------------------------
+#: A pose with ``|sin(phi - pi/3)|`` below this is refused as type I singular.
+TOL_TYPE_I = 1e-3
+
+#: A pose whose normalised type II measure is below this in magnitude is refused.
+TOL_TYPE_II = 1e-3
+
+#: The type I orientations are phi = PHI_TYPE_I + k pi (k integer).
+PHI_TYPE_I = math.pi / 3.0
+
+_COORDS = ("xG", "yG", "phi")
+_REALS = (float, int)
+
+
+def robot_arg(robot, name="robot"):
+    """Raise TypeError unless ``robot`` is a :class:`~prp3lib.robot.Robot`."""
+    if not isinstance(robot, Robot):
+        raise TypeError(f"{name} must be a prp3lib.Robot, got {type(robot).__name__}")
+    return robot
+
+
+def triple(v):
+    """The three floats of one finite state given as a float (3,) array or a list or tuple of 3 reals, else None.
+
+    The fast path of the single-state functions: None sends the caller to
+    :func:`states`, which raises the error that names what is wrong (or
+    accepts an (N, 3) array).
+    """
+    t = type(v)
+    if t is np.ndarray:
+        if v.shape != (3,) or v.dtype != np.float64:
+            return None
+        a, b, c = v.tolist()
+    elif t is list or t is tuple:
+        if len(v) != 3:
+            return None
+        a, b, c = v
+        if type(a) not in _REALS or type(b) not in _REALS or type(c) not in _REALS:
+            return None
+        a, b, c = float(a), float(b), float(c)
+    else:
+        return None
+    if (a - a) + (b - b) + (c - c) == 0.0:     # NaN for an infinity or a NaN
+        return a, b, c
+    return None
+
+
+def states(name, a, n=None):
+    """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong."""
+    arr = _real_array(a, name)
+    if arr.ndim == 1 and arr.shape[0] == 3:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise ValueError(f"{name} must have shape (N, 3) (columns {', '.join(_COORDS)} or legs "
+                         f"A, B, C), got {arr.shape}")
+    if n is not None and arr.shape[0] != n:
+        raise ValueError(f"{name} must have {n} rows like q, got {arr.shape[0]}")
+    if not np.isfinite(arr).all():
+        k, j = np.argwhere(~np.isfinite(arr))[0]
+        raise ValueError(f"{name} is not finite at sample {k}, column {j}: {arr[k, j]}")
+    return arr
+
+
+def when(t, k):
+    """`` at t = ... s (sample k)`` or `` at sample k``."""
+    return f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
+
+
+def raise_non_finite(q, t):
+    """Raise ValueError naming the first non-finite pose component, if there is one."""
+    bad = ~np.isfinite(q)
+    if bad.any():
+        k = int(np.argmax(bad.any(axis=0)))
+        r = int(np.argmax(bad[:, k]))
+        raise ValueError(f"pose is not finite: {_COORDS[r]} = {q[r, k]}{when(t, k)}")
+
+
+def crossing_error(t, measure, kind, name):
+    """The :class:`SingularityError` of the first change of sign of ``measure`` between samples, or None."""
+    if t is None or measure.shape[0] < 2:
+        return None
+    neg = np.signbit(measure)
+    flips = neg[1:] != neg[:-1]
+    if not flips.any():
+        return None
+    k = int(np.argmax(flips))
+    return SingularityError(
+        f"{kind} singularity crossed between t = {t[k]:.6g} s and t = {t[k + 1]:.6g} s "
+        f"(samples {k} and {k + 1}): {name} changes sign from {measure[k]:.3g} to "
+        f"{measure[k + 1]:.3g}; no sample is within the tolerance, so sample the motion "
+        "more finely to see where",
+        kind=kind, time=float(t[k + 1]), index=k + 1, value=float(measure[k + 1]), limit=0.0)
+
+
+def orientation_crossing_error(t, lo, hi, D, tol=TOL_TYPE_I):
+    r"""The :class:`SingularityError` of the first step whose orientation range contains a type I orientation.
+
+    Parameters
+    ----------
+    t : ndarray (N,)
+        Times.
+    lo, hi : ndarray (N - 1,)
+        Lower and upper bounds of the orientation :math:`\phi` over each step
+        ``[t[k], t[k+1]]``.
+    D : ndarray (N,)
+        :math:`\sin(\phi - \pi/3)` at the samples; a step with an end within
+        ``tol`` is left to the tolerance test of that sample.
+
+    Returns
+    -------
+    SingularityError or None
+        Indexed at the sample ``k + 1`` that ends the first such step.
+
+    Notes
+    -----
+    The type I orientations of Sect. 2, :math:`\phi = \pi/3 + k\pi`: an
+    interval ``[lo, hi]`` contains one if the largest of them not above
+    ``hi`` is at least ``lo``. Whatever the number of passages within a
+    step, it is found if the bounds hold.
+
+    Examples
+    --------
+    >>> err = orientation_crossing_error(np.array([0.0, 3.0]), np.array([0.0]), np.array([2 * np.pi]),
+    ...                                  np.sin(np.array([0.0, 2 * np.pi]) - np.pi / 3))
+    >>> err.kind, err.index, bool(np.isclose(np.sin(err.value - np.pi / 3), 0.0))
+    ('type I', 1, True)
+    """
+    if t is None or lo.shape[0] == 0:
+        return None
+    with np.errstate(invalid="ignore"):
+        kk = np.floor((hi - PHI_TYPE_I) / math.pi)
+        crossed = PHI_TYPE_I + kk * math.pi >= lo
+    if not crossed.any():
+        return None
+    near = np.abs(D) < tol
+    crossed &= ~(near[1:] | near[:-1])
+    if not crossed.any():
+        return None
+    k = int(np.argmax(crossed))
+    k_lo, k_hi = int(math.ceil((lo[k] - PHI_TYPE_I) / math.pi)), int(kk[k])
+    phi_s = PHI_TYPE_I + k_lo * math.pi
+    which = (f"phi = pi/3 + {k_lo} pi = {phi_s:.6g} rad" if k_lo == k_hi else
+             f"{k_hi - k_lo + 1} of them, phi = pi/3 + k pi for k = {k_lo} to {k_hi}")
+    return SingularityError(
+        f"type I singularity crossed between t = {t[k]:.6g} s and t = {t[k + 1]:.6g} s "
+        f"(samples {k} and {k + 1}): the orientation ranges over [{lo[k]:.6g}, {hi[k]:.6g}] rad "
+        f"there and so passes a type I orientation ({which}), where every rail is parallel "
+        "to its platform edge; no sample is within the tolerance, so sample the motion more "
+        "finely to see where",
+        kind="type I", time=float(t[k + 1]), index=k + 1, value=phi_s, limit=tol)
+
+
+def type_i_error(t, D, tol=TOL_TYPE_I):
+    """The :class:`SingularityError` of the first sample with ``|D| < tol`` (or a NaN), or None."""
+    if D.size == 0 or np.abs(D).min() >= tol:          # one pass when nothing is wrong
+        return None
+    k = int(np.argmax(~(np.abs(D) >= tol)))
+    return SingularityError(
+        f"type I singularity{when(t, k)}: |sin(phi - pi/3)| = {abs(D[k]):.3g} < {tol:g}; "
+        "every slider rail is parallel to its platform edge, so the legs' "
+        "inverse geometry of eq. (10) has no unique solution",
+        kind="type I", time=None if t is None else float(t[k]), index=k,
+        value=float(D[k]), limit=tol)
+
+
+def first_failure(errors):
+    """The error of the earliest sample among ``errors`` (None entries ignored), naming the others there.
+
+    The error returned is the first in the order given of those at the
+    earliest sample; the others at that sample are kept in its ``also``
+    attribute and their messages appended to its own; the first failures of
+    the other checks, later along the motion, in its ``later`` attribute
+    (sorted by sample).
+
+    Examples
+    --------
+    >>> from prp3lib.errors import PRP3Error
+    >>> e = first_failure([PRP3Error("late", index=5), None, PRP3Error("early", index=2)])
+    >>> str(e), e.index
+    ('early', 2)
+    """
+    errors = [e for e in errors if e is not None]
+    if not errors:
+        return None
+    k = min(e.index for e in errors)
+    at = [e for e in errors if e.index == k]
+    first = at[0]
+    first.later = tuple(sorted((e for e in errors if e.index != k), key=lambda e: e.index))
+    if len(at) > 1:
+        first.args = (first.args[0] + "; at the same sample also: "
+                      + "; ".join(str(e) for e in at[1:]),)
+        if isinstance(first, PRP3Error):
+            first.also = tuple(at[1:])
+    return first
+
+
+def raise_type_i(t, D, tol=TOL_TYPE_I):
+    """Raise the type I error (a sample within ``tol``, or a change of sign) of a motion, if any."""
+    err = first_failure([type_i_error(t, D, tol), crossing_error(t, D, "type I", "sin(phi - pi/3)")])
+    if err is not None:
+        raise err
+
+
+def stroke_error(robot, lam10, lam32, t=None):
+    """The error of the first sample at which a stroke is left (naming every leg out there), or None.
+
+    A :class:`WorkspaceError`, or a :class:`ValueError` for a value that is not finite.
+    """
+    lo, hi = robot.lam_min, robot.lam_max
+    arrs = (("lam10", np.asarray(lam10), "slider leaves its base edge"),
+            ("lam32", np.asarray(lam32), "collar leaves its platform edge"))
+    bads = []
+    for name, arr, what in arrs:
+        if arr.size == 0 or (lo <= arr.min() and arr.max() <= hi):
+            continue
+        bads.append((name, arr, what, ~((arr >= lo) & (arr <= hi))))
+    if not bads:
+        return None
+    k = min(int(np.argmax(bad.any(axis=1))) for *_, bad in bads if bad.any())
+    found = []
+    for name, arr, what, bad in bads:
+        for j in np.flatnonzero(bad[k]):
+            v = arr[k, j]
+            if not math.isfinite(v):
+                err = ValueError(f"leg {LEGS[j]}: {name} is not finite{when(t, k)}: {v}")
+                err.index, err.time = k, None if t is None else float(t[k])
+            else:
+                err = WorkspaceError(
+                    f"leg {LEGS[j]}: {what}{when(t, k)}: {name} = {v:.4g} m, "
+                    f"stroke [{lo:.4f}, {hi:.4f}] m",
+                    leg=LEGS[j], time=None if t is None else float(t[k]), index=int(k),
+                    value=float(v), limit=(lo, hi))
+            found.append(err)
+    return first_failure(found)
+
+
+@checked
+def check_strokes(robot: Robot, lam10, lam32, t=None):
+    """Raise :class:`WorkspaceError` if a slider leaves its base edge or a collar its platform edge.
+
+    Both strokes are ``[-l0/sqrt(3), 2 l0/sqrt(3)]`` (the triangles' edges). A
+    value that is not finite raises :class:`ValueError`.
+
+    Examples
+    --------
+    >>> check_strokes(Robot(), np.array([[0.0, 0.4, 0.0]]), np.zeros((1, 3)), np.array([0.5]))
+    Traceback (most recent call last):
+    ...
+    prp3lib.errors.WorkspaceError: leg B: slider leaves its base edge at t = 0.5 s (sample 0): lam10 = 0.4 m, stroke [-0.1732, 0.3464] m
+    """
+    err = stroke_error(robot, lam10, lam32, t)
+    if err is not None:
+        raise err
+
+
+def step_bounds(phi):
+    """Bounds (lo, hi) of the orientation over each step between samples, from its ends: (N - 1,) each."""
+    return np.minimum(phi[:-1], phi[1:]), np.maximum(phi[:-1], phi[1:])
+
+
+def geometry_errors(robot, g, t, bounds):
+    """The first failure of each check of a geometry: (type I, type I crossing, strokes).
+
+    ``bounds`` are the orientation bounds (lo, hi) over each step between
+    samples (:func:`step_bounds` of the samples' orientations, or a law's
+    own); no crossing is looked for without times or bounds. Each entry is an
+    error or None; see :func:`first_failure`.
+    """
+    D = g.D
+    cross = None
+    if t is not None and bounds is not None:
+        cross = orientation_crossing_error(t, bounds[0], bounds[1], D)
+    stroke = None
+    lo, hi = robot.lam_min, robot.lam_max
+    l10, l32 = g.lam10.T, g.lam32.T
+    if l10.size and not (lo <= l10.min() and l10.max() <= hi and lo <= l32.min() and l32.max() <= hi):
+        stroke = stroke_error(robot, g.lam10, g.lam32, t)
+    return type_i_error(t, D, TOL_TYPE_I), cross, stroke
+
+
+def type_ii_errors(mu, t=None, tol=TOL_TYPE_II):
+    """The first failure of the type II checks: ``|mu| < tol`` at a sample, a change of sign between two.
+
+    Returns a list of two errors or None (see :func:`first_failure`).
+    A change of sign is also where det K passes through a pole, at a type I
+    orientation; the type I test names it at the same sample.
+    """
+    if mu.size == 0 or np.abs(mu).min() >= tol:      # one pass when nothing is wrong
+        return [None, crossing_error(t, mu, "type II", "the normalised det K")]
+    k = int(np.argmax(~(np.abs(mu) >= tol)))
+    return [SingularityError(
+        f"type II singularity{when(t, k)}: normalised det K = {mu[k]:.3g}, |.| < {tol:g}; "
+        "the lines through the three collars normal to the platform edges are "
+        "(nearly) concurrent, so the platform's force system cannot be solved (for this "
+        "robot det K vanishes only at a type I singularity, phi = pi/3 + 2k pi, which the "
+        "motion approaches here)",
+        kind="type II", time=None if t is None else float(t[k]), index=k,
+        value=float(mu[k]), limit=tol),
+        crossing_error(t[:k + 1] if t is not None else None, mu[:k + 1], "type II",
+                       "the normalised det K")]
+
+
+def state_errors(robot, geom, type_ii):
+    """The library's checks of states that are not a motion: type I, type II, then strokes.
+
+    The singularities come first: there the model itself fails, in or out of
+    the strokes. Raises the first failure.
+    """
+    raise_type_i(None, np.asarray(geom.D), TOL_TYPE_I)
+    err = first_failure(type_ii_errors(type_ii))
+    if err is not None:
+        raise err
+    check_strokes(robot, geom.lam10, geom.lam32)
+
+
+def margins_pass(margin, D, mu):
+    """True if one state is inside the strokes and clear of both singularities (the single-state checks)."""
+    return margin >= 0.0 and abs(D) >= TOL_TYPE_I and abs(mu) >= TOL_TYPE_II
+
+
+def non_finite_error(kin, buffers, rows):
+    """ValueError naming the first output that is not finite (a robot or motion beyond float64).
+
+    ``buffers``: ``(what, array)`` pairs, ``rows[what]`` the names of the
+    rows of the array (``(name, leg or None)``).
+    """
+    for what, buf in buffers:
+        if buf.size == 0 or _all_finite(buf):
+            continue
+        flat = buf.reshape(-1, buf.shape[-1])
+        bad = ~np.isfinite(flat)
+        k = int(np.argmax(bad.any(axis=0)))
+        r = int(np.argmax(bad[:, k]))
+        name, j = rows[what][r]
+        leg = f" of leg {LEGS[j]}" if j is not None else ""
+        raise ValueError(
+            f"{name}{leg} is not finite at t = {kin.t[k]:.6g} s (sample {k}): {flat[r, k]}; "
+            f"the robot ({kin.robot}) or the motion (max |q| = {np.abs(kin.q).max():.3g}, "
+            f"|qd| = {np.abs(kin.qd).max():.3g}, |qdd| = {np.abs(kin.qdd).max():.3g}) is beyond "
+            "the range of float64 arithmetic")

@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-from .dynamics import _one_state
+from .dynamics import actuator_forces, slider_states
 from .robot import Robot
 from .trajectory import evaluate_motion
 
@@ -120,14 +120,14 @@ class ComputedForce:
             raise TypeError(f"model must be a prp3lib.Robot, got {type(model).__name__}")
         self.model, self.traj = model, traj
         self.kp, self.kd = gains(wn, zeta)
-        self._one = _one_state(model)          # eq. (23) at one state, as actuator_forces
 
     def __call__(self, t, q, qd):
         qp, qdp, qddp = _plan(self.traj, t)
         q, qd = _measured("q", q), _measured("qd", qd)
         kp, kd = self.kp, self.kd
         v = [a + kd * (b - c) + kp * (d - e) for a, b, c, d, e in zip(qddp, qdp, qd, qp, q)]
-        return np.array(self._one.forces(q, qd, v))
+        # eq. (23) at one state; simulate's events watch the strokes and singularities
+        return actuator_forces(self.model, q, qd, v, check=False)
 
 
 class JointPD:
@@ -166,15 +166,13 @@ class JointPD:
             raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
         self.robot, self.traj, self.kp, self.kd = robot, traj, float(kp), float(kd)
         self.feedforward = feedforward
-        self._one = _one_state(robot)          # eq. (10) and (14) at one state, as lam10 and v10
 
     def pd_forces(self, t, q, qd):
         """The PD part of the forces alone, (3,)."""
         qp, qdp, _ = _plan(self.traj, t)
-        lam_d, v_d = self._one.joints(qp, qdp)
-        lam, v = self._one.joints(_measured("q", q), _measured("qd", qd))
-        kp, kd = self.kp, self.kd
-        return np.array([kp * (a - b) + kd * (c - d) for a, b, c, d in zip(lam_d, lam, v_d, v)])
+        lam_d, v_d = slider_states(self.robot, qp, qdp, check=False)     # eq. (10), (14)
+        lam, v = slider_states(self.robot, _measured("q", q), _measured("qd", qd), check=False)
+        return self.kp * (lam_d - lam) + self.kd * (v_d - v)
 
     def __call__(self, t, q, qd):
         f = self.pd_forces(t, q, qd)

@@ -34,7 +34,8 @@ import numpy as np
 from .checks import checked as _checked
 from .kinematics import inverse_kinematics
 from .robot import E_RAIL, SQRT3, Robot
-from .trajectory import _real_array, as_time, evaluate_motion
+from .checks import real_array as _real_array
+from .trajectory import as_time, evaluate_motion
 from .virtual_work import inverse_dynamics
 
 __all__ = ["heights", "kinetic_energy", "potential_energy", "energy", "energy_rate",

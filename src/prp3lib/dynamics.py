@@ -26,84 +26,58 @@ the actuators' power :math:`f_{10}\cdot v_{10}` equals
 
 States are given as (N, 3) arrays: rows are samples, columns
 :math:`x^G, y^G, \phi` (m, m, rad) for ``q`` and their rates for ``qd``; forces
-``f10`` have columns legs A, B, C (N).
+``f10`` have columns legs A, B, C (N). One state may be given as three
+numbers (shape (3,)): :func:`actuator_forces`, :func:`mass_matrix`,
+:func:`bias_forces` and :func:`forward_dynamics` then return (3,) (or
+(3, 3)) and run the engine's single-state form (:mod:`prp3lib.engine.state`),
+checks included, in a few microseconds.
 """
 
 from __future__ import annotations
 
 import bisect
-import functools
 import math
 
 import numpy as np
 
+from . import engine
+from .checks import (TOL_TYPE_I, TOL_TYPE_II, margins_pass, robot_arg, state_errors, states,
+                     triple)
 from .errors import PRP3Error, SingularityError, WorkspaceError
-from .geometry import TOL_TYPE_I, _leg_constants, _raise_type_i, check_strokes
-from .kinematics import _solve
-from .robot import LEGS, SQRT3, Robot
+from .kinematics import from_engine
+from .robot import LEGS, Robot
 from .trajectory import as_time
-from .velocities import (TOL_TYPE_II, _det_scale, check_type_ii, inverse_jacobian,
-                         type_ii_measure)
+from .velocities import inverse_jacobian, type_ii_measure
 
-__all__ = ["actuator_forces", "mass_matrix", "bias_forces", "pose_mass_matrix",
+__all__ = ["actuator_forces", "slider_states", "mass_matrix", "bias_forces", "pose_mass_matrix",
            "forward_dynamics", "state_matrix", "open_loop_eigenvalues", "Simulation",
            "simulate"]
 
 _COORDS = ("xG", "yG", "phi")
 
 
-class _States:
-    """The trajectory protocol over given (3, N) rows of poses, rates and accelerations."""
 
-    def __init__(self, q, qd, qdd):
-        self.rows = (q, qd, qdd)
-
-    def evaluate(self, t):
-        return self.rows
-
-
-def _as_states(name, a, n=None):
-    """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong."""
-    try:
-        arr = np.asarray(a, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be an array of real numbers of shape (N, 3)") from None
-    if arr.ndim == 1 and arr.shape[0] == 3:
-        arr = arr[None, :]
-    if arr.ndim != 2 or arr.shape[1] != 3:
-        raise ValueError(f"{name} must have shape (N, 3) (columns {', '.join(_COORDS)} or legs "
-                         f"A, B, C), got {arr.shape}")
-    if n is not None and arr.shape[0] != n:
-        raise ValueError(f"{name} must have {n} rows like q, got {arr.shape[0]}")
-    if not np.isfinite(arr).all():
-        k, j = np.argwhere(~np.isfinite(arr))[0]
-        raise ValueError(f"{name} is not finite at sample {k}, column {j}: {arr[k, j]}")
-    return arr
+def _one(robot, q, check):
+    """The single-state engine of a robot, with the checks of a pose (type I, type II, strokes)."""
+    one = engine.one_state(robot)
+    if check and not margins_pass(*one.margins(q)):
+        _kinematics(robot, np.array(q)[None, :], np.zeros((1, 3)), np.zeros((1, 3)), True)
+    return one
 
 
-def _check_robot(robot):
-    if not isinstance(robot, Robot):
-        raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
-
-
-def _check_kin(robot, kin):
-    """The library's checks on states that are not a motion: type I, type II, then strokes.
-
-    The singularities come first: there the model itself fails, in or out of the strokes.
-    """
-    g = kin.geom
-    _raise_type_i(None, np.asarray(g.D), TOL_TYPE_I)
-    check_type_ii(robot, g, measure=kin.type_ii)
-    check_strokes(robot, g.lam10, g.lam32)
+def _kinematics(robot, q, qd, qdd, check, forces=False):
+    """The engine's block form at (N, 3) states: (kin, forces (4, 3, N) or None), checked."""
+    buf, out, total = engine.solve(robot, q.T, qd.T, qdd.T, forces)
+    kin = from_engine(robot, None, np.zeros(q.shape[0]), q.T, qd.T, qdd.T, buf, total, False,
+                      forces=out)
+    if check:
+        state_errors(robot, kin.geom, kin.type_ii)
+    return kin, out
 
 
 def _forces(robot, q, qd, qdd, check):
-    """f10 of eq. (23) at (N, 3) states, with the kinematics; (N, 3)."""
-    kin, out = _solve(robot, _States(q.T, qd.T, qdd.T), np.zeros(q.shape[0]), False,
-                      with_forces=True)
-    if check:
-        _check_kin(robot, kin)
-    return out.f10.T, kin
+    """f10 of eq. (23) at (N, 3) states; (N, 3)."""
+    return _kinematics(robot, q, qd, qdd, check, forces=True)[1][0].T
 
 
 def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
@@ -116,7 +90,8 @@ def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
     ----------
     robot : Robot
     q, qd, qdd : array_like, shape (N, 3) or (3,)
-        Poses, rates and accelerations, columns (xG, yG, phi).
+        Poses, rates and accelerations, columns (xG, yG, phi); for one state
+        of shape (3,) the result has shape (3,).
     check : bool
         Raise :class:`~prp3lib.errors.SingularityError` near type I or II
         singularities and :class:`~prp3lib.errors.WorkspaceError` outside the
@@ -129,243 +104,69 @@ def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
     Examples
     --------
     >>> actuator_forces(Robot(), [0, 0, 0], [0, 0, 0], [0, 0, 0]).round(3).tolist()   # statics
-    [[31.859, -8.496, -23.363]]
+    [31.859, -8.496, -23.363]
     """
-    _check_robot(robot)
-    q = _as_states("q", q)
+    robot_arg(robot)
+    a, b, c = triple(q), triple(qd), triple(qdd)
+    if a is not None and b is not None and c is not None:
+        return np.array(_one(robot, a, check).forces(a, b, c))
+    q = states("q", q)
     n = q.shape[0]
-    return _forces(robot, q, _as_states("qd", qd, n), _as_states("qdd", qdd, n), check)[0]
+    return _forces(robot, q, states("qd", qd, n), states("qdd", qdd, n), check)
 
+
+
+
+def slider_states(robot: Robot, q, qd, *, check=True):
+    r"""Slider positions :math:`\lambda_{10}` (m) and rates :math:`v_{10}` (m/s) at given states; two (N, 3), or (3,) for one state.
+
+    The joint values a controller on the sliders compares with its plan, at
+    states that need not form a motion.
+
+    Parameters
+    ----------
+    robot : Robot
+    q, qd : array_like, shape (N, 3) or (3,)
+        Poses and their rates, columns (xG, yG, phi).
+    check : bool
+        Raise near type I or II singularities and outside the strokes (default).
+
+    Notes
+    -----
+    Eq. (10) and (14).
+
+    Examples
+    --------
+    >>> lam, v = slider_states(Robot(), [0, 0.025, 0], [0, 0.1, 0])
+    >>> lam.round(5).tolist(), v.round(5).tolist()
+    ([0.02887, -0.01443, -0.01443], [0.11547, -0.05774, -0.05774])
+    """
+    robot_arg(robot)
+    a, b = triple(q), triple(qd)
+    if a is not None and b is not None:
+        lam, v = _one(robot, a, check).joints(a, b)
+        return np.array(lam), np.array(v)
+    q = states("q", q)
+    z = np.zeros_like(q)
+    kin = _kinematics(robot, q, states("qd", qd, q.shape[0]), z, check)[0]
+    return np.array(kin.lam10), np.array(kin.v10)
 
 def _model(robot, q, qd, check):
-    """M (N, 3, 3) and b (N, 3) from one inverse-dynamics call on 4N states, and the kinematics."""
+    """M (N, 3, 3) and b (N, 3) from one block call of the engine on 4N states."""
     n = q.shape[0]
     Q = np.tile(q, (4, 1))
     Qd = np.tile(qd, (4, 1))
     Qdd = np.zeros((4 * n, 3))
     for k in range(3):
         Qdd[k * n:(k + 1) * n, k] = 1.0
-    f, kin = _forces(robot, Q, Qd, Qdd, check)
-    f = f.reshape(4, n, 3)
+    f = _forces(robot, Q, Qd, Qdd, check).reshape(4, n, 3)
     b = f[3]
     M = np.transpose(f[:3] - b, (1, 2, 0))       # M[:, i, k] = f10_i(e_k) - b_i
-    return M, b, kin
-
-
-@functools.lru_cache(maxsize=16)
-def _pose_of(l0):
-    """The :class:`_Pose` of the robots of edge parameter ``l0`` (shared, as it keeps the last pose)."""
-    return _Pose(Robot(l0=l0))
-
-
-class _Pose:
-    """Eq. (7)-(10) and det K at one pose in floats, for one edge parameter ``l0``.
-
-    Called with ``(x, y, phi)``, it returns ``(D, invD, legs, det, cof)``:
-    ``legs`` holds per leg ``(dx, dy, rx, ry, m, lam10, lam32)``, ``cof`` per
-    leg the cofactors ``(cx, cy, cm)`` of K. The last pose and its result are
-    kept: the controller, the right-hand side and the events of
-    :func:`simulate` ask for the same pose in turn.
-    """
-
-    __slots__ = ("legs", "l0s3", "key", "value")
-
-    def __init__(self, robot):
-        K = _leg_constants(robot)
-        cols = (K.cb, K.sb, K.e0, K.e1, K.A0x, K.A0y, K.px, K.py)
-        self.legs = tuple(tuple(float(c[j, 0]) for c in cols) for j in range(3))
-        self.l0s3 = robot.l0 / SQRT3
-        self.key = self.value = None
-
-    def __call__(self, x, y, phi):
-        key = (x, y, phi)
-        if key == self.key:
-            return self.value
-        c, s = math.cos(phi), math.sin(phi)
-        D = s * 0.5 - c * (0.5 * SQRT3)
-        if D == 0.0:          # exactly singular: the events stop simulate well before this
-            raise SingularityError(f"type I singularity at phi = {phi!r}: every slider rail is "
-                                   "parallel to its platform edge", kind="type I", value=phi)
-        invD = 1.0 / D
-        l0s3 = self.l0s3
-        out = []
-        for cb, sb, e0, e1, A0x, A0y, px, py in self.legs:
-            dx = c * cb - s * sb
-            dy = s * cb + c * sb
-            X, Y = x - A0x, y - A0y
-            wx = c * px - s * py + X
-            wy = s * px + c * py + Y
-            L = (wx * dy - wy * dx) * invD
-            rx, ry = L * e0 - X, L * e1 - Y
-            out.append((dx, dy, rx, ry, rx * dx + ry * dy, L - l0s3, (wy * e0 - wx * e1) * invD))
-        cof = []
-        for j in range(3):
-            dx1, dy1, _, _, m1, _, _ = out[(j + 1) % 3]
-            dx2, dy2, _, _, m2, _, _ = out[(j + 2) % 3]
-            cof.append((dx1 * m2 - m1 * dx2, dy1 * m2 - m1 * dy2, dx1 * dy2 - dy1 * dx2))
-        dx0, dy0, _, _, m0, _, _ = out[0]
-        cx0, cy0, cm0 = cof[0]
-        det = dx0 * cy0 - dy0 * cx0 + m0 * cm0
-        self.key, self.value = key, (D, invD, out, det, cof)
-        return self.value
-
-
-@functools.lru_cache(maxsize=16)
-def _one_state(robot):
-    """The :class:`_OneState` of a robot (shared, as it keeps the last state)."""
-    return _OneState(robot)
-
-
-class _OneState:
-    r"""The model of :func:`_model` at one state, in plain floats: the fast path of :func:`simulate`.
-
-    The vectorised kernels cost a fixed few hundred microseconds per call, whatever
-    the number of samples; :func:`simulate` and the controllers evaluate one state
-    at a time, thousands of times. This class evaluates the same equations, in the
-    same order of operations, for one state with Python floats (a few tens of
-    microseconds). Nothing here is checked: the callers check the start and
-    watch :meth:`margins` (``solve_ivp`` events).
-
-    Per leg *i* (the constants of ``_kernel.constants``), as the blocks of
-    ``prp3lib._kernel`` compute them:
-
-    * eq. (7)-(10) (``_kernel.trig`` and ``_kernel.positions``): the edge direction
-      :math:`d_i = R(\phi) d_i^0`, :math:`w = A_3 - A_0`, and by Cramer's rule
-      with :math:`D = \sin(\phi - \pi/3)`:
-      :math:`l_0/\sqrt3 + \lambda_{10} = (w\times d_i)/D`,
-      :math:`\lambda_{32} = (e_i\times w)/D`, the lever :math:`r = A_1 - G`;
-    * the type II matrix :math:`K` (rows :math:`(-d_{iy}, d_{ix}, m_i)`,
-      :math:`m_i = r\cdot d_i`), its cofactors and determinant
-      (``_kernel.cofactors``);
-    * eq. (14) for :math:`v_{32}` and eq. (17) for :math:`\gamma_{10}`, whose
-      acceleration part is the inverse-Jacobian row
-      :math:`(d_{iy}, -d_{ix}, -m_i)/D` (``_kernel.velocities``,
-      ``_kernel.accelerations``, ``velocities.inverse_jacobian``);
-    * eq. (23) as ``_kernel.Forces`` evaluates it:
-      :math:`f_{10}^i = (m_1 + m_2)(\gamma_{10}^i + g e_{iy})
-      + g_a Q_i + [i = A]\,(e_A\cdot\vec F_3 - (d_A\cdot\vec F_3)(d_A\cdot e_A))`,
-      with :math:`\vec F_3 = m_3(\ddot{\vec r}^G + g\vec y_0)`, the moment about
-      :math:`A_2` of leg A :math:`M_2 = (3J_2 + J_3)\ddot\phi - (A_1^A - G)\times\vec F_3`,
-      :math:`F_{3z} = d_A\cdot\vec F_3`, the gain :math:`g_a = -D/\det K` of the
-      virtual set :math:`\mathcal A` (eq. 16) and
-      :math:`Q_i = c_{m,i} M_2 + (c_{x,i} d_{Ax} + c_{y,i} d_{Ay} + c_{m,i} (A_1^A - G)\times d_A) F_{3z}`.
-
-    :math:`f_{10}` is affine in :math:`\ddot q`; :meth:`model` writes out its
-    coefficients (row *i* of :math:`M`) and its value at :math:`\ddot q = 0`
-    (:math:`b_i`) instead of differencing four evaluations as :func:`_model`
-    does. ``tests/test_dynamics.py`` checks both routes against each other.
-    """
-
-    __slots__ = ("pose", "legs", "m12", "m3", "g", "Jsum", "ge1", "lo", "hi", "scale",
-                 "e00", "e01", "key", "value")
-
-    def __init__(self, robot):
-        self.pose = _pose_of(robot.l0)        # eq. (7)-(10) and det K: (D, invD, legs, det, cof)
-        self.legs = self.pose.legs
-        self.m12, self.m3, self.g = robot.m1 + robot.m2, robot.m3, robot.g
-        self.Jsum = 3.0 * robot.J2 + robot.J3
-        self.ge1 = tuple(robot.g * leg[3] for leg in self.legs)
-        self.lo, self.hi = robot.lam_min, robot.lam_max
-        self.scale = _det_scale(robot)
-        self.e00, self.e01 = self.legs[0][2], self.legs[0][3]
-        self.key = self.value = None
-
-    def margins(self, q):
-        """Stroke margin (m, negative outside), type I and type II measures at a pose, as :func:`_margins`."""
-        D, _, legs, det, _ = self.pose(*q)
-        lo, hi = self.lo, self.hi
-        lam = [leg[5] for leg in legs] + [leg[6] for leg in legs]
-        return min(min(lam) - lo, hi - max(lam)), D, det / self.scale
-
-    def model(self, q, qd):
-        """M (three rows of three floats) and b (three floats) at one state, as :func:`_model`.
-
-        The last state and its result are kept (an exact-model controller and
-        :func:`simulate` ask for the same state in turn); do not modify them.
-        """
-        key = (*q, *qd)
-        if key == self.key:
-            return self.value
-        D, invD, legs, det, cof = self.pose(*q)
-        vx, vy, w = qd
-        w2, w_2 = w * w, w * 2.0
-        m12, m3, g, Jsum = self.m12, self.m3, self.g, self.Jsum
-        dx0, dy0, rx0, ry0 = legs[0][:4]
-        if det == 0.0:        # exactly singular: the events stop simulate well before this
-            raise SingularityError(f"type II singularity at q = {tuple(q)!r}: det K = 0",
-                                   kind="type II", value=0.0)
-        gA = -D / det
-        mom = rx0 * dy0 - ry0 * dx0
-        m3g = m3 * g
-        # d/d(ax, ay, eps) of F3z and M2, and their values at zero acceleration
-        dz = (m3 * dx0, m3 * dy0)
-        dM = (m3 * ry0, -(m3 * rx0), Jsum)
-        F3z0, M20 = dy0 * m3g, -(rx0 * m3g)
-        M, b = [], []
-        for j in range(3):
-            dx, dy, rx, ry, m, _, _ = legs[j]
-            e0, e1 = self.legs[j][2:4]
-            cx, cy, cm = cof[j]
-            # eq. (14) and (17) at zero acceleration
-            bxv, byv = vx - w * ry, vy + w * rx
-            cor = w_2 * ((byv * e0 - bxv * e1) * invD)
-            bx = -(w2 * rx) + cor * dy
-            by = -(w2 * ry) - cor * dx
-            gam0 = (bx * dy - by * dx) * invD
-            P = cx * dx0 + cy * dy0 + cm * mom
-            gP, gc, mi = gA * P, gA * cm, m12 * invD
-            M.append([mi * dy + gP * dz[0] + gc * dM[0], gP * dz[1] - mi * dx + gc * dM[1],
-                      gc * dM[2] - mi * m])
-            b.append(m12 * (gam0 + self.ge1[j]) + gA * (P * F3z0 + cm * M20))
-        # leg A's collar carries the platform less its force along edge A
-        de = self.e00 * dx0 + self.e01 * dy0
-        M[0][0] += m3 * (self.e00 - de * dx0)
-        M[0][1] += m3 * (self.e01 - de * dy0)
-        b[0] += m3g * (self.e01 - de * dy0)
-        self.key, self.value = key, (M, b)
-        return M, b
-
-    def joints(self, q, qd):
-        """lam10 (eq. 10) and v10 (eq. 14) of legs A, B, C at one state, two lists of 3 floats."""
-        _, invD, legs, _, _ = self.pose(*q)
-        vx, vy, w = qd
-        v10 = [((vx - w * ry) * dy - (vy + w * rx) * dx) * invD for dx, dy, rx, ry, _, _, _ in legs]
-        return [leg[5] for leg in legs], v10
-
-    def forces(self, q, qd, qdd):
-        """f10 = M qdd + b at one state (three floats), as :func:`actuator_forces` with ``check=False``."""
-        M, b = self.model(q, qd)
-        a0, a1, a2 = qdd
-        return [r[0] * a0 + r[1] * a1 + r[2] * a2 + bi for r, bi in zip(M, b)]
-
-    def accelerations(self, q, qd, f10):
-        """Solve M qdd = f10 - b at one state (three floats), as :func:`forward_dynamics` unchecked."""
-        M, b = self.model(q, qd)
-        return _solve3(M, [f - bi for f, bi in zip(f10, b)])
-
-
-def _solve3(A, r):
-    """x with A x = r for a 3x3 list of rows A and a 3-list r: Gaussian elimination, partial pivoting."""
-    (a, b, c), (d, e, f), (g, h, k) = A
-    r0, r1, r2 = r
-    if abs(d) > abs(a):                     # pivot of column 0
-        a, b, c, r0, d, e, f, r1 = d, e, f, r1, a, b, c, r0
-    if abs(g) > abs(a):
-        a, b, c, r0, g, h, k, r2 = g, h, k, r2, a, b, c, r0
-    l1, l2 = d / a, g / a
-    e, f, r1 = e - l1 * b, f - l1 * c, r1 - l1 * r0
-    h, k, r2 = h - l2 * b, k - l2 * c, r2 - l2 * r0
-    if abs(h) > abs(e):                     # pivot of column 1
-        e, f, r1, h, k, r2 = h, k, r2, e, f, r1
-    l2 = h / e
-    k, r2 = k - l2 * f, r2 - l2 * r1
-    x2 = r2 / k
-    x1 = (r1 - f * x2) / e
-    return [(r0 - b * x1 - c * x2) / a, x1, x2]
+    return M, b
 
 
 def mass_matrix(robot: Robot, q):
-    r"""The matrix :math:`M(q)` that maps platform accelerations to actuator forces; (N, 3, 3).
+    r"""The matrix :math:`M(q)` that maps platform accelerations to actuator forces; (N, 3, 3), or (3, 3) for one pose.
 
     ``M[n] @ qdd`` is the part of :math:`f_{10}` that the accelerations
     :math:`(\ddot x^G, \ddot y^G, \ddot\phi)` need; row *i* is leg *i*.
@@ -387,16 +188,19 @@ def mass_matrix(robot: Robot, q):
     At the central configuration slider A, on the rail at 60 degrees, does not
     feel a horizontal acceleration of the platform:
 
-    >>> mass_matrix(Robot(), [0, 0, 0])[0].round(4).tolist()
+    >>> mass_matrix(Robot(), [0, 0, 0]).round(4).tolist()
     [[0.0, 3.7528, 0.4062], [-3.25, -1.8764, 0.4062], [3.25, -1.8764, 0.4062]]
     """
-    _check_robot(robot)
-    q = _as_states("q", q)
+    robot_arg(robot)
+    a = triple(q)
+    if a is not None:
+        return np.array(_one(robot, a, True).mass_matrix(a)).reshape(3, 3)
+    q = states("q", q)
     return _model(robot, q, np.zeros_like(q), True)[0]
 
 
 def bias_forces(robot: Robot, q, qd):
-    r"""The actuator forces at zero platform acceleration, :math:`b(q, \dot q)` (N); (N, 3).
+    r"""The actuator forces at zero platform acceleration, :math:`b(q, \dot q)` (N); (N, 3), or (3,) for one state.
 
     They hold the velocity (centripetal and Coriolis) terms and gravity:
     :math:`f_{10} = M(q)\ddot q + b(q, \dot q)`.
@@ -410,11 +214,14 @@ def bias_forces(robot: Robot, q, qd):
     At rest, the static forces:
 
     >>> bias_forces(Robot(), [0, 0, 0], [0, 0, 0]).round(3).tolist()
-    [[31.859, -8.496, -23.363]]
+    [31.859, -8.496, -23.363]
     """
-    _check_robot(robot)
-    q = _as_states("q", q)
-    return _forces(robot, q, _as_states("qd", qd, q.shape[0]), np.zeros_like(q), True)[0]
+    robot_arg(robot)
+    a, b = triple(q), triple(qd)
+    if a is not None and b is not None:
+        return np.array(_one(robot, a, True).forces(a, b, (0.0, 0.0, 0.0)))
+    q = states("q", q)
+    return _forces(robot, q, states("qd", qd, q.shape[0]), np.zeros_like(q), True)
 
 
 def pose_mass_matrix(robot: Robot, q):
@@ -435,15 +242,15 @@ def pose_mass_matrix(robot: Robot, q):
     >>> pose_mass_matrix(Robot(), [0, 0, 0])[0].round(4).tolist()
     [[6.5, 0.0, 0.0], [0.0, 6.5, 0.0], [0.0, 0.0, 0.1219]]
     """
-    _check_robot(robot)
-    q = _as_states("q", q)
+    robot_arg(robot)
+    q = states("q", q)
     M = _model(robot, q, np.zeros_like(q), True)[0]
     Jinv = inverse_jacobian(robot, q.T)                      # eq. (14), rows legs
     return np.einsum("nik,nij->nkj", Jinv, M)
 
 
 def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
-    r"""Platform accelerations produced by actuator forces: solve :math:`M\ddot q = f_{10} - b`; (N, 3).
+    r"""Platform accelerations produced by actuator forces: solve :math:`M\ddot q = f_{10} - b`; (N, 3), or (3,) for one state.
 
     Parameters
     ----------
@@ -460,7 +267,7 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
 
     Returns
     -------
-    ndarray, shape (N, 3)
+    ndarray, shape (N, 3), or (3,) for one state
         :math:`(\ddot x^G, \ddot y^G, \ddot\phi)`.
 
     Notes
@@ -475,12 +282,15 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
     >>> bool(abs(forward_dynamics(Robot(), [0, 0, 0], [0, 0, 0], f)).max() < 1e-12)
     True
     """
-    _check_robot(robot)
-    q = _as_states("q", q)
+    robot_arg(robot)
+    a, b, c = triple(q), triple(qd), triple(f10)
+    if a is not None and b is not None and c is not None:
+        return np.array(_one(robot, a, check).accelerations(a, b, c))
+    q = states("q", q)
     n = q.shape[0]
-    qd = _as_states("qd", qd, n)
-    f10 = _as_states("f10", f10, n)
-    M, b, _ = _model(robot, q, qd, check)
+    qd = states("qd", qd, n)
+    f10 = states("f10", f10, n)
+    M, b = _model(robot, q, qd, check)
     return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
 
 
@@ -510,11 +320,11 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
     >>> A.shape, A[0, :3, 3:].tolist()[0]
     ((1, 6, 6), [1.0, 0.0, 0.0])
     """
-    _check_robot(robot)
-    q = _as_states("q", q)
+    robot_arg(robot)
+    q = states("q", q)
     n = q.shape[0]
-    qd = _as_states("qd", qd, n)
-    qdd = _as_states("qdd", qdd, n)
+    qd = states("qd", qd, n)
+    qdd = states("qdd", qdd, n)
     M = _model(robot, q, qd, True)[0]
     # 12 perturbed copies of every state: +-h along each of the 6 state coordinates
     Q, Qd = np.tile(q, (12, 1)), np.tile(qd, (12, 1))
@@ -522,7 +332,7 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
         for s, sign in enumerate((1.0, -1.0)):
             rows = slice((2 * k + s) * n, (2 * k + s + 1) * n)
             (Q if k < 3 else Qd)[rows, k % 3] += sign * h
-    f = _forces(robot, Q, Qd, np.tile(qdd, (12, 1)), True)[0].reshape(6, 2, n, 3)
+    f = _forces(robot, Q, Qd, np.tile(qdd, (12, 1)), True).reshape(6, 2, n, 3)
     dfdx = np.transpose((f[:, 0] - f[:, 1]) / (2.0 * h), (1, 2, 0))      # (n, 3 legs, 6 coords)
     A = np.zeros((n, 6, 6))
     A[:, :3, 3:] = np.eye(3)
@@ -567,7 +377,9 @@ class Simulation:
         Actuator forces applied at ``t`` (N), legs A, B, C.
     stats : dict
         ``solve_ivp``'s statistics: ``nfev``, ``njev``, ``nlu``, ``status``,
-        ``message``, ``method``.
+        ``message``, ``method``; also attributes of the result (``sim.nfev``...).
+        The force law is called once per evaluation of the right-hand side
+        (``nfev`` times), never after the integration.
 
     Notes
     -----
@@ -575,12 +387,19 @@ class Simulation:
 
     Examples
     --------
-    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])[0]
-    >>> simulate(Robot(), lambda t, q, qd: f, [0.0, 0.1], [0, 0, 0], [0, 0, 0])
-    Simulation(N=2, t=0..0.1 s)
+    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])
+    >>> sim = simulate(Robot(), lambda t, q, qd: f, [0.0, 0.1], [0, 0, 0], [0, 0, 0])
+    >>> sim, sim.status, sim.nfev == sim.stats["nfev"]
+    (Simulation(N=2, t=0..0.1 s), 0, True)
     """
 
     __slots__ = ("t", "q", "qd", "f10", "stats")
+
+    nfev = property(lambda self: self.stats["nfev"], doc="Evaluations of the right-hand side.")
+    njev = property(lambda self: self.stats["njev"], doc="Evaluations of the Jacobian.")
+    nlu = property(lambda self: self.stats["nlu"], doc="LU decompositions.")
+    status = property(lambda self: self.stats["status"], doc="solve_ivp's status (0 done, 1 event).")
+    message = property(lambda self: self.stats["message"], doc="solve_ivp's message.")
 
     def __repr__(self):
         return f"Simulation(N={self.t.shape[0]}, t={self.t[0]:.4g}..{self.t[-1]:.4g} s)"
@@ -600,7 +419,7 @@ def _force_law(f10, t):
             return out
         return law
     from scipy.interpolate import CubicSpline
-    arr = _as_states("f10", f10, t.shape[0])
+    arr = states("f10", f10, t.shape[0])
     if t.shape[0] < 2:
         raise ValueError("f10 sampled at t needs at least 2 samples")
     return _SplineLaw(CubicSpline(t, arr, axis=0))
@@ -623,8 +442,8 @@ class _SplineLaw:
 
 def _margins(robot, q):
     """Stroke margin (m, negative outside), type I and type II measures (signed) at one pose."""
-    kin = _solve(robot, _States(q[:, None], np.zeros((3, 1)), np.zeros((3, 1))),
-                 np.zeros(1), False)[0]
+    z = np.zeros((1, 3))
+    kin = _kinematics(robot, q[None, :], z, z, False)[0]
     g = kin.geom
     lo, hi = robot.lam_min, robot.lam_max
     lam = np.concatenate([g.lam10[0], g.lam32[0]])
@@ -650,14 +469,21 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         Passed to ``scipy.integrate.solve_ivp``.
     rhs : {"fast", "vectorised"}
         How the right-hand side evaluates the model at each state: ``"fast"``
-        (default) with plain floats at one state (the private ``_OneState``),
-        ten to fifty times cheaper per call; ``"vectorised"`` with the vectorised
-        kernels of :func:`mass_matrix` and :func:`bias_forces` on one sample
-        (the cross-check). They agree to rounding.
+        (default) with the engine's single-state form
+        (:mod:`prp3lib.engine.state`), ten to fifty times cheaper per call;
+        ``"vectorised"`` with its block form on one sample (the cross-check).
+        They agree to rounding.
 
     Returns
     -------
     Simulation
+        Its ``f10`` holds, for samples ``f10``, the spline at the output
+        times; for a force law, the forces the law returned at the
+        integrator's steps (the last evaluation at each step's time, which
+        for the explicit Runge-Kutta methods is at the step's state),
+        interpolated linearly at the output times: the law is called only
+        by the integrator, once per evaluation, so that a law that keeps a
+        state (an integral term, a log) sees each evaluation once.
 
     Raises
     ------
@@ -673,8 +499,7 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     -----
     Beyond the paper: :func:`forward_dynamics` integrated with ``solve_ivp``;
     the default right-hand side evaluates eq. (10), (14), (17) and (23) at one
-    state with Python floats, in the order of operations of the vectorised
-    kernels. The default tolerance is tight; ``method="DOP853", rtol=1e-6,
+    state with Python floats, from the same stages as the vectorised route. The default tolerance is tight; ``method="DOP853", rtol=1e-6,
     atol=1e-9`` still follows the paper's motions under computed-force control
     to 1e-8 m, more than a hundred times faster than real time
     (``benchmarks/bench_dynamics.py``).
@@ -684,29 +509,33 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     The static forces held: the platform stays at rest (it is an equilibrium,
     though an unstable one).
 
-    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])[0]
+    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])
     >>> sim = simulate(Robot(), lambda t, q, qd: f, [0.0, 0.5], [0, 0, 0], [0, 0, 0])
     >>> bool(abs(sim.q).max() < 1e-9), sim.q.shape
     (True, (2, 3))
     """
     from scipy.integrate import solve_ivp
-    _check_robot(robot)
+    robot_arg(robot)
     if rhs not in ("fast", "vectorised"):
         raise ValueError(f"rhs must be 'fast' or 'vectorised', got {rhs!r}")
     t = as_time(t)
     if t.shape[0] < 2 or not (np.diff(t) > 0).all():
         raise ValueError("t must hold at least 2 increasing times")
-    y0 = np.concatenate([_as_states("q0", q0)[0], _as_states("qd0", qd0)[0]])
+    y0 = np.concatenate([states("q0", q0)[0], states("qd0", qd0)[0]])
+    sampled = not callable(f10)
     law = _force_law(f10, t)
-    _check_kin(robot, _solve(robot, _States(y0[:3, None], y0[3:, None], np.zeros((3, 1))),
-                             t[:1], False)[0])
+    z = np.zeros((1, 3))
+    _kinematics(robot, y0[None, :3], y0[None, 3:], z, True)
+    log_t, log_f = [], []
 
     if rhs == "fast":
-        one = _one_state(robot)
+        one = engine.one_state(robot)
 
         def deriv(tk, y):
             q, qd = y[:3], y[3:]
             f = law(tk, q, qd)
+            log_t.append(tk)
+            log_f.append(f)
             qdl = qd.tolist()
             return np.array([*qdl, *one.accelerations(q.tolist(), qdl, f)])
 
@@ -716,7 +545,9 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         def deriv(tk, y):
             q, qd = y[:3], y[3:]
             f = law(tk, q, qd)
-            M, b, _ = _model(robot, q[None], qd[None], False)
+            log_t.append(tk)
+            log_f.append(f)
+            M, b = _model(robot, q[None], qd[None], False)
             return np.concatenate([qd, np.linalg.solve(M[0], f - b[0])])
 
         def measures(q):
@@ -742,11 +573,13 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         ev.terminal = True
         ev.direction = -1
     sol = solve_ivp(deriv, (t[0], t[-1]), y0, method=method, t_eval=t, events=events,
-                    rtol=rtol, atol=atol, max_step=max_step)
+                    rtol=rtol, atol=atol, max_step=max_step, dense_output=not sampled)
     res = Simulation()
     res.t, res.q, res.qd = sol.t, sol.y[:3].T.copy(), sol.y[3:].T.copy()
-    res.f10 = (np.array([law(tk, q, qd) for tk, q, qd in zip(res.t, res.q, res.qd)])
-               if res.t.size else np.zeros((0, 3)))
+    if sampled:
+        res.f10 = np.array([law(tk) for tk in res.t]) if res.t.size else np.zeros((0, 3))
+    else:
+        res.f10 = _logged_forces(log_t, log_f, sol, res.t)
     res.stats = dict(nfev=sol.nfev, njev=sol.njev, nlu=sol.nlu, status=sol.status,
                      message=sol.message, method=method)
     if sol.status == -1:
@@ -760,12 +593,29 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     return res
 
 
+def _logged_forces(log_t, log_f, sol, t):
+    """The law's forces at the integrator's steps, interpolated linearly at the times ``t``; (len(t), 3).
+
+    At each step's time the last evaluation is taken (an explicit Runge-Kutta
+    method evaluates its step's state last there).
+    """
+    if not t.size:
+        return np.zeros((0, 3))
+    at = dict(zip(log_t, log_f))              # the last evaluation at each time
+    steps = [tk for tk in (sol.sol.ts.tolist() if sol.sol is not None else []) if tk in at]
+    if not steps:
+        steps = sorted(at)
+    ts = np.array(steps)
+    fs = np.array([at[tk] for tk in steps])
+    return np.stack([np.interp(t, ts, fs[:, j]) for j in range(3)], axis=1)
+
+
 def _event_error(robot, k, te, ye):
     """The PRP3Error for the event ``k`` (0 strokes, 1 type I, 2 type II) at time te, state ye."""
     pose = ", ".join(f"{n} = {v:.4g}" for n, v in zip(_COORDS, ye[:3]))
     if k == 0:
-        kin = _solve(robot, _States(ye[:3, None], np.zeros((3, 1)), np.zeros((3, 1))),
-                     np.zeros(1), False)[0]
+        z = np.zeros((1, 3))
+        kin = _kinematics(robot, ye[None, :3], z, z, False)[0]
         lam = np.stack([kin.geom.lam10[0], kin.geom.lam32[0]])
         lo, hi = robot.lam_min, robot.lam_max
         dist = np.minimum(lam - lo, hi - lam)

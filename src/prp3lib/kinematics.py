@@ -12,18 +12,18 @@ import math
 
 import numpy as np
 
-from . import _kernel
+from . import engine
+from .checks import (PHI_TYPE_I, first_failure, geometry_errors, non_finite_error, robot_arg,
+                     step_bounds, type_ii_errors)
 from .checks import checked as _checked
-from .accelerations import eps21 as _eps21
-from .geometry import (PHI_TYPE_I, first_failure, geometry_errors, step_bounds, _new_geometry,
-                       phi21 as _phi21)
-from .robot import LEGS, Robot
-from .trajectory import (CosineTrajectory, PoseTrajectory, QuinticTrajectory, _all_finite,
-                         as_time, evaluate_motion)
-from .velocities import _cofactors, _det_scale, omega21 as _omega21, type_ii_errors
+from .engine.block import det_scale
+from .geometry import new_geometry
+from .robot import Robot
+from .trajectory import CosineTrajectory, PoseTrajectory, QuinticTrajectory, as_time, evaluate_motion
+from .velocities import cofactors
 
 __all__ = ["Kinematics", "inverse_kinematics", "check_motion", "motion_error", "check_reused",
-           "REFINE"]
+           "REFINE", "motion_rows", "from_engine", "check_finite"]
 
 #: Extra samples per step where a user trajectory (one without ``phi_bounds``)
 #: comes within reach of a singular orientation (see :func:`inverse_kinematics`).
@@ -73,7 +73,7 @@ class Kinematics:
         """
         cof = getattr(self, "_cof", None)
         if cof is None:
-            cof = self._cof = _cofactors(self.geom)
+            cof = self._cof = cofactors(self.geom)
         return cof
 
     @cof.setter
@@ -145,49 +145,56 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     >>> kin.lam10[:, 0].round(5).tolist()
     [0.0, 0.02887, 0.05774]
     """
-    return _solve(robot, traj, t, check)[0]
+    robot_arg(robot)
+    t, q, qd, qdd = motion_rows(traj, t)
+    buf, _, total = engine.solve(robot, q, qd, qdd, False)       # q checked finite
+    return from_engine(robot, traj, t, q, qd, qdd, buf, total, check)
 
 
-def _solve(robot, traj, t, check, with_forces=False):
-    """Inverse kinematics (and, ``with_forces``, the forces) in one pass; returns ``(kin, forces)``.
+def motion_rows(traj, t):
+    """The motion's times and (3, N) rows, checked (:func:`~prp3lib.trajectory.evaluate_motion`) and owned.
 
-    The arithmetic is :func:`prp3lib._kernel.solve`, which goes through eq.
-    (10), (14), (17), (15)-(16) and (19)-(25) once per block of samples; the
-    checks of :func:`check_motion` and of finiteness follow.
+    The caller's own time array is copied, and the rows of a trajectory of
+    the user's (which may keep the arrays it returns).
     """
-    if not isinstance(robot, Robot):
-        raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
     t_in = t
     t, q, qd, qdd = evaluate_motion(traj, t)
     if t is t_in:                    # the caller's own array: keep a copy
         t = t.copy()
     if type(traj) not in _FRESH:     # a trajectory of the user's may return arrays it keeps
         q, qd, qdd = (np.array(v) for v in (q, qd, qdd))
+    return t, q, qd, qdd
+
+
+def from_engine(robot, traj, t, q, qd, qdd, buf, total, check, forces=None):
+    """The :class:`Kinematics` of a motion from the buffer of :func:`prp3lib.engine.solve`.
+
+    Checks the motion (``check``: :func:`check_motion`) and the finiteness of
+    the engine's outputs (``total`` finite, or :func:`check_finite` names the
+    first output that is not; ``forces``, the engine's forces buffer, is
+    named too). The arrays are made read-only.
+    """
     n = q.shape[1]
-    # one allocation for every result: fewer, larger pages to fault in
-    block = np.empty((34, n))
-    forces, total = _kernel.solve(robot, q, qd, qdd, block, with_forces)   # q checked finite
-    c, s, D, det = block[:4]
-    g, (dx, dy, rx, ry, l10, l32) = _new_geometry(c, s, D, n, list(block[4:22].reshape(6, 3, n)))
-    v10_, v32_, g10_, g32_ = block[22:34].reshape(4, 3, n)
-    mu = np.divide(det, _det_scale(robot), out=det)
+    c, s, D, det = buf[:4]
+    g = new_geometry(c, s, D, list(buf[4:22].reshape(6, 3, n)))
+    v10_, v32_, g10_, g32_ = buf[22:34].reshape(4, 3, n)
+    mu = np.divide(det, det_scale(robot), out=det)
     kin = Kinematics()
     kin.robot, kin.t, kin.q, kin.qd, kin.qdd, kin.geom, kin._cof, kin.type_ii = \
         robot, t, q, qd, qdd, g, None, mu
-    # (the rows are checked already: the broadcasts skip their argument checks)
-    kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, _phi21.__wrapped__(q)
-    kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, _omega21.__wrapped__(qd)
-    kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, _eps21.__wrapped__(qdd)
+    kin.lam10, kin.lam32, kin.phi21 = g.lam10, g.lam32, engine.equal_columns(q[2])
+    kin.v10, kin.v32, kin.omega21 = v10_.T, v32_.T, engine.equal_columns(qd[2])
+    kin.gamma10, kin.gamma32, kin.eps21 = g10_.T, g32_.T, engine.equal_columns(qdd[2])
     kin.checked = False
     if check:
-        check_motion.__wrapped__(kin, traj)
-    if not math.isfinite(total):     # the kernel's sum of every output: one look when all is well
-        _check_finite(kin, [("kinematics", block)] if forces is None else
-                      [("kinematics", block), ("forces", forces.out)])
-    for v in (block, t, q, qd, qdd, kin.type_ii, kin.lam10, kin.lam32, kin.v10, kin.v32,
+        check_motion(kin, traj)
+    if not math.isfinite(total):     # the engine's sum of every output: one look when all is well
+        check_finite(kin, [("kinematics", buf)] if forces is None else
+                     [("kinematics", buf), ("forces", forces)])
+    for v in (buf, t, q, qd, qdd, kin.type_ii, kin.lam10, kin.lam32, kin.v10, kin.v32,
               kin.gamma10, kin.gamma32, g.c, g.s, g.D, g.dx, g.dy, g.rx, g.ry):
         v.setflags(write=False)        # (a view keeps its own flag: each is set)
-    return kin, forces
+    return kin
 
 
 #: The library's laws: each call of their ``evaluate`` returns new arrays.
@@ -346,26 +353,20 @@ def _orientation_bounds(traj, t, q, qd, qdd):
     return lo, hi
 
 
-#: Names of the rows of the kinematics buffer, for the finiteness message.
-_KIN_ROWS = (("cos(phi)", None), ("sin(phi)", None), ("sin(phi - pi/3)", None), ("type_ii", None)) + \
-    tuple((name, j) for name in ("dx", "dy", "rx", "ry", "lam10", "lam32", "v10", "v32",
-                                 "gamma10", "gamma32") for j in range(3))
-_FORCE_ROWS = tuple((name, j) for name in ("f10", "p10", "f21y", "f21z") for j in range(3))
+#: Names of the rows of the engine's buffers, for the finiteness message.
+_ROWS = {
+    "kinematics": (("cos(phi)", None), ("sin(phi)", None), ("sin(phi - pi/3)", None),
+                   ("type_ii", None)) + tuple(
+        (name, j) for name in ("dx", "dy", "rx", "ry", "lam10", "lam32", "v10", "v32",
+                               "gamma10", "gamma32") for j in range(3)),
+    "forces": tuple((name, j) for name in ("f10", "p10", "f21y", "f21z") for j in range(3)),
+}
 
 
-def _check_finite(kin, buffers):
-    """ValueError naming the first output that is not finite (a robot or motion beyond float64)."""
-    for what, buf in buffers:
-        if buf.size == 0 or _all_finite(buf):
-            continue
-        rows = buf.reshape(-1, buf.shape[-1])
-        bad = ~np.isfinite(rows)
-        k = int(np.argmax(bad.any(axis=0)))
-        r = int(np.argmax(bad[:, k]))
-        name, j = (_KIN_ROWS if what == "kinematics" else _FORCE_ROWS)[r]
-        leg = f" of leg {LEGS[j]}" if j is not None else ""
-        raise ValueError(
-            f"{name}{leg} is not finite at t = {kin.t[k]:.6g} s (sample {k}): {rows[r, k]}; "
-            f"the robot ({kin.robot}) or the motion (max |q| = {np.abs(kin.q).max():.3g}, "
-            f"|qd| = {np.abs(kin.qd).max():.3g}, |qdd| = {np.abs(kin.qdd).max():.3g}) is beyond "
-            "the range of float64 arithmetic")
+def check_finite(kin, buffers):
+    """Raise ValueError naming the first output of the engine that is not finite, if one is.
+
+    ``buffers``: ``("kinematics", buf)`` and ``("forces", out)`` pairs as
+    :func:`prp3lib.engine.solve` returns them.
+    """
+    non_finite_error(kin, buffers, _ROWS)

@@ -76,8 +76,8 @@ import numpy as np
 import types
 
 from .checks import checked as _checked
-from .geometry import TOL_TYPE_I, _type_i_error
-from .kinematics import Kinematics, _check_finite, check_reused, motion_error
+from .checks import TOL_TYPE_I, type_i_error as _type_i_error
+from .kinematics import Kinematics, check_finite as _check_finite, check_reused, motion_error
 from .robot import Robot
 from .trajectory import evaluate_motion
 

@@ -27,7 +27,8 @@ import math
 import numpy as np
 
 from .checks import checked as _checked
-from .geometry import _cross, leg_geometry, sin_type_i
+from .checks import raise_type_i
+from .geometry import cross2, leg_geometry, sin_type_i
 from .robot import SQRT3, Robot
 from .velocities import type_ii_measure
 
@@ -120,8 +121,7 @@ def workspace_map(robot: Robot, phi=0.0, *, half_width=None, n=121):
         xs = np.linspace(-hw, hw, n)
     X, Y = np.meshgrid(xs, xs)
     q = np.stack([X.ravel(), Y.ravel(), np.full(X.size, phi)])
-    from .geometry import _raise_type_i
-    _raise_type_i(None, np.array([sin_type_i(phi)]), 1e-3)
+    raise_type_i(None, np.array([sin_type_i(phi)]), 1e-3)
     g = leg_geometry(robot, q, check=False)
     lo, hi = robot.lam_min, robot.lam_max
     margin = np.minimum(np.minimum(g.lam10 - lo, hi - g.lam10),
@@ -248,7 +248,7 @@ def workspace_polygon(robot: Robot, phi=0.0):
         P = P[:-1]
     if len(P) > 3:
         prev, nxt = np.roll(P, 1, axis=0), np.roll(P, -1, axis=0)
-        turn = _cross(P - prev, nxt - P)
+        turn = cross2(P - prev, nxt - P)
         P = P[np.abs(turn) > 1e-12 * robot.l0 ** 2]
     return P
 

@@ -27,20 +27,19 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import engine
+from .checks import TOL_TYPE_II, first_failure, type_ii_errors  # noqa: F401
 from .checks import checked as _checked
-from .errors import SingularityError
+from .engine.block import det_scale
+from .engine.stages import cramer
 from .frames import a10, a20, a21, a30, a32, u3, u3_tilde
-from . import _kernel
-from .geometry import _crossing_error, first_failure, _inv_D, leg_geometry, r32 as _r32, r3G as _r3G
-from .robot import E_RAIL, leg_index as _leg
+from .geometry import inv_D, leg_geometry, r32, r3G
+from .robot import E_RAIL, leg_index
 
 __all__ = ["TOL_TYPE_II", "solve_leg", "velocity_rhs", "v10", "v32", "omega21",
            "inverse_jacobian", "type_ii_matrix", "type_ii_measure", "check_type_ii",
            "VirtualVelocities", "virtual_velocities", "angular_velocities", "joint_velocities",
            "connectivity_residual", "virtual_twist"]
-
-#: A pose whose normalised type II measure is below this in magnitude is refused.
-TOL_TYPE_II = 1e-3
 
 
 @_checked
@@ -63,11 +62,7 @@ def solve_leg(geom, bx, by):
     >>> a.round(6).tolist()   # each leg's rail direction e_i -> one unit along the rail
     [[1.0, 1.0, 1.0]]
     """
-    e = E_RAIL
-    invD = _inv_D(geom)[:, None]
-    along_rail = (bx * geom.dy - by * geom.dx) * invD
-    along_edge = (e[:, 0] * by - e[:, 1] * bx) * invD
-    return along_rail, along_edge
+    return cramer(bx, by, geom.dx, geom.dy, E_RAIL[:, 0], E_RAIL[:, 1], inv_D(geom)[:, None])
 
 
 @_checked
@@ -94,20 +89,10 @@ def _geom(robot, q, t=None, check=True):
     return leg_geometry(robot, q, t, check=check)
 
 
-def _leg_velocities(geom, qd):
-    """v10 and v32 of eq. (14) as leg-major (3, N) arrays."""
-    vx, vy, w = np.asarray(qd, dtype=float)
-    invD = _inv_D(geom)
-    dx, dy, rx, ry = geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T
-    n = w.shape[0]
-    v10_, v32_ = np.empty((2, 3, n))
-    bx, by, T = np.empty((3, 3, _kernel.block_len(n)))
-    K = _kernel.RAILS                               # rails only: independent of l0
-    for b in _kernel.blocks(n):
-        k = b.stop - b.start
-        _kernel.velocities(K, vx[b], vy[b], w[b], invD[b], dx[:, b], dy[:, b], rx[:, b], ry[:, b],
-                        v10_[:, b], v32_[:, b], bx[:, :k], by[:, :k], T[:, :k])
-    return v10_, v32_
+def leg_velocities(geom, qd):
+    """v10 and v32 of eq. (14) as leg-major (3, N) arrays, for a geometry already solved."""
+    return engine.block.velocities_of(geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T, inv_D(geom),
+                                      np.asarray(qd, dtype=float))
 
 
 @_checked
@@ -124,7 +109,7 @@ def v10(robot, q, qd):
     >>> v10(Robot(), np.zeros((3, 1)), np.array([[0.0], [0.1], [0.0]])).round(5).tolist()
     [[0.11547, -0.05774, -0.05774]]
     """
-    return _leg_velocities(_geom(robot, q), qd)[0].T
+    return leg_velocities(_geom(robot, q), qd)[0].T
 
 
 @_checked
@@ -142,7 +127,7 @@ def v32(robot, q, qd):
     >>> v32(Robot(), np.zeros((3, 1)), np.array([[0.0], [0.1], [0.0]])).round(5).tolist()
     [[-0.05774, 0.11547, -0.05774]]
     """
-    return _leg_velocities(_geom(robot, q), qd)[1].T
+    return leg_velocities(_geom(robot, q), qd)[1].T
 
 
 @_checked
@@ -154,8 +139,7 @@ def omega21(qd):
     >>> omega21(np.array([[0.0], [0.0], [0.5]])).tolist()
     [[0.5, 0.5, 0.5]]
     """
-    w = np.asarray(qd, dtype=float)[2]
-    return np.broadcast_to(w[:, None], (w.shape[0], 3))
+    return engine.equal_columns(qd[2])
 
 
 @_checked
@@ -177,7 +161,7 @@ def inverse_jacobian(robot, q):
     [0.11547, -0.05774, -0.05774]
     """
     g = _geom(robot, q)
-    invD = _inv_D(g)[:, None]
+    invD = inv_D(g)[:, None]
     m = g.rx * g.dx + g.ry * g.dy
     return np.stack([g.dy * invD, -g.dx * invD, -m * invD], axis=2)
 
@@ -206,27 +190,14 @@ def type_ii_matrix(robot, q):
     return np.stack(_K_rows(g), axis=2)
 
 
-def _cofactors(geom):
+def cofactors(geom):
     """Columns of adj(K) (cofactor rows of K) and det K, component arrays (N, 3) and (N,).
 
     Row i of K is ``(kx, ky, km) = (-dy_i, dx_i, m_i)``, ``m_i = (A1_i - G) . d_i``;
-    the (N, 3) results are views of leg-major (3, N) arrays.
+    the (N, 3) results are views of leg-major (3, N) arrays (eq. 15-16).
     """
-    dx, dy, rx, ry = geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T
-    n = dx.shape[1]
-    cx, cy, cm = np.empty((3, 3, n))
-    det = np.empty(n)
-    m, T = np.empty((2, 3, _kernel.block_len(n)))
-    for b in _kernel.blocks(n):
-        k = b.stop - b.start
-        _kernel.cofactors(dx[:, b], dy[:, b], rx[:, b], ry[:, b], m[:, :k], cx[:, b], cy[:, b],
-                          cm[:, b], det[b], T[:, :k])
+    cx, cy, cm, det = engine.block.cofactors_of(geom.dx.T, geom.dy.T, geom.rx.T, geom.ry.T)
     return cx.T, cy.T, cm.T, det
-
-
-def _det_scale(robot):
-    """det K at the central configuration: (3 sqrt3 / 4) l0 / sqrt3 = 3 l0 / 4."""
-    return 0.75 * robot.l0
 
 
 @_checked
@@ -246,7 +217,7 @@ def type_ii_measure(robot, q=None, *, geom=None):
     """
     if geom is None:
         geom = _geom(robot, q, check=False)
-    return _cofactors(geom)[3] / _det_scale(robot)
+    return cofactors(geom)[3] / det_scale(robot)
 
 
 @_checked
@@ -263,29 +234,6 @@ def check_type_ii(robot, geom, t=None, tol=TOL_TYPE_II, measure=None):
     err = first_failure(type_ii_errors(mu, t, tol))
     if err is not None:
         raise err
-
-
-def type_ii_errors(mu, t=None, tol=TOL_TYPE_II):
-    """The first failure of the type II checks: ``|mu| < tol`` at a sample, a change of sign between two.
-
-    Returns a list of two errors or None (see :func:`prp3lib.geometry.first_failure`).
-    A change of sign is also where det K passes through a pole, at a type I
-    orientation; the type I test names it at the same sample.
-    """
-    if mu.size == 0 or np.abs(mu).min() >= tol:      # one pass when nothing is wrong
-        return [None, _crossing_error(t, mu, "type II", "the normalised det K")]
-    k = int(np.argmax(~(np.abs(mu) >= tol)))
-    when = f" at t = {t[k]:.6g} s (sample {k})" if t is not None else f" at sample {k}"
-    return [SingularityError(
-        f"type II singularity{when}: normalised det K = {mu[k]:.3g}, |.| < {tol:g}; "
-        "the lines through the three collars normal to the platform edges are "
-        "(nearly) concurrent, so the platform's force system cannot be solved (for this "
-        "robot det K vanishes only at a type I singularity, phi = pi/3 + 2k pi, which the "
-        "motion approaches here)",
-        kind="type II", time=None if t is None else float(t[k]), index=k,
-        value=float(mu[k]), limit=tol),
-        _crossing_error(t[:k + 1] if t is not None else None, mu[:k + 1], "type II",
-                        "the normalised det K")]
 
 
 class VirtualVelocities:
@@ -337,7 +285,7 @@ def virtual_velocities(geom, *, cof=None, v32_legs=(0, 1, 2)):
     >>> vv.omega["a"].round(4).tolist()  # a unit slider speed turns the platform
     [[3.3333, 3.3333, 3.3333]]
     """
-    cx, cy, cm, det = _cofactors(geom) if cof is None else cof
+    cx, cy, cm, det = cofactors(geom) if cof is None else cof
     invdet = (1.0 / det)[:, None]
     D = geom.D[:, None]
     C = (0.5 * geom.c + (0.5 * np.sqrt(3.0)) * geom.s)[:, None]     # cos(phi - pi/3)
@@ -431,7 +379,7 @@ def joint_velocities(robot, kin, leg):
     n = phi.shape[0]
     W = angular_velocities(robot, kin, j)
     A = [np.broadcast_to(a10(alpha), (n, 3, 3)), a21(phi), np.broadcast_to(a32(), (n, 3, 3))]
-    rvec = [np.zeros((n, 3)), np.zeros((n, 3)), _r32(kin.lam32[:, j])]
+    rvec = [np.zeros((n, 3)), np.zeros((n, 3)), r32(kin.lam32[:, j])]
     vrel = [kin.v10[:, j], np.zeros(n), kin.v32[:, j]]
     out, v, Wprev = [], np.zeros((n, 3)), np.zeros((n, 3, 3))
     for k in range(3):
@@ -460,14 +408,14 @@ def connectivity_residual(robot, kin):
     n = kin.t.shape[0]
     out = np.empty((n, 3, 2))
     phi = kin.q[2]
-    rg3 = _r3G(robot)
+    rg3 = r3G(robot)
     for j in range(3):
         al = robot.alpha[j]
         z1 = a10(al).T @ u3
         A30 = a30(al, phi)
         A20 = a20(al, phi)
         z3 = A30[:, 2, :]                                   # a30^T u3 (rows of a30 are frame axes)
-        lever = _r32(kin.lam32[:, j]) + (a32().T @ rg3)     # A2 -> G in frame 2
+        lever = r32(kin.lam32[:, j]) + (a32().T @ rg3)     # A2 -> G in frame 2
         rot_term = np.einsum("nki,kl,nl->ni", A20, u3_tilde, lever)
         lhs = kin.v10[:, j, None] * z1 + kin.v32[:, j, None] * z3
         rhs = np.stack([kin.qd[0], kin.qd[1], np.zeros(n)], axis=1) - kin.qd[2][:, None] * rot_term
@@ -506,6 +454,6 @@ def virtual_twist(vv, key, leg):
     """
     if key not in ("a", "y", "z"):
         raise ValueError(f"key must be 'a', 'y' or 'z', got {key!r}")
-    j = _leg(leg)
+    j = leg_index(leg)
     vx, vy = vv.vG[key]
     return np.stack([vx[:, j], vy[:, j], vv.omega[key][:, j]], axis=1)

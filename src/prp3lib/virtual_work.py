@@ -25,10 +25,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import engine
 from .checks import checked as _checked
-from . import _kernel
+from .checks import robot_arg
 from .frames import u2, u3
-from .kinematics import Kinematics, _check_finite, _solve, check_reused, inverse_kinematics
+from .kinematics import (Kinematics, check_finite, check_reused, from_engine, inverse_kinematics,
+                         motion_rows)
 from .robot import Robot
 from .velocities import inverse_jacobian, virtual_velocities
 from .wrenches import planar_wrenches, wrench_tree
@@ -57,9 +59,9 @@ class Dynamics:
 
 
 def _forces_planar(robot, kin):
-    """Eq. (23)-(25) with component arrays for a given Kinematics (stages 4-5 of :mod:`prp3lib._kernel`)."""
+    """Eq. (15)-(16) and (19)-(25) of the engine's block form for a given Kinematics; (4, 3, N)."""
     geom = kin.geom
-    return _kernel.forces_of(robot, np.asarray(geom.c), np.asarray(geom.s), np.asarray(geom.D),
+    return engine.block.forces_of(robot, np.asarray(geom.c), np.asarray(geom.s), np.asarray(geom.D),
                              np.asarray(kin.qdd, dtype=float), geom.dx.T, geom.dy.T, geom.rx.T,
                              geom.ry.T, np.asarray(kin.gamma10).T, np.asarray(kin.v10).T)
 
@@ -132,27 +134,28 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     """
     if method not in ("planar", "matrix"):
         raise ValueError(f"method must be 'planar' or 'matrix', got {method!r}")
-    if not isinstance(robot, Robot):
-        raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    robot_arg(robot)
     if kin is not None:
         check_reused(robot, traj, t, kin)
     d = Dynamics()
     kin_given = kin is not None
     if method == "planar":
         if kin is None:               # kinematics and dynamics in one pass over the samples
-            kin, out = _solve(robot, traj, t, True, with_forces=True)
+            t, q, qd, qdd = motion_rows(traj, t)
+            buf, out, total = engine.solve(robot, q, qd, qdd, True)
+            kin = from_engine(robot, traj, t, q, qd, qdd, buf, total, True, forces=out)
         else:
             out = _forces_planar(robot, kin)
-        d.f10, d.p10, d.f21y, d.f21z = out.f10.T, out.p10.T, out.f21y.T, out.f21z.T
+        d.f10, d.p10, d.f21y, d.f21z = (o.T for o in out)
     else:
         if kin is None:
             kin = inverse_kinematics(robot, traj, t)
         d.f10, d.f21y, d.f21z = _forces_matrix(robot, kin)
         d.p10 = d.f10 * kin.v10
     if method == "matrix":
-        _check_finite(kin, [("forces", np.stack([d.f10.T, d.p10.T, d.f21y.T, d.f21z.T]))])
+        check_finite(kin, [("forces", np.stack([d.f10.T, d.p10.T, d.f21y.T, d.f21z.T]))])
     elif kin_given:               # (the one-pass route has checked its forces)
-        _check_finite(kin, [("forces", out.out)])
+        check_finite(kin, [("forces", out)])
     d.kin = kin
     return d
 

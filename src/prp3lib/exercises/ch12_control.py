@@ -32,7 +32,7 @@ def _sag(wn, model_mass):
 def _kp_for_1mm():
     """Slider stiffness (N/m) that keeps slider A within 1 mm of its plan at rest, PD alone."""
     from ..dynamics import bias_forces
-    return float(bias_forces(Robot(), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])[0, 0] / 1e-3)
+    return float(bias_forces(Robot(), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])[0] / 1e-3)
 
 
 register(Exercise(
