@@ -268,3 +268,28 @@ def test_both_right_hand_sides_stop_at_the_same_limit(case):
     if case == "singularity":
         assert a.kind == b.kind == "type II"
 
+
+
+@pytest.mark.parametrize("method", ["RK45", "DOP853", "Radau"])
+def test_simulate_calls_a_stateful_law_once_per_evaluation(method):
+    # a law that keeps a state (it counts its calls and records its times): simulate calls it
+    # only through the integrator, never again after integrating, and reports the statistics
+    f0 = bias_forces(ROBOT, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+    calls = []
+
+    def law(tk, q, qd):
+        calls.append(tk)
+        return f0 - 50.0 * np.array(q) - 5.0 * np.array(qd)
+
+    t = np.linspace(0.0, 0.2, 21)
+    sim = simulate(ROBOT, law, t, [1e-4, 0.0, 0.0], [0.0, 0.0, 0.0], method=method, max_step=0.005)
+    # (an implicit method also evaluates the law for its finite-difference Jacobians, 6 each,
+    # which solve_ivp counts in njev, not in nfev)
+    assert sim.nfev == sim.stats["nfev"] > t.shape[0]
+    assert len(calls) == sim.nfev + 6 * sim.njev
+    assert sim.status == 0 and isinstance(sim.message, str) and sim.nlu >= 0
+    assert (sim.njev > 0) == (method == "Radau")
+    # the forces at the outputs: the law's own values at the steps (at most 5 ms apart), interpolated
+    ref = np.array([f0 - 50.0 * q - 5.0 * qd for q, qd in zip(sim.q, sim.qd)])
+    assert np.abs(sim.f10 - ref).max() < 1e-6 * np.abs(ref).max()
+    assert len(calls) == sim.nfev + 6 * sim.njev      # reading the result called nothing

@@ -379,7 +379,8 @@ class Simulation:
         ``solve_ivp``'s statistics: ``nfev``, ``njev``, ``nlu``, ``status``,
         ``message``, ``method``; also attributes of the result (``sim.nfev``...).
         The force law is called once per evaluation of the right-hand side
-        (``nfev`` times), never after the integration.
+        (``nfev`` times, plus 6 per finite-difference Jacobian of an implicit
+        method, ``njev``), never after the integration.
 
     Notes
     -----
@@ -481,7 +482,7 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         times; for a force law, the forces the law returned at the
         integrator's steps (the last evaluation at each step's time, which
         for the explicit Runge-Kutta methods is at the step's state),
-        interpolated linearly at the output times: the law is called only
+        interpolated at the output times by a cubic spline: the law is called only
         by the integrator, once per evaluation, so that a law that keeps a
         state (an integral term, a log) sees each evaluation once.
 
@@ -594,7 +595,7 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
 
 
 def _logged_forces(log_t, log_f, sol, t):
-    """The law's forces at the integrator's steps, interpolated linearly at the times ``t``; (len(t), 3).
+    """The law's forces at the integrator's steps, interpolated at the times ``t`` (a cubic spline); (len(t), 3).
 
     At each step's time the last evaluation is taken (an explicit Runge-Kutta
     method evaluates its step's state last there).
@@ -607,7 +608,10 @@ def _logged_forces(log_t, log_f, sol, t):
         steps = sorted(at)
     ts = np.array(steps)
     fs = np.array([at[tk] for tk in steps])
-    return np.stack([np.interp(t, ts, fs[:, j]) for j in range(3)], axis=1)
+    if ts.shape[0] < 4:
+        return np.stack([np.interp(t, ts, fs[:, j]) for j in range(3)], axis=1)
+    from scipy.interpolate import CubicSpline
+    return CubicSpline(ts, fs, axis=0)(np.clip(t, ts[0], ts[-1]))
 
 
 def _event_error(robot, k, te, ye):
