@@ -74,8 +74,9 @@ def loop(seconds, period=1e-3):
         work.append(t1 - t0)
         if t1 > deadline:
             late += 1
-        while time.perf_counter() < deadline:      # wait for the next tick
-            pass
+        rest = deadline - time.perf_counter()
+        if rest > 0:                               # sleep until the next tick
+            time.sleep(rest)
     return ticks, late, work
 
 

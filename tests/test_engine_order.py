@@ -19,28 +19,57 @@ ORDER = ["trig", "leg_position", "leg_velocity", "leg_acceleration", "lever", "c
          "joint_forces", "collar_a", "actuator_force"]
 
 
-def _spy(monkeypatch, calls):
-    for name in ORDER:
-        fn = getattr(S, name)
-        monkeypatch.setattr(S, name, lambda *a, _fn=fn, _n=name: (calls.append(_n), _fn(*a))[1])
+def _stage_calls(template):
+    """The stages a driver template calls, in order (first calls only)."""
+    names = []
+    for n in ast.walk(ast.parse(template)):
+        if isinstance(n, ast.Call) and isinstance(n.func, ast.Attribute) and \
+                isinstance(n.func.value, ast.Name) and n.func.value.id == "S":
+            names.append(n.func.attr)
+    return list(dict.fromkeys(names))
 
 
-def test_the_block_form_runs_each_stage_once_a_block_in_order(monkeypatch):
-    calls = []
-    ref = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 11))
-    _spy(monkeypatch, calls)
-    dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 11))
-    stages = [c for c in calls if c != "cramer"]
-    assert stages == ORDER
-    np.testing.assert_array_equal(dyn.f10, ref.f10)
-    calls.clear()
-    monkeypatch.setattr(block, "BLOCK", 4)                   # three blocks: the same order in each
-    dyn = inverse_dynamics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 11))
-    assert calls == ORDER * 3
-    np.testing.assert_array_equal(dyn.f10, ref.f10)
-    calls.clear()
-    inverse_kinematics(Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0, 3, 3))
-    assert calls == ORDER[:7]
+def test_both_forms_are_written_as_the_stages_in_the_papers_order():
+    from prp3lib.engine.state import SHARED, forces_body, pose_body
+    blk = block._KIN_TEMPLATE + block._FORCES_TEMPLATE
+    assert [n for n in _stage_calls(blk) if n in ORDER] == sorted(
+        _stage_calls(blk), key=ORDER.index)
+    assert set(_stage_calls(blk)) == set(ORDER)
+    F = block.ForceConstants(Robot(), 0.0, 0.0)
+    one = pose_body(block.constants(0.3)) + "\n" + "\n".join(
+        SHARED + forces_body(F, "", "vx", "vy", "w", "ax", "ay", "eps"))
+    assert set(_stage_calls(one)) == set(ORDER)
+
+
+def test_the_compiled_block_form_is_the_stages_run_on_arrays():
+    # the block form compiled from the stages equals the stages themselves called on the
+    # whole arrays (the template run as plain Python, nothing compiled), bit for bit,
+    # over several blocks and a short last one
+    robot = Robot(l0=0.33, m2=0.9)
+    t = np.linspace(0.0, 3.0, 23)
+    q, qd, qdd = CosineTrajectory(x_amp=0.01, y_amp=0.02, phi_amp=0.3).evaluate(t)
+    K = block.constants(robot.l0)
+    F = block.ForceConstants(robot, K.e0, K.e1)
+    names = ("x", "y", "phi", "vx", "vy", "w", "ax", "ay", "eps")
+    inputs = dict(zip(names, [*q, *qd, *qdd]), **{k: getattr(K, k) for k in block._LEGS},
+                  **{k: getattr(F, k) for k in block._FORCE})
+    ns = block.evaluate(block._KIN_TEMPLATE + block._FORCES_TEMPLATE, **inputs)
+    plain = [ns[k] for k in block._KIN_OUT + ("f10", "p10", "f21y", "f21z")]
+    for size in (4, 8192):
+        old = block.BLOCK
+        block.BLOCK = size
+        try:
+            buf, out, _ = block.solve(robot, q, qd, qdd, True)
+        finally:
+            block.BLOCK = old
+        rows = [buf[0], buf[1], buf[2], buf[3]] + list(buf[4:].reshape(10, 3, -1)) + list(out)
+        for a, b in zip(rows, plain):
+            np.testing.assert_array_equal(a, b)
+    src = block._fused(True).source
+    called = {ast.unparse(n.func) for n in ast.walk(ast.parse(src)) if isinstance(n, ast.Call)}
+    assert all(c.startswith("np.") for c in called), called
+    assert inverse_dynamics(robot, CosineTrajectory(y_amp=0.025), t).f10.shape == (23, 3)
+    inverse_kinematics(robot, CosineTrajectory(y_amp=0.025), t)
 
 
 def test_the_single_state_form_is_the_stages_inlined():

@@ -96,52 +96,6 @@ def geometry(x, y, phi, K):
     return (c, s, D) + S.leg_position(x, y, c, s, 1.0 / D, *legs_of(K))
 
 
-def kinematics(x, y, phi, vx, vy, w, ax, ay, eps, K, all_cofactors):
-    """Eq. (7)-(17) of a block and K's cofactors (row A only unless ``all_cofactors``).
-
-    Returns ``c, s, D, det, dx, dy, rx, ry, lam10, lam32, v10, v32, gamma10,
-    gamma32, cx, cy, cm, m``.
-    """
-    c, s, D = S.trig(np, phi)
-    invD = 1.0 / D
-    e0, e1 = K.e0, K.e1
-    dx, dy, rx, ry, l10, l32 = S.leg_position(x, y, c, s, invD, *legs_of(K))
-    v10, v32 = S.leg_velocity(vx, vy, w, dx, dy, rx, ry, e0, e1, invD)
-    g10, g32 = S.leg_acceleration(ax, ay, eps, w, v32, dx, dy, rx, ry, e0, e1, invD)
-    m = S.lever(dx, dy, rx, ry)
-    if all_cofactors:
-        cx, cy, cm = S.cofactor(dx[_NEXT1], dy[_NEXT1], m[_NEXT1], dx[_NEXT2], dy[_NEXT2], m[_NEXT2])
-        det = S.determinant(dx[0], dy[0], m[0], cx[0], cy[0], cm[0])
-    else:
-        cx, cy, cm = S.cofactor(dx[1], dy[1], m[1], dx[2], dy[2], m[2])
-        det = S.determinant(dx[0], dy[0], m[0], cx, cy, cm)
-    return c, s, D, det, dx, dy, rx, ry, l10, l32, v10, v32, g10, g32, cx, cy, cm, m
-
-
-def forces(c, s, D, det, ax, ay, eps, dx, dy, rx, ry, cx, cy, cm, gamma10, v10, F):
-    """Eq. (19)-(25) of a block for kinematics already solved: ``f10, p10, f21y, f21z`` (3, k) each.
-
-    ``F`` holds the robot's constants (:class:`ForceConstants`).
-    """
-    dx0, dy0, rx0, ry0 = dx[0], dy[0], rx[0], ry[0]
-    F3x, F3y, M2, F3z = S.platform_wrench(ax, ay, eps, dx0, dy0, rx0, ry0, F.m3, F.g, F.Jsum)
-    gA, gY = S.gains(c, s, D, det)
-    P = S.virtual_collar(cx, cy, cm, dx0, dy0, S.edge_moment(dx0, dy0, rx0, ry0))
-    base, f21y, f21z = S.joint_forces(gamma10, P, cm, F3z, M2, gA, gY, F.ge1, F.m2, F.m2ge0)
-    ya, za = S.collar_a(F3x, F3y, F3z, dx0, dy0, F.e00, F.e01)
-    f21y[0] += ya
-    f21z[0] += za
-    f10 = S.actuator_force(base, f21z, F.m1)
-    return f10, f10 * v10, f21y, f21z
-
-
-def dynamics(x, y, phi, vx, vy, w, ax, ay, eps, K, F):
-    """The whole default route of a block: :func:`kinematics`, then :func:`forces`."""
-    kin = kinematics(x, y, phi, vx, vy, w, ax, ay, eps, K, True)
-    c, s, D, det, dx, dy, rx, ry, _, _, v10, _, g10, _, cx, cy, cm, _ = kin
-    return kin[:14] + forces(c, s, D, det, ax, ay, eps, dx, dy, rx, ry, cx, cy, cm, g10, v10, F)
-
-
 class ForceConstants:
     """The constants of eq. (19)-(25) for a robot, as the block and single-state forms use them."""
 
@@ -164,6 +118,102 @@ ROWS = ("c", "s", "D", "det") + tuple(f"{name}{j}" for name in (
     for j in range(3))
 
 
+_KIN_TEMPLATE = """
+c, s, D = S.trig(np, phi)
+invD = 1.0 / D
+dx, dy, rx, ry, lam10, lam32 = S.leg_position(x, y, c, s, invD, cb, sb, e0, e1, A0x, A0y, px, py, l0s3)
+v10, v32 = S.leg_velocity(vx, vy, w, dx, dy, rx, ry, e0, e1, invD)
+gamma10, gamma32 = S.leg_acceleration(ax, ay, eps, w, v32, dx, dy, rx, ry, e0, e1, invD)
+m = S.lever(dx, dy, rx, ry)
+"""
+
+_ROW_A = """
+cx, cy, cm = S.cofactor(dx[1], dy[1], m[1], dx[2], dy[2], m[2])
+det = S.determinant(dx[0], dy[0], m[0], cx, cy, cm)
+"""
+
+_FORCES_TEMPLATE = """
+cx, cy, cm = S.cofactor(dx[NEXT1], dy[NEXT1], m[NEXT1], dx[NEXT2], dy[NEXT2], m[NEXT2])
+dx0 = dx[0]
+dy0 = dy[0]
+rx0 = rx[0]
+ry0 = ry[0]
+det = S.determinant(dx0, dy0, m[0], cx[0], cy[0], cm[0])
+F3x, F3y, M2, F3z = S.platform_wrench(ax, ay, eps, dx0, dy0, rx0, ry0, m3, g, Jsum)
+gA, gY = S.gains(c, s, D, det)
+mom = S.edge_moment(dx0, dy0, rx0, ry0)
+P = S.virtual_collar(cx, cy, cm, dx0, dy0, mom)
+base, f21y, f21z = S.joint_forces(gamma10, P, cm, F3z, M2, gA, gY, ge1, m2, m2ge0)
+ya, za = S.collar_a(F3x, F3y, F3z, dx0, dy0, e00, e01)
+f21y[0] += ya
+f21z[0] += za
+f10 = S.actuator_force(base, f21z, m1)
+p10 = f10 * v10
+"""
+
+#: The forces of kinematics already solved (``inverse_dynamics(kin=...)``).
+_FORCES_ONLY = "m = S.lever(dx, dy, rx, ry)\n" + _FORCES_TEMPLATE
+
+_SHAPES = dict(**dict.fromkeys(("x", "y", "phi", "vx", "vy", "w", "ax", "ay", "eps"), "r"),
+               **dict.fromkeys(("cb", "sb", "e0", "e1", "A0x", "A0y", "px", "py", "ge1", "m2ge0"), "c"),
+               **dict.fromkeys(("l0s3", "m1", "m2", "m3", "g", "Jsum", "e00", "e01"), "s"),
+               **dict.fromkeys(("c", "s", "D"), "r"),
+               **dict.fromkeys(("dx", "dy", "rx", "ry", "gamma10", "v10"), "l"))
+_LEGS = ("cb", "sb", "e0", "e1", "A0x", "A0y", "px", "py", "l0s3")
+_FORCE = ("m1", "m2", "m3", "g", "Jsum", "ge1", "m2ge0", "e00", "e01")
+_NS = dict(NEXT1=_NEXT1, NEXT2=_NEXT2)
+_KIN_OUT = ("c", "s", "D", "det", "dx", "dy", "rx", "ry", "lam10", "lam32", "v10", "v32",
+            "gamma10", "gamma32")
+
+
+@functools.lru_cache(maxsize=3)
+def _fused(which):
+    """A driver of a block compiled from the stages (:func:`.inline.compile_block`).
+
+    ``which``: ``"dynamics"`` (eq. 7-25), ``"kinematics"`` (eq. 7-17 and det K) or
+    ``"forces"`` (eq. 15-25 for kinematics already solved).
+    """
+    from .inline import compile_block
+    motion = ("x", "y", "phi", "vx", "vy", "w", "ax", "ay", "eps")
+    if which == "dynamics":
+        return compile_block("dynamics_block", motion + _LEGS + _FORCE, _SHAPES,
+                             _KIN_TEMPLATE + _FORCES_TEMPLATE,
+                             _KIN_OUT + ("f10", "p10", "f21y", "f21z"), _NS)
+    if which == "kinematics":
+        return compile_block("kinematics_block", motion + _LEGS, _SHAPES,
+                             _KIN_TEMPLATE + _ROW_A, _KIN_OUT)
+    return compile_block("forces_block", ("c", "s", "D", "ax", "ay", "eps", "dx", "dy", "rx",
+                                          "ry", "gamma10", "v10") + _FORCE, _SHAPES,
+                         _FORCES_ONLY, ("f10", "p10", "f21y", "f21z"), _NS)
+
+
+def evaluate(template, **inputs):
+    """Run a driver template as plain Python on whole arrays (the stages called, nothing compiled).
+
+    The readable run of the block form, for the tests: ``dict`` of every name
+    the template defines.
+    """
+    ns = dict(inputs, S=S, np=np, **_NS)
+    exec(compile(template, "<prp3lib.engine template>", "exec"), ns)
+    return ns
+
+
+def _drive(fn, n, ins, consts, outs, total_of=()):
+    """The one block driver: ``fn`` over the blocks of ``n`` samples, scratch allocated once."""
+    m = min(n, BLOCK)
+    R, L = np.empty((fn.rows, m)), np.empty((fn.legs, 3, m))
+    total = 0.0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # checked afterwards
+        for b in blocks(n):
+            k = b.stop - b.start
+            ob = [o[..., b] for o in outs]
+            fn(*[a[..., b] for a in ins], *consts, *ob, [r[:k] for r in R],
+               [leg[:, :k] for leg in L])
+            for i in total_of:
+                total += np.add.reduce(ob[i], axis=None)
+    return total
+
+
 def solve(robot, q, qd, qdd, with_forces):
     """The whole route over N samples: eq. (10), (14), (17), (15)-(16) and, ``with_forces``, (19)-(25).
 
@@ -182,11 +232,16 @@ def solve(robot, q, qd, qdd, with_forces):
     K = constants(robot.l0)
     if with_forces:
         out = np.empty((4, 3, n))
-        total = run(n, dynamics, [*q, *qd, *qdd, K, ForceConstants(robot, K.e0, K.e1)],
-                    rows + list(out), (9, 13, 15, 16))
+        total = _drive(_fused("dynamics"), n, [*q, *qd, *qdd], [*legs_of(K), *_forces(robot)],
+                       rows + list(out), (9, 13, 15, 16))
         return buf, out, total
-    total = run(n, kinematics, [*q, *qd, *qdd, K, False], rows, (9, 13, 10, 12, 3))
+    total = _drive(_fused("kinematics"), n, [*q, *qd, *qdd], legs_of(K), rows, (9, 13, 10, 12, 3))
     return buf, None, total
+
+
+def _forces(robot):
+    F = ForceConstants(robot, RAILS.e0, RAILS.e1)
+    return [F.m1, F.m2, F.m3, F.g, F.Jsum, F.ge1, F.m2ge0, F.e00, F.e01]
 
 
 def geometry_of(robot, q):
@@ -236,13 +291,8 @@ def forces_of(robot, c, s, D, qdd, dx, dy, rx, ry, gamma10, v10):
     """Eq. (15)-(16) and (19)-(25) for kinematics already solved: (4, 3, N) ``f10, p10, f21y, f21z``."""
     n = D.shape[0]
     out = np.empty((4, 3, n))
-    F = ForceConstants(robot, RAILS.e0, RAILS.e1)
-
-    def stage(c, s, D, ax, ay, eps, dx, dy, rx, ry, gamma10, v10):
-        cx, cy, cm, det = _cofactors(dx, dy, rx, ry)
-        return forces(c, s, D, det, ax, ay, eps, dx, dy, rx, ry, cx, cy, cm, gamma10, v10, F)
-
-    run(n, stage, [c, s, D, *qdd, dx, dy, rx, ry, gamma10, v10], list(out))
+    _drive(_fused("forces"), n, [c, s, D, *qdd, dx, dy, rx, ry, gamma10, v10], _forces(robot),
+           list(out))
     return out
 
 

@@ -173,7 +173,7 @@ def _optimise(stmts, results):
             if _c(v) or isinstance(v, ast.Name) or (isinstance(v, ast.UnaryOp) and _c(v.operand)):
                 known[st.targets[0].id] = v
                 continue
-        elif isinstance(st, ast.Assign):
+        elif isinstance(st, (ast.Assign, ast.AugAssign)):
             st.value = _Fold(known).visit(st.value)
         out.append(st)
     res = [_Fold(known).visit(ast.Name(id=r, ctx=ast.Load())) for r in results]
@@ -185,7 +185,7 @@ def _optimise(stmts, results):
         names = _names(st.targets[0]) if isinstance(st, ast.Assign) else []
         if names and not used.intersection(names):
             continue
-        used |= {n.id for n in ast.walk(st.value) if isinstance(n, ast.Name)}
+        used |= {n.id for n in ast.walk(st) if isinstance(n, ast.Name) and n.id not in names}
         kept.append(st)
     return kept[::-1], res
 
@@ -213,4 +213,184 @@ def compile_driver(name, args, body, results, namespace=None):
     exec(compile(src, f"<prp3lib.engine {name}>", "exec"), ns)
     f = ns[name]
     f.source = src
+    return f
+
+
+# ---------------------------------------------------------------------------
+# the block form: the same inlined statements as numpy ufunc calls into buffers
+# ---------------------------------------------------------------------------
+_UFUNC = {ast.Add: "add", ast.Sub: "subtract", ast.Mult: "multiply", ast.Div: "divide"}
+
+
+class _BlockGen:
+    """Code of straight-line statements over arrays with every operation written ``out=`` a buffer.
+
+    ``shape`` of each name: ``"s"`` a float, ``"c"`` a (3, 1) column, ``"r"`` a
+    (k,) row, ``"l"`` a (3, k) leg array. Buffers of rows and leg arrays are
+    taken from two pools and given back after a name's last use.
+    """
+
+    def __init__(self, shapes, outputs):
+        self.shape = dict(shapes)
+        self.outputs = outputs           # name -> output parameter
+        self.free = {"r": [], "l": []}
+        self.count = {"r": 0, "l": 0}
+        self.where = {}                  # name -> buffer expression
+        self.lines = []
+
+    def take(self, kind):
+        if self.free[kind]:
+            return self.free[kind].pop()
+        self.count[kind] += 1
+        return f"{kind.upper()}{self.count[kind] - 1}"
+
+    def kind(self, node):
+        if isinstance(node, ast.Constant):
+            return "s"
+        if isinstance(node, ast.Name):
+            return self.shape[node.id]
+        if isinstance(node, ast.Subscript):
+            base = self.kind(node.value)
+            return "r" if isinstance(node.slice, ast.Constant) else base
+        if isinstance(node, ast.Call):
+            return self.kind(node.args[0])
+        if isinstance(node, ast.UnaryOp):
+            return self.kind(node.operand)
+        kinds = {self.kind(node.left), self.kind(node.right)}
+        if "l" in kinds or kinds == {"r", "c"}:
+            return "l"
+        if "r" in kinds:
+            return "r"
+        return "c" if "c" in kinds else "s"
+
+    def ref(self, node):
+        """Source of an operand that needs no buffer (a name, a constant, a row of a leg array)."""
+        if isinstance(node, ast.Name):
+            return self.where.get(node.id, node.id)
+        if isinstance(node, ast.Constant):
+            return repr(node.value)
+        if isinstance(node, ast.Subscript) and isinstance(node.slice, ast.Constant):
+            return f"{self.ref(node.value)}[{node.slice.value}]"
+        return None
+
+    def plain(self, node):
+        """A float or column expression, as Python source (names resolved)."""
+        sub = _Sub({n: self.where.get(n, n) for n in self.where})
+        return ast.unparse(sub.visit(copy.deepcopy(node)))
+
+    def operand(self, node):
+        r = self.ref(node)
+        if r is None and self.kind(node) in "sc":
+            r = f"({self.plain(node)})"
+        return r
+
+    def emit(self, node, dest):
+        """Lines that compute ``node`` into the buffer ``dest``."""
+        r = self.ref(node)
+        if r is not None:
+            self.lines.append(f"np.copyto({dest}, {r})")
+        elif isinstance(node, ast.BinOp):
+            fn = _UFUNC[type(node.op)]
+            a = self.operand(node.left)
+            ltmp = None
+            if a is None and self.kind(node.left) == "r" and dest[:1] != "R" and \
+                    self.kind(node) == "l":
+                ltmp = a = self.take("r")            # a row: computed once, not per leg
+                self.emit(node.left, ltmp)
+            elif a is None:
+                self.emit(node.left, dest)
+                a = dest
+            b = self.operand(node.right)
+            tmp = None
+            if b is None:
+                kind = self.kind(node.right)
+                tmp = self.take(kind)
+                self.emit(node.right, tmp)
+                b = tmp
+            self.lines.append(f"np.{fn}({a}, {b}, out={dest})")
+            if tmp is not None:
+                self.free[kind].append(tmp)
+            if ltmp is not None:
+                self.free["r"].append(ltmp)
+        elif isinstance(node, ast.UnaryOp):
+            a = self.operand(node.operand)
+            if a is None:
+                self.emit(node.operand, dest)
+                a = dest
+            self.lines.append(f"np.negative({a}, out={dest})")
+        elif isinstance(node, ast.Call):           # xp.cos, xp.sin
+            self.lines.append(f"np.{node.func.attr}({self.ref(node.args[0])}, out={dest})")
+        else:                                      # fancy rows of a leg array
+            self.lines.append(f"np.take({self.ref(node.value)}, {self.plain(node.slice)}, axis=0, "
+                              f"out={dest})")
+
+    def run(self, stmts):
+        last = {}
+        for i, st in enumerate(stmts):
+            for n in ast.walk(st):
+                if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load):
+                    last[n.id] = i
+        for st in reversed(stmts):                   # a row view keeps its array alive
+            if isinstance(st, ast.Assign) and isinstance(st.value, ast.Subscript) and \
+                    isinstance(st.value.slice, ast.Constant) and isinstance(st.value.value, ast.Name):
+                base, view = st.value.value.id, st.targets[0].id
+                last[base] = max(last.get(base, 0), last.get(view, 0))
+        for i, st in enumerate(stmts):
+            if isinstance(st, ast.AugAssign):       # ``leg[row] += value``
+                tgt, val = self.ref(st.target), self.ref(st.value)
+                self.lines.append(f"np.{_UFUNC[type(st.op)]}({tgt}, {val}, out={tgt})")
+            else:
+                name = st.targets[0].id
+                kind = self.kind(st.value)
+                self.shape[name] = kind
+                if kind in "sc":
+                    self.lines.append(f"{name} = {self.plain(st.value)}")
+                else:
+                    if isinstance(st.value, ast.Subscript) and isinstance(st.value.slice, ast.Constant) \
+                            and name not in self.outputs:
+                        self.where[name] = self.ref(st.value)          # a view, no buffer
+                    else:
+                        dest = self.outputs.get(name) or self.take(kind)
+                        self.emit(st.value, dest)
+                        self.where[name] = dest
+            for n, j in list(last.items()):          # give back the buffers of dead names
+                if j == i and n in self.where and n not in self.outputs:
+                    buf = self.where[n]
+                    if buf[:1] in "RL" and buf[1:].isdigit():
+                        self.free[buf[0].lower()].append(buf)
+                    del last[n]
+        return self.lines
+
+
+def compile_block(name, args, shapes, body, outputs, namespace=None):
+    """Compile a block driver: the stages inlined, every array operation ``out=`` a buffer.
+
+    ``args`` are the inputs (``shapes[arg]`` in ``"s", "c", "r", "l"``),
+    ``outputs`` the names whose values are written into output arrays (the
+    function takes them after the inputs, then the row and leg scratch lists
+    ``R`` and ``L``). Returns the function, with ``source``, ``rows`` and
+    ``legs`` (the scratch buffers it needs).
+    """
+    global _DEFS
+    if _DEFS is None:
+        _DEFS = _stage_defs()
+    stmts = _inline(ast.parse(textwrap.dedent(body)).body)
+    kept, res = _optimise([s for s in stmts], list(outputs))
+    rename = {r.id: o for o, r in zip(outputs, res) if isinstance(r, ast.Name) and r.id != o}
+    if rename:                                   # an output known under another name: rename it
+        kept = [_Sub(rename).visit(st) for st in kept]
+    consts = {k: "s" for k, v in vars(S).items() if isinstance(v, float)}
+    gen = _BlockGen({**consts, **{a: shapes[a] for a in args}}, {o: f"out_{o}" for o in outputs})
+    lines = gen.run(kept)
+    head = [f"def {name}({', '.join(args)}, {', '.join('out_' + o for o in outputs)}, R, L):"]
+    head += [f"    {','.join(f'R{i}' for i in range(gen.count['r']))}{',' if gen.count['r'] == 1 else ''} = R"
+             if gen.count["r"] else "    pass"]
+    head += [f"    {','.join(f'L{i}' for i in range(gen.count['l']))}{',' if gen.count['l'] == 1 else ''} = L"
+             if gen.count["l"] else "    pass"]
+    src = "\n".join(head + ["    " + ln for ln in lines])
+    ns = {"np": __import__("numpy"), **{k: v for k, v in vars(S).items() if isinstance(v, float)},
+          **(namespace or {})}
+    exec(compile(src, f"<prp3lib.engine {name}>", "exec"), ns)
+    f = ns[name]
+    f.source, f.rows, f.legs = src, gen.count["r"], gen.count["l"]
     return f

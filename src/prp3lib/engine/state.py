@@ -32,7 +32,7 @@ POSE = ("c", "s", "D", "invD") + tuple(f"{n}{j}" for j in LEGS3 for n in (
     "dx", "dy", "rx", "ry", "lam10_", "lam32_", "m", "cx", "cy", "cm")) + ("det",)
 
 
-def _pose_body(K):
+def pose_body(K):
     lines = ["c, s, D = S.trig(math, phi)", "invD = 1.0 / D"]
     cols = legs_of(K)
     for j in LEGS3:
@@ -47,7 +47,7 @@ def _pose_body(K):
     return "\n".join(lines)
 
 
-def _forces_body(F, tag, vx, vy, w, ax, ay, eps, gravity=True):
+def forces_body(F, tag, vx, vy, w, ax, ay, eps, gravity=True):
     """Eq. (14), (17), (19)-(25) at one state, names suffixed by ``tag``."""
     e = [(float(RAILS.e0[j, 0]), float(RAILS.e1[j, 0])) for j in LEGS3]
     g = F.g if gravity else 0.0
@@ -74,7 +74,7 @@ def _forces_body(F, tag, vx, vy, w, ax, ay, eps, gravity=True):
 
 
 _UNPACK = ", ".join(POSE) + " = P"
-_SHARED = ["gA, gY = S.gains(c, s, D, det)", "mom = S.edge_moment(dx0, dy0, rx0, ry0)"] + [
+SHARED = ["gA, gY = S.gains(c, s, D, det)", "mom = S.edge_moment(dx0, dy0, rx0, ry0)"] + [
     f"P{j} = S.virtual_collar(cx{j}, cy{j}, cm{j}, dx0, dy0, mom)" for j in LEGS3]
 
 
@@ -82,20 +82,20 @@ _SHARED = ["gA, gY = S.gains(c, s, D, det)", "mom = S.edge_moment(dx0, dy0, rx0,
 def _drivers(robot):
     K = constants(robot.l0)
     F = ForceConstants(robot, 0.0, 0.0)
-    pose = compile_driver("pose", ("x", "y", "phi"), _pose_body(K), POSE)
-    head = [_UNPACK] + _SHARED
-    full = "\n".join(head + _forces_body(F, "", "vx", "vy", "w", "ax", "ay", "eps"))
+    pose = compile_driver("pose", ("x", "y", "phi"), pose_body(K), POSE)
+    head = [_UNPACK] + SHARED
+    full = "\n".join(head + forces_body(F, "", "vx", "vy", "w", "ax", "ay", "eps"))
     out = tuple(f"{n}_{j}" for n in ("v10", "v32", "g10", "g32", "f10") for j in LEGS3) + (
         "f21y_A", "f21y_1", "f21y_2", "f21z_A", "f21z_1", "f21z_2")
     dynamics = compile_driver("dynamics", ("P", "vx", "vy", "w", "ax", "ay", "eps"), full, out)
     forces = compile_driver("forces", ("P", "vx", "vy", "w", "ax", "ay", "eps"), full,
                             ("f10_0", "f10_1", "f10_2"))
-    cols = [_forces_body(F, f"_k{k}", "0.0", "0.0", "0.0", *u, gravity=False)
+    cols = [forces_body(F, f"_k{k}", "0.0", "0.0", "0.0", *u, gravity=False)
             for k, u in enumerate((("1.0", "0.0", "0.0"), ("0.0", "1.0", "0.0"),
                                    ("0.0", "0.0", "1.0")))]
     M = tuple(f"f10_{i}_k{k}" for i in LEGS3 for k in range(3))
     mass = compile_driver("mass_matrix", ("P",), "\n".join(head + sum(cols, [])), M)
-    bias = _forces_body(F, "_b", "vx", "vy", "w", "0.0", "0.0", "0.0")
+    bias = forces_body(F, "_b", "vx", "vy", "w", "0.0", "0.0", "0.0")
     model = compile_driver("model", ("P", "vx", "vy", "w"), "\n".join(head + sum(cols, []) + bias),
                            M + ("f10_0_b", "f10_1_b", "f10_2_b"))
     joints = compile_driver("joints", ("P", "vx", "vy", "w"), "\n".join(
