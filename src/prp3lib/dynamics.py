@@ -41,8 +41,8 @@ import math
 import numpy as np
 
 from . import engine
-from .checks import (TOL_TYPE_I, TOL_TYPE_II, margins_pass, robot_arg, state_errors, states,
-                     triple)
+from .checks import (MAX_SAMPLES, TOL_TYPE_I, TOL_TYPE_II, margins_pass, positive, robot_arg,
+                     state_errors, states, triple)
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .kinematics import from_engine
 from .robot import LEGS, Robot
@@ -152,16 +152,22 @@ def slider_states(robot: Robot, q, qd, *, check=True):
     return np.array(kin.lam10), np.array(kin.v10)
 
 def _model(robot, q, qd, check):
-    """M (N, 3, 3) and b (N, 3) from one block call of the engine on 4N states."""
+    """M (N, 3, 3) and b (N, 3) from one block call of the engine on 4N (moving: 5N) states.
+
+    M does not depend on the rates: its columns are differenced at rest, where the
+    velocity terms (at huge rates far larger than the inertial forces) cannot swamp them.
+    """
     n = q.shape[0]
-    Q = np.tile(q, (4, 1))
-    Qd = np.tile(qd, (4, 1))
-    Qdd = np.zeros((4 * n, 3))
+    blocks = 5 if qd.any() else 4
+    Q = np.tile(q, (blocks, 1))
+    Qd = np.zeros((blocks * n, 3))
+    Qd[(blocks - 1) * n:] = qd                   # the last block: b at the given rates
+    Qdd = np.zeros((blocks * n, 3))
     for k in range(3):
         Qdd[k * n:(k + 1) * n, k] = 1.0
-    f = _forces(robot, Q, Qd, Qdd, check).reshape(4, n, 3)
-    b = f[3]
-    M = np.transpose(f[:3] - b, (1, 2, 0))       # M[:, i, k] = f10_i(e_k) - b_i
+    f = _forces(robot, Q, Qd, Qdd, check).reshape(blocks, n, 3)
+    b = f[-1]
+    M = np.transpose(f[:3] - f[3], (1, 2, 0))    # M[:, i, k] = f10_i(e_k) - f10_i(0), at rest
     return M, b
 
 
@@ -285,13 +291,23 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
     robot_arg(robot)
     a, b, c = triple(q), triple(qd), triple(f10)
     if a is not None and b is not None and c is not None:
-        return np.array(_one(robot, a, check).accelerations(a, b, c))
+        try:
+            return np.array(_one(robot, a, check).accelerations(a, b, c))
+        except ZeroDivisionError:       # only at a singular pose, with check=False
+            raise SingularityError(f"forward_dynamics: the mass matrix is singular (pose {list(a)}): "
+                                   "no unique accelerations", index=0) from None
     q = states("q", q)
     n = q.shape[0]
     qd = states("qd", qd, n)
     f10 = states("f10", f10, n)
     M, b = _model(robot, q, qd, check)
-    return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+    try:
+        return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+    except np.linalg.LinAlgError:       # only at a singular pose, with check=False
+        k = int(np.argmin(np.abs(np.linalg.det(M))))
+        raise SingularityError(f"forward_dynamics: the mass matrix is singular at sample {k} "
+                               f"(pose {q[k].tolist()}): no unique accelerations",
+                               index=k) from None
 
 
 def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=1e-6):
@@ -321,6 +337,7 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
     ((1, 6, 6), [1.0, 0.0, 0.0])
     """
     robot_arg(robot)
+    h = positive(h, "h", "state_matrix")
     q = states("q", q)
     n = q.shape[0]
     qd = states("qd", qd, n)
@@ -337,6 +354,9 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
     A = np.zeros((n, 6, 6))
     A[:, :3, 3:] = np.eye(3)
     A[:, 3:, :] = -np.linalg.solve(M, dfdx)
+    if not np.isfinite(A).all() or not (np.abs(dfdx) > 0).any():
+        raise ValueError(f"state_matrix: the finite differences of step h = {h!r} are not finite "
+                         "or all zero (a step beyond the precision of the states); use h ~ 1e-6")
     return A
 
 
@@ -410,7 +430,12 @@ def _force_law(f10, t):
     """A callable (t, q, qd) -> 3 floats from an (N, 3) array sampled at t (cubic spline) or a callable."""
     if callable(f10):
         def law(tk, q, qd):
-            f = np.asarray(f10(tk, q, qd), dtype=float)
+            f = np.asarray(f10(tk, q, qd))
+            if f.dtype != np.float64:
+                if f.dtype.kind not in "iuf":     # complex, strings, booleans, objects: refused
+                    raise TypeError(f"the force law f10(t, q, qd) must return 3 real forces, got "
+                                    f"{f.tolist()!r} (dtype {f.dtype}) at t = {tk:.6g} s")
+                f = f.astype(np.float64)
             if f.shape != (3,):
                 raise ValueError(f"the force law f10(t, q, qd) must return 3 forces, got shape "
                                  f"{f.shape} at t = {tk:.6g} s")
@@ -500,8 +525,8 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     -----
     Beyond the paper: :func:`forward_dynamics` integrated with ``solve_ivp``;
     the default right-hand side evaluates eq. (10), (14), (17) and (23) at one
-    state with Python floats, from the same stages as the vectorised route. The default tolerance is tight; ``method="DOP853", rtol=1e-6,
-    atol=1e-9`` still follows the paper's motions under computed-force control
+    state with Python floats, from the same stages as the vectorised route. The
+    default tolerance is tight; ``method="DOP853", rtol=1e-6, atol=1e-9`` still follows the paper's motions under computed-force control
     to 1e-8 m, more than a hundred times faster than real time
     (``benchmarks/bench_dynamics.py``).
 
@@ -519,9 +544,19 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     robot_arg(robot)
     if rhs not in ("fast", "vectorised"):
         raise ValueError(f"rhs must be 'fast' or 'vectorised', got {rhs!r}")
+    # tolerances positive and finite: atol = 0 or NaN would make solve_ivp's error norm NaN
+    # and its step search never end
+    rtol, atol = positive(rtol, "rtol", "simulate"), positive(atol, "atol", "simulate")
+    max_step = positive(max_step, "max_step", "simulate", allow_inf=True)
     t = as_time(t)
     if t.shape[0] < 2 or not (np.diff(t) > 0).all():
-        raise ValueError("t must hold at least 2 increasing times")
+        raise ValueError("simulate: t must hold at least 2 increasing times")
+    if (t[-1] - t[0]) / max_step > MAX_SAMPLES:
+        raise ValueError(f"simulate: max_step = {max_step!r} s asks for more than {MAX_SAMPLES} "
+                         f"steps over t = {t[0]:.6g}..{t[-1]:.6g} s")
+    # a controller that checks its poses itself has an unchecked form: the events below
+    # watch the same limits, and the integrator's trial stages may step just past them
+    f10 = getattr(f10, "unchecked", f10)
     y0 = np.concatenate([states("q0", q0)[0], states("qd0", qd0)[0]])
     sampled = not callable(f10)
     law = _force_law(f10, t)
@@ -628,7 +663,7 @@ def _event_error(robot, k, te, ye):
                       ("lam32", "collar reaches the end of its platform edge"))[r]
         return WorkspaceError(
             f"simulate: leg {LEGS[j]}: {what} at t = {te:.6g} s: {name} = {lam[r, j]:.4g} m, "
-            f"stroke [{lo:.4f}, {hi:.4f}] m (pose {pose})",
+            f"stroke [{lo:.4g}, {hi:.4g}] m (pose {pose})",
             leg=LEGS[j], time=te, value=float(lam[r, j]), limit=(lo, hi))
     kind = "type I" if k == 1 else "type II"
     tol = TOL_TYPE_I if k == 1 else TOL_TYPE_II
