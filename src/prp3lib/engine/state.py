@@ -51,19 +51,18 @@ def forces_body(F, tag, vx, vy, w, ax, ay, eps, gravity=True):
     """Eq. (14), (17), (19)-(25) at one state, names suffixed by ``tag``."""
     e = [(float(RAILS.e0[j, 0]), float(RAILS.e1[j, 0])) for j in LEGS3]
     g = F.g if gravity else 0.0
-    L = []
+    # the platform's wrench (eq. 19-22) needs only the pose and the accelerations: it comes
+    # first, then each leg's eq. (14), (17) and (24)-(25) in turn
+    L = [f"F3x{tag}, F3y{tag}, M2{tag}, F3z{tag} = S.platform_wrench({ax}, {ay}, {eps}, dx0, "
+         f"dy0, rx0, ry0, {F.m3!r}, {g!r}, {F.Jsum!r})"]
     for j in LEGS3:
         e0, e1 = e[j]
-        L.append(f"v10_{j}{tag}, v32_{j}{tag} = S.leg_velocity({vx}, {vy}, {w}, dx{j}, dy{j}, "
-                 f"rx{j}, ry{j}, {e0!r}, {e1!r}, invD)")
-        L.append(f"g10_{j}{tag}, g32_{j}{tag} = S.leg_acceleration({ax}, {ay}, {eps}, {w}, "
-                 f"v32_{j}{tag}, dx{j}, dy{j}, rx{j}, ry{j}, {e0!r}, {e1!r}, invD)")
-    L.append(f"F3x{tag}, F3y{tag}, M2{tag}, F3z{tag} = S.platform_wrench({ax}, {ay}, {eps}, dx0, "
-             f"dy0, rx0, ry0, {F.m3!r}, {g!r}, {F.Jsum!r})")
-    for j in LEGS3:
-        e0, e1 = e[j]
-        L.append(f"base{j}{tag}, f21y_{j}{tag}, f21z_{j}{tag} = S.joint_forces(g10_{j}{tag}, P{j}, "
-                 f"cm{j}, F3z{tag}, M2{tag}, gA, gY, {g * e1!r}, {F.m2!r}, {F.m2 * g * e0!r})")
+        L += [f"v10_{j}{tag}, v32_{j}{tag} = S.leg_velocity({vx}, {vy}, {w}, dx{j}, dy{j}, "
+              f"rx{j}, ry{j}, {e0!r}, {e1!r}, invD)",
+              f"g10_{j}{tag}, g32_{j}{tag} = S.leg_acceleration({ax}, {ay}, {eps}, {w}, "
+              f"v32_{j}{tag}, dx{j}, dy{j}, rx{j}, ry{j}, {e0!r}, {e1!r}, invD)",
+              f"base{j}{tag}, f21y_{j}{tag}, f21z_{j}{tag} = S.joint_forces(g10_{j}{tag}, P{j}, "
+              f"cm{j}, F3z{tag}, M2{tag}, gA, gY, {g * e1!r}, {F.m2!r}, {F.m2 * g * e0!r})"]
     L.append(f"ya{tag}, za{tag} = S.collar_a(F3x{tag}, F3y{tag}, F3z{tag}, dx0, dy0, "
              f"{F.e00!r}, {F.e01!r})")
     L.append(f"f21y_A{tag} = f21y_0{tag} + ya{tag}")
