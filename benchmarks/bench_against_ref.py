@@ -13,7 +13,9 @@ every round, the median samples/s of each side and their ratio (this / reference
 the ratio of the best runs and the median of the per-round ratios (the machine's
 load changes from round to round; the paired ratio and the best runs are the
 steadiest figures on a shared machine).
-The BLAS/OpenMP pools are limited to one thread.
+The BLAS/OpenMP pools are limited to one thread. ``--clock cpu`` times the
+children's CPU time instead of the wall clock (the time a process waits for a
+core on a loaded machine then does not count).
 """
 
 import argparse
@@ -31,23 +33,24 @@ import numpy as np
 import prp3lib
 from prp3lib import CosineTrajectory, Robot, inverse_dynamics
 n, repeats = int(float(sys.argv[1])), int(sys.argv[2])
+clock = time.process_time if sys.argv[3] == "cpu" else time.perf_counter
 robot, traj = Robot(), CosineTrajectory(x_amp=0.01, y_amp=0.025, phi_amp=math.pi / 12)
 t = np.linspace(0.0, 3.0, n)
 inverse_dynamics(robot, traj, t)
 best = math.inf
 for _ in range(repeats):
     gc.collect()
-    t0 = time.perf_counter()
+    t0 = clock()
     inverse_dynamics(robot, traj, t)
-    best = min(best, time.perf_counter() - t0)
+    best = min(best, clock() - t0)
 print(n / best, prp3lib.__file__)
 """
 
 
-def rate(src, n, repeats):
+def rate(src, n, repeats, clock="wall"):
     env = dict(os.environ, PYTHONPATH=src, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1",
                MKL_NUM_THREADS="1")
-    out = subprocess.run([sys.executable, "-c", CHILD, str(n), str(repeats)], env=env,
+    out = subprocess.run([sys.executable, "-c", CHILD, str(n), str(repeats), clock], env=env,
                          check=True, capture_output=True, text=True).stdout.split()
     return float(out[0]), out[1]
 
@@ -58,6 +61,8 @@ def main(argv=None):
     ap.add_argument("--n", type=float, default=1e5, help="time samples (1e5)")
     ap.add_argument("--rounds", type=int, default=7, help="alternating rounds (7)")
     ap.add_argument("--repeats", type=int, default=15, help="timed calls per run, best kept (15)")
+    ap.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                    help="wall time, or the process's CPU time (steadier on a loaded machine)")
     args = ap.parse_args(argv)
     n = int(args.n)
     sides = {"this": OWN_SRC, "reference": os.path.abspath(args.ref_src)}
@@ -68,7 +73,7 @@ def main(argv=None):
         order = ("this", "reference") if r % 2 == 0 else ("reference", "this")
         line = []
         for side in order:
-            v, path = rate(sides[side], n, args.repeats)
+            v, path = rate(sides[side], n, args.repeats, args.clock)
             if r == 0:
                 print(f"  {side}: {path}")
             rates[side].append(v)
