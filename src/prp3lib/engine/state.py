@@ -12,8 +12,9 @@ functions of :mod:`prp3lib.dynamics` do (:mod:`prp3lib.checks`).
 The mass matrix and the bias forces come from the same stages: the forces
 are affine in the platform's accelerations, so :math:`b(q, \dot q)` is
 eq. (23) at :math:`\ddot q = 0` and column *k* of :math:`M(q)` is eq. (23)
-for a unit acceleration along coordinate *k* with no velocity and no gravity
-(the folding of the inliner drops the terms that vanish).
+at rest for a unit acceleration along coordinate *k* less eq. (23) at rest,
+as the block form computes it (the folding of the inliner drops the velocity
+terms, which vanish at rest).
 """
 
 from __future__ import annotations
@@ -89,10 +90,13 @@ def _drivers(robot):
     dynamics = compile_driver("dynamics", ("P", "vx", "vy", "w", "ax", "ay", "eps"), full, out)
     forces = compile_driver("forces", ("P", "vx", "vy", "w", "ax", "ay", "eps"), full,
                             ("f10_0", "f10_1", "f10_2"))
-    cols = [forces_body(F, f"_k{k}", "0.0", "0.0", "0.0", *u, gravity=False)
+    # column k of M: eq. (23) at rest for a unit acceleration k less eq. (23) at rest, as the
+    # block form differences it (the same arithmetic: the two forms give the same M)
+    cols = [forces_body(F, f"_k{k}", "0.0", "0.0", "0.0", *u)
             for k, u in enumerate((("1.0", "0.0", "0.0"), ("0.0", "1.0", "0.0"),
-                                   ("0.0", "0.0", "1.0")))]
-    M = tuple(f"f10_{i}_k{k}" for i in LEGS3 for k in range(3))
+                                   ("0.0", "0.0", "1.0"), ("0.0", "0.0", "0.0")))]
+    cols.append([f"M{i}{k} = f10_{i}_k{k} - f10_{i}_k3" for i in LEGS3 for k in range(3)])
+    M = tuple(f"M{i}{k}" for i in LEGS3 for k in range(3))
     mass = compile_driver("mass_matrix", ("P",), "\n".join(head + sum(cols, [])), M)
     bias = forces_body(F, "_b", "vx", "vy", "w", "0.0", "0.0", "0.0")
     model = compile_driver("model", ("P", "vx", "vy", "w"), "\n".join(head + sum(cols, []) + bias),
@@ -159,7 +163,7 @@ class State:
         return self._guard(self.pose(*q), self._forces, *qd, *qdd)
 
     def mass_matrix(self, q):
-        """M(q), nine floats row by row (row i: leg i)."""
+        """M(q), nine floats row by row (row i: leg i): f10 at rest for a unit acceleration k, less f10 at rest."""
         return self._guard(self.pose(*q), self._mass)
 
     def model(self, q, qd):
