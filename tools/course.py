@@ -6,7 +6,9 @@ Usage::
     python tools/course.py [--out _build/course] [--seed N] [CHAPTER.md ...]
     cd _build/course && nbgrader generate_assignment 03-geometry     # then autograde, generate_feedback, export
 
-The course directory holds ``nbgrader_config.py`` and, for every chapter,
+The course directory holds ``nbgrader_config.py`` (the grading preprocessors,
+the grading kernel ``prp3-grading`` that tools/course_setup.py makes in ``kernel/``)
+and, for every chapter,
 ``source/NN-x/NN-x.ipynb``: the reader edition (tools/editions.py: Markdown that
 JupyterLab renders, the statements with the seed's numbers, the install cell,
 which also sets the seed) with nbgrader cell metadata:
@@ -15,17 +17,31 @@ which also sets the seed) with nbgrader cell metadata:
   ``answer = ...`` in the release: its code sits between ``### BEGIN SOLUTION`` and
   ``### END SOLUTION`` (nbgrader's ``ClearSolutions.code_stub`` puts back
   ``answer = ...  # YOUR CODE HERE``); the markdown of the worked solution is left out;
-* the exercise's check cell becomes an autograded test cell worth ``POINTS``
-  (``assert check(label, answer).ok``), locked;
+* the exercise's check cell becomes an autograded test cell worth ``POINTS``,
+  locked: it runs the student's ``check`` and prints the answer as one tagged line,
+  which the grader judges in its own process (tools/prp3_grading.py, copied into
+  the course directory with the settings ``prp3_course.json``);
 * a written exercise (``kind="written"``) gets a manually graded markdown
   solution cell holding the model answer (the markdown of the folded solution),
   which the release replaces by "YOUR ANSWER HERE"; its check cell is left out;
 * every other cell is kept, read-only for nbgrader (no metadata).
+
+Personal numbers (one course directory for the whole class): the course secret
+is ``prp3-secret.txt`` at the top of the course directory (random, written once,
+kept when the directory is written again; never under ``source/``, so never
+released). With ``--roster roster.csv`` (nbgrader's roster CSV, header ``id``)
+every assignment gets ``prp3-params.json``, the parameter values (not the
+answers) of every student, drawn from the secret: nbgrader releases it with the
+notebook, and the student's kernel reads its own row (``JUPYTERHUB_USER``) to
+show and check the student's numbers. The grader computes the references from
+the secret and the student id (``prp3lib.exercises.answer_key``).
 """
 from __future__ import annotations
 
 import argparse
+import json
 import re
+import secrets
 import shutil
 import sys
 from pathlib import Path
@@ -34,18 +50,45 @@ import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import editions  # noqa: E402
+import prp3_grading  # noqa: E402
 
 ROOT = editions.ROOT
 POINTS = 1
 _CHECK_CALL = re.compile(r"""check\(\s*["']([\w-]+)["']\s*,\s*answer\s*\)""")
-CONFIG = '''"""nbgrader configuration of the prp3-book course (written by tools/course.py)."""
+CONFIG = '''"""nbgrader configuration of the prp3-book course (written by tools/course.py).
+
+The grade is decided by the grader (prp3_grading.py, beside this file), not by the
+student's kernel; the kernel runs as an unprivileged user with the student kit's
+library (kernel/, made by tools/course_setup.py). See book/instructors.md.
+"""
+import importlib.util
+import os
+import sys
+from pathlib import Path
+
+os.umask(0o077)                      # what nbgrader writes here is the instructor's only
+HERE = Path(__file__).resolve().parent
+if "prp3_grading" not in sys.modules:   # this directory's module, not one found on a path
+    _spec = importlib.util.spec_from_file_location("prp3_grading", HERE / "prp3_grading.py")
+    sys.modules["prp3_grading"] = importlib.util.module_from_spec(_spec)
+    _spec.loader.exec_module(sys.modules["prp3_grading"])
+prp3_grading = sys.modules["prp3_grading"]
+# the grading kernel's spec: kernel/share/kernels/prp3-grading (c.KernelSpecManager.kernel_dirs is ignored)
+os.environ["JUPYTER_PATH"] = os.pathsep.join(
+    [str(HERE / "kernel" / "share"), *filter(None, os.environ.get("JUPYTER_PATH", "").split(os.pathsep))])
+
 c = get_config()  # noqa: F821
+c.CourseDirectory.root = str(HERE)
 c.CourseDirectory.course_id = "prp3-book"
-c.CourseDirectory.db_url = "sqlite:///gradebook.db"
+c.CourseDirectory.db_url = "sqlite:///" + str(HERE / "gradebook.db")
 # the student sees where to write: answer = ...
 c.ClearSolutions.code_stub = {"python": "answer = ...  # YOUR CODE HERE"}
 c.ClearSolutions.text_stub = "YOUR ANSWER HERE"
 c.ExecutePreprocessor.timeout = 300
+c.ExecutePreprocessor.kernel_name = "prp3-grading"
+c.Autograde.sanitize_preprocessors = prp3_grading.SANITIZE
+c.Autograde.autograde_preprocessors = prp3_grading.AUTOGRADE
+c.OverwriteCells.add_missing_cells = True
 '''
 
 
@@ -120,11 +163,7 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
             seen.add(check_label)
             if flush_solution(check_label) == "written":
                 continue
-            test = nbformat.v4.new_code_cell(
-                "from prp3lib.exercises import check\n"
-                f'feedback = check("{check_label}", answer)\n'
-                "print(feedback)\n"
-                "assert feedback.ok, feedback.message")
+            test = nbformat.v4.new_code_cell(prp3_grading.check_cell_source(check_label))
             test.metadata = _meta(f"{check_label}-check", solution=False, grade=True, locked=True, points=POINTS)
             cells.append(test)
             continue
@@ -132,19 +171,69 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
     out = nbformat.v4.new_notebook(cells=cells, metadata={
         "kernelspec": {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"},
         "language_info": {"name": "python"}, "prp3_edition": "course"})
-    editions.finish(out, name, config, seed=seed, substitutions=substitutions, bibfile=bibfile)
+    editions.finish(out, name, config, seed=seed, substitutions=substitutions, bibfile=bibfile, numbers=True)
     for k, c in enumerate(out.cells):
         c["id"] = f"c{k:03d}"
     return out
 
 
-def write_course(out, chapters=None, seed=None):
-    """Write the course directory (emptied first); returns the source notebooks written."""
+# ------------------------------------------------------------------ personal numbers
+def keep_secret(out, secret=None):
+    """The course secret of ``out``: the one given, else the existing prp3-secret.txt, else a new one."""
+    from prp3lib.exercises import SECRET_FILE
+    path = Path(out) / SECRET_FILE
+    if secret is None and path.is_file():
+        secret = path.read_text().strip()
+    return secret or secrets.token_hex(32)
+
+
+def write_secret(out, secret):
+    from prp3lib.exercises import SECRET_FILE
+    path = Path(out) / SECRET_FILE
+    path.write_text(secret + "\n")
+    path.chmod(0o600)
+    return path
+
+
+def write_params(assignment_dir, roster, secret):
+    """Write ``prp3-params.json`` (every roster student's parameter values) into an assignment."""
+    from prp3lib.exercises import PARAMS_FILE, params_table
+    path = Path(assignment_dir) / PARAMS_FILE
+    path.write_text(json.dumps(params_table(roster, secret), indent=0, sort_keys=True) + "\n")
+    return path
+
+
+# ------------------------------------------------------------------ the course
+def _keep_kernel_env(out):
+    """Move an existing kernel environment (minutes of pip) aside, to survive the rewrite; its path or None."""
+    env = Path(out) / "kernel" / "env"
+    if not env.is_dir() or env.is_symlink():
+        return None
+    aside = Path(out).parent / f".{Path(out).name}-kernel-env"
+    shutil.rmtree(aside, ignore_errors=True)
+    env.rename(aside)
+    return aside
+
+
+def write_course(out, chapters=None, seed=None, roster=None, secret=None):
+    """Write the course directory (emptied first, its secret kept); returns the source notebooks written.
+
+    ``roster``: student ids; each assignment then gets their parameter table.
+    """
     out = Path(out)
+    secret = keep_secret(out, secret)
+    kept = _keep_kernel_env(out)
     if out.exists():
         shutil.rmtree(out)
     (out / "source").mkdir(parents=True)
+    write_secret(out, secret)
     (out / "nbgrader_config.py").write_text(CONFIG)
+    shutil.copyfile(Path(prp3_grading.__file__), out / "prp3_grading.py")
+    (out / prp3_grading.SETTINGS_FILE).write_text(json.dumps({"seed": seed, "personal": bool(roster)},
+                                                             indent=1) + "\n")
+    if kept:
+        (out / "kernel").mkdir()
+        kept.rename(out / "kernel" / "env")
     book = ROOT / "book"
     chapters = chapters or editions.book_chapters(book)
     subs = editions.edition_substitutions(seed)
@@ -155,6 +244,8 @@ def write_course(out, chapters=None, seed=None):
         target = out / "source" / path.stem / f"{path.stem}.ipynb"
         target.parent.mkdir(parents=True)
         nbformat.write(nb, target)
+        if roster:
+            write_params(target.parent, roster, secret)
         written.append(target)
     return written
 
@@ -164,9 +255,14 @@ def main(argv=None):
     ap.add_argument("chapters", nargs="*", type=Path)
     ap.add_argument("--out", type=Path, default=ROOT / "_build" / "course")
     ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
+    ap.add_argument("--roster", default="", help="nbgrader's roster CSV (header id): personal numbers")
     args = ap.parse_args(argv)
     seed = int(args.seed) if args.seed.strip() else None
-    written = write_course(args.out, args.chapters, seed)
+    roster = None
+    if args.roster.strip():
+        import answers
+        roster = answers.read_roster(args.roster.strip())
+    written = write_course(args.out, args.chapters, seed, roster)
     print(f"nbgrader course: {len(written)} assignment(s) in {args.out}/source (seed {seed})")
     return 0
 
