@@ -65,7 +65,7 @@ def test_the_compiled_block_form_is_the_stages_run_on_arrays():
         rows = [buf[0], buf[1], buf[2], buf[3]] + list(buf[4:].reshape(10, 3, -1)) + list(out)
         for a, b in zip(rows, plain):
             np.testing.assert_array_equal(a, b)
-    src = block._fused(True).source
+    src = block._fused("dynamics").source
     called = {ast.unparse(n.func) for n in ast.walk(ast.parse(src)) if isinstance(n, ast.Call)}
     assert all(c.startswith("np.") for c in called), called
     assert inverse_dynamics(robot, CosineTrajectory(y_amp=0.025), t).f10.shape == (23, 3)

@@ -2,10 +2,14 @@ r"""The block form of the engine: the stages of :mod:`.stages` over N samples, b
 
 Arrays are component arrays: (N,) rows for the pose and its derivatives,
 leg-major (3, N) arrays for the legs (a leg's row contiguous), the per-leg
-constants (3, 1) columns that broadcast over a block. :func:`run` is the one
-block driver: it slices its inputs by blocks of :data:`BLOCK` samples, calls
-a stage on each block and writes the stage's results into the outputs, so
-that the temporaries of a block stay in the cache.
+constants (3, 1) columns that broadcast over a block. Each driver of
+:data:`DRIVERS` is a template of stage calls, compiled once
+(:func:`.inline.compile_block`) into ufunc calls with ``out=`` buffers;
+:func:`_drive` is the one block driver: it slices the inputs and outputs by
+blocks of :data:`BLOCK` samples and runs a compiled driver on each, its
+scratch buffers allocated once per call, so that a block stays in the cache.
+:func:`evaluate` runs a template as plain Python on whole arrays (the
+readable run the tests compare with).
 """
 
 from __future__ import annotations
@@ -66,36 +70,6 @@ def legs_of(K):
     return (K.cb, K.sb, K.e0, K.e1, K.A0x, K.A0y, K.px, K.py, K.l0s3)
 
 
-def run(n, stage, ins, outs, total=()):
-    """The block driver: ``outs[k][..., b] = stage(*ins sliced at b)[k]`` for every block ``b``.
-
-    ``ins`` are arrays whose last axis has length ``n`` (sliced) or anything
-    else (passed whole); ``outs`` arrays with last axis ``n`` (or None for a
-    result not kept). Returns the sum of the outputs numbered in ``total``
-    (finite only if each of them is), taken while the block is in the cache.
-    """
-    sliced = [isinstance(a, np.ndarray) and a.ndim and a.shape[-1] == n for a in ins]
-    acc = 0.0
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # checked afterwards
-        for b in blocks(n):
-            res = stage(*[a[..., b] if s else a for a, s in zip(ins, sliced)])
-            for o, r in zip(outs, res):
-                if o is not None:
-                    o[..., b] = r
-            for k in total:
-                acc += np.add.reduce(res[k], axis=None)
-    return acc
-
-
-# ---------------------------------------------------------------------------
-# stages over a block (every argument already sliced)
-# ---------------------------------------------------------------------------
-def geometry(x, y, phi, K):
-    """Eq. (7)-(10) of a block: ``c, s, D, dx, dy, rx, ry, lam10, lam32``."""
-    c, s, D = S.trig(np, phi)
-    return (c, s, D) + S.leg_position(x, y, c, s, 1.0 / D, *legs_of(K))
-
-
 class ForceConstants:
     """The constants of eq. (19)-(25) for a robot, as the block and single-state forms use them."""
 
@@ -118,27 +92,39 @@ ROWS = ("c", "s", "D", "det") + tuple(f"{name}{j}" for name in (
     for j in range(3))
 
 
-_KIN_TEMPLATE = """
+#: The driver templates: calls of the stages, one line a stage, legs vectorised. Each
+#: section's template is used alone (the per-section functions) and in the fused drivers.
+_GEOMETRY = """
 c, s, D = S.trig(np, phi)
 invD = 1.0 / D
 dx, dy, rx, ry, lam10, lam32 = S.leg_position(x, y, c, s, invD, cb, sb, e0, e1, A0x, A0y, px, py, l0s3)
+"""
+_VELOCITY = """
 v10, v32 = S.leg_velocity(vx, vy, w, dx, dy, rx, ry, e0, e1, invD)
+"""
+_ACCELERATION = """
 gamma10, gamma32 = S.leg_acceleration(ax, ay, eps, w, v32, dx, dy, rx, ry, e0, e1, invD)
+"""
+_LEVER = """
 m = S.lever(dx, dy, rx, ry)
 """
+_KIN_TEMPLATE = _GEOMETRY + _VELOCITY + _ACCELERATION + _LEVER
 
 _ROW_A = """
 cx, cy, cm = S.cofactor(dx[1], dy[1], m[1], dx[2], dy[2], m[2])
 det = S.determinant(dx[0], dy[0], m[0], cx, cy, cm)
 """
 
-_FORCES_TEMPLATE = """
+_COFACTORS = """
 cx, cy, cm = S.cofactor(dx[NEXT1], dy[NEXT1], m[NEXT1], dx[NEXT2], dy[NEXT2], m[NEXT2])
+det = S.determinant(dx[0], dy[0], m[0], cx[0], cy[0], cm[0])
+"""
+
+_FORCES_TEMPLATE = _COFACTORS + """
 dx0 = dx[0]
 dy0 = dy[0]
 rx0 = rx[0]
 ry0 = ry[0]
-det = S.determinant(dx0, dy0, m[0], cx[0], cy[0], cm[0])
 F3x, F3y, M2, F3z = S.platform_wrench(ax, ay, eps, dx0, dy0, rx0, ry0, m3, g, Jsum)
 gA, gY = S.gains(c, s, D, det)
 mom = S.edge_moment(dx0, dy0, rx0, ry0)
@@ -152,13 +138,13 @@ p10 = f10 * v10
 """
 
 #: The forces of kinematics already solved (``inverse_dynamics(kin=...)``).
-_FORCES_ONLY = "m = S.lever(dx, dy, rx, ry)\n" + _FORCES_TEMPLATE
+_FORCES_ONLY = _LEVER + _FORCES_TEMPLATE
 
 _SHAPES = dict(**dict.fromkeys(("x", "y", "phi", "vx", "vy", "w", "ax", "ay", "eps"), "r"),
                **dict.fromkeys(("cb", "sb", "e0", "e1", "A0x", "A0y", "px", "py", "ge1", "m2ge0"), "c"),
                **dict.fromkeys(("l0s3", "m1", "m2", "m3", "g", "Jsum", "e00", "e01"), "s"),
-               **dict.fromkeys(("c", "s", "D"), "r"),
-               **dict.fromkeys(("dx", "dy", "rx", "ry", "gamma10", "v10"), "l"))
+               **dict.fromkeys(("c", "s", "D", "invD"), "r"),
+               **dict.fromkeys(("dx", "dy", "rx", "ry", "gamma10", "v10", "v32"), "l"))
 _LEGS = ("cb", "sb", "e0", "e1", "A0x", "A0y", "px", "py", "l0s3")
 _FORCE = ("m1", "m2", "m3", "g", "Jsum", "ge1", "m2ge0", "e00", "e01")
 _NS = dict(NEXT1=_NEXT1, NEXT2=_NEXT2)
@@ -166,25 +152,31 @@ _KIN_OUT = ("c", "s", "D", "det", "dx", "dy", "rx", "ry", "lam10", "lam32", "v10
             "gamma10", "gamma32")
 
 
-@functools.lru_cache(maxsize=3)
-def _fused(which):
-    """A driver of a block compiled from the stages (:func:`.inline.compile_block`).
+_MOTION = ("x", "y", "phi", "vx", "vy", "w", "ax", "ay", "eps")
+_GEOM_OUT = ("c", "s", "D", "dx", "dy", "rx", "ry", "lam10", "lam32")
+_LEG_ROWS = ("dx", "dy", "rx", "ry")
 
-    ``which``: ``"dynamics"`` (eq. 7-25), ``"kinematics"`` (eq. 7-17 and det K) or
-    ``"forces"`` (eq. 15-25 for kinematics already solved).
-    """
+#: The compiled drivers: (inputs, template, outputs).
+DRIVERS = {
+    "dynamics": (_MOTION + _LEGS + _FORCE, _KIN_TEMPLATE + _FORCES_TEMPLATE,
+                 _KIN_OUT + ("f10", "p10", "f21y", "f21z")),
+    "kinematics": (_MOTION + _LEGS, _KIN_TEMPLATE + _ROW_A, _KIN_OUT),
+    "forces": (("c", "s", "D", "ax", "ay", "eps") + _LEG_ROWS + ("gamma10", "v10") + _FORCE,
+               _FORCES_ONLY, ("f10", "p10", "f21y", "f21z")),
+    "geometry": (("x", "y", "phi") + _LEGS, _GEOMETRY, _GEOM_OUT),
+    "velocities": (("vx", "vy", "w") + _LEG_ROWS + ("e0", "e1", "invD"), _VELOCITY, ("v10", "v32")),
+    "accelerations": (("ax", "ay", "eps", "w", "v32") + _LEG_ROWS + ("e0", "e1", "invD"),
+                      _ACCELERATION, ("gamma10", "gamma32")),
+    "cofactors": (_LEG_ROWS, _LEVER + _COFACTORS, ("cx", "cy", "cm", "det")),
+}
+
+
+@functools.lru_cache(maxsize=len(DRIVERS))
+def _fused(which):
+    """The driver ``which`` of :data:`DRIVERS`, compiled from the stages (:func:`.inline.compile_block`)."""
     from .inline import compile_block
-    motion = ("x", "y", "phi", "vx", "vy", "w", "ax", "ay", "eps")
-    if which == "dynamics":
-        return compile_block("dynamics_block", motion + _LEGS + _FORCE, _SHAPES,
-                             _KIN_TEMPLATE + _FORCES_TEMPLATE,
-                             _KIN_OUT + ("f10", "p10", "f21y", "f21z"), _NS)
-    if which == "kinematics":
-        return compile_block("kinematics_block", motion + _LEGS, _SHAPES,
-                             _KIN_TEMPLATE + _ROW_A, _KIN_OUT)
-    return compile_block("forces_block", ("c", "s", "D", "ax", "ay", "eps", "dx", "dy", "rx",
-                                          "ry", "gamma10", "v10") + _FORCE, _SHAPES,
-                         _FORCES_ONLY, ("f10", "p10", "f21y", "f21z"), _NS)
+    args, template, outputs = DRIVERS[which]
+    return compile_block(f"{which}_block", args, _SHAPES, template, outputs, _NS)
 
 
 def evaluate(template, **inputs):
@@ -198,8 +190,13 @@ def evaluate(template, **inputs):
     return ns
 
 
-def _drive(fn, n, ins, consts, outs, total_of=()):
-    """The one block driver: ``fn`` over the blocks of ``n`` samples, scratch allocated once."""
+def _drive(fn, n, ins, consts, outs, total_of=(), tail=()):
+    """The one block driver: ``fn`` over the blocks of ``n`` samples, scratch allocated once.
+
+    ``fn``'s inputs are ``ins`` (sliced), ``consts`` (whole), ``tail`` (sliced); its outputs
+    ``outs`` (sliced). Returns the sum of the outputs numbered in ``total_of`` (finite only
+    if each of them is), taken while the block is in the cache.
+    """
     m = min(n, BLOCK)
     R, L = np.empty((fn.rows, m)), np.empty((fn.legs, 3, m))
     total = 0.0
@@ -207,7 +204,7 @@ def _drive(fn, n, ins, consts, outs, total_of=()):
         for b in blocks(n):
             k = b.stop - b.start
             ob = [o[..., b] for o in outs]
-            fn(*[a[..., b] for a in ins], *consts, *ob, [r[:k] for r in R],
+            fn(*[a[..., b] for a in ins], *consts, *[a[..., b] for a in tail], *ob, [r[:k] for r in R],
                [leg[:, :k] for leg in L])
             for i in total_of:
                 total += np.add.reduce(ob[i], axis=None)
@@ -249,7 +246,7 @@ def geometry_of(robot, q):
     n = q.shape[1]
     buf = np.empty((3 + 18, n))
     rows = [buf[0], buf[1], buf[2]] + list(buf[3:].reshape(6, 3, n))
-    run(n, geometry, [*q, constants(robot.l0)], rows)
+    _drive(_fused("geometry"), n, list(q), legs_of(constants(robot.l0)), rows)
     return rows
 
 
@@ -258,7 +255,8 @@ def velocities_of(dx, dy, rx, ry, invD, qd):
     n = invD.shape[0]
     out = np.empty((2, 3, n))
     vx, vy, w = qd
-    run(n, S.leg_velocity, [vx, vy, w, dx, dy, rx, ry, RAILS.e0, RAILS.e1, invD], list(out))
+    _drive(_fused("velocities"), n, [vx, vy, w, dx, dy, rx, ry], [RAILS.e0, RAILS.e1], list(out),
+           tail=[invD])
     return out
 
 
@@ -267,15 +265,9 @@ def accelerations_of(dx, dy, rx, ry, invD, qd, qdd, v32):
     n = invD.shape[0]
     out = np.empty((2, 3, n))
     ax, ay, eps = qdd
-    run(n, S.leg_acceleration, [ax, ay, eps, qd[2], v32, dx, dy, rx, ry, RAILS.e0, RAILS.e1, invD],
-        list(out))
+    _drive(_fused("accelerations"), n, [ax, ay, eps, qd[2], v32, dx, dy, rx, ry],
+           [RAILS.e0, RAILS.e1], list(out), tail=[invD])
     return out
-
-
-def _cofactors(dx, dy, rx, ry):
-    m = S.lever(dx, dy, rx, ry)
-    cx, cy, cm = S.cofactor(dx[_NEXT1], dy[_NEXT1], m[_NEXT1], dx[_NEXT2], dy[_NEXT2], m[_NEXT2])
-    return cx, cy, cm, S.determinant(dx[0], dy[0], m[0], cx[0], cy[0], cm[0])
 
 
 def cofactors_of(dx, dy, rx, ry):
@@ -283,7 +275,7 @@ def cofactors_of(dx, dy, rx, ry):
     n = dx.shape[1]
     out = np.empty((3, 3, n))
     det = np.empty(n)
-    run(n, _cofactors, [dx, dy, rx, ry], [out[0], out[1], out[2], det])
+    _drive(_fused("cofactors"), n, [dx, dy, rx, ry], [], [out[0], out[1], out[2], det])
     return out[0], out[1], out[2], det
 
 
