@@ -245,9 +245,10 @@ class JointPD:
 
     def _pd(self, t, q, qd):
         qp, qdp, _ = _plan(self.traj, t)
-        lam_d, v_d = slider_states(self.robot, qp, qdp, check=False)     # eq. (10), (14)
-        lam, v = slider_states(self.robot, q, qd, check=False)
-        return self.kp * (lam_d - lam) + self.kd * (v_d - v)
+        lam_d, v_d = (a.tolist() for a in slider_states(self.robot, qp, qdp, check=False))
+        lam, v = (a.tolist() for a in slider_states(self.robot, q, qd, check=False))   # eq. (10), (14)
+        kp, kd = self.kp, self.kd
+        return [kp * (a - b) + kd * (c - d) for a, b, c, d in zip(lam_d, lam, v_d, v)]
 
     def __call__(self, t, q, qd):
         """The forces (3,) at time ``t`` for the measured ``q``, ``qd``, checked (see the module)."""
