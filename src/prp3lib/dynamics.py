@@ -110,9 +110,10 @@ def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
     a, b, c = triple(q), triple(qd), triple(qdd)
     if a is not None and b is not None and c is not None:
         return np.array(_one(robot, a, check).forces(a, b, c))
-    q = states("q", q)
+    q, one = states("q", q), np.ndim(q) == 1
     n = q.shape[0]
-    return _forces(robot, q, states("qd", qd, n), states("qdd", qdd, n), check)
+    f = _forces(robot, q, states("qd", qd, n), states("qdd", qdd, n), check)
+    return f[0] if one else f
 
 
 
@@ -146,10 +147,11 @@ def slider_states(robot: Robot, q, qd, *, check=True):
     if a is not None and b is not None:
         lam, v = _one(robot, a, check).joints(a, b)
         return np.array(lam), np.array(v)
-    q = states("q", q)
+    q, one = states("q", q), np.ndim(q) == 1
     z = np.zeros_like(q)
     kin = _kinematics(robot, q, states("qd", qd, q.shape[0]), z, check)[0]
-    return np.array(kin.lam10), np.array(kin.v10)
+    lam, v = np.array(kin.lam10), np.array(kin.v10)
+    return (lam[0], v[0]) if one else (lam, v)
 
 def _model(robot, q, qd, check):
     """M (N, 3, 3) and b (N, 3) from one block call of the engine on 4N (moving: 5N) states.
@@ -201,8 +203,9 @@ def mass_matrix(robot: Robot, q):
     a = triple(q)
     if a is not None:
         return np.array(_one(robot, a, True).mass_matrix(a)).reshape(3, 3)
-    q = states("q", q)
-    return _model(robot, q, np.zeros_like(q), True)[0]
+    q, one = states("q", q), np.ndim(q) == 1
+    M = _model(robot, q, np.zeros_like(q), True)[0]
+    return M[0] if one else M
 
 
 def bias_forces(robot: Robot, q, qd):
@@ -226,8 +229,9 @@ def bias_forces(robot: Robot, q, qd):
     a, b = triple(q), triple(qd)
     if a is not None and b is not None:
         return np.array(_one(robot, a, True).forces(a, b, (0.0, 0.0, 0.0)))
-    q = states("q", q)
-    return _forces(robot, q, states("qd", qd, q.shape[0]), np.zeros_like(q), True)
+    q, one = states("q", q), np.ndim(q) == 1
+    b = _forces(robot, q, states("qd", qd, q.shape[0]), np.zeros_like(q), True)
+    return b[0] if one else b
 
 
 def pose_mass_matrix(robot: Robot, q):
@@ -296,13 +300,14 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
         except ZeroDivisionError:       # only at a singular pose, with check=False
             raise SingularityError(f"forward_dynamics: the mass matrix is singular (pose {list(a)}): "
                                    "no unique accelerations", index=0) from None
-    q = states("q", q)
+    q, one = states("q", q), np.ndim(q) == 1
     n = q.shape[0]
     qd = states("qd", qd, n)
     f10 = states("f10", f10, n)
     M, b = _model(robot, q, qd, check)
     try:
-        return np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+        qdd = np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
+        return qdd[0] if one else qdd
     except np.linalg.LinAlgError:       # only at a singular pose, with check=False
         k = int(np.argmin(np.abs(np.linalg.det(M))))
         raise SingularityError(f"forward_dynamics: the mass matrix is singular at sample {k} "
