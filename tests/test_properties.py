@@ -197,7 +197,7 @@ def test_dynamics_refuses_or_answers_finite_forces_that_invert(q, qd, qdd):
         refused(exc)
         return
     event("computed")
-    assert f.shape == (1, 3) and np.isfinite(f).all()
+    assert f.shape == np.asarray(q, dtype=float).shape and np.isfinite(f).all()   # (3,) for one state
     # the forward dynamics of these forces gives accelerations that produce them again
     # (compared as forces: at huge rates the velocity terms dwarf the inertial ones)
     back = forward_dynamics(ROBOT, q, qd, f)
@@ -211,7 +211,7 @@ def test_dynamics_refuses_or_answers_finite_forces_that_invert(q, qd, qdd):
 @given(arg(log_uniform(1e-10, 1e-2)), arg(log_uniform(1e-14, 1e-3)),
        arg(st.one_of(st.just(math.inf), log_uniform(1e-4, 1.0))))
 def test_simulate_refuses_or_ends_with_finite_states(rtol, atol, max_step):
-    f = actuator_forces(ROBOT, [0, 0, 0], [0, 0, 0], [0, 0, 0])[0]
+    f = actuator_forces(ROBOT, [0, 0, 0], [0, 0, 0], [0, 0, 0])
     try:
         sim = simulate(ROBOT, lambda t, q, qd: f, [0.0, 0.01], [0, 0, 0], [0, 0, 0],
                        rtol=rtol, atol=atol, max_step=max_step)
@@ -240,7 +240,7 @@ def test_controllers_refuse_or_answer_their_control_law(wn, zeta, t, q, qd):
                         (0, *[a[:, 0] for a in VERTICAL.evaluate([float(t)])]))
     q, qd = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
     v = qddp + kd * (qdp - qd) + kp * (qp - q)
-    ref = actuator_forces(ROBOT, q, qd, v)[0]
+    ref = actuator_forces(ROBOT, q, qd, v)
     assert np.isfinite(f).all()
     assert np.abs(f - ref).max() <= 1e-9 * max(1.0, np.abs(ref).max())
 

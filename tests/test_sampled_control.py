@@ -68,7 +68,7 @@ def test_none_keeps_the_continuous_law():
 
 
 def test_a_constant_law_is_the_same_held_or_not():
-    f = bias_forces(ROBOT, [0.01, 0, 0], [0, 0, 0])[0] + 0.5
+    f = bias_forces(ROBOT, [0.01, 0, 0], [0, 0, 0]) + 0.5
     t = np.linspace(0.0, 0.1, 11)
     a = simulate(ROBOT, lambda s, q, qd: f, t, [0.01, 0, 0], [0, 0, 0])
     b = simulate(ROBOT, lambda s, q, qd: f, t, [0.01, 0, 0], [0, 0, 0], control_period=0.003)
@@ -91,7 +91,7 @@ def test_simulate_and_mujoco_agree_under_the_same_sampled_controller(traj):
 
 
 def test_run_with_a_continuous_law_calls_it_every_step_and_refuses_bad_periods():
-    f = bias_forces(ROBOT, [0, 0, 0], [0, 0, 0])[0]
+    f = bias_forces(ROBOT, [0, 0, 0], [0, 0, 0])
     law = Counting(lambda t, q, qd: f)
     res = pm.run(ROBOT, law, [0.0, 0.001], [0, 0, 0], [0, 0, 0], timestep=1e-4)
     assert len(law.times) == 10 and res.q.shape == (2, 3)

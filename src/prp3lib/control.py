@@ -37,7 +37,8 @@ import math
 import numpy as np
 
 from .checks import count, finite_array, positive, real_number
-from .dynamics import _one_state
+from .dynamics import actuator_forces, slider_states
+from .engine import one_state
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .geometry import TOL_TYPE_I
 from .robot import Robot
@@ -92,7 +93,7 @@ def _measured(who, t, q, qd):
 def _check_pose(robot, one, q, t, who, what="measured pose"):
     """Refuse a pose out of the strokes or at a singularity, as the library's motion checks do.
 
-    The fast measures of ``one`` (a ``_OneState``) decide; the error itself, naming
+    The fast measures of ``one`` (a :class:`prp3lib.engine.State`) decide; the error itself, naming
     the leg, value and limit, is that of :func:`~prp3lib.kinematics.inverse_kinematics`
     at this pose, with the controller, the time and the pose in front.
     """
@@ -168,7 +169,7 @@ class ComputedForce:
         _check_traj("ComputedForce", traj)
         self.model, self.traj = model, traj
         self.kp, self.kd = gains(wn, zeta)
-        self._one = _one_state(model)          # eq. (23) at one state, as actuator_forces
+        self._one = one_state(model)           # the margins of a pose, for _check_pose
 
     def __call__(self, t, q, qd):
         """The forces (3,) at time ``t`` for the measured ``q``, ``qd``, checked (see the module)."""
@@ -185,7 +186,8 @@ class ComputedForce:
         qp, qdp, qddp = _plan(self.traj, t)
         kp, kd = self.kp, self.kd
         v = [a + kd * (b - c) + kp * (d - e) for a, b, c, d, e in zip(qddp, qdp, qd, qp, q)]
-        return self._one.forces(q, qd, v)
+        # eq. (23) at one state (the pose is checked by the caller, or watched by simulate)
+        return actuator_forces(self.model, q, qd, v, check=False)
 
 
 class JointPD:
@@ -230,7 +232,7 @@ class JointPD:
         self.kp = real_number(kp, "kp", "JointPD", minimum=0.0)
         self.kd = real_number(kd, "kd", "JointPD", minimum=0.0)
         self.feedforward = feedforward
-        self._one = _one_state(robot)          # eq. (10) and (14) at one state, as lam10 and v10
+        self._one = one_state(robot)           # the margins of a pose, for _check_pose
 
     def _checked(self, t, q, qd):
         t, q, qd = _measured("JointPD", t, q, qd)
@@ -245,8 +247,8 @@ class JointPD:
 
     def _pd(self, t, q, qd):
         qp, qdp, _ = _plan(self.traj, t)
-        lam_d, v_d = self._one.joints(qp, qdp)
-        lam, v = self._one.joints(q, qd)
+        lam_d, v_d = (a.tolist() for a in slider_states(self.robot, qp, qdp, check=False))
+        lam, v = (a.tolist() for a in slider_states(self.robot, q, qd, check=False))   # eq. (10), (14)
         kp, kd = self.kp, self.kd
         return [kp * (a - b) + kd * (c - d) for a, b, c, d in zip(lam_d, lam, v_d, v)]
 

@@ -546,7 +546,7 @@ def run(robot: Robot, law, t, q0, qd0, *, control_period=None, **options):
     Examples
     --------
     >>> from prp3lib.dynamics import bias_forces
-    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])[0]
+    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])
     >>> res = run(Robot(), lambda t, q, qd: f, [0.0, 0.01], [0, 0, 0], [0, 0, 0],
     ...           control_period=0.002, timestep=1e-4)
     >>> res.stats["law_calls"], bool(abs(res.q).max() < 1e-9)
