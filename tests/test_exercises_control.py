@@ -55,6 +55,6 @@ def test_control_2_by_hand(seed):
 
 
 def test_control_3_by_hand():
-    # slider A at rest: f10^A = 31.859 N (chapter 8's statics), so kp = 31859 N/m for 1 mm
-    assert reference("control-3") == pytest.approx(31859.0, rel=1e-4)
-    assert not check("control-3", Robot().mass * Robot().g / 3 / 1e-3).ok
+    # slider A at rest: f10^A = 31.859 N (chapter 8's statics), so kp = 31.859 N / 1.5 mm
+    assert reference("control-3") == pytest.approx(31859.0 / 1.5, rel=1e-4)
+    assert not check("control-3", Robot().mass * Robot().g / 3 / 1.5e-3).ok

@@ -29,7 +29,7 @@ def _sag(wn, model_mass):
     return float(np.linalg.solve(Mq, dQ)[1] / wn ** 2)
 
 
-def _kp_for_1mm(error_mm=1.0):
+def _kp_for(error_mm=1.0):
     """Slider stiffness (N/m) that keeps slider A within ``error_mm`` of its plan at rest, PD alone."""
     from ..dynamics import bias_forces
     return float(bias_forces(Robot(), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])[0, 0] / (1e-3 * error_mm))
@@ -68,9 +68,9 @@ register(Exercise(
 
 register(Exercise(
     label="control-3",
-    reference=_kp_for_1mm,
+    reference=_kp_for,
     unit="N/m",
-    params={"error_mm": Param(0.5, 2.0, 1.0, 0.001, "the allowed error of slider A (mm)")},
+    params={"error_mm": Param(0.5, 2.0, 1.5, 0.001, "the allowed error of slider A (mm)")},
     hint=("Without a model the PD loop alone carries the static force of slider A: its stiffness "
           "times the error equals that force at rest."),
     mistakes=[
