@@ -153,11 +153,10 @@ def accepted_forms(value, digits=3):
 
 LEAK_STUDENTS = ("s001", "s002", "s003")
 LEAK_SECRET = "leak-search secret"
-#: Book answers that are also a number the library's API pages print for another purpose: the
+#: A book answer that is also a number the library's API page prints for another purpose: the
 #: half-width l0 / (2 sqrt 3) of the workspace (explorer-3) is a coordinate of A1 in the frames'
-#: doctests, and the stiffness for 1 mm (control-3) is the static force of slider A over 1 mm.
-#: Their statements need other numbers (chapters 11 and 12's text); until then they are reported.
-COINCIDENCES = {("book/explorer-3", "api.html"), ("book/control-3", "api.html")}
+#: doctests. Its statement needs another l0 (chapter 11's text); until then it is reported.
+COINCIDENCES = {("book/explorer-3", "api.html")}
 
 
 def _pattern(forms):
