@@ -38,14 +38,15 @@ EXPLORE_PORT ?= 0
 EXPLORE_NB   := 11-explorer.md
 
 .PHONY: all help setup venv vendor book notebooks student student-notebooks course course-setup answers pages \
-        test unit nbval test-student test-coursework \
-        browser browser-lab browser-explorer lab explore bench bench-explorer clean distclean
+        test check unit nbval test-student test-coursework \
+        browser browser-lab browser-explorer browser-stress lab explore bench bench-explorer clean distclean
 
+## The same as book (the default target).
 all: book
 
 ## List the targets with their descriptions.
 help:
-	@awk '/^## /{desc=substr($$0,4); next} \
+	@awk '/^## /{desc=(desc ? desc " " : "") substr($$0,4); next} \
 	  /^[a-zA-Z][a-zA-Z0-9_-]*:/ && desc {split($$0,t,":"); printf "  make %-17s %s\n", t[1], desc} \
 	  {if ($$0 !~ /^## /) desc=""}' $(firstword $(MAKEFILE_LIST))
 
@@ -153,7 +154,14 @@ test: setup
 	$(MAKE) --no-print-directory test-coursework
 	$(MAKE) --no-print-directory browser-lab
 
-## Unit tests and the doctests of prp3lib.
+# The loop to run before every commit: what `make unit` runs minus the tests marked slow
+# (pytest.ini), on CHECK_JOBS workers (pytest-xdist; auto: one per core).
+CHECK_JOBS ?= auto
+## Before every commit (about 2 minutes): unit tests and doctests in parallel, without the slow, browser and coursework tests.
+check: setup
+	$(PYTEST) -q -n $(CHECK_JOBS) -m "not browser and not coursework and not slow" --doctest-modules src/prp3lib tests
+
+## Unit tests and the doctests of prp3lib, the slow ones included.
 unit: setup
 	$(PYTEST) -m "not browser and not coursework" --doctest-modules src/prp3lib tests
 
@@ -186,6 +194,11 @@ browser-lab: setup
 
 ## The same as browser-lab (its former name).
 browser-explorer: browser-lab
+
+# Not part of `make test`: shows that the browser tests wait for states, not for fixed times.
+## Browser tests of the built book three times in a row beside a parallel unit run (needs `make book`).
+browser-stress: setup
+	tools/stress_browser.sh
 
 # ---------------------------------------------------------------- JupyterLab
 # A fresh random token each time; --allow-root only when run as root (CI, sandboxes).

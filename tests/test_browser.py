@@ -25,6 +25,11 @@ impact "serious" or "critical" (WCAG 2.1 AA rules and axe's best practices).
 A page whose name contains "simulation" must carry a matplotlib ``to_jshtml``
 animation (``div.animation`` with an ``img#_anim_img...``) that displays.
 
+Every wait is for the state the check needs (the page's load event, MathJax's
+``MathJax.startup.promise``, every image loaded or failed), with a generous
+ceiling (``WAIT_MS``, 180 s) so that a loaded machine slows the tests down
+rather than failing them; no fixed sleep.
+
 Outside CI, a missing Chromium or build skips the tests; with ``CI=true``
 they fail instead.
 """
@@ -61,6 +66,8 @@ RAW_TEX_RE = re.compile(r"\\\(|\\\[|\$\$")
 NO_BOOK = "<no built book in _build/html>"
 AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
 AXE_BLOCKING = ("serious", "critical")
+#: Ceiling of every wait (ms): the state is usually there in well under a second.
+WAIT_MS = 180_000
 
 
 def _unavailable(message: str) -> None:
@@ -238,19 +245,33 @@ _JS_RAW_TEX = r"""
 }
 """
 
-_JS_IMAGES = r"""
-async () => {
+#: Every image asked for now (lazy ones too); true once each has loaded or failed.
+_JS_IMAGES_SETTLED = r"""
+() => {
   const imgs = Array.from(document.images);
-  imgs.forEach(img => { img.loading = 'eager'; });
-  await Promise.all(imgs.map(img => img.complete ? null : new Promise(done => {
-    img.addEventListener('load', done);
-    img.addEventListener('error', done);
-    setTimeout(done, 15000);
-  })));
-  return imgs.filter(img => !(img.naturalWidth > 0))
-    .map(img => img.id ? '#' + img.id : (img.getAttribute('src') || img.outerHTML).slice(0, 120));
+  imgs.forEach(img => { if (img.loading !== 'eager') img.loading = 'eager'; });
+  return imgs.every(img => img.complete);
 }
 """
+
+_JS_IMAGES = r"""
+() => Array.from(document.images).filter(img => !(img.naturalWidth > 0))
+  .map(img => img.id ? '#' + img.id : (img.getAttribute('src') || img.outerHTML).slice(0, 120))
+"""
+
+_JS_MATHJAX_STARTED = "() => window.MathJax && MathJax.startup && MathJax.startup.promise"
+
+
+def _wait_for_mathjax(page) -> None:
+    """Wait until MathJax has started and typeset the page (its startup promise resolved)."""
+    page.wait_for_function(_JS_MATHJAX_STARTED, timeout=WAIT_MS)
+    page.evaluate("() => MathJax.startup.promise.then(() => true)")
+
+
+def _broken_images(page) -> list[str]:
+    """The page's images that did not display, once every image has loaded or failed."""
+    page.wait_for_function(_JS_IMAGES_SETTLED, timeout=WAIT_MS, polling=100)
+    return page.evaluate(_JS_IMAGES)"""
 
 
 class _Visit:
@@ -263,13 +284,13 @@ class _Visit:
         self.context = browser.new_context(
             viewport={"width": 1280, "height": 900}, service_workers="block"
         )
-        self.context.set_default_timeout(30_000)
+        self.context.set_default_timeout(WAIT_MS)
         self.context.route("**/*", self._route)
         self.page = self.context.new_page()
         self.page.on("pageerror", lambda exc: self.js_errors.append(str(exc)))
         self.page.on("response", self._response)
         self.page.on("requestfailed", self._request_failed)
-        self.page.goto(url, wait_until="load")
+        self.page.goto(url, wait_until="load", timeout=WAIT_MS)
 
     def _route(self, route):
         request = route.request
@@ -324,11 +345,7 @@ def test_page(rel, site, browser):
             soup = _soup(rel_final)
         if _has_math(soup):
             try:
-                page.wait_for_function(
-                    "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
-                    timeout=20_000,
-                )
-                page.evaluate("() => MathJax.startup.promise.then(() => true)")
+                _wait_for_mathjax(page)
             except Exception as exc:  # playwright TimeoutError / JS error
                 problems.append(f"page has math but MathJax did not start: {exc}".split("\n")[0])
             math = page.evaluate(_JS_RAW_TEX)
@@ -336,7 +353,7 @@ def test_page(rel, site, browser):
                 problems.append("page has math but MathJax rendered no mjx-container")
             problems += [f"math not typeset: {t!r}" for t in math["untypeset"]]
             problems += [f"raw TeX left in visible text: {t!r}" for t in math["raw"]]
-        problems += [f"image not displayed: {i}" for i in page.evaluate(_JS_IMAGES)]
+        problems += [f"image not displayed: {i}" for i in _broken_images(page)]
     finally:
         visit.close()
 
@@ -357,6 +374,15 @@ def test_simulation_page_has_animation(site, browser):
             continue
         visit = _Visit(browser, urljoin(site, rel))
         try:
+            # the animation's script sets the frame's src: wait until each frame has loaded or failed
+            try:
+                visit.page.wait_for_function(
+                    """() => { const imgs = document.querySelectorAll('img[id^="_anim_img"]');
+                               return imgs.length > 0 && Array.from(imgs).every(
+                                 img => img.getAttribute('src') && img.complete); }""",
+                    timeout=WAIT_MS, polling=100)
+            except Exception as exc:  # playwright TimeoutError
+                problems.append(f"{rel}: no animation frame loaded: {exc}".split("\n")[0])
             shown = visit.page.evaluate(
                 """() => Array.from(document.querySelectorAll('img[id^="_anim_img"]'))
                           .map(img => img.naturalWidth)"""
@@ -398,10 +424,7 @@ def test_page_accessibility(rel, site, browser):
     try:
         page = visit.page
         if _has_math(_soup(rel)):
-            page.wait_for_function(
-                "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
-                timeout=20_000)
-            page.evaluate("() => MathJax.startup.promise.then(() => true)")
+            _wait_for_mathjax(page)
         page.add_script_tag(path=str(AXE))
         violations = page.evaluate(_JS_AXE)
     finally:

@@ -28,6 +28,12 @@ with sliders is covered without touching this file. For each chapter:
    written again and equal, byte for byte, the chapter it was copied from
    (outputs are not saved into it).
 
+Every wait is for the state the next step needs (the kernel idle, every cell
+run, the widget's figure drawn, the figure settled after a slider move, the
+image scrolled into view, the save done), each with a generous ceiling
+(``WAIT_S``, 180 s) inside a per-chapter budget, so that a loaded machine makes
+the test slower, not red; there is no fixed sleep.
+
 The screenshots and a summary (``lab-browser-summary.json``: chapters, slider
 groups, pixels changed) are kept in ``_build/screenshots/``. Outside CI a
 missing Chromium or Playwright skips the test; with ``CI=true`` it fails. The
@@ -61,8 +67,10 @@ CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 LOCAL_HOST = "127.0.0.1"
 JUPYTER = Path(sys.executable).with_name("jupyter")
-SERVER_START_S = 45   # JupyterLab must answer within this
-BUDGET_S = 180        # per chapter: every wait of the browser part comes out of this budget
+SERVER_START_S = 180  # JupyterLab must answer within this
+WAIT_S = 180          # the ceiling of any one wait of the browser part
+BUDGET_S = 900        # per chapter: every wait of the browser part comes out of this budget
+QUIET_S = 0.8         # a figure unchanged this long, the kernel idle, has settled after a move
 LIVE_TAGS = {"remove-output", "nbval-ignore-output"}
 LIVE_CALL = re.compile(r"\b(interact|interactive|\w+_interact|explorer)\s*\(")
 STEPS = 10            # key presses per slider group
@@ -325,6 +333,28 @@ _JS_IMAGES = """(cell) => {
     src: i.getAttribute('src'), complete: i.complete, natural: i.naturalWidth, client: i.clientWidth}));
 }"""
 
+#: True once the cell's image has kept its src for ``quiet`` ms with the kernel idle (state kept
+#: on the cell's node between polls).
+_JS_SETTLED = """([cell, quiet]) => {
+  const w = window.jupyterapp.shell.currentWidget;
+  const n = w.content.widgets[cell].node;
+  const i = n.querySelector('.jp-OutputArea-output img');
+  const k = w.sessionContext.session && w.sessionContext.session.kernel;
+  const src = i ? i.getAttribute('src') : null;
+  const now = performance.now();
+  if (n.__prp3Src !== src || !k || k.status !== 'idle' || !(i && i.complete)) {
+    n.__prp3Src = src; n.__prp3Since = now; return false;
+  }
+  return now - n.__prp3Since >= quiet;
+}"""
+
+#: Save the notebook; window.__prp3Saved becomes true, or the error, once the save is done.
+_JS_SAVE = """() => {
+  window.__prp3Saved = undefined;
+  window.jupyterapp.commands.execute('docmanager:save').then(
+    () => { window.__prp3Saved = true; }, (e) => { window.__prp3Saved = String(e); });
+}"""
+
 _FIGNUMS = "import matplotlib.pyplot as _plt; print(len(_plt.get_fignums())); del _plt"
 
 
@@ -345,11 +375,12 @@ def _changed_pixels(a, b):
 @pytest.mark.parametrize("chapter", list(CHAPTERS))
 def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, chapter):  # browser first
     from playwright.sync_api import TimeoutError as PWTimeout
+    from playwright.sync_api import expect
 
     deadline = time.monotonic() + BUDGET_S
     stem = chapter.removesuffix(".md")
 
-    def left(ms):
+    def left(ms=1000 * WAIT_S):
         """A timeout (ms): ``ms`` or what is left of the budget, whichever is smaller."""
         rest = 1000.0 * (deadline - time.monotonic())
         if rest <= 0:
@@ -369,7 +400,7 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
             r.abort()
 
     context = browser.new_context(viewport={"width": 1500, "height": 1100}, service_workers="block")
-    context.set_default_timeout(30_000)
+    context.set_default_timeout(1000 * WAIT_S)
     context.route("**/*", route)
     page = context.new_page()
     page.on("pageerror", lambda exc: js_errors.append(str(exc)))
@@ -383,25 +414,19 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
                              f"JS errors: {js_errors}; see {shot}")
 
     def settled(cell, src):
-        """Wait until the cell's image differs from ``src`` and then stays put for 0.8 s."""
+        """Wait until the cell's image differs from ``src``, then until it has settled: the
+        kernel idle and the image unchanged for ``QUIET_S`` (the key presses' updates all drawn)."""
         page.wait_for_function(
             "([cell, old]) => { const n = window.jupyterapp.shell.currentWidget.content.widgets[cell].node;"
             " const i = n.querySelector('.jp-OutputArea-output img');"
             " return i && i.getAttribute('src') !== old && i.complete && i.naturalWidth > 0; }",
-            arg=[cell, src], timeout=left(30_000))
-        last, stable_since = None, time.monotonic()
-        while time.monotonic() - stable_since < 0.8:
-            now = page.evaluate(_JS_IMAGES, cell)[0]["src"]
-            if now != last:
-                last, stable_since = now, time.monotonic()
-            page.wait_for_timeout(200)
-            left(1)
-        page.wait_for_function(_JS_KERNEL_IDLE, timeout=left(30_000), polling=200)
+            arg=[cell, src], timeout=left())
+        page.wait_for_function(_JS_SETTLED, arg=[cell, 1000 * QUIET_S], timeout=left(), polling=100)
 
     try:
         page.goto(f"{base}/lab/tree/{chapter}?token={token}&reset", wait_until="domcontentloaded",
-                  timeout=left(30_000))
-        page.wait_for_function(_JS_KERNEL_IDLE, timeout=left(60_000), polling=250)
+                  timeout=left())
+        page.wait_for_function(_JS_KERNEL_IDLE, timeout=left(), polling=250)
         opened = page.evaluate(_JS_NOTEBOOK)
         import jupytext
         n_cells = len(jupytext.read(BOOK / chapter).cells)
@@ -412,7 +437,7 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
 
         page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
         try:
-            page.wait_for_function(_JS_ALL_RUN, timeout=left(120_000), polling=500)
+            page.wait_for_function(_JS_ALL_RUN, timeout=left(), polling=500)
         except PWTimeout:
             fail("not every cell ran")
         cell_errors = page.evaluate(_JS_CELL_ERRORS)
@@ -425,7 +450,7 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
                     " const i = n.querySelector('.jp-OutputArea-output img');"
                     " return i && i.complete && i.naturalWidth > 0 &&"
                     " n.querySelectorAll('.jp-OutputArea-output .widget-slider').length > 0; }",
-                    arg=cell, timeout=left(60_000))
+                    arg=cell, timeout=left())
             except PWTimeout:
                 fail(f"cell {cell}: no widget with sliders and a figure appeared")
             groups = page.evaluate(_JS_GROUPS, cell)
@@ -439,8 +464,8 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
                 im = images[0]
                 assert abs(im["natural"] - im["client"]) <= 3, (
                     f"{chapter}: the figure is {im['natural']} px wide but shown {im['client']} px wide")
-                img.scroll_into_view_if_needed()
-                page.wait_for_timeout(200)
+                img.scroll_into_view_if_needed(timeout=left())
+                expect(img).to_be_in_viewport(ratio=1, timeout=left())
                 shot = f"{stem}-cell{cell}-{g['index']}"
                 before = img.screenshot(path=str(SHOTS / f"{shot}-before.png"))
                 slider = cell_loc.locator(".jp-OutputArea-output .widget-slider").nth(g["index"])
@@ -472,11 +497,12 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
         # saving writes the .md back: without outputs, otherwise unchanged
         md = root / chapter
         mtime = md.stat().st_mtime
-        page.evaluate("() => window.jupyterapp.commands.execute('docmanager:save')")
-        while md.stat().st_mtime == mtime:
-            page.wait_for_timeout(200)
-            left(1)
-        page.wait_for_timeout(300)                 # let the write finish
+        page.evaluate(_JS_SAVE)
+        # the server answers the save's request once the file is written
+        page.wait_for_function("() => window.__prp3Saved !== undefined", timeout=left(), polling=100)
+        outcome = page.evaluate("() => window.__prp3Saved")
+        assert outcome is True, f"{chapter}: saving failed: {outcome}"
+        assert md.stat().st_mtime != mtime, f"{chapter}: the save did not write {md}"
         saved = md.read_bytes()
         report["saved_unchanged"] = saved == source
         assert saved == source, (f"{chapter}: saving changed the .md (diff it against book/{chapter}; "
