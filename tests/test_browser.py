@@ -271,7 +271,7 @@ def _wait_for_mathjax(page) -> None:
 def _broken_images(page) -> list[str]:
     """The page's images that did not display, once every image has loaded or failed."""
     page.wait_for_function(_JS_IMAGES_SETTLED, timeout=WAIT_MS, polling=100)
-    return page.evaluate(_JS_IMAGES)"""
+    return page.evaluate(_JS_IMAGES)
 
 
 class _Visit:

@@ -262,6 +262,7 @@ def _every_parameter_set(ex):
         yield student_values(ex.label, f"s{k:03d}", "soundness-secret")
 
 
+@pytest.mark.slow
 def test_every_shipped_exercise_is_sound():
     """At the book's values, the corners of the parameters and 30 students' draws: the reference is finite and accepted, and no
     registered mistake is accepted as right (two quantities that coincide would both pass);

@@ -48,6 +48,7 @@ def held_statics(t, q, qd):
     return bias_forces(R, [0, 0, 0], [0, 0, 0])[0]
 
 
+@pytest.mark.slow
 def test_simulate_refuses_degenerate_tolerances_instead_of_hanging():
     for kw, name in ((dict(atol=0.0), "atol"), (dict(atol=math.nan), "atol"),
                      (dict(rtol=math.nan), "rtol"), (dict(rtol=0.0), "rtol"),

@@ -78,6 +78,7 @@ def test_pd_alone_sags_by_force_over_stiffness_and_is_much_worse():
     assert np.abs(sim.q - plan).max() > 5 * np.abs(cf.q - plan).max()
 
 
+@pytest.mark.slow
 def test_feedforward_with_joint_pd_tracks_the_rotation():
     rot = CosineTrajectory(phi_amp=math.pi / 12)
     ff = lambda tk: inverse_dynamics(ROBOT, rot, [tk]).f10[0]       # noqa: E731

@@ -143,6 +143,7 @@ def test_displaced_collars_stay_on_the_displaced_edges(key):
     assert errors[1] / errors[0] == pytest.approx(4.0, rel=0.05) or errors[1] < 1e-12
 
 
+@pytest.mark.slow
 def test_animation_html_has_alt_and_a_labelled_slider():
     from prp3lib import inverse_kinematics
     kin = inverse_kinematics(ROBOT, MOTIONS["rotation"], np.linspace(0, 3, 5))

@@ -160,6 +160,7 @@ def test_simulate_rejects_bad_inputs():
 # ---------------------------------------------------------------------------
 # the single-state fast path of simulate against the vectorised model
 # ---------------------------------------------------------------------------
+@pytest.mark.slow
 def test_fast_path_equals_the_vectorised_model_at_random_states():
     from prp3lib.dynamics import _OneState, _margins
     from prp3lib.geometry import lam10

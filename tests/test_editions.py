@@ -140,6 +140,7 @@ def test_unclosed_solution_is_an_error(tmp_path, capsys):
         editions.student_notebook(nb)
 
 
+@pytest.mark.slow
 def test_the_edition_runs_under_nbval(book, tmp_path):
     """The skipped answer/check cells are not run; everything else runs without the solutions."""
     out, _ = _edition(book, tmp_path)
@@ -170,6 +171,7 @@ _MYST_LEFT = re.compile(r"^\s*(:{3,}|`{3,})\{[\w:-]+\}|\{[\w:-]+\}`|\{\{|\]\([\w
 
 
 @pytest.mark.parametrize("edition", ["reader", "student"])
+@pytest.mark.slow
 def test_book_notebooks_read_as_plain_markdown(edition, tmp_path):
     """Every chapter of the book (any book/NN-*.md): no MyST directive, role, substitution or .md link left."""
     chapters = editions.book_chapters(ROOT / "book")

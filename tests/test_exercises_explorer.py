@@ -96,6 +96,7 @@ def test_explorer_3_slider_values_on_either_side():
     assert "last feasible value of the slider" in check("explorer-3", 0.085).message
 
 
+@pytest.mark.slow
 def test_worked_solutions_pass():
     results = run_worked_solutions(chapter_cells("11-explorer"), "11-explorer.md",
                                    skip=lambda cell: "explorer()" in cell.source)

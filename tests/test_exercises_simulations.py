@@ -98,6 +98,7 @@ def test_legs_alike_without_gravity():
 
 
 @pytest.mark.parametrize("name", ["09-simulations", "10-validation"])
+@pytest.mark.slow
 def test_worked_solutions_pass(name, monkeypatch):
     monkeypatch.chdir(ROOT / "book")
     results = run_worked_solutions(chapter_cells(name), f"{name}.md",

@@ -248,6 +248,7 @@ def test_a_singularity_stepped_over_between_samples_is_caught(phi_deg):
     assert ex.dyn.kin.t.shape[0] == k
 
 
+@pytest.mark.slow
 def test_large_x_amplitude_from_the_slider_range():
     ex = Explorer()
     ex.update(x_amp=SLIDERS["x_amp"][1])

@@ -57,6 +57,7 @@ def tracked(request):
     return traj, pm.track(ROBOT, traj, 3.0, timestep=STEP, every=100, **STIFF)
 
 
+@pytest.mark.slow
 def test_feedforward_and_stiff_pd_follow_the_paper_motion(tracked):
     traj, tr = tracked
     err = np.abs(tr.q - traj.evaluate(tr.t)[0].T).max(axis=0)
@@ -64,6 +65,7 @@ def test_feedforward_and_stiff_pd_follow_the_paper_motion(tracked):
     assert np.abs(tr.pd).max() < 0.005 * np.abs(tr.f10).max()
 
 
+@pytest.mark.slow
 def test_pin_forces_of_the_constraint_solver_match_f21(tracked):
     # after the first 10 ms: at the start a soft constraint carries its load only once it
     # has yielded a little (by about 2e-4 of the force there)

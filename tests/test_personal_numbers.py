@@ -42,6 +42,7 @@ def test_every_numeric_exercise_has_parameters():
     assert [lb for lb in numeric if not get(lb).params] == []
 
 
+@pytest.mark.slow
 def test_no_answer_is_shared_by_more_than_three_of_120(sheets):
     worst = {}
     for label in answer_key("book", None):
@@ -53,11 +54,13 @@ def test_no_answer_is_shared_by_more_than_three_of_120(sheets):
     print("\nmost students sharing an answer:", dict(sorted(worst.items(), key=lambda kv: -kv[1])[:6]))
 
 
+@pytest.mark.slow
 def test_the_mobility_answer_has_only_two_values(sheets):
     """robot-1 is a count: its personal numbers (1 or 3 sliders welded, never the book's 2) give 2 or 0."""
     assert {tuple(sheets[s]["robot-1"]) for s in CLASS} == {(2.0,), (0.0,)}
 
 
+@pytest.mark.slow
 def test_no_student_has_the_books_answer(sheets):
     book = answer_key("book", None)
     for label, ref in book.items():
@@ -68,6 +71,7 @@ def test_no_student_has_the_books_answer(sheets):
             assert not ex.accepts(np.array(ref), mine), (label, s)
 
 
+@pytest.mark.slow
 def test_no_students_numbers_are_the_books():
     for label in exercises():
         ex = get(label)
@@ -88,6 +92,7 @@ def test_the_secret_and_the_student_change_the_numbers():
 
 
 @pytest.mark.parametrize("student", ["s001", "jdoe", "2024-117"])
+@pytest.mark.slow
 def test_the_answer_sheet_is_what_grade_accepts(tmp_path, student):
     out = tmp_path / "answers"
     subprocess.run([sys.executable, str(ROOT / "tools" / "answers.py"), "--out", str(out),
@@ -105,6 +110,7 @@ def test_the_answer_sheet_is_what_grade_accepts(tmp_path, student):
         assert not grade(label, off, student=student, secret=SECRET).ok, label
 
 
+@pytest.mark.slow
 def test_a_roster_gives_one_sheet_per_student_and_the_book_sheet(tmp_path):
     roster = tmp_path / "roster.csv"
     roster.write_text("id,first_name,last_name\ns001,Ada,L\ns002,Bo,M\n")

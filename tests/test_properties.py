@@ -91,6 +91,7 @@ def _size(*arrays):
 
 @settings(PROFILE, max_examples=300)
 @given(cases())
+@pytest.mark.slow
 def test_refused_by_both_or_finite_and_equal_to_newton_euler(case):
     robot, traj, t = case
     try:
@@ -118,6 +119,7 @@ def test_refused_by_both_or_finite_and_equal_to_newton_euler(case):
 
 @settings(PROFILE, max_examples=150)
 @given(cases())
+@pytest.mark.slow
 def test_kinematics_refuses_exactly_what_the_dynamics_refuses(case):
     robot, traj, t = case
     try:
@@ -149,6 +151,7 @@ def _labels():
 
 @settings(PROFILE, max_examples=400)
 @given(st.sampled_from(_labels()), ANSWERS)
+@pytest.mark.slow
 def test_check_never_raises(label, answer):
     from prp3lib.exercises import Feedback, check
     fb = check(label, answer)

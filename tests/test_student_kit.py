@@ -97,6 +97,7 @@ def _cases():
     return cases
 
 
+@pytest.mark.slow
 def test_the_kit_checker_judges_as_the_book(kit):
     _, site = kit
     cases = _cases()

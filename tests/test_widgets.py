@@ -167,6 +167,7 @@ def _png_pixels(png):
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
 
+@pytest.mark.slow
 def test_interact_sliders_reach_border_and_singularity():
     import ipywidgets as widgets
     w = simulation_interact()
@@ -185,6 +186,7 @@ def test_interact_sliders_reach_border_and_singularity():
     assert "Outside the workspace" in texts(fig)
 
 
+@pytest.mark.slow
 def test_interact_draws_its_own_figure_and_piles_none_up():
     """The sliders' figure is a PNG drawn by the callback: it changes, under any backend, and no
     pyplot figure is left (matplotlib 3.11's inline backend is not captured by ``interact``)."""
