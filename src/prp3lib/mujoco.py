@@ -41,7 +41,7 @@ from .trajectory import PoseTrajectory
 from .velocities import TOL_TYPE_II
 
 __all__ = ["model_xml", "load", "joint_state", "set_pose", "platform_pose", "pin_forces",
-           "rigid_forces", "Tracking", "track"]
+           "rigid_forces", "Tracking", "track", "run"]
 
 #: Joints in the order of the model's degrees of freedom (the tree's order).
 JOINTS = ("lam10_A", "phi21_A", "lam32_A", "lam32_B", "lam32_C", "lam10_B", "lam10_C")
@@ -365,7 +365,7 @@ class Tracking:
 
 
 def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None, feedforward=True,
-          **options):
+          control_period=None, **options):
     r"""Drive MuJoCo with inverse-dynamics feedforward and a PD loop on the sliders.
 
     In the step from :math:`t_k` to :math:`t_k + h` the sliders receive
@@ -391,6 +391,11 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
         ``robot``), to show a model error.
     feedforward : bool
         False leaves the PD loop alone.
+    control_period : float, optional
+        A sampled controller (s), a whole number of time steps: the forces
+        (feedforward at the instant and PD on the state measured then) are
+        computed at :math:`t_k = kT` and held until :math:`t_{k+1}`. ``None``:
+        every step, with the mid-step feedforward.
     **options
         Passed to :func:`model_xml`.
 
@@ -447,7 +452,9 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
         raise ValueError(f"track: duration = {duration:g} s is shorter than half a step "
                          f"(timestep = {h:g} s)")
     ts = np.arange(nsteps + 1) * h
-    ff = inverse_dynamics(robot if model is None else model, traj, ts[:-1] + 0.5 * h).f10
+    hold = 1 if control_period is None else _steps(control_period, h, "control_period", "track")
+    ff = inverse_dynamics(robot if model is None else model, traj,
+                          ts[:-1] + 0.5 * h if hold == 1 else ts[:-1]).f10
     if not feedforward:
         ff[:] = 0.0
     plan = inverse_kinematics(robot, traj, ts)
@@ -470,9 +477,10 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
                                                                         out.pd, out.pins))
             err.result = out
             raise err
-        pd = kp * (lam_d[k] - d.qpos[sl]) + kd * (v_d[k] - d.qvel[sl])
-        f = pd + ff[min(k, nsteps - 1)]
-        d.ctrl[:] = f
+        if hold == 1 or k == 0 or (k % hold == 0 and k < nsteps):     # a control instant
+            pd = kp * (lam_d[k] - d.qpos[sl]) + kd * (v_d[k] - d.qvel[sl])
+            f = pd + ff[min(k, nsteps - 1)]
+            d.ctrl[:] = f
         if k % every == 0:
             mujoco.mj_forward(m, d)
             out.q[r] = platform_pose(m, d)[0]
@@ -483,6 +491,118 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
     return out
 
 
+# ---------------------------------------------------------------- any force law, sampled
+def _steps(value, h, what, fn="run"):
+    """``value`` (s) as a whole number of MuJoCo steps of ``h`` s; ValueError if it is not one."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) \
+            or not math.isfinite(value) or value < 0 or (what == "control_period" and value == 0):
+        raise ValueError(f"{fn}: {what} must be a finite time > 0 (s), got {value!r}")
+    n = value / h
+    k = int(round(n))
+    if abs(n - k) > 1e-6 or (what == "control_period" and k == 0):
+        raise ValueError(f"{fn}: {what} = {value:.9g} s is not a whole number of MuJoCo time steps "
+                         f"({h:g} s); choose the timestep to divide it")
+    return k
+
+
+def run(robot: Robot, law, t, q0, qd0, *, control_period=None, **options):
+    r"""Drive the MuJoCo model with any force law that :func:`prp3lib.dynamics.simulate` takes.
+
+    Parameters
+    ----------
+    robot : Robot
+    law : callable
+        ``law(t, q, qd) -> (3,)`` slider forces (N) for the pose and rates measured
+        on the model (:func:`platform_pose`), the same callable as simulate's.
+    t : array_like (N,)
+        Increasing output times (s), each a whole number of time steps from ``t[0]``.
+    q0, qd0 : sequence of 3 floats
+        Initial pose and rates (:func:`set_pose`).
+    control_period : float, optional
+        Sampling period T (s), a whole number of time steps: the law is called at
+        :math:`t_k = t_0 + kT` (:func:`prp3lib.dynamics.sample_times`) and its output
+        held until :math:`t_{k+1}`, as ``simulate(..., control_period=T)`` does.
+        ``None``: the law is called at the start of every time step.
+    **options
+        Passed to :func:`model_xml` (``timestep``, ``integrator``, ...).
+
+    Returns
+    -------
+    prp3lib.dynamics.Simulation
+        ``t``, ``q``, ``qd``, ``f10`` (the forces held at ``t``), and ``stats`` with
+        ``law_calls``, ``steps`` and ``control_period``.
+
+    Raises
+    ------
+    WorkspaceError, SingularityError
+        When MuJoCo's robot leaves a stroke or comes within the tolerance of a
+        singularity (checked at every step, as :func:`track` does); ``result`` holds
+        what was recorded up to there.
+
+    Notes
+    -----
+    Beyond the paper: the forces of a controller applied to an independent model.
+
+    Examples
+    --------
+    >>> from prp3lib.dynamics import bias_forces
+    >>> f = bias_forces(Robot(), [0, 0, 0], [0, 0, 0])[0]
+    >>> res = run(Robot(), lambda t, q, qd: f, [0.0, 0.01], [0, 0, 0], [0, 0, 0],
+    ...           control_period=0.002, timestep=1e-4)
+    >>> res.stats["law_calls"], bool(abs(res.q).max() < 1e-9)
+    (5, True)
+    """
+    from .dynamics import Simulation, sample_times
+    from .trajectory import as_time
+    if not isinstance(robot, Robot):
+        raise TypeError(f"run: robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    if not callable(law):
+        raise TypeError(f"run: law must be a callable law(t, q, qd) -> (3,), got {type(law).__name__}")
+    t = as_time(t)
+    if t.shape[0] < 2 or not (np.diff(t) > 0).all():
+        raise ValueError("run: t must hold at least 2 increasing times")
+    mujoco = _mujoco()
+    m, d = load(robot, **options)
+    h = m.opt.timestep
+    rec = [_steps(float(tj - t[0]), h, f"t[{j}] - t[0]") for j, tj in enumerate(t)]
+    total = rec[-1]
+    if control_period is None:
+        hold, instants = 1, t[0] + h * np.arange(total)
+    else:
+        instants = sample_times(float(t[0]), float(t[-1]), control_period)
+        hold = _steps(control_period, h, "control_period")
+    set_pose(robot, m, d, q0, qd0)
+    watch = _Watch(robot, _dofs(m), "run")
+    out = Simulation()
+    out.t = t.copy()
+    out.q, out.qd, out.f10 = np.zeros((3, t.shape[0], 3))
+    calls, r = 0, 0
+    for n in range(total + 1):
+        err = watch(d, float(t[0] + n * h), n)
+        if err is not None:
+            out.t, out.q, out.qd, out.f10 = (a[:r] for a in (out.t, out.q, out.qd, out.f10))
+            out.stats = dict(law_calls=calls, steps=n, timestep=h, control_period=control_period)
+            err.result = out
+            raise err
+        if n < total and n % hold == 0:
+            q, qd = platform_pose(m, d)
+            f = np.asarray(law(float(instants[n // hold]), q, qd), dtype=float)
+            if f.shape != (3,) or not np.isfinite(f).all():
+                raise ValueError(f"run: the law must return 3 finite forces, got {f!r} at "
+                                 f"t = {instants[n // hold]:.6g} s")
+            d.ctrl[:] = f
+            calls += 1
+        while r < len(rec) and rec[r] == n:
+            out.q[r], out.qd[r] = platform_pose(m, d)
+            out.f10[r] = d.ctrl
+            r += 1
+        if n < total:
+            mujoco.mj_step(m, d)
+    out.stats = dict(law_calls=calls, steps=total, timestep=h,
+                     control_period=None if control_period is None else float(control_period))
+    return out
+
+
 class _Watch:
     """The library's checks on MuJoCo's state at one step: the strokes, type I and type II.
 
@@ -490,8 +610,8 @@ class _Watch:
     that fails (a PRP3Error when MuJoCo flagged its state unstable and reset it).
     """
 
-    def __init__(self, robot, dof):
-        self.dof = dof
+    def __init__(self, robot, dof, who="track"):
+        self.dof, self.who = dof, who
         self.lo, self.hi = robot.lam_min, robot.lam_max
         self.k2 = 2.0 / (SQRT3 * robot.l0)
         self.robot = robot
@@ -505,7 +625,7 @@ class _Watch:
         where = f"at t = {t:.6g} s (MuJoCo step {k})"
         for w in self.bad:
             if d.warning[w].number:
-                return PRP3Error(f"track: MuJoCo's simulation became unstable {where} (a NaN, an "
+                return PRP3Error(f"{self.who}: MuJoCo's simulation became unstable {where} (a NaN, an "
                                  "infinity or a huge value in its state or its forces; the gains "
                                  "may be too large for the timestep)", time=t, index=k)
         lo, hi = self.lo, self.hi
@@ -515,17 +635,17 @@ class _Watch:
             name, what, v = (("lam10", "slider leaves its base edge", lam10[j]) if j < 3 else
                              ("lam32", "collar leaves its platform edge", lam32[j - 3]))
             leg = LEGS[j % 3]
-            return WorkspaceError(f"track: leg {leg}: {what} {where}: {name} = {v:.4g} m, stroke "
+            return WorkspaceError(f"{self.who}: leg {leg}: {what} {where}: {name} = {v:.4g} m, stroke "
                                   f"[{lo:.4g}, {hi:.4g}] m", leg=leg, time=t, index=k, value=v,
                                   limit=(lo, hi))
         s1 = math.sin(x[1] - math.pi / 3.0)
         if not abs(s1) >= TOL_TYPE_I:
-            return SingularityError(f"track: type I singularity {where}: |sin(phi - pi/3)| = "
+            return SingularityError(f"{self.who}: type I singularity {where}: |sin(phi - pi/3)| = "
                                     f"{abs(s1):.3g} < {TOL_TYPE_I:g} (phi = {x[1]:.6g} rad)",
                                     kind="type I", time=t, index=k, value=s1, limit=TOL_TYPE_I)
         mu = 1.0 - self.k2 * (lam32[0] + lam32[1] + lam32[2])
         if not abs(mu) >= TOL_TYPE_II:
-            return SingularityError(f"track: type II singularity {where}: |type_ii| = {abs(mu):.3g} "
+            return SingularityError(f"{self.who}: type II singularity {where}: |type_ii| = {abs(mu):.3g} "
                                     f"< {TOL_TYPE_II:g}", kind="type II", time=t, index=k,
                                     value=mu, limit=TOL_TYPE_II)
         return None
