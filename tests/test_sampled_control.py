@@ -76,6 +76,7 @@ def test_a_constant_law_is_the_same_held_or_not():
 
 
 @pytest.mark.parametrize("traj", [LIFT, TURN], ids=["lift", "rotation"])
+@pytest.mark.slow
 def test_simulate_and_mujoco_agree_under_the_same_sampled_controller(traj):
     t = np.linspace(0.0, 3.0, 301)
     law_s, law_m = Counting(ComputedForce(ROBOT, traj, wn=20.0)), Counting(ComputedForce(ROBOT, traj, wn=20.0))
@@ -151,6 +152,7 @@ def test_slider_feedback_noise_and_quantisation():
     assert np.array_equal(fb.measure(q), again.measure(q))
 
 
+@pytest.mark.slow
 def test_slider_feedback_tracks_and_noise_costs_accuracy():
     t = np.linspace(0.0, 1.0, 101)
     errs = []
