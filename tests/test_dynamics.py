@@ -160,6 +160,7 @@ def test_simulate_rejects_bad_inputs():
 # ---------------------------------------------------------------------------
 # one state (3,) against the block route on (1, 3), through the public calls
 # ---------------------------------------------------------------------------
+@pytest.mark.slow
 def test_one_state_equals_the_block_route_at_random_states():
     from prp3lib.dynamics import slider_states
     from prp3lib.geometry import lam10
