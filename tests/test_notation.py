@@ -27,7 +27,7 @@ APPENDIX = BOOK / "appendix-notation.md"
 LAYOUT = frozenset(r"""
 \frac \tfrac \dfrac \sqrt \left \right \big \Big \bigg \Bigg \begin \end \cdot \cdots \ldots \dots
 \vdots \ddots \times \pm \mp \le \leq \ge \geq \ne \neq \approx \equiv \sim \propto \to \mapsto
-\rightarrow \Rightarrow \infty \partial \sum \prod \int \max \min \sup \det \cos \sin \tan \cot \arctan
+\rightarrow \Rightarrow \infty \partial \sum \prod \int \max \min \sup \det \cos \sin \tan \cot \arctan \arccos
 \atan \exp \log \ln \lim \quad \qquad \, \; \: \! \\ \vec \dot \ddot \hat \tilde \bar \mathring
 \overline \underline \mathbf \boldsymbol \mathcal \mathsf \mathit \text \mathrm \rm \operatorname
 \displaystyle \tag \label \nonumber \notag \pi \circ \prime \deg \mathbb \in \cap \cup \perp
@@ -86,7 +86,7 @@ CHAPTERS = sorted(BOOK.glob("[0-9][0-9]-*.md"))
 def test_the_extractor_reads_math_only():
     page = (
         "A rail $e_i$ and $$\\vec F_k = -m_k g\\,\\vec u_2$$ with $\\omega_n$ in {\\rm text}.\n"
-        "```{code-cell} ipython3\nzeta = 1  # $\\zeta$ in code is not math\n```\n"
+        "```{code-cell} ipython3\nTheta = 1  # $\\Theta$ in code is not math\n```\n"
         "Inline `$\\kappa$` is code. $x_{\\rm mach}$ and $\\text{set } Q$ and $5\\%$.\n"
     )
     found = page_symbols(page)
@@ -98,8 +98,8 @@ def test_a_synthetic_chapter_with_an_unlisted_symbol_fails():
     allowed = listed()
     good = "The slider moves by $\\lambda^i_{10}$ along $e_i$ with force $f^i_{10}$."
     assert unlisted(good, allowed) == []
-    bad = good + " Its stiffness is $\\Upsilon$, its damping $\\zeta\\,\\Xi$."
-    assert unlisted(bad, allowed) == [r"\Upsilon", r"\Xi", r"\zeta"]
+    bad = good + " Its stiffness is $\\Upsilon$, its damping $\\Theta\\,\\Xi$."
+    assert unlisted(bad, allowed) == [r"\Theta", r"\Upsilon", r"\Xi"]
 
 
 def test_the_appendix_lists_the_control_symbols():

@@ -21,12 +21,12 @@ equations removes G as well and leaves one equation in :math:`\phi`,
    a\cos\phi + b\sin\phi = c, \quad a = \sum_i B_i\times d_i^0,\quad
    b = \sum_i B_i\cdot d_i^0,\quad c = \sum_i p_i\times d_i^0 .
 
-Its two roots per turn are symmetric about :math:`\psi = \operatorname{atan2}(b, a)`.
+Its two roots per turn are symmetric about :math:`\chi = \operatorname{atan2}(b, a)`.
 For this robot (platform and base of the same size) one of them is
 :math:`\phi = \pi/3` for *every* slider position: there the platform edges lie
 along the rails (the type I singularity), the sliders are decoupled from the
 platform and this "assembly" is degenerate. The other root,
-:math:`\phi = 2\psi - \pi/3`, is the robot's own: a real root always exists, and
+:math:`\phi = 2\chi - \pi/3`, is the robot's own: a real root always exists, and
 the pose is unique. G then follows from two legs (a 2x2 system of determinant
 :math:`d_A\times d_B = \sin(2\pi/3)`), and :math:`\lambda_{32}^i` from a dot
 product. What the sliders cannot reach is a pose whose collars fit on their edges.
@@ -166,7 +166,7 @@ class AssemblyModes:
     Attributes
     ----------
     phi : ndarray (N, 2)
-        The roots :math:`\\psi \\pm \\arccos(c/r)`, wrapped into (-2 pi/3, 4 pi/3]: the
+        The roots :math:`\\chi \\pm \\arccos(c/r)`, wrapped into (-2 pi/3, 4 pi/3]: the
         robot's own first, the one nearer the degenerate :math:`\\pi/3` second.
     q : ndarray (N, 2, 3)
         Their poses (xG, yG, phi).
@@ -204,7 +204,7 @@ def assembly_modes(robot: Robot, lam10):
     The sum of the loop closures of eq. (10) (:func:`closure_sum`); with
     :math:`r = \sqrt{a^2+b^2}` the roots are :math:`\operatorname{atan2}(b, a)
     \pm\arccos(c/r)`. This is the textbook route, kept as a check of
-    :func:`forward_kinematics` (which uses the reflection :math:`2\psi - \pi/3`,
+    :func:`forward_kinematics` (which uses the reflection :math:`2\chi - \pi/3`,
     exact also where the roots come close); one root is always the type I
     orientation :math:`\pi/3`.
 
@@ -301,8 +301,8 @@ def forward_kinematics(robot: Robot, lam10, v10=None):
     Closed form, no iteration. The sum of the loop closures of eq. (10)
     crossed with the edge directions gives :math:`a\cos\phi+b\sin\phi=c`
     (:func:`closure_sum`); its roots are symmetric about
-    :math:`\psi=\operatorname{atan2}(b,a)` and one is the degenerate
-    :math:`\pi/3`, so the robot's root is :math:`\phi = 2\psi-\pi/3`; G and
+    :math:`\chi=\operatorname{atan2}(b,a)` and one is the degenerate
+    :math:`\pi/3`, so the robot's root is :math:`\phi = 2\chi-\pi/3`; G and
     :math:`\lambda_{32}` follow from :func:`pose_at`. The rates solve the
     velocity equations of eq. (14) collected over the legs,
     :math:`K\,\dot{\vec x} = -\sin(\phi-\pi/3)\,v_{10}` (:math:`K` of
