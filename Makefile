@@ -184,7 +184,7 @@ check: setup
 
 ## Unit tests and the doctests of prp3lib, the slow ones included.
 unit: setup
-	$(PYTEST) -m "not browser and not coursework and not pdf" --doctest-modules src/prp3lib tests
+	$(PYTEST) -n $(CHECK_JOBS) -m "not browser and not coursework and not pdf" --doctest-modules src/prp3lib tests
 
 ## Execute every chapter of the reader edition under nbval.
 nbval: setup
