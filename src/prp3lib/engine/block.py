@@ -4,8 +4,8 @@ Arrays are component arrays: (N,) rows for the pose and its derivatives,
 leg-major (3, N) arrays for the legs (a leg's row contiguous), the per-leg
 constants (3, 1) columns that broadcast over a block. Each driver of
 :data:`DRIVERS` is a template of stage calls, compiled once
-(:func:`.inline.compile_block`) into ufunc calls with ``out=`` buffers;
-:func:`_drive` is the one block driver: it slices the inputs and outputs by
+(``inline.compile_block``) into ufunc calls with ``out=`` buffers;
+``_drive`` is the one block driver: it slices the inputs and outputs by
 blocks of :data:`BLOCK` samples and runs a compiled driver on each, its
 scratch buffers allocated once per call, so that a block stays in the cache.
 :func:`evaluate` runs a template as plain Python on whole arrays (the
@@ -173,7 +173,7 @@ DRIVERS = {
 
 @functools.lru_cache(maxsize=len(DRIVERS))
 def _fused(which):
-    """The driver ``which`` of :data:`DRIVERS`, compiled from the stages (:func:`.inline.compile_block`)."""
+    """The driver ``which`` of :data:`DRIVERS`, compiled from the stages (``inline.compile_block``)."""
     from .inline import compile_block
     args, template, outputs = DRIVERS[which]
     return compile_block(f"{which}_block", args, _SHAPES, template, outputs, _NS)

@@ -4,8 +4,8 @@ Every function here is plain arithmetic (``+ - * /``) on its arguments, so
 that the same source runs on Python floats (one state: :mod:`.state`) and on
 numpy arrays (a block of samples, legs along the first axis, per-leg
 constants as (3, 1) columns: :mod:`.block`). The only functions that need a
-library, cos and sin, take it as the injected namespace ``xp`` (:mod:`math`
-or :mod:`numpy`). The 2x2 systems of eq. (10), (14) and (17) are solved by
+library, cos and sin, take it as the injected namespace ``xp`` (``math``
+or ``numpy``). The 2x2 systems of eq. (10), (14) and (17) are solved by
 the one Cramer formula :func:`cramer`.
 
 Per leg *i* (constants of :func:`prp3lib.engine.block.constants`): the edge

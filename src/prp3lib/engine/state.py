@@ -5,7 +5,7 @@ of samples; a controller, :func:`prp3lib.dynamics.simulate` or a MuJoCo
 comparison asks for one state at a time, thousands of times. :class:`State`
 runs the same stage functions as :mod:`.block`, for the three legs, on
 floats: the drivers below are written as calls of the stages, and
-:func:`.inline.compile_driver` inlines them into flat code for each robot
+``inline.compile_driver`` inlines them into flat code for each robot
 (its constants as literals). Nothing here checks its inputs: the public
 functions of :mod:`prp3lib.dynamics` do (:mod:`prp3lib.checks`).
 
