@@ -102,7 +102,7 @@ register(Exercise(
     reference=lambda l0: _row("a", 0, l0),
     unit="m/s, m/s, rad/s, m/s, m/s, m/s (per m/s of slider A)",
     rtol=2e-3, atol=2e-3,
-    params={"l0": Param(0.15, 0.60, 0.30, 0.01)},
+    params={"l0": Param(0.15, 0.60, 0.30, 0.0002, "the robot's size l0 (m)")},
     hint=("Six numbers in the order of the table. Solve the three rows of K [vG; omega] = "
           "(n_A . e_A) e_A by hand: add them for omega, then rows B and C give n_B . vG and "
           "n_C . vG. Each slip is v32_i = d_i . (vG + omega k x r_i - eta_i), with eta_A = e_A "
