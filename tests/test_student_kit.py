@@ -71,8 +71,11 @@ def test_the_wheel_has_no_answer_source(kit):
         hashes = entry["ref"] + (entry["abs"] or []) + [h for m in entry["mistakes"] for h in m["set"]]
         assert hashes and all(re.fullmatch(r"[0-9a-f]{16}", h) for h in hashes), label
         assert re.fullmatch(r"[0-9a-f]{32}", entry["salt"]), label
-        assert sorted(entry) == ["abs", "hint", "kind", "mistakes", "nonzero", "ref", "rule", "salt", "shape",
-                                 "step", "unit"], label
+        assert len(entry["ref"]) == 1, label                # one hash of the whole answer
+        assert len(entry["offset"]) == len(entry["step"]) and all(
+            abs(o) <= s / 2 for o, s in zip(entry["offset"], entry["step"])), label
+        assert sorted(entry) == ["abs", "hint", "kind", "mistakes", "nonzero", "offset", "ref", "rule", "salt",
+                                 "shape", "step", "unit"], label
     salts = [e["salt"] for e in data["exercises"].values() if e["kind"] == "numeric"]
     assert len(set(salts)) == len(salts)                  # a salt per exercise
     req = (folder / "requirements.txt").read_text()
@@ -166,11 +169,11 @@ def test_the_kit_works_alone_in_a_fresh_venv(tmp_path):
 
 def search_space(label):
     """The grid points an attacker scans (by increasing size) to reach the answer of ``label``:
-    the product over its elements of 2|k| + 1, k the element in steps of its tolerance."""
+    the product over its elements of 2|k| + 1, k the element in the kit's steps (twice its tolerance)."""
     from prp3lib.exercises import get, reference
     ref = np.asarray(reference(label), dtype=float)
     tol = get(label).tolerance(ref)
-    return math.prod(2 * abs(round(x / t)) + 1 for x, t in zip(ref.ravel(), tol.ravel()))
+    return math.prod(2 * abs(round(x / (2 * t))) + 1 for x, t in zip(ref.ravel(), tol.ravel()))
 
 
 def test_the_kit_hashes_the_whole_answer_slowly():

@@ -12,7 +12,7 @@ The zip holds one folder, ``prp3-student-kit/``:
 * ``prp3lib-VERSION-py3-none-any.whl``: the library without the chapters' checker
   modules (``exercises/chNN_*.py``, which compute the reference answers) and
   without ``reference``: its ``exercises`` package is tools/kit_checker.py, which
-  judges a whole answer from salted, slow hashes on the tolerance grid (``kit_answers.json``,
+  judges a whole answer from one salted, slow hash on the tolerance grid (``kit_answers.json``,
   for the kit's seed; see kit_checker's docstring for what that hides and what it
   does not);
 * ``requirements.txt`` (the exact pins of the book for what the notebooks import,
@@ -46,18 +46,28 @@ KIT_DIR = "prp3-student-kit"
 #: What the notebooks need besides prp3lib's own dependencies.
 NOTEBOOK_PACKAGES = ("ipykernel", "jupyterlab", "ipywidgets", "matplotlib")
 _CHECKERS = re.compile(r"^exercises/ch\d\d_[\w]+\.py$")
-MAX_POINTS = 81         # a mistake far larger than the answer gets no hash set (too many points)
+MAX_POINTS = 4          # a mistake (or the sizes with wrong signs) on more grid points gets no hash set: each hash is slow
 #: PBKDF2-SHA256 iterations of each hash of the kit (tests/test_student_kit.py measures the time).
 ITERATIONS = 1_000_000
 
 
-def _grid_set(label, value, tol, steps, digest):
+def _grid_point(value, steps, offset):
+    """The grid point ``round((value - offset) / step)`` of each element (as the kit's checker rounds)."""
+    return [int(round((x - o) / s)) for x, s, o in zip(value.ravel(), steps, offset)]
+
+
+def _offset(value, steps):
+    """Each element's grid offset that puts ``value`` at the centre of its cell (|offset| <= step / 2)."""
+    return [float(x - round(x / s) * s) for x, s in zip(value.ravel(), steps)]
+
+
+def _grid_set(label, value, tol, steps, offset, digest):
     """The hashes of every whole-answer grid point within ``tol`` of ``value`` (None if too many)."""
     ranges = []
-    for x, t, s in zip(value.ravel(), tol.ravel(), steps):
-        kmin, kmax = math.ceil((x - t) / s - 1e-9), math.floor((x + t) / s + 1e-9)
+    for x, t, s, o in zip(value.ravel(), tol.ravel(), steps, offset):
+        kmin, kmax = math.ceil((x - t - o) / s - 1e-9), math.floor((x + t - o) / s + 1e-9)
         if kmax < kmin:
-            kmin = kmax = int(round(x / s))
+            kmin = kmax = int(round((x - o) / s))
         ranges.append(range(kmin, kmax + 1))
     if math.prod(len(r) for r in ranges) > MAX_POINTS:
         return None
@@ -91,7 +101,10 @@ def answer_data(seed=None, iterations=ITERATIONS):
             continue
         ref = np.asarray(ex.reference(**params), dtype=float)
         tol = ex.tolerance(ref)
-        steps = [float(t) if t > 0 else 1e-15 for t in tol.ravel()]
+        # a cell of twice the tolerance centred on the reference: one hash accepts exactly the
+        # answers within the tolerance (the offsets say nothing of the integer grid point)
+        steps = [2.0 * float(t) if t > 0 else 1e-15 for t in tol.ravel()]
+        offset = _offset(ref, steps)
         salt = secrets.token_bytes(16)                       # the exercise's own salt
         digest = lambda label, ks, salt=salt: kd.digest(salt, iterations, label, ks)  # noqa: E731
         mistakes = []
@@ -100,15 +113,17 @@ def answer_data(seed=None, iterations=ITERATIONS):
                 w = np.asarray(wrong(**params), dtype=float).reshape(ref.shape)
             except Exception:
                 continue
-            hashes = _grid_set(label, w, ex.tolerance(w), steps, digest) if np.all(np.isfinite(w)) else None
+            hashes = (_grid_set(label, w, ex.tolerance(w), steps, offset, digest)
+                      if np.all(np.isfinite(w)) else None)
             if hashes:
                 mistakes.append({"hint": hint, "set": hashes})
         out["exercises"][label] = {
             "kind": "numeric", "shape": list(ref.shape), "unit": ex.unit, "hint": ex.hint,
-            "rule": ex.describe_tolerance(), "step": steps, "salt": salt.hex(),
+            "rule": ex.describe_tolerance(), "step": steps, "offset": offset, "salt": salt.hex(),
             "nonzero": bool(np.any(ref != 0)),
-            "ref": _grid_set(label, ref, tol, steps, digest),
-            "abs": _grid_set(label, np.abs(ref), tol, steps, digest) if ref.size > 1 else None,
+            "ref": [digest(label, _grid_point(ref, steps, offset))],
+            # on the reference's grid too (offsets of their own would give the signs away)
+            "abs": _grid_set(label, np.abs(ref), tol, steps, offset, digest) if ref.size > 1 else None,
             "mistakes": mistakes}
     return out
 
@@ -228,12 +243,12 @@ instructor grades those.
 ## How the checker works, and its limits
 
 The kit does not contain the answers. For each number of an answer it holds a grid
-step (the tolerance), and for the whole answer the salted, slow hashes (PBKDF2-SHA256,
-1,000,000 iterations, a salt per exercise) of the grid points within the tolerance;
-`check` hashes your rounded answer, all its numbers together, and looks it up. This
-keeps the answers out of sight. An answer of one number can still be found by trying
-grid points (minutes of computing): hashing cannot protect it. An answer of several
-numbers takes days or more. The point of the exercises is the work: the checker is there
+(a step of twice the tolerance, the answer at the centre of its cell), and for the whole
+answer one salted, slow hash (PBKDF2-SHA256, 1,000,000 iterations, a salt per exercise)
+of the answer's grid point; `check` hashes the grid point of your answer, all its numbers
+together, and compares. This keeps the answers out of sight. An answer of one number can
+still be found by trying grid points (minutes of computing): hashing cannot protect it.
+An answer of several numbers takes hours to weeks of computing. The point of the exercises is the work: the checker is there
 to tell you when you got it, and your course grades your own numbers, not the kit's.
 
 ## Licence

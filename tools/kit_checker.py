@@ -6,15 +6,17 @@ machinery: :class:`Feedback`, the parsing of an answer and of a seed) and the
 chapters' checker modules, which compute the reference answers, are left out.
 
 What the kit knows of an answer (``kit_answers.json``, written for one seed):
-for each element of each answer a grid step ``s`` (its tolerance), and, for the
-WHOLE answer, the hashes of every grid point ``(k_1, ..., k_n)`` with
-``|k_i s_i - reference_i| <= tolerance_i`` for every element: PBKDF2-HMAC-SHA256
+for each element of each answer a grid step ``s`` (twice its tolerance) and an
+offset ``o`` that puts the reference at the centre of its cell, and, for the
+WHOLE answer, ONE hash of the reference's grid point ``(k_1, ..., k_n)``,
+``k_i = round((reference_i - o_i) / s_i)``: PBKDF2-HMAC-SHA256
 (``hashlib.pbkdf2_hmac``) of the label and the n integers, with a salt of the
 exercise's own and many iterations, truncated to 64 bits. An answer is accepted
-when the hash of ``(round(a_1 / s_1), ..., round(a_n / s_n))`` is in that set:
-every answer within half the tolerance is accepted (an answer rounded to three
-significant figures is), none beyond 3/2 of it. The usual mistakes, the sign and
-the unit slips are judged the same way, one hash each.
+when the hash of its own grid point is that hash: exactly the answers within the
+tolerance of every element, as the book's check (the offsets tell nothing of the
+integers k_i). The sign and unit slips are judged with the same hash; the usual
+mistakes, and the right sizes with wrong signs, by the hashes of the grid points
+of the reference's grid within their tolerance.
 
 Honest limits: the steps give away the order of magnitude of each element, and
 an answer can be brute-forced by hashing grid points until one is in the set.
@@ -85,8 +87,8 @@ def substitutions(seed=None):
 def _code(label, entry, a):
     """The hash of the grid point of answer ``a`` ("" if it is off any grid)."""
     ks = []
-    for x, s in zip(np.ravel(a), entry["step"]):
-        q = float(x) / s
+    for x, s, o in zip(np.ravel(a), entry["step"], entry["offset"]):
+        q = (float(x) - o) / s
         if not math.isfinite(q) or abs(q) > 1e15:
             return ""
         ks.append(int(round(q)))
