@@ -291,8 +291,8 @@ def forward_kinematics(robot: Robot, lam10, v10=None):
         edge (no pose of the robot has these slider positions).
     SingularityError
         The pose is within the library's tolerances of a type I
-        (:data:`prp3lib.geometry.TOL_TYPE_I`) or type II
-        (:data:`prp3lib.velocities.TOL_TYPE_II`) singularity.
+        (``prp3lib.checks.TOL_TYPE_I``) or type II
+        (``prp3lib.checks.TOL_TYPE_II``) singularity.
     ValueError, TypeError
         Malformed input: wrong shape, not finite, not real numbers.
 

@@ -29,7 +29,7 @@ States are given as (N, 3) arrays: rows are samples, columns
 ``f10`` have columns legs A, B, C (N). One state may be given as three
 numbers (shape (3,)): :func:`actuator_forces`, :func:`mass_matrix`,
 :func:`bias_forces` and :func:`forward_dynamics` then return (3,) (or
-(3, 3)) and run the engine's single-state form (:mod:`prp3lib.engine.state`),
+(3, 3)) and run the engine's single-state form (``prp3lib.engine.state``),
 checks included, in a few microseconds.
 """
 
@@ -511,7 +511,7 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     rhs : {"fast", "vectorised"}
         How the right-hand side evaluates the model at each state: ``"fast"``
         (default) with the engine's single-state form
-        (:mod:`prp3lib.engine.state`), ten to fifty times cheaper per call;
+        (``prp3lib.engine.state``), ten to fifty times cheaper per call;
         ``"vectorised"`` with its block form on one sample (the cross-check).
         They agree to rounding.
     control_period : float, optional

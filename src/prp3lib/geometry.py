@@ -12,7 +12,7 @@ closure (eq. 8) reduces in the plane to two scalar equations (eq. 10):
 The 2x2 system has determinant :math:`e_i \times d_i = \sin(\phi - \pi/3)`,
 the same for all three legs; it vanishes when a rail is parallel to its
 platform edge (the type I singularity), which the solver refuses within
-:data:`TOL_TYPE_I`.
+``prp3lib.checks.TOL_TYPE_I``.
 
 All functions here work on component arrays: the pose ``q`` has shape
 ``(3, N)`` and the joint values come back as ``(N, 3)``, one column a leg.

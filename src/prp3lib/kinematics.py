@@ -175,7 +175,7 @@ def motion_rows(traj, t):
 
 
 def from_engine(robot, traj, t, q, qd, qdd, buf, total, check, forces=None):
-    """The :class:`Kinematics` of a motion from the buffer of :func:`prp3lib.engine.solve`.
+    """The :class:`Kinematics` of a motion from the buffer of ``prp3lib.engine.block.solve``.
 
     Checks the motion (``check``: :func:`check_motion`) and the finiteness of
     the engine's outputs (``total`` finite, or :func:`check_finite` names the
@@ -213,8 +213,8 @@ _FRESH = (CosineTrajectory, QuinticTrajectory, PoseTrajectory)
 def check_motion(kin, traj=None):
     """Raise the error of the earliest sample at which any check of a kinematics fails.
 
-    The checks, at each sample: type I (``|sin(phi - pi/3)| <`` :data:`~prp3lib.geometry.TOL_TYPE_I`),
-    type II (``|type_ii| <`` :data:`~prp3lib.velocities.TOL_TYPE_II`), a
+    The checks, at each sample: type I (``|sin(phi - pi/3)| <`` ``prp3lib.checks.TOL_TYPE_I``),
+    type II (``|type_ii| <`` ``prp3lib.checks.TOL_TYPE_II``), a
     passage through a singular orientation since the previous sample (see
     :func:`inverse_kinematics` for what is guaranteed), and the strokes.
     The error raised is that of the earliest failing sample (at a tie: type
@@ -395,6 +395,6 @@ def check_finite(kin, buffers):
     """Raise ValueError naming the first output of the engine that is not finite, if one is.
 
     ``buffers``: ``("kinematics", buf)`` and ``("forces", out)`` pairs as
-    :func:`prp3lib.engine.solve` returns them.
+    ``prp3lib.engine.block.solve`` returns them.
     """
     non_finite_error(kin, buffers, _ROWS)

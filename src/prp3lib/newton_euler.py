@@ -161,7 +161,7 @@ def leg_kinematics(robot, q, qd, qdd, t=None, *, check=True):
     ------
     SingularityError
         At a type I singularity (a rail parallel to its platform edge,
-        :math:`|\sin(\phi - \pi/3)|` below :data:`prp3lib.geometry.TOL_TYPE_I`).
+        :math:`|\sin(\phi - \pi/3)|` below ``prp3lib.checks.TOL_TYPE_I``).
 
     Notes
     -----
