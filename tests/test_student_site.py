@@ -60,11 +60,16 @@ def forms(value):
 
 
 def references(seed):
+    """The written forms of every one-number answer (an answer of several numbers is searched
+    for as a whole, all its numbers together, by test_no_accepted_answer_in_the_student_pages:
+    one of its numbers alone, such as 1/sqrt(3), is no answer)."""
     from prp3lib.exercises import exercises, get, reference
     out = {}
     for label in exercises():
         if get(label).kind == "numeric":
-            out[label] = sorted({f for x in np.ravel(reference(label, seed)) for f in forms(x)})
+            values = np.ravel(reference(label, seed))
+            if values.size == 1:
+                out[label] = sorted(forms(values[0]))
     return out
 
 

@@ -119,7 +119,7 @@ register(Exercise(
     label="virtual-work-5",
     reference=lambda m_v, psi_deg: _push(m_v, psi_deg),
     unit="N",
-    params={"m_v": Param(0.5, 8.0, 2.0, 0.25), "psi_deg": Param(50, 80, 60, 1)},   # not 45: there tan = cot
+    params={"m_v": Param(0.5, 8.0, 3.5, 0.25), "psi_deg": Param(50, 80, 67, 1)},   # not 45: there tan = cot
     hint=("One virtual motion with the rod intact, d psi: write dx_H and dy_V from x_H = L cos psi "
           "and y_V = L sin psi, and the virtual work of Q (along -x) and of the weight m_V g "
           "(along -y). The rails' and the rod's forces do no work in total."),
