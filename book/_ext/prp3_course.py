@@ -13,7 +13,9 @@
   .ipynb files, opens the reader notebook that the published site holds next to
   the page (branch ``prp3_pages_branch``, published from ``make pages``). The buttons of
   the student site open the student notebook of the published site,
-  ``student/book/NN-x.ipynb`` on that branch; its first cell installs prp3lib.
+  ``student/book/NN-x.ipynb`` on that branch; its first cell installs prp3lib. Binder builds
+  the environment of ``repository.branch`` (the published branch has none) and nbgitpuller pulls
+  the student notebooks into it; the JupyterHub links pull each edition into a folder of its own.
 * **Download**: every chapter page links, at its top and in the download menu,
   to the notebook of its own edition (``prp3_edition``: "reader" or "student"),
   written by tools/editions.py next to the page (``book/NN-x.ipynb``).
@@ -88,11 +90,17 @@ def launch_url(cfg, edition, kind, service, pagename):
     if kind == "colab":
         path = path if edition == "student" else f"{pagename}.ipynb"
         return f"{service}/github/{org}/{repo}/blob/{cfg.pages_branch}/{path}"
+    # nbgitpuller pulls each edition's branch into a folder of its own (two branches in one clone fail)
+    folder = f"{repo}-student" if edition == "student" else repo
+    pull = urlencode({"repo": cfg.repository_url, "branch": branch, "targetpath": folder,
+                      "urlpath": f"lab/tree/{folder}/{path}"}, safe="/")
+    if kind == "binder" and edition == "student":
+        # the published branch has no environment: Binder builds binder/ of repository.branch and
+        # nbgitpuller (binder/requirements.txt) pulls the student notebooks into it
+        return f"{service}/v2/gh/{org}/{repo}/{cfg.branch}?" + urlencode({"urlpath": f"git-pull?{pull}"})
     if kind == "binder":
         return f"{service}/v2/gh/{org}/{repo}/{branch}?urlpath=lab/tree/{path}"
-    query = urlencode({"repo": cfg.repository_url, "urlpath": f"lab/tree/{repo}/{path}", "branch": branch},
-                      safe="/")
-    return f"{service}/hub/user-redirect/git-pull?{query}"
+    return f"{service}/hub/user-redirect/git-pull?{pull}"
 
 
 def _walk(buttons):

@@ -1,0 +1,528 @@
+"""A class on a real JupyterHub: an instructor and two students, from the hub's login to the grades.
+
+One test, marked ``coursework`` (make test-coursework), about a minute and a half on 2 cores:
+
+* a JupyterHub (the dummy authenticator, the simple local-process spawner) and its
+  configurable-http-proxy (npm, package.json) on 127.0.0.1, with free ports picked now and
+  every file of theirs in the test's temp directory;
+* the instructor writes the course as ``make course`` does and runs, in a kernel of their own
+  single-user server (their environment, the closest stand-in for their terminal), **the
+  command blocks of book/course-guide.md**: importing the roster, release, collect, autograde,
+  feedback, re-grading one student, the grades' CSV for a learning-management system;
+* the guide's shared nbgrader configuration is the one the servers read (``JUPYTER_CONFIG_PATH``);
+* each student (the roster's first two ids) logs in through the hub's REST API (a token from
+  username and password), starts a server, follows the book's JupyterHub (nbgitpuller) links of
+  the reader and the student edition against a local git repository laid out as the published
+  repository (branch ``main``: the chapter sources; ``gh-pages``: the notebooks), fetches the
+  assignment through the nbgrader server extension (the route the JupyterLab
+  assignment list takes), runs cells in a kernel of their server (which numbers they see),
+  saves their answers through the contents API and submits.
+
+The students' answers: the first student the worked solutions, run in her kernel; the second
+her first answer copied as numbers, a wrong number for the second exercise and his own worked
+solutions for the rest. The grades expected follow from that, not from nbgrader.
+"""
+from __future__ import annotations
+
+import asyncio
+import csv
+import importlib.util
+import json
+import os
+import re
+import secrets
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.parse
+import urllib.request
+import uuid
+from pathlib import Path
+
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+BIN = Path(sys.executable).parent
+CHP = ROOT / "node_modules" / ".bin" / "configurable-http-proxy"
+GUIDE = ROOT / "book" / "course-guide.md"
+ASSIGNMENT = "03-geometry"
+COURSE_ID = "prp3-book"
+INSTRUCTOR = "instructor"
+REPO_NAME = "prp3-book"            # the GitHub repository's name: nbgitpuller's default folder
+START = time.monotonic()
+pytestmark = pytest.mark.coursework
+
+
+def _tool(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _extension(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "book" / "_ext" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def log(msg):
+    print(f"[{time.monotonic() - START:6.1f} s] {msg}", flush=True)
+
+
+# ------------------------------------------------------------------ the guide's blocks
+_BLOCK = re.compile(r"^```\{code-block\} (?P<lang>\w+)\n(?P<options>(?::\w+:[^\n]*\n)*)\n?(?P<body>.*?)^```$", re.M | re.S)
+
+
+def guide_blocks(text):
+    """The guide's ``{code-block}`` blocks: ``{name: (language, body)}``; every block has a ``:name:``."""
+    out = {}
+    for m in _BLOCK.finditer(text):
+        options = dict(re.findall(r"^:(\w+):\s*(.*)$", m.group("options"), re.M))
+        assert "name" in options, f"a code block of the guide has no :name: ({m.group('body')[:60]!r})"
+        assert options["name"] not in out, f"two blocks of the guide are named {options['name']}"
+        out[options["name"]] = (m.group("lang"), m.group("body"))
+    return out
+
+
+# ------------------------------------------------------------------ HTTP and the kernel
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Http:
+    """A tiny REST client of the hub (``token`` sent as ``Authorization: token ...``)."""
+
+    def __init__(self, base, token=None):
+        self.base, self.token = base.rstrip("/"), token
+
+    def request(self, method, path, body=None, token=None, expect=(200, 201, 202, 204), timeout=300,
+                redirect=True, raw=False):
+        token = token or self.token
+        data = None if body is None else json.dumps(body).encode()
+        req = urllib.request.Request(self.base + path, data=data, method=method)
+        if token:
+            req.add_header("Authorization", f"token {token}")
+        if data is not None:
+            req.add_header("Content-Type", "application/json")
+        opener = urllib.request.build_opener() if redirect else urllib.request.build_opener(_NoRedirect)
+        try:
+            with opener.open(req, timeout=timeout) as res:
+                status, text, headers = res.status, res.read().decode(), res.headers
+        except urllib.error.HTTPError as err:
+            status, text, headers = err.code, err.read().decode(errors="replace"), err.headers
+        assert status in expect, f"{method} {path}: {status} {text[:1500]}"
+        if raw:
+            return status, text, headers
+        return json.loads(text) if text.strip() else None
+
+
+class _NoRedirect(urllib.request.HTTPRedirectHandler):
+    def redirect_request(self, *args, **kwargs):
+        return None
+
+
+async def _execute(ws_url, token, code, timeout):
+    """Run ``code`` in a kernel over its websocket; returns (stdout, error or None)."""
+    from tornado.httpclient import HTTPRequest
+    from tornado.websocket import websocket_connect
+    conn = await websocket_connect(HTTPRequest(ws_url, headers={"Authorization": f"token {token}"}))
+    msg_id = uuid.uuid4().hex
+    conn.write_message(json.dumps({
+        "header": {"msg_id": msg_id, "username": "test", "session": uuid.uuid4().hex,
+                   "msg_type": "execute_request", "version": "5.3"},
+        "parent_header": {}, "metadata": {}, "channel": "shell", "buffers": [],
+        "content": {"code": code, "silent": False, "store_history": False, "user_expressions": {},
+                    "allow_stdin": False, "stop_on_error": True}}))
+    out, error, replied, idle = [], None, False, False
+    deadline = time.monotonic() + timeout
+    pending = conn.read_message()
+    try:
+        while not (replied and idle):
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise TimeoutError(f"the kernel did not finish within {timeout} s: {''.join(out)[-2000:]}")
+            # a receive timeout well under the server's 30 s ping; the pending read is kept, not cancelled
+            done, _ = await asyncio.wait({pending}, timeout=min(10.0, left))
+            if not done:
+                continue
+            raw, pending = pending.result(), conn.read_message()
+            if raw is None:
+                raise ConnectionError(f"the kernel's websocket closed: {''.join(out)[-2000:]}")
+            msg = json.loads(raw)
+            if msg.get("parent_header", {}).get("msg_id") != msg_id:
+                continue
+            kind, content = msg["msg_type"], msg["content"]
+            if kind == "stream":
+                out.append(content["text"])
+            elif kind == "error":
+                error = f"{content['ename']}: {content['evalue']}"
+            elif kind == "execute_reply":
+                replied = True
+                if content.get("status") != "ok" and error is None:
+                    error = f"{content.get('ename')}: {content.get('evalue')}"
+            elif kind == "status" and content.get("execution_state") == "idle":
+                idle = True
+    finally:
+        conn.close()
+    return "".join(out), error
+
+
+class Server:
+    """A user's single-user server behind the hub's proxy, reached with the user's own token."""
+
+    def __init__(self, hub, name, token, password):
+        self.hub, self.name, self.token, self.password = hub, name, token, password
+        self.http = Http(f"{hub.public}/user/{name}", token)
+        self.kernel = None
+
+    def run(self, code, timeout=240):
+        if self.kernel is None:
+            self.kernel = self.http.request("POST", "/api/kernels", {"name": "python3"})["id"]
+        ws = f"ws://127.0.0.1:{self.hub.port}/user/{self.name}/api/kernels/{self.kernel}/channels"
+        out, error = asyncio.run(_execute(ws, self.token, code, timeout))
+        assert error is None, f"{self.name}'s kernel: {error}\n{out[-3000:]}"
+        return out
+
+    def shell(self, script, cwd, timeout=300):
+        """A bash script run from the user's kernel (their server's environment); returns its output."""
+        code = ("import subprocess\n"
+                f"r = subprocess.run({script!r}, shell=True, executable='/bin/bash', cwd={str(cwd)!r}, "
+                "stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)\n"
+                "print(r.stdout)\nprint('EXIT', r.returncode)")
+        out = self.run(code, timeout=timeout)
+        assert out.rstrip().endswith("EXIT 0"), f"{self.name} ran\n{script}\nand got\n{out[-4000:]}"
+        return out
+
+    def browser(self):
+        """A cookie session logged in through the hub's login form, as a browser is (username, password)."""
+        import http.cookiejar
+        if getattr(self, "_browser", None) is None:
+            jar = http.cookiejar.CookieJar()
+            self._browser = urllib.request.build_opener(urllib.request.HTTPCookieProcessor(jar), _NoRedirect)
+            with self._browser.open(f"{self.hub.public}/hub/login", timeout=60) as res:
+                form = res.read().decode()
+            xsrf = re.search(r'name="_xsrf" value="([^"]+)"', form).group(1)
+            data = urllib.parse.urlencode({"username": self.name, "password": self.password, "_xsrf": xsrf})
+            try:
+                self._browser.open(f"{self.hub.public}/hub/login", data.encode(), timeout=60)
+                raise AssertionError(f"{self.name}: the login form did not redirect")
+            except urllib.error.HTTPError as err:
+                assert err.code == 302, f"{self.name}: login answered {err.code}"
+        return self._browser
+
+    def pull(self, link):
+        """Follow a hub (nbgitpuller) link as a logged-in browser: the hub's redirect, then the puller's API."""
+        location, hops = link, []
+        while not hops or urllib.parse.urlsplit(location).path.startswith("/hub/"):
+            assert len(hops) < 5, f"{link}: redirected {hops}"
+            try:
+                self.browser().open(urllib.parse.urljoin(self.hub.public, location), timeout=120)
+                raise AssertionError(f"{location} did not redirect")
+            except urllib.error.HTTPError as err:
+                assert err.code == 302, f"{location}: {err.code}"
+                location = err.headers["Location"]
+                hops.append(location)
+        target = urllib.parse.urlsplit(location)
+        assert target.path == f"/user/{self.name}/git-pull", location
+        query = urllib.parse.parse_qs(target.query)
+        _, text, _ = self.http.request("GET", f"/git-pull/api?{target.query}", raw=True, timeout=120)
+        phases = [json.loads(line[5:]) for line in text.splitlines() if line.startswith("data:")]
+        assert phases and phases[-1].get("phase") == "finished", text[-2000:]
+        return query
+
+
+class Hub:
+    """JupyterHub and its proxy on 127.0.0.1, every file in ``tmp``; stopped by ``stop``."""
+
+    def __init__(self, tmp, config_path):
+        self.tmp = tmp
+        self.port, hub_port, api_port = free_port(), free_port(), free_port()
+        self.public = f"http://127.0.0.1:{self.port}"
+        self.admin_token = secrets.token_hex(32)
+        self.home = tmp / "home"
+        self.home.mkdir()
+        args = ["--allow-root"] if os.geteuid() == 0 else []
+        config = f"""
+c = get_config()  # noqa
+c.JupyterHub.ip = "127.0.0.1"
+c.JupyterHub.port = {self.port}
+c.JupyterHub.hub_ip = "127.0.0.1"
+c.JupyterHub.hub_port = {hub_port}
+c.ConfigurableHTTPProxy.api_url = "http://127.0.0.1:{api_port}"
+c.ConfigurableHTTPProxy.command = [{str(CHP)!r}]
+c.ConfigurableHTTPProxy.pid_file = {str(tmp / 'proxy.pid')!r}
+c.JupyterHub.pid_file = {str(tmp / 'hub.pid')!r}
+c.JupyterHub.cookie_secret_file = {str(tmp / 'cookie_secret')!r}
+c.JupyterHub.db_url = "sqlite:///{tmp / 'hub.sqlite'}"
+c.JupyterHub.authenticator_class = "dummy"
+c.Authenticator.allow_all = True
+c.JupyterHub.spawner_class = "simple"
+c.SimpleLocalProcessSpawner.home_dir_template = {str(self.home / '{username}')!r}
+c.Spawner.cmd = [{str(BIN / 'jupyterhub-singleuser')!r}]
+c.Spawner.args = {args!r}
+c.Spawner.default_url = "/lab"
+c.Spawner.start_timeout = 120
+c.Spawner.http_timeout = 120
+c.Spawner.environment = {{"JUPYTER_CONFIG_PATH": {str(config_path)!r}, "MPLBACKEND": "Agg",
+                          "PATH": {f"{BIN}{os.pathsep}/usr/local/bin:/usr/bin:/bin"!r}}}
+c.JupyterHub.services = [{{"name": "course-admin", "api_token": {self.admin_token!r}}}]
+c.JupyterHub.load_roles = [{{"name": "course-admin", "services": ["course-admin"],
+                             "scopes": ["admin:users", "admin:servers", "tokens"]}}]
+"""
+        (tmp / "jupyterhub_config.py").write_text(config)
+        env = {k: v for k, v in os.environ.items()
+               if not k.startswith(("JUPYTER", "PRP3_", "PYTHONPATH", "CONFIGPROXY"))}
+        env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"
+        self.log_file = open(tmp / "hub.log", "w")
+        self.proc = subprocess.Popen([str(BIN / "jupyterhub"), "-f", str(tmp / "jupyterhub_config.py")],
+                                     cwd=tmp, env=env, stdout=self.log_file, stderr=subprocess.STDOUT,
+                                     start_new_session=True)
+        self.api = Http(f"{self.public}/hub/api", self.admin_token)
+        deadline = time.monotonic() + 60
+        while True:
+            try:
+                self.api.request("GET", "/", timeout=5)
+                break
+            except (OSError, AssertionError):
+                if self.proc.poll() is not None or time.monotonic() > deadline:
+                    raise RuntimeError(f"the hub did not start:\n{self.log()}")
+                time.sleep(0.3)
+        self.processes = set()
+
+    def log(self):
+        self.log_file.flush()
+        return (self.tmp / "hub.log").read_text()[-6000:]
+
+    def login(self, name, password):
+        """Create the user (as the admin service), then get their token by username and password."""
+        self.api.request("POST", f"/users/{name}", expect=(201, 409))
+        token = self.api.request("POST", f"/users/{name}/tokens", {
+            "auth": {"username": name, "password": password}, "note": "test login"}, token="-")["token"]
+        assert self.api.request("GET", "/user", token=token)["name"] == name
+        self.api.request("POST", f"/users/{name}/server", token=token, expect=(201, 202))
+        deadline = time.monotonic() + 120
+        while not self.api.request("GET", f"/users/{name}")["servers"].get("", {}).get("ready"):
+            assert time.monotonic() < deadline, f"{name}'s server did not start:\n{self.log()}"
+            time.sleep(0.3)
+        self._record()
+        return Server(self, name, token, password)
+
+    def _record(self):
+        import psutil
+        try:
+            self.processes |= {p.pid for p in psutil.Process(self.proc.pid).children(recursive=True)}
+        except psutil.NoSuchProcess:
+            pass
+
+    def stop(self):
+        """SIGTERM to the hub (it stops the servers and the proxy), then end what remains, by id."""
+        import psutil
+        self._record()
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(30)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+        for pid in self.processes:
+            try:
+                p = psutil.Process(pid)
+                p.terminate()
+                p.wait(5)
+            except psutil.NoSuchProcess:
+                pass
+            except psutil.TimeoutExpired:
+                p.kill()
+        self.log_file.close()
+
+
+# ------------------------------------------------------------------ the course repository
+def git(cwd, *args):
+    env = dict(os.environ, GIT_AUTHOR_NAME="prp3", GIT_AUTHOR_EMAIL="prp3@localhost",
+               GIT_COMMITTER_NAME="prp3", GIT_COMMITTER_EMAIL="prp3@localhost")
+    subprocess.run(["git", *args], cwd=cwd, check=True, capture_output=True, env=env)
+
+
+def published_repository(path, chapters):
+    """A git repository laid out as the book's: ``main`` (chapter sources), ``gh-pages`` (the notebooks).
+
+    On ``gh-pages``, as ``make pages`` publishes them: the reader notebooks in ``book/`` and the
+    student notebooks in ``student/book/`` (tools/editions.py writes both).
+    """
+    editions = _tool("editions")
+    path.mkdir(parents=True)
+    git(path, "init", "-q", "-b", "main")
+    (path / "book").mkdir()
+    for ch in chapters:
+        shutil.copy2(ch, path / "book" / ch.name)
+    git(path, "add", "-A")
+    git(path, "commit", "-q", "-m", "the chapters")
+    git(path, "checkout", "-q", "--orphan", "gh-pages")
+    git(path, "rm", "-rq", "--cached", ".")
+    shutil.rmtree(path / "book")
+    for edition, out in (("reader", path / "book"), ("student", path / "student" / "book")):
+        written, problems = editions.write_edition(chapters, ROOT / "book", out, edition)
+        assert written and not problems, problems
+    git(path, "add", "-A")
+    git(path, "commit", "-q", "-m", "the published notebooks")
+    git(path, "checkout", "-q", "main")
+
+
+# ------------------------------------------------------------------ the test
+def _grades_csv(path):
+    with open(path, newline="") as f:
+        return {row["student_id"]: row for row in csv.DictReader(f)}
+
+
+def _solution_code(cell_source):
+    return cell_source.replace("### BEGIN SOLUTION\n", "").replace("\n### END SOLUTION", "")
+
+
+def test_a_class_on_a_hub(tmp_path):
+    assert CHP.is_file(), "configurable-http-proxy is not installed: run `npm ci` (make setup)"
+    blocks = guide_blocks(GUIDE.read_text())
+    ran = set()
+
+    # the guide's shared nbgrader configuration, with the exchange in the temp directory
+    exchange = tmp_path / "exchange"
+    exchange.mkdir()
+    exchange.chmod(0o777)
+    etc = tmp_path / "etc-jupyter"
+    etc.mkdir()
+    lang, shared = blocks["guide-shared-config"]
+    assert lang == "python" and '"/srv/nbgrader/exchange"' in shared
+    (etc / "nbgrader_config.py").write_text(shared.replace('"/srv/nbgrader/exchange"', repr(str(exchange))))
+    ran.add("guide-shared-config")
+    lang, roster_text = blocks["guide-roster-csv"]
+    roster = list(csv.DictReader(roster_text.splitlines()))
+    students = [row["id"] for row in roster][:2]
+    assert len(students) == 2 and INSTRUCTOR not in students
+    assert f'INSTRUCTORS = {{"{INSTRUCTOR}"}}' in shared
+    ran.add("guide-roster-csv")
+
+    hub = Hub(tmp_path, etc)
+    try:
+        log("hub and proxy up")
+        teacher = hub.login(INSTRUCTOR, "any password")
+        log(f"{INSTRUCTOR}'s server up")
+        home = hub.home / INSTRUCTOR
+        course = home / "prp3-book"
+
+        # the course as `make course` writes it, from the instructor's clone of the repository
+        (home / "prp3-book-src").symlink_to(ROOT)
+        lang, make_course = blocks["guide-make-course"]
+        env = {k: v for k, v in os.environ.items() if not k.startswith(("PRP3_", "JUPYTER"))}
+        res = subprocess.run(["bash", "-c", make_course], cwd=home, env=dict(env, HOME=str(home)),
+                             capture_output=True, text=True, timeout=300)
+        assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+        assert (course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
+        ran.add("guide-make-course")
+        (course / "students.csv").write_text(roster_text)
+        for name in ("guide-roster", "guide-release"):
+            log(teacher.shell(blocks[name][1], course).strip().splitlines()[-1] + f"  ({name})")
+            ran.add(name)
+        assert (exchange / COURSE_ID / "outbound" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
+
+        # the students: log in, pull the book's hub links, fetch, work, submit
+        repo = tmp_path / "github" / REPO_NAME
+        chapters = [ROOT / "book" / f"{ASSIGNMENT}.md", ROOT / "book" / "01-robot.md"]
+        published_repository(repo, chapters)
+        ext = _extension("prp3_course")
+        cfg = _tool("bookconfig").BookConfig(repository_url=f"https://github.com/test-org/{REPO_NAME}")
+        source = nbformat.read(course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", as_version=4)
+        solutions = [(c.metadata["nbgrader"]["grade_id"].removesuffix("-answer"), _solution_code(c.source))
+                     for c in source.cells if c.cell_type == "code" and c.metadata.get("nbgrader", {}).get("solution")]
+        labels = [label for label, _ in solutions]
+        setup = next(c.source for c in source.cells[1:] if c.cell_type == "code" and "import" in c.source)
+        seen, answers, servers = {}, {}, {}
+        for student in students:
+            server = servers[student] = hub.login(student, "any password")
+            log(f"{student}'s server up")
+            folders = {}
+            for edition in ("reader", "student"):
+                for ch in chapters:
+                    link = ext.launch_url(cfg, edition, "jupyterhub", hub.public, f"book/{ch.stem}")
+                    link = link.replace(urllib.parse.quote(cfg.repository_url, safe="/"),
+                                        urllib.parse.quote(str(repo), safe="/"))
+                    query = server.pull(link)
+                    opened = query["urlpath"][0].removeprefix("lab/tree/")
+                    model = server.http.request("GET", f"/api/contents/{urllib.parse.quote(opened)}?content=0")
+                    assert model["type"] in ("notebook", "file") and Path(opened).stem == ch.stem
+                    folders.setdefault(edition, set()).add(opened.split("/")[0])
+            assert all(len(f) == 1 for f in folders.values()) and folders["reader"] != folders["student"], folders
+            log(f"{student} pulled {2 * len(chapters)} chapter links into {sorted(set().union(*folders.values()))}")
+
+            listed = server.http.request("GET", f"/assignments?course_id={COURSE_ID}")
+            assert [a["assignment_id"] for a in listed["value"] if a["status"] == "released"] == [ASSIGNMENT], listed
+            server.http.request("POST", "/assignments/fetch", {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
+            path = f"/api/contents/{ASSIGNMENT}/{ASSIGNMENT}.ipynb"
+            nb = server.http.request("GET", path)
+            # what this student sees: the numbers of each exercise, in a kernel of their own server
+            out = server.run(setup + "\nimport json\nfrom prp3lib.exercises import values\n"
+                             f"print('SEEN', json.dumps({{l: values(l) for l in {labels!r}}}))")
+            seen[student] = json.loads(out.split("SEEN ", 1)[1])
+            mine = {}
+            for label, code in solutions:
+                out = server.run(code + "\nimport json, numpy\n"
+                                 "print('ANSWER', json.dumps(numpy.asarray(answer, dtype=float).tolist()))")
+                mine[label] = json.loads(out.split("ANSWER ", 1)[1])
+            answers[student] = mine
+            # the answers: the first student her worked solutions; the second her first answer as
+            # numbers (copied), a wrong second answer, his own worked solutions for the rest
+            cells = [c for c in nb["content"]["cells"] if c.get("metadata", {}).get("nbgrader", {}).get("solution")
+                     and c["cell_type"] == "code"]
+            assert len(cells) == len(solutions) >= 3
+            for k, (cell, (label, code)) in enumerate(zip(cells, solutions)):
+                assert "".join(cell["source"]).strip() == "answer = ...  # YOUR CODE HERE"
+                if student == students[1] and k == 0:
+                    cell["source"] = f"answer = {answers[students[0]][label]!r}  # copied"
+                elif student == students[1] and k == 1:
+                    cell["source"] = "answer = 12345.678  # a wrong answer"
+                else:
+                    cell["source"] = code
+            server.http.request("PUT", path, {"type": "notebook", "format": "json", "content": nb["content"]})
+            server.http.request("POST", "/assignments/submit", {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
+            log(f"{student} saw {seen[student]} and submitted")
+        assert len(list((exchange / COURSE_ID / "inbound").iterdir())) == 2
+
+        # the instructor: collect, autograde, feedback, re-grade one student, export (the guide's blocks)
+        for name in ("guide-collect", "guide-feedback"):
+            teacher.shell(blocks[name][1], course)
+            log(f"{INSTRUCTOR} ran {name}")
+            ran.add(name)
+        for student in students:
+            assert (course / "autograded" / student / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
+            servers[student].http.request("POST", "/assignments/fetch_feedback",
+                                          {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
+            fb = list((hub.home / student / ASSIGNMENT / "feedback").rglob(f"{ASSIGNMENT}.html"))
+            assert len(fb) == 1, fb
+        lang, regrade = blocks["guide-regrade"]
+        assert f"--student {students[1]}" in regrade
+        teacher.shell(regrade, course)
+        ran.add("guide-regrade")
+        teacher.shell(blocks["guide-export"][1], course)
+        ran.add("guide-export")
+        log(f"{INSTRUCTOR} re-graded {students[1]} and exported the grades")
+
+        # the grades each answer deserves, from the answers submitted (not from nbgrader)
+        same_first = seen[students[0]][labels[0]] == seen[students[1]][labels[0]]
+        expected = {students[0]: float(len(labels)),
+                    students[1]: float(len(labels) - 1 - (0 if same_first else 1))}
+        grades = _grades_csv(course / "grades.csv")
+        got = {s: float(grades[s]["score"]) for s in students}
+        log(f"grades.csv: {got} (expected {expected}); max {grades[students[0]]['max_score']}")
+        assert got == expected
+        lms = list(csv.DictReader((course / "grades-lms.csv").read_text().splitlines()))
+        assert {row["student_id"]: float(row[ASSIGNMENT]) for row in lms if row["student_id"] in students} == expected
+        assert ran == set(blocks), f"blocks of the guide no test runs: {sorted(set(blocks) - ran)}"
+    finally:
+        hub.stop()
+    log("hub stopped")
