@@ -40,6 +40,7 @@ import urllib.error
 import urllib.parse
 import urllib.request
 import uuid
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import nbformat
@@ -411,86 +412,108 @@ def test_a_class_on_a_hub(tmp_path):
     hub = Hub(tmp_path, etc)
     try:
         log("hub and proxy up")
-        teacher = hub.login(INSTRUCTOR, "any password")
-        log(f"{INSTRUCTOR}'s server up")
         home = hub.home / INSTRUCTOR
         course = home / "prp3-book"
+        with ThreadPoolExecutor(4) as pool:
+            # the three log in and their servers start, while the instructor writes the course
+            logins = {name: pool.submit(hub.login, name, "any password") for name in [INSTRUCTOR, *students]}
+            # the course as `make course` writes it, from the instructor's clone of the repository
+            home.mkdir(parents=True, exist_ok=True)
+            (home / "prp3-book-src").symlink_to(ROOT)
+            lang, make_course = blocks["guide-make-course"]
+            env = {k: v for k, v in os.environ.items() if not k.startswith(("PRP3_", "JUPYTER"))}
+            res = subprocess.run(["bash", "-c", make_course], cwd=home, env=dict(env, HOME=str(home)),
+                                 capture_output=True, text=True, timeout=300)
+            assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+            assert (course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
+            ran.add("guide-make-course")
+            (course / "students.csv").write_text(roster_text)
+            repo = tmp_path / "github" / REPO_NAME
+            chapters = [ROOT / "book" / f"{ASSIGNMENT}.md", ROOT / "book" / "01-robot.md"]
+            published_repository(repo, chapters)
+            servers = {name: f.result() for name, f in logins.items()}
+            teacher = servers.pop(INSTRUCTOR)
+            log(f"the servers of {INSTRUCTOR}, {', '.join(students)} are up; the course is written")
 
-        # the course as `make course` writes it, from the instructor's clone of the repository
-        (home / "prp3-book-src").symlink_to(ROOT)
-        lang, make_course = blocks["guide-make-course"]
-        env = {k: v for k, v in os.environ.items() if not k.startswith(("PRP3_", "JUPYTER"))}
-        res = subprocess.run(["bash", "-c", make_course], cwd=home, env=dict(env, HOME=str(home)),
-                             capture_output=True, text=True, timeout=300)
-        assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
-        assert (course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
-        ran.add("guide-make-course")
-        (course / "students.csv").write_text(roster_text)
-        for name in ("guide-roster", "guide-release"):
-            log(teacher.shell(blocks[name][1], course).strip().splitlines()[-1] + f"  ({name})")
-            ran.add(name)
-        assert (exchange / COURSE_ID / "outbound" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
+            def instructor_releases():
+                for name in ("guide-roster", "guide-release"):
+                    teacher.shell(blocks[name][1], course)
+                    ran.add(name)
+                    log(f"{INSTRUCTOR} ran {name}")
 
-        # the students: log in, pull the book's hub links, fetch, work, submit
-        repo = tmp_path / "github" / REPO_NAME
-        chapters = [ROOT / "book" / f"{ASSIGNMENT}.md", ROOT / "book" / "01-robot.md"]
-        published_repository(repo, chapters)
-        ext = _extension("prp3_course")
-        cfg = _tool("bookconfig").BookConfig(repository_url=f"https://github.com/test-org/{REPO_NAME}")
-        source = nbformat.read(course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", as_version=4)
-        solutions = [(c.metadata["nbgrader"]["grade_id"].removesuffix("-answer"), _solution_code(c.source))
-                     for c in source.cells if c.cell_type == "code" and c.metadata.get("nbgrader", {}).get("solution")]
-        labels = [label for label, _ in solutions]
-        setup = next(c.source for c in source.cells[1:] if c.cell_type == "code" and "import" in c.source)
-        seen, answers, servers = {}, {}, {}
-        for student in students:
-            server = servers[student] = hub.login(student, "any password")
-            log(f"{student}'s server up")
-            folders = {}
-            for edition in ("reader", "student"):
-                for ch in chapters:
-                    link = ext.launch_url(cfg, edition, "jupyterhub", hub.public, f"book/{ch.stem}")
-                    link = link.replace(urllib.parse.quote(cfg.repository_url, safe="/"),
-                                        urllib.parse.quote(str(repo), safe="/"))
-                    query = server.pull(link)
-                    opened = query["urlpath"][0].removeprefix("lab/tree/")
-                    model = server.http.request("GET", f"/api/contents/{urllib.parse.quote(opened)}?content=0")
-                    assert model["type"] in ("notebook", "file") and Path(opened).stem == ch.stem
-                    folders.setdefault(edition, set()).add(opened.split("/")[0])
-            assert all(len(f) == 1 for f in folders.values()) and folders["reader"] != folders["student"], folders
-            log(f"{student} pulled {2 * len(chapters)} chapter links into {sorted(set().union(*folders.values()))}")
+            released = pool.submit(instructor_releases)
+            ext = _extension("prp3_course")
+            cfg = _tool("bookconfig").BookConfig(repository_url=f"https://github.com/test-org/{REPO_NAME}")
+            source = nbformat.read(course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", as_version=4)
+            solutions = [(c.metadata["nbgrader"]["grade_id"].removesuffix("-answer"), _solution_code(c.source))
+                         for c in source.cells
+                         if c.cell_type == "code" and c.metadata.get("nbgrader", {}).get("solution")]
+            labels = [label for label, _ in solutions]
+            setup = next(c.source for c in source.cells[1:] if c.cell_type == "code" and "import" in c.source)
 
-            listed = server.http.request("GET", f"/assignments?course_id={COURSE_ID}")
-            assert [a["assignment_id"] for a in listed["value"] if a["status"] == "released"] == [ASSIGNMENT], listed
-            server.http.request("POST", "/assignments/fetch", {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
-            path = f"/api/contents/{ASSIGNMENT}/{ASSIGNMENT}.ipynb"
-            nb = server.http.request("GET", path)
-            # what this student sees: the numbers of each exercise, in a kernel of their own server
-            out = server.run(setup + "\nimport json\nfrom prp3lib.exercises import values\n"
-                             f"print('SEEN', json.dumps({{l: values(l) for l in {labels!r}}}))")
-            seen[student] = json.loads(out.split("SEEN ", 1)[1])
-            mine = {}
-            for label, code in solutions:
-                out = server.run(code + "\nimport json, numpy\n"
-                                 "print('ANSWER', json.dumps(numpy.asarray(answer, dtype=float).tolist()))")
-                mine[label] = json.loads(out.split("ANSWER ", 1)[1])
-            answers[student] = mine
-            # the answers: the first student her worked solutions; the second her first answer as
-            # numbers (copied), a wrong second answer, his own worked solutions for the rest
-            cells = [c for c in nb["content"]["cells"] if c.get("metadata", {}).get("nbgrader", {}).get("solution")
-                     and c["cell_type"] == "code"]
-            assert len(cells) == len(solutions) >= 3
-            for k, (cell, (label, code)) in enumerate(zip(cells, solutions)):
-                assert "".join(cell["source"]).strip() == "answer = ...  # YOUR CODE HERE"
-                if student == students[1] and k == 0:
-                    cell["source"] = f"answer = {answers[students[0]][label]!r}  # copied"
-                elif student == students[1] and k == 1:
-                    cell["source"] = "answer = 12345.678  # a wrong answer"
-                else:
-                    cell["source"] = code
-            server.http.request("PUT", path, {"type": "notebook", "format": "json", "content": nb["content"]})
-            server.http.request("POST", "/assignments/submit", {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
-            log(f"{student} saw {seen[student]} and submitted")
+            def student_works(student):
+                """Pull the book's hub links, then run the exercises in a kernel: (numbers seen, answers)."""
+                server = servers[student]
+                folders = {}
+                for edition in ("reader", "student"):
+                    for ch in chapters:
+                        link = ext.launch_url(cfg, edition, "jupyterhub", hub.public, f"book/{ch.stem}")
+                        link = link.replace(urllib.parse.quote(cfg.repository_url, safe="/"),
+                                            urllib.parse.quote(str(repo), safe="/"))
+                        query = server.pull(link)
+                        opened = query["urlpath"][0].removeprefix("lab/tree/")
+                        model = server.http.request("GET", f"/api/contents/{urllib.parse.quote(opened)}?content=0")
+                        assert model["type"] in ("notebook", "file") and Path(opened).stem == ch.stem
+                        folders.setdefault(edition, set()).add(opened.split("/")[0])
+                assert all(len(f) == 1 for f in folders.values()) and folders["reader"] != folders["student"]
+                log(f"{student} pulled {2 * len(chapters)} chapter links into "
+                    f"{sorted(set().union(*folders.values()))}")
+                # what this student sees, in a kernel of their own server: each exercise's numbers, and
+                # the answers of the worked solutions for those numbers
+                code = [setup, "import json, numpy", "from prp3lib.exercises import values",
+                        f"print('SEEN', json.dumps({{l: values(l) for l in {labels!r}}}))"]
+                for label, solution in solutions:
+                    code += [solution, f"print('ANSWER', {label!r}, "
+                                       "json.dumps(numpy.asarray(answer, dtype=float).tolist()))"]
+                out = server.run("\n".join(code))
+                seen = json.loads(re.search(r"^SEEN (.*)$", out, re.M).group(1))
+                mine = {m.group(1): json.loads(m.group(2)) for m in re.finditer(r"^ANSWER (\S+) (.*)$", out, re.M)}
+                return seen, mine
+
+            work = {student: pool.submit(student_works, student) for student in students}
+            seen = {s: f.result()[0] for s, f in work.items()}
+            answers = {s: f.result()[1] for s, f in work.items()}
+            released.result()
+            assert (exchange / COURSE_ID / "outbound" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
+
+            def student_submits(student):
+                """Fetch from the Assignments tab's API, write the answers, save, submit."""
+                server = servers[student]
+                listed = server.http.request("GET", f"/assignments?course_id={COURSE_ID}")
+                assert [a["assignment_id"] for a in listed["value"] if a["status"] == "released"] == [ASSIGNMENT]
+                server.http.request("POST", "/assignments/fetch", {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
+                path = f"/api/contents/{ASSIGNMENT}/{ASSIGNMENT}.ipynb"
+                nb = server.http.request("GET", path)
+                cells = [c for c in nb["content"]["cells"] if c["cell_type"] == "code"
+                         and c.get("metadata", {}).get("nbgrader", {}).get("solution")]
+                assert len(cells) == len(solutions) >= 3
+                # the first student: her worked solutions; the second: her first answer as numbers
+                # (copied), a wrong second answer, his own worked solutions for the rest
+                for k, (cell, (label, solution)) in enumerate(zip(cells, solutions)):
+                    assert "".join(cell["source"]).strip() == "answer = ...  # YOUR CODE HERE"
+                    if student == students[1] and k == 0:
+                        cell["source"] = f"answer = {answers[students[0]][label]!r}  # copied"
+                    elif student == students[1] and k == 1:
+                        cell["source"] = "answer = 12345.678  # a wrong answer"
+                    else:
+                        cell["source"] = solution
+                server.http.request("PUT", path, {"type": "notebook", "format": "json", "content": nb["content"]})
+                server.http.request("POST", "/assignments/submit",
+                                    {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
+                log(f"{student} saw {seen[student]} and submitted")
+
+            for f in [pool.submit(student_submits, s) for s in students]:
+                f.result()
         assert len(list((exchange / COURSE_ID / "inbound").iterdir())) == 2
 
         # the instructor: collect, autograde, feedback, re-grade one student, export (the guide's blocks)
