@@ -38,3 +38,4 @@ parts:
   - caption: For instructors
     chapters:
       - file: book/instructors
+      - file: book/course-guide

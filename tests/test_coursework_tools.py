@@ -82,7 +82,8 @@ def test_student_notebook_for_a_seed_reads_as_markdown(demo, tmp_path):
     assert MODEL not in text and "2 * values" not in text
     setup = nb.cells[0]
     assert setup.metadata["tags"] == ["remove-cell"] and f"set_seed({seed})" in setup.source
-    assert "git+https://github.com/o/r.git@main" in setup.source
+    # the student edition installs the student kit's wheel of the release (not the library from main)
+    assert "https://github.com/o/r/releases/download/v" in setup.source and "git+" not in setup.source
     written_cells = [k for k, c in enumerate(nb.cells) if c.source == editions.WRITTEN_SOURCE]
     assert len(written_cells) == 1 and "Explain why." in nb.cells[written_cells[0] - 1].source
 

@@ -60,7 +60,7 @@ pytestmark = pytest.mark.coursework
 
 def _tool(name):
     spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
+    module = sys.modules.setdefault(name, importlib.util.module_from_spec(spec))
     spec.loader.exec_module(module)
     return module
 
@@ -549,3 +549,13 @@ def test_a_class_on_a_hub(tmp_path):
     finally:
         hub.stop()
     log("hub stopped")
+
+
+def test_the_guide_is_an_instructors_page():
+    """In the book's table of contents, left out of the student site's."""
+    import yaml
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    site = _tool("student_site")
+    assert "book/course-guide" in site.toc_files(toc)
+    assert "book/course-guide" not in site.toc_files(site.student_toc(toc))
+    assert "book/instructors" not in site.toc_files(site.student_toc(toc))

@@ -6,9 +6,11 @@ none. Marked ``coursework`` (three small Sphinx builds, about a minute).
 """
 from __future__ import annotations
 
+import json
 import shutil
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 from urllib.parse import parse_qs, urlsplit
 
@@ -66,7 +68,8 @@ def test_reader_site_links(tmp_path):
     assert links["Colab"] == f"https://colab.research.google.com/github/test-org/test-book/blob/gh-pages/{PAGE}.ipynb"
     hub = urlsplit(links["JupyterHub"])
     assert f"{hub.scheme}://{hub.netloc}{hub.path}" == f"{HUB}/hub/user-redirect/git-pull"
-    assert parse_qs(hub.query) == {"repo": [REPO], "branch": ["main"], "urlpath": [f"lab/tree/test-book/{PAGE}.md"]}
+    assert parse_qs(hub.query) == {"repo": [REPO], "branch": ["main"], "targetpath": ["test-book"],
+                                   "urlpath": [f"lab/tree/test-book/{PAGE}.md"]}
     # the paths they name: the chapter's source in the repository, the notebook the site publishes
     assert (ROOT / f"{PAGE}.md").is_file()
     assert (html / f"{PAGE}.ipynb").is_file()
@@ -78,10 +81,58 @@ def test_student_site_links(tmp_path):
     _, html, links, repo = build(tmp_path, REPO, edition="student")
     assert repo == [REPO]
     path = f"student/{PAGE}.ipynb"                   # the student notebook on the published site
-    assert links["Binder"] == f"https://mybinder.org/v2/gh/test-org/test-book/gh-pages?urlpath=lab/tree/{path}"
+    pull = {"repo": [REPO], "branch": ["gh-pages"], "targetpath": ["test-book-student"],
+            "urlpath": [f"lab/tree/test-book-student/{path}"]}
+    # Binder builds the branch that has binder/ (main), nbgitpuller pulls the published notebooks
+    binder = urlsplit(links["Binder"])
+    assert f"{binder.scheme}://{binder.netloc}{binder.path}" == "https://mybinder.org/v2/gh/test-org/test-book/main"
+    urlpath = parse_qs(binder.query)["urlpath"][0]
+    assert urlpath.startswith("git-pull?") and parse_qs(urlpath.removeprefix("git-pull?")) == pull
     assert links["Colab"] == f"https://colab.research.google.com/github/test-org/test-book/blob/gh-pages/{path}"
-    assert parse_qs(urlsplit(links["JupyterHub"]).query) == {
-        "repo": [REPO], "branch": ["gh-pages"], "urlpath": [f"lab/tree/test-book/{path}"]}
+    assert parse_qs(urlsplit(links["JupyterHub"]).query) == pull
+    # the student notebook's first cell installs the student kit's wheel of the release, not main
+    nb = json.loads((html / f"{PAGE}.ipynb").read_text())
+    install = "".join(nb["cells"][0]["source"])
+    version = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+    assert (f"https://github.com/test-org/test-book/releases/download/v{version}/"
+            f"prp3lib-{version}-py3-none-any.whl") in install
+    assert "git+" not in install and "@main" not in install
     # make pages copies the student site under student/: the notebook is there
     assert (html / path.removeprefix("student/")).is_file()
     assert '"prp3_edition": "student"' in (html / f"{PAGE}.ipynb").read_text()
+
+
+def _launch_module():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("prp3_course", ROOT / "book" / "_ext" / "prp3_course.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_every_hub_link_is_distinct_and_names_its_chapter():
+    """Every chapter's JupyterHub link, in both editions: no two alike, each edition in a folder of its own.
+
+    (A real hub follows them in tests/test_hub.py.)
+    """
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("bookconfig", ROOT / "tools" / "bookconfig.py")
+    bookconfig = sys.modules["bookconfig"] = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bookconfig)
+    cfg = bookconfig.BookConfig(repository_url=REPO)
+    launch_url = _launch_module().launch_url
+    chapters = sorted(p.stem for p in (ROOT / "book").glob("[0-9][0-9]-*.md"))
+    links, folders = {}, {}
+    for edition, branch in (("reader", "main"), ("student", "gh-pages")):
+        for stem in chapters:
+            link = launch_url(cfg, edition, "jupyterhub", HUB, f"book/{stem}")
+            query = parse_qs(urlsplit(link).query)
+            assert query["branch"] == [branch] and query["repo"] == [REPO]
+            folder = query["targetpath"][0]
+            folders.setdefault(branch, set()).add(folder)
+            opened = query["urlpath"][0]
+            assert opened.startswith(f"lab/tree/{folder}/") and opened.rsplit("/", 1)[1].startswith(stem + ".")
+            links[(edition, stem)] = link
+    assert len(set(links.values())) == len(links) == 2 * len(chapters)
+    # one folder per branch: nbgitpuller cannot pull two branches into one clone
+    assert all(len(f) == 1 for f in folders.values()) and folders["main"] != folders["gh-pages"]

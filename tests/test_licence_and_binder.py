@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import re
+import sys
 import tomllib
 from pathlib import Path
 
@@ -50,3 +51,96 @@ def test_binder_pins_python_and_the_book_requirements():
     post = (ROOT / "binder" / "postBuild").read_text()
     assert "pip install --no-cache-dir -e ." in post and "tools/jupyterlab/overrides.json" in post
     assert (ROOT / "binder" / "postBuild").stat().st_mode & 0o100
+
+
+# ------------------------------------------------------------------ what binder/ must install
+def _imported_modules():
+    """Every module the chapters' code cells and prp3lib's sources import (absolute imports only)."""
+    import ast
+
+    import jupytext
+    sources = []
+    for chapter in sorted((ROOT / "book").glob("[0-9][0-9]-*.md")):
+        for cell in jupytext.read(chapter, fmt="md:myst").cells:
+            if cell.cell_type == "code":
+                code = "\n".join(line for line in cell.source.splitlines() if not line.lstrip().startswith(("%", "!")))
+                sources.append((f"{chapter.name}", code))
+    for path in sorted((ROOT / "src" / "prp3lib").rglob("*.py")):
+        sources.append((str(path.relative_to(ROOT)), path.read_text()))
+    found = {}
+    for where, code in sources:
+        for node in ast.walk(ast.parse(code)):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import)
+                     else [node.module] if isinstance(node, ast.ImportFrom) and node.level == 0 else [])
+            for name in names:
+                found.setdefault(name, where)
+    return found
+
+
+def _closure(pins):
+    """The distributions that installing ``pins`` installs (their requirements, recursively, no extras)."""
+    from importlib.metadata import PackageNotFoundError, requires
+    from packaging.requirements import Requirement
+    from packaging.utils import canonicalize_name
+    seen, todo = set(), [canonicalize_name(p) for p in pins]
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        try:
+            reqs = requires(name) or []
+        except PackageNotFoundError:
+            continue
+        for text in reqs:
+            req = Requirement(text)
+            if req.marker is None or req.marker.evaluate({"extra": ""}):
+                todo.append(canonicalize_name(req.name))
+    return seen
+
+
+def _missing_from(pins):
+    """Top-level modules imported by the chapters or prp3lib that ``pins`` would not install."""
+    from importlib.metadata import packages_distributions
+    from packaging.utils import canonicalize_name
+    provided = packages_distributions()
+    have = _closure(pins)
+    missing = {}
+    for name, where in _imported_modules().items():
+        top = name.split(".")[0]
+        if top in sys.stdlib_module_names or top == "prp3lib":     # prp3lib: binder/postBuild
+            continue
+        dists = {canonicalize_name(d) for d in provided.get(top, [])}
+        assert dists, f"{where} imports {name}, which no installed distribution provides"
+        if not dists & have:
+            missing[top] = where
+    return missing
+
+
+def test_binder_installs_every_module_the_chapters_import():
+    pins = _pins(ROOT / "binder" / "requirements.txt")
+    assert _missing_from(pins) == {}
+    # the check finds a missing requirement: without scipy and mujoco (binder/ before 0.2.0)
+    missing = _missing_from({k: v for k, v in pins.items() if k not in ("scipy", "mujoco")})
+    assert sorted(missing) == ["mujoco", "scipy"], missing
+
+
+def test_version_is_single_sourced():
+    import prp3lib
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert prp3lib.__version__ == project["version"] == "0.2.0"
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    assert cff["version"] == project["version"]
+    assert [r["version"] for r in cff["references"] if r["title"].startswith("prp3lib")] == [project["version"]]
+    assert re.search(rf"^## {re.escape(project['version'])} \(\d{{4}}-\d\d-\d\d\)$",
+                     (ROOT / "CHANGELOG.md").read_text(), re.M)
+
+
+def test_citation_names_the_repository():
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    url = (yaml.safe_load((ROOT / "_config.yml").read_text())["repository"] or {}).get("url") or ""
+    if url:
+        assert cff["repository-code"] == url.rstrip("/")
+    else:          # the documented placeholder until the repository is published
+        assert cff["repository-code"] == "https://github.com/ORG/prp3-book"
+        assert "placeholder" in (ROOT / "CITATION.cff").read_text()

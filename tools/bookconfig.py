@@ -42,6 +42,28 @@ class BookConfig:
         url = self.repository_url.rstrip("/")
         return f"prp3lib[plot] @ git+{url}{'' if url.endswith('.git') else '.git'}@{self.branch}"
 
+    def release_source(self, version):
+        """The pip requirement of prp3lib at release ``version`` ('' when the repository is unset).
+
+        For a GitHub repository, the student kit's wheel (no reference answers) attached to the
+        release ``v{version}`` (``make release`` writes it); else the library at the tag.
+        """
+        if not self.repository_url:
+            return ""
+        extras = "prp3lib[plot,dynamics]"
+        if self.github:
+            org, repo = self.github
+            wheel = f"prp3lib-{version}-py3-none-any.whl"
+            return f"{extras} @ https://github.com/{org}/{repo}/releases/download/v{version}/{wheel}"
+        url = self.repository_url.rstrip("/")
+        return f"{extras} @ git+{url}{'' if url.endswith('.git') else '.git'}@v{version}"
+
+
+def version(root=ROOT):
+    """The version of the book and of prp3lib: ``project.version`` of pyproject.toml."""
+    import tomllib
+    return tomllib.loads((Path(root) / "pyproject.toml").read_text())["project"]["version"]
+
 
 def load(path=CONFIG) -> BookConfig:
     """Read the shared settings from a _config.yml (missing keys take their defaults)."""

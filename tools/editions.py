@@ -248,11 +248,13 @@ EDITIONS = {"reader": reader_notebook, "student": student_notebook}
 INSTALL_TAG = "remove-cell"
 
 
-def install_cell(config, seed=None, kit=False):
+def install_cell(config, seed=None, kit=False, edition="reader"):
     """The first cell of a notebook edition: install prp3lib when it is not importable.
 
-    From the configured repository (``config.pip_source()``), or, in the student
-    kit (``kit=True``), from the kit's wheel; for a seed it also sets the seed.
+    The reader edition from the configured repository (``config.pip_source()``), the
+    student and course editions the student kit's wheel of the released version
+    (``config.release_source``), the student kit (``kit=True``) the kit's own wheel;
+    for a seed it also sets the seed.
     """
     lines = ["# Set-up for Colab, a JupyterHub or Binder: install prp3lib if it is missing.",
              "import importlib.util, subprocess, sys",
@@ -265,8 +267,8 @@ def install_cell(config, seed=None, kit=False):
                   "`pip install -r requirements.txt` in the kit's folder\")",
                   '    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", wheels[0]])']
     elif config.pip_source():
-        lines.append(f'    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", '
-                     f'{config.pip_source()!r}])')
+        source = config.pip_source() if edition == "reader" else config.release_source(bookconfig.version())
+        lines.append(f'    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", {source!r}])')
     else:
         lines.append('    raise ModuleNotFoundError("prp3lib is not installed: install it from the book\'s '
                      'repository (pip install -e . in a clone)")')
@@ -286,7 +288,7 @@ def finish(nb, name, config, seed=None, substitutions=None, bibfile=None, fmt="i
     myst2md.MystError
         For an unknown citation key or substitution.
     """
-    nb.cells.insert(0, install_cell(config, seed, kit=kit))
+    nb.cells.insert(0, install_cell(config, seed, kit=kit, edition=nb.metadata.get("prp3_edition", "reader")))
     if fmt == "ipynb":
         for k, cell in enumerate(nb.cells):
             if cell.get("cell_type") == "markdown":

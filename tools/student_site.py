@@ -32,7 +32,7 @@ import editions  # noqa: E402
 
 ROOT = editions.ROOT
 DEFAULT_OUT = ROOT / "_build" / "student-src"
-INSTRUCTOR_PAGES = {"book/instructors"}
+INSTRUCTOR_PAGES = {"book/instructors", "book/course-guide"}
 _INSTRUCTOR_SECTION = re.compile(r"^## [^\n]*instructor[^\n]*\n.*?(?=^## |\Z)", re.M | re.S | re.I)
 
 

@@ -12,6 +12,14 @@ Examples
 (7, 3)
 """
 
+from importlib.metadata import PackageNotFoundError as _NotInstalled
+from importlib.metadata import version as _version
+
+try:  # one source: the version of pyproject.toml, as installed (pip install -e . or the wheel)
+    __version__ = _version("prp3lib")
+except _NotInstalled:  # pragma: no cover - a source tree on sys.path, never installed
+    __version__ = "0+unknown"
+
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .robot import LEGS, Robot
 from .trajectory import CosineTrajectory, PoseTrajectory, QuinticTrajectory
