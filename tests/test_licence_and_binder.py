@@ -1,11 +1,15 @@
-"""Licence, citation and the Binder specification (static checks of the files)."""
+"""Licence, citation, the version and the Binder specification (static checks; one fresh venv, coursework)."""
 from __future__ import annotations
 
+import os
 import re
+import shutil
+import subprocess
 import sys
 import tomllib
 from pathlib import Path
 
+import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -54,8 +58,8 @@ def test_binder_pins_python_and_the_book_requirements():
 
 
 # ------------------------------------------------------------------ what binder/ must install
-def _imported_modules():
-    """Every module the chapters' code cells and prp3lib's sources import (absolute imports only)."""
+def _imported_modules(library=True):
+    """Every module the chapters' code cells and (``library``) prp3lib's sources import (absolute imports)."""
     import ast
 
     import jupytext
@@ -65,7 +69,7 @@ def _imported_modules():
             if cell.cell_type == "code":
                 code = "\n".join(line for line in cell.source.splitlines() if not line.lstrip().startswith(("%", "!")))
                 sources.append((f"{chapter.name}", code))
-    for path in sorted((ROOT / "src" / "prp3lib").rglob("*.py")):
+    for path in sorted((ROOT / "src" / "prp3lib").rglob("*.py")) if library else ():
         sources.append((str(path.relative_to(ROOT)), path.read_text()))
     found = {}
     for where, code in sources:
@@ -144,3 +148,81 @@ def test_citation_names_the_repository():
     else:          # the documented placeholder until the repository is published
         assert cff["repository-code"] == "https://github.com/ORG/prp3-book"
         assert "placeholder" in (ROOT / "CITATION.cff").read_text()
+
+
+@pytest.mark.coursework
+def test_binder_and_the_install_cell_in_a_fresh_venv(tmp_path):
+    """binder/requirements.txt in a fresh python3.11 venv, then the two ways prp3lib gets there.
+
+    1. The student notebooks' first cell (Colab, a hub without prp3lib): it installs the student
+       kit's wheel of the release; the release is served here from 127.0.0.1 at the path GitHub
+       gives release assets (the cell's host is the only thing changed). Every module the
+       chapters import then imports, and the library has no reference answers.
+    2. binder/postBuild (as repo2docker runs it, in the repository): prp3lib from the repository;
+       every module the chapters and prp3lib import then imports.
+    """
+    import functools
+    import http.server
+    import importlib.util
+    import threading
+    import zipfile
+
+    def tool(name):
+        spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
+        module = sys.modules.setdefault(name, importlib.util.module_from_spec(spec))
+        spec.loader.exec_module(module)
+        return module
+
+    python = shutil.which("python3.11")
+    assert python, "python3.11 is needed (binder/runtime.txt)"
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PRP3_SEED", "VIRTUAL_ENV")}
+    venv = tmp_path / "venv"
+    env.update(PATH=f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '')}", MPLBACKEND="Agg")
+
+    def run(*cmd, cwd=tmp_path, timeout=1200):
+        res = subprocess.run([str(c) for c in cmd], cwd=cwd, env=env, capture_output=True, text=True,
+                             timeout=timeout)
+        assert res.returncode == 0, " ".join(map(str, cmd)) + "\n" + res.stdout[-3000:] + res.stderr[-3000:]
+        return res.stdout
+
+    run(python, "-m", "venv", venv)
+    run(venv / "bin" / "pip", "install", "--disable-pip-version-check", "-q", "-r", ROOT / "binder" / "requirements.txt")
+    py = venv / "bin" / "python"
+    assert run(py, "-c", "import importlib.util as u; print(u.find_spec('prp3lib'))").strip() == "None"
+
+    # 1. the install cell, against the release served locally
+    version = tool("bookconfig").version()
+    tool("kit").write_kit(tmp_path / "kit.zip", seed=None, iterations=50)
+    assets = tmp_path / "www" / "test-org" / "test-book" / "releases" / "download" / f"v{version}"
+    assets.mkdir(parents=True)
+    with zipfile.ZipFile(tmp_path / "kit.zip") as zf:
+        wheel = next(n for n in zf.namelist() if n.endswith(".whl"))
+        (assets / wheel.rsplit("/", 1)[1]).write_bytes(zf.read(wheel))
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(tmp_path / "www"))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        cfg = tool("bookconfig").BookConfig(repository_url="https://github.com/test-org/test-book")
+        cell = tool("editions").install_cell(cfg, edition="student").source
+        assert cell.count("https://github.com/") == 1
+        cell = cell.replace("https://github.com/", f"http://127.0.0.1:{server.server_address[1]}/")
+        run(py, "-c", cell)
+    finally:
+        server.shutdown()
+    chapter_modules = sorted(_imported_modules(library=False))
+    out = run(py, "-c", "import importlib, prp3lib, prp3lib.exercises as e\n"
+                        f"for m in {chapter_modules!r}: importlib.import_module(m)\n"
+                        "print(prp3lib.__version__, hasattr(e, 'reference'), "
+                        "importlib.util.find_spec('prp3lib.exercises.ch03_geometry'))")
+    assert out.split() == [version, "False", "None"]
+    run(py, "-c", cell.replace("subprocess.check_call", "raise SystemExit"))   # installed: the cell does nothing
+
+    # 2. binder/postBuild, in the repository, with the image's prefix
+    run(venv / "bin" / "pip", "uninstall", "-y", "-q", "prp3lib")
+    run("bash", ROOT / "binder" / "postBuild", cwd=ROOT)
+    modules = sorted(_imported_modules())
+    out = run(py, "-c", "import importlib, prp3lib, prp3lib.exercises as e\n"
+                        f"for m in {modules!r}: importlib.import_module(m)\n"
+                        "print(prp3lib.__version__, hasattr(e, 'reference'), prp3lib.__file__)")
+    assert out.split()[:2] == [version, "True"] and str(ROOT / "src") in out
+    assert (venv / "share" / "jupyter" / "lab" / "settings" / "overrides.json").is_file()
