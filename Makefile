@@ -37,7 +37,7 @@ EXPLORE_DIR  ?= _build/explore
 EXPLORE_PORT ?= 0
 EXPLORE_NB   := 11-explorer.md
 
-.PHONY: all help setup venv vendor book notebooks student student-notebooks course answers pages \
+.PHONY: all help setup venv vendor book notebooks student student-notebooks course answers pages release \
         test unit nbval test-student test-coursework \
         browser browser-lab browser-explorer lab explore bench bench-explorer clean distclean
 
@@ -120,6 +120,18 @@ student: student-notebooks
 ## nbgrader course directory in _build/course (SEED=N: numbers of seed N); see book/instructors.md.
 course: setup
 	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)"
+
+# The student notebooks' first cell installs RELEASE_WHEEL from the GitHub release v$(VERSION)
+# (tools/bookconfig.py release_source): attach it to that release.
+VERSION   = $(shell sed -n 's/^version = "\(.*\)"/\1/p' pyproject.toml)
+RELEASE   := _build/release
+RELEASE_WHEEL = $(RELEASE)/prp3lib-$(VERSION)-py3-none-any.whl
+## The release's assets in _build/release: the student kit and its wheel (attach both to the GitHub release vVERSION).
+release: student
+	rm -rf $(RELEASE) && mkdir -p $(RELEASE)
+	cp $(KIT) $(RELEASE)/prp3-student-kit-$(VERSION).zip
+	$(PY) -c 'import sys, zipfile; z = zipfile.ZipFile(sys.argv[1]); n = [x for x in z.namelist() if x.endswith(".whl")]; open(sys.argv[2], "wb").write(z.read(n[0]))' $(KIT) $(RELEASE_WHEEL)
+	@echo "Release v$(VERSION): attach $(abspath $(RELEASE))/* to the GitHub release v$(VERSION)"
 
 ## Answer key (HTML) of every exercise for SEED=N in _build/answers (instructors only).
 answers: setup

@@ -233,11 +233,14 @@ class Server:
                 hops.append(location)
         target = urllib.parse.urlsplit(location)
         assert target.path == f"/user/{self.name}/git-pull", location
-        query = urllib.parse.parse_qs(target.query)
-        _, text, _ = self.http.request("GET", f"/git-pull/api?{target.query}", raw=True, timeout=120)
+        self.pull_api(target.query)
+        return urllib.parse.parse_qs(target.query)
+
+    def pull_api(self, query):
+        """nbgitpuller's API (what its page calls): an event stream that must end in ``finished``."""
+        _, text, _ = self.http.request("GET", f"/git-pull/api?{query}", raw=True, timeout=120)
         phases = [json.loads(line[5:]) for line in text.splitlines() if line.startswith("data:")]
         assert phases and phases[-1].get("phase") == "finished", text[-2000:]
-        return query
 
 
 class Hub:
@@ -466,6 +469,15 @@ def test_a_class_on_a_hub(tmp_path):
                         assert model["type"] in ("notebook", "file") and Path(opened).stem == ch.stem
                         folders.setdefault(edition, set()).add(opened.split("/")[0])
                 assert all(len(f) == 1 for f in folders.values()) and folders["reader"] != folders["student"]
+                # the student Binder link: Binder's image has nbgitpuller, the link's urlpath pulls the notebook
+                binder = ext.launch_url(cfg, "student", "binder", "https://mybinder.org", f"book/{ASSIGNMENT}")
+                inner = urllib.parse.parse_qs(urllib.parse.urlsplit(binder).query)["urlpath"][0]
+                assert inner.startswith("git-pull?")
+                query = urllib.parse.parse_qs(inner.removeprefix("git-pull?"))
+                query["repo"] = [str(repo)]
+                server.pull_api(urllib.parse.urlencode(query, doseq=True))
+                opened = query["urlpath"][0].removeprefix("lab/tree/")
+                assert server.http.request("GET", f"/api/contents/{urllib.parse.quote(opened)}?content=0")["type"] == "notebook"
                 log(f"{student} pulled {2 * len(chapters)} chapter links into "
                     f"{sorted(set().union(*folders.values()))}")
                 # what this student sees, in a kernel of their own server: each exercise's numbers, and
