@@ -55,6 +55,8 @@ COURSE_ID = "prp3-book"
 INSTRUCTOR = "instructor"
 REPO_NAME = "prp3-book"            # the GitHub repository's name: nbgitpuller's default folder
 START = time.monotonic()
+#: The guide's blocks that another test runs.
+RUN_ELSEWHERE = {"guide-users-env": "tests/test_licence_and_binder.py::test_binder_and_the_install_cell_in_a_fresh_venv"}
 pytestmark = pytest.mark.coursework
 
 
@@ -319,6 +321,19 @@ c.JupyterHub.load_roles = [{{"name": "course-admin", "services": ["course-admin"
         self._record()
         return Server(self, name, token, password)
 
+    def memory_mb(self, name):
+        """Resident memory (MB) of ``name``'s single-user server and its kernels."""
+        import psutil
+        total = 0
+        for p in psutil.Process(self.proc.pid).children(recursive=True):
+            try:
+                if p.environ().get("JUPYTERHUB_USER") == name and "jupyterhub-singleuser" in " ".join(p.cmdline()):
+                    total += sum(q.memory_info().rss for q in [p, *p.children(recursive=True)])
+            except psutil.Error:
+                continue
+        assert total > 0, f"no server of {name} found"
+        return total / 2**20
+
     def _record(self):
         import psutil
         try:
@@ -395,10 +410,14 @@ def test_a_class_on_a_hub(tmp_path):
     blocks = guide_blocks(GUIDE.read_text())
     ran = set()
 
-    # the guide's shared nbgrader configuration, with the exchange in the temp directory
+    # the guide's exchange and shared nbgrader configuration, the exchange in the temp directory
     exchange = tmp_path / "exchange"
-    exchange.mkdir()
-    exchange.chmod(0o777)
+    lang, script = blocks["guide-exchange"]
+    assert "/srv/nbgrader/exchange" in script
+    subprocess.run(["bash", "-c", script.replace("sudo ", "").replace("/srv/nbgrader/exchange", str(exchange))],
+                   check=True)
+    assert exchange.stat().st_mode & 0o777 == 0o777
+    ran.add("guide-exchange")
     etc = tmp_path / "etc-jupyter"
     etc.mkdir()
     lang, shared = blocks["guide-shared-config"]
@@ -527,6 +546,8 @@ def test_a_class_on_a_hub(tmp_path):
             for f in [pool.submit(student_submits, s) for s in students]:
                 f.result()
         assert len(list((exchange / COURSE_ID / "inbound").iterdir())) == 2
+        log("memory of each student's server and kernel after the work: "
+            + ", ".join(f"{s} {hub.memory_mb(s):.0f} MB" for s in students))
 
         # the instructor: collect, autograde, feedback, re-grade one student, export (the guide's blocks)
         for name in ("guide-collect", "guide-feedback"):
@@ -557,7 +578,7 @@ def test_a_class_on_a_hub(tmp_path):
         assert got == expected
         lms = list(csv.DictReader((course / "grades-lms.csv").read_text().splitlines()))
         assert {row["student_id"]: float(row[ASSIGNMENT]) for row in lms if row["student_id"] in students} == expected
-        assert ran == set(blocks), f"blocks of the guide no test runs: {sorted(set(blocks) - ran)}"
+        assert ran | set(RUN_ELSEWHERE) == set(blocks), f"blocks of the guide no test runs: {sorted(set(blocks) - ran)}"
     finally:
         hub.stop()
     log("hub stopped")

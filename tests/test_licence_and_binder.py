@@ -158,8 +158,9 @@ def test_binder_and_the_install_cell_in_a_fresh_venv(tmp_path):
        kit's wheel of the release; the release is served here from 127.0.0.1 at the path GitHub
        gives release assets (the cell's host is the only thing changed). Every module the
        chapters import then imports, and the library has no reference answers.
-    2. binder/postBuild (as repo2docker runs it, in the repository): prp3lib from the repository;
-       every module the chapters and prp3lib import then imports.
+    2. The course guide's users' environment (book/course-guide.md, block guide-users-env), then
+       binder/postBuild (as repo2docker runs it), each in a copy of the repository: prp3lib from
+       the repository; every module the chapters and prp3lib import then imports.
     """
     import functools
     import http.server
@@ -217,12 +218,24 @@ def test_binder_and_the_install_cell_in_a_fresh_venv(tmp_path):
     assert out.split() == [version, "False", "None"]
     run(py, "-c", cell.replace("subprocess.check_call", "raise SystemExit"))   # installed: the cell does nothing
 
-    # 2. binder/postBuild, in the repository, with the image's prefix
-    run(venv / "bin" / "pip", "uninstall", "-y", "-q", "prp3lib")
-    run("bash", ROOT / "binder" / "postBuild", cwd=ROOT)
+    # 2. the course guide's users' environment (a hub's), then binder/postBuild (Binder's), each in a
+    #    copy of the repository; the guide's block without sudo, the venv's pip first on PATH
+    clone = tmp_path / "clone"
+    for item in ("binder", "src", "tools", "pyproject.toml", "README.md", "LICENSE", "LICENSE-CODE"):
+        copy = shutil.copytree if (ROOT / item).is_dir() else shutil.copy2
+        copy(ROOT / item, clone / item, **({"ignore": shutil.ignore_patterns("__pycache__", "*.egg-info")}
+                                             if (ROOT / item).is_dir() else {}))
+    guide = (ROOT / "book" / "course-guide.md").read_text()
+    block = re.search(r"^```\{code-block\} bash\n:name: guide-users-env\n(?::\w+:[^\n]*\n)*\n(.*?)^```$",
+                      guide, re.M | re.S).group(1)
     modules = sorted(_imported_modules())
-    out = run(py, "-c", "import importlib, prp3lib, prp3lib.exercises as e\n"
-                        f"for m in {modules!r}: importlib.import_module(m)\n"
-                        "print(prp3lib.__version__, hasattr(e, 'reference'), prp3lib.__file__)")
-    assert out.split()[:2] == [version, "True"] and str(ROOT / "src") in out
+    importer = ("import importlib, prp3lib, prp3lib.exercises as e\n"
+                f"for m in {modules!r}: importlib.import_module(m)\n"
+                "print(prp3lib.__version__, hasattr(e, 'reference'), prp3lib.__file__)")
+    for step in (block.replace("sudo -E ", ""), f"bash {clone / 'binder' / 'postBuild'}"):
+        run(venv / "bin" / "pip", "uninstall", "-y", "-q", "prp3lib")
+        run("bash", "-c", step, cwd=clone)
+        out = run(py, "-c", importer)
+        assert out.split()[:2] == [version, "True"], (step, out)
+    assert str(clone / "src") in out                     # postBuild: editable, from the repository
     assert (venv / "share" / "jupyter" / "lab" / "settings" / "overrides.json").is_file()
