@@ -119,7 +119,7 @@ student: student-notebooks
 
 ## nbgrader course directory in _build/course (SEED=N: numbers of seed N); see book/instructors.md.
 course: setup
-	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)"
+	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)"
 
 # The student notebooks' first cell installs RELEASE_WHEEL from the GitHub release v$(VERSION)
 # (tools/bookconfig.py release_source): attach it to that release.
@@ -133,9 +133,11 @@ release: student
 	$(PY) -c 'import sys, zipfile; z = zipfile.ZipFile(sys.argv[1]); n = [x for x in z.namelist() if x.endswith(".whl")]; open(sys.argv[2], "wb").write(z.read(n[0]))' $(KIT) $(RELEASE_WHEEL)
 	@echo "Release v$(VERSION): attach $(abspath $(RELEASE))/* to the GitHub release v$(VERSION)"
 
-## Answer key (HTML) of every exercise for SEED=N in _build/answers (instructors only).
+## Answer sheets (HTML + JSON) in _build/answers, instructors only: STUDENT=id, or ROSTER=file.csv (header id),
+## or the book's numbers; the course secret from COURSE=dir (default _build/course), SECRET= or SECRET_FILE=.
 answers: setup
-	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)"
+	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)" --student "$(if $(filter _build/student,$(STUDENT)),,$(STUDENT))" --roster "$(ROSTER)" \
+	  --secret "$(SECRET)" --secret-file "$(SECRET_FILE)" --course "$(COURSE)"
 
 ## Assemble the published site in _build/pages: the reader site, the student site under student/.
 pages:
