@@ -37,7 +37,7 @@ EXPLORE_DIR  ?= _build/explore
 EXPLORE_PORT ?= 0
 EXPLORE_NB   := 11-explorer.md
 
-.PHONY: all help setup venv vendor book notebooks student student-notebooks course answers pages release \
+.PHONY: all help setup venv vendor book notebooks student student-notebooks course course-setup answers pages release \
         test unit nbval test-student test-coursework \
         browser browser-lab browser-explorer lab explore bench bench-explorer clean distclean
 
@@ -117,9 +117,16 @@ student: student-notebooks
 	@echo "Student site: $(abspath $(STUDENT)/html/index.html)"
 	@echo "Student kit:  $(abspath $(KIT))"
 
-## nbgrader course directory in _build/course (SEED=N: numbers of seed N); see book/instructors.md.
+# The grading kernel runs as the user KERNEL_USER (created by course-setup; root needed).
+KERNEL_USER ?= prp3-kernel
+## nbgrader course directory in _build/course (SEED=N: numbers of seed N) with its grading kernel; see book/instructors.md.
 course: setup
 	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)"
+	$(MAKE) --no-print-directory course-setup
+
+## The course's grading kernel (as root): user KERNEL_USER, kernel/env with the student kit, permissions, boundary check.
+course-setup: setup
+	$(PY) tools/course_setup.py --course $(COURSE) --user $(KERNEL_USER)
 
 # The student notebooks' first cell installs RELEASE_WHEEL from the GitHub release v$(VERSION)
 # (tools/bookconfig.py release_source): attach it to that release.
@@ -175,8 +182,9 @@ test-student: student-notebooks
 
 # test_student_site.py searches _build/student and the kit for every reference answer;
 # test_student_kit.py installs the kit in a fresh python3.11 venv (minutes: pip's cache
-# helps); test_nbgrader.py is the round trip; test_launch.py builds a small site.
-## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader, launch links.
+# helps); test_nbgrader.py is the round trip and test_grading.py the cheats (both as root: the
+# grading kernel runs as the user prp3-kernel-test); test_launch.py builds a small site.
+## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader and its cheats, launch links.
 test-coursework: student
 	$(PYTEST) -v -p no:cacheprovider -m coursework tests/
 
