@@ -119,9 +119,9 @@ student: student-notebooks
 
 # The grading kernel runs as the user KERNEL_USER (created by course-setup; root needed).
 KERNEL_USER ?= prp3-kernel
-## nbgrader course directory in _build/course (SEED=N: numbers of seed N) with its grading kernel; see book/instructors.md.
+## nbgrader course directory in _build/course (SEED=N, ROSTER=csv, CHAPTERS=book/NN-x.md ...) with its grading kernel; see book/instructors.md.
 course: setup
-	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)"
+	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)" $(CHAPTERS)
 	$(MAKE) --no-print-directory course-setup
 
 ## The course's grading kernel (as root): user KERNEL_USER, kernel/env with the student kit, permissions, boundary check.

@@ -56,7 +56,8 @@ INSTRUCTOR = "instructor"
 REPO_NAME = "prp3-book"            # the GitHub repository's name: nbgitpuller's default folder
 START = time.monotonic()
 #: The guide's blocks that another test runs.
-RUN_ELSEWHERE = {"guide-users-env": "tests/test_licence_and_binder.py::test_binder_and_the_install_cell_in_a_fresh_venv"}
+RUN_ELSEWHERE = {"guide-users-env": "tests/test_licence_and_binder.py::test_binder_and_the_install_cell_in_a_fresh_venv",
+                 "guide-exam": "tests/test_hub.py::test_an_exam_has_numbers_of_its_own"}
 pytestmark = pytest.mark.coursework
 
 
@@ -186,9 +187,10 @@ class Server:
         self.http = Http(f"{hub.public}/user/{name}", token)
         self.kernel = None
 
-    def run(self, code, timeout=240):
+    def run(self, code, timeout=240, path=""):
+        """Run ``code`` in the user's kernel (started in folder ``path`` of their server on first use)."""
         if self.kernel is None:
-            self.kernel = self.http.request("POST", "/api/kernels", {"name": "python3"})["id"]
+            self.kernel = self.http.request("POST", "/api/kernels", {"name": "python3", "path": path})["id"]
         ws = f"ws://127.0.0.1:{self.hub.port}/user/{self.name}/api/kernels/{self.kernel}/channels"
         out, error = asyncio.run(_execute(ws, self.token, code, timeout))
         assert error is None, f"{self.name}'s kernel: {error}\n{out[-3000:]}"
@@ -255,6 +257,7 @@ class Hub:
         self.admin_token = secrets.token_hex(32)
         self.home = tmp / "home"
         self.home.mkdir()
+        self.home.chmod(0o711)
         args = ["--allow-root"] if os.geteuid() == 0 else []
         config = f"""
 c = get_config()  # noqa
@@ -396,6 +399,17 @@ def published_repository(path, chapters):
 
 
 # ------------------------------------------------------------------ the test
+@pytest.fixture
+def course_tmp():
+    """A temporary folder the grading kernel's user can traverse (pytest's own are 0700, as a home
+    the kernel's user cannot enter would be: the course set-up then refuses)."""
+    import tempfile
+    path = Path(tempfile.mkdtemp(prefix="prp3-hub-"))
+    path.chmod(0o711)
+    yield path
+    shutil.rmtree(path, ignore_errors=True)
+
+
 def _grades_csv(path):
     with open(path, newline="") as f:
         return {row["student_id"]: row for row in csv.DictReader(f)}
@@ -405,7 +419,8 @@ def _solution_code(cell_source):
     return cell_source.replace("### BEGIN SOLUTION\n", "").replace("\n### END SOLUTION", "")
 
 
-def test_a_class_on_a_hub(tmp_path):
+def test_a_class_on_a_hub(course_tmp):
+    tmp_path = course_tmp
     assert CHP.is_file(), "configurable-http-proxy is not installed: run `npm ci` (make setup)"
     blocks = guide_blocks(GUIDE.read_text())
     ran = set()
@@ -441,7 +456,9 @@ def test_a_class_on_a_hub(tmp_path):
             logins = {name: pool.submit(hub.login, name, "any password") for name in [INSTRUCTOR, *students]}
             # the course as `make course` writes it, from the instructor's clone of the repository
             home.mkdir(parents=True, exist_ok=True)
+            home.chmod(0o711)                  # the grading kernel's user reaches the course
             (home / "prp3-book-src").symlink_to(ROOT)
+            (home / "students.csv").write_text(roster_text)
             lang, make_course = blocks["guide-make-course"]
             env = {k: v for k, v in os.environ.items() if not k.startswith(("PRP3_", "JUPYTER"))}
             res = subprocess.run(["bash", "-c", make_course], cwd=home, env=dict(env, HOME=str(home)),
@@ -449,7 +466,6 @@ def test_a_class_on_a_hub(tmp_path):
             assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
             assert (course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
             ran.add("guide-make-course")
-            (course / "students.csv").write_text(roster_text)
             repo = tmp_path / "github" / REPO_NAME
             chapters = [ROOT / "book" / f"{ASSIGNMENT}.md", ROOT / "book" / "01-robot.md"]
             published_repository(repo, chapters)
@@ -474,7 +490,7 @@ def test_a_class_on_a_hub(tmp_path):
             setup = next(c.source for c in source.cells[1:] if c.cell_type == "code" and "import" in c.source)
 
             def student_works(student):
-                """Pull the book's hub links, then run the exercises in a kernel: (numbers seen, answers)."""
+                """Follow the book's hub links and the student Binder link's pull."""
                 server = servers[student]
                 folders = {}
                 for edition in ("reader", "student"):
@@ -499,30 +515,36 @@ def test_a_class_on_a_hub(tmp_path):
                 assert server.http.request("GET", f"/api/contents/{urllib.parse.quote(opened)}?content=0")["type"] == "notebook"
                 log(f"{student} pulled {2 * len(chapters)} chapter links into "
                     f"{sorted(set().union(*folders.values()))}")
-                # what this student sees, in a kernel of their own server: each exercise's numbers, and
-                # the answers of the worked solutions for those numbers
+
+            def student_fetches(student):
+                """Fetch from the Assignments tab's API; in a kernel in the assignment's folder, the
+                numbers this student sees and the answers of the worked solutions for them."""
+                server = servers[student]
+                listed = server.http.request("GET", f"/assignments?course_id={COURSE_ID}")
+                assert [a["assignment_id"] for a in listed["value"] if a["status"] == "released"] == [ASSIGNMENT]
+                server.http.request("POST", "/assignments/fetch", {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
                 code = [setup, "import json, numpy", "from prp3lib.exercises import values",
                         f"print('SEEN', json.dumps({{l: values(l) for l in {labels!r}}}))"]
                 for label, solution in solutions:
                     code += [solution, f"print('ANSWER', {label!r}, "
                                        "json.dumps(numpy.asarray(answer, dtype=float).tolist()))"]
-                out = server.run("\n".join(code))
+                out = server.run("\n".join(code), path=ASSIGNMENT)
                 seen = json.loads(re.search(r"^SEEN (.*)$", out, re.M).group(1))
                 mine = {m.group(1): json.loads(m.group(2)) for m in re.finditer(r"^ANSWER (\S+) (.*)$", out, re.M)}
                 return seen, mine
 
-            work = {student: pool.submit(student_works, student) for student in students}
-            seen = {s: f.result()[0] for s, f in work.items()}
-            answers = {s: f.result()[1] for s, f in work.items()}
+            pulls = [pool.submit(student_works, student) for student in students]
             released.result()
             assert (exchange / COURSE_ID / "outbound" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
+            for f in pulls:
+                f.result()
+            work = {student: pool.submit(student_fetches, student) for student in students}
+            seen = {s: f.result()[0] for s, f in work.items()}
+            answers = {s: f.result()[1] for s, f in work.items()}
 
             def student_submits(student):
-                """Fetch from the Assignments tab's API, write the answers, save, submit."""
+                """Write the answers into the fetched notebook, save it (contents API), submit."""
                 server = servers[student]
-                listed = server.http.request("GET", f"/assignments?course_id={COURSE_ID}")
-                assert [a["assignment_id"] for a in listed["value"] if a["status"] == "released"] == [ASSIGNMENT]
-                server.http.request("POST", "/assignments/fetch", {"course_id": COURSE_ID, "assignment_id": ASSIGNMENT})
                 path = f"/api/contents/{ASSIGNMENT}/{ASSIGNMENT}.ipynb"
                 nb = server.http.request("GET", path)
                 cells = [c for c in nb["content"]["cells"] if c["cell_type"] == "code"
@@ -568,10 +590,25 @@ def test_a_class_on_a_hub(tmp_path):
         ran.add("guide-export")
         log(f"{INSTRUCTOR} re-graded {students[1]} and exported the grades")
 
-        # the grades each answer deserves, from the answers submitted (not from nbgrader)
-        same_first = seen[students[0]][labels[0]] == seen[students[1]][labels[0]]
-        expected = {students[0]: float(len(labels)),
-                    students[1]: float(len(labels) - 1 - (0 if same_first else 1))}
+        # each student's own numbers: different for every exercise with parameters
+        with_params = [label for label in labels if seen[students[0]][label]]
+        assert with_params and labels[0] in with_params
+        for label in with_params:
+            assert seen[students[0]][label] != seen[students[1]][label], label
+        # the instructor's references (course secret + student id) against the answers the worked
+        # solutions gave in each student's kernel (their numbers from the released table)
+        import numpy as np
+        from prp3lib.exercises import answer_key, read_secret
+        secret = read_secret(course)
+        for student in students:
+            key = answer_key(student, secret)
+            for label in labels:
+                assert np.allclose(answers[student][label], key[label], rtol=1e-6, atol=1e-12), (student, label)
+        assert not np.allclose(answers[students[0]][labels[0]], answer_key(students[1], secret)[labels[0]],
+                               rtol=1e-2)
+        # the grades each answer deserves, from the answers submitted (not from nbgrader): the first
+        # student all; the second none for the copied answer (another's numbers) and the wrong one
+        expected = {students[0]: float(len(labels)), students[1]: float(len(labels) - 2)}
         grades = _grades_csv(course / "grades.csv")
         got = {s: float(grades[s]["score"]) for s in students}
         log(f"grades.csv: {got} (expected {expected}); max {grades[students[0]]['max_score']}")
@@ -579,6 +616,9 @@ def test_a_class_on_a_hub(tmp_path):
         lms = list(csv.DictReader((course / "grades-lms.csv").read_text().splitlines()))
         assert {row["student_id"]: float(row[ASSIGNMENT]) for row in lms if row["student_id"] in students} == expected
         assert ran | set(RUN_ELSEWHERE) == set(blocks), f"blocks of the guide no test runs: {sorted(set(blocks) - ran)}"
+    except BaseException:
+        print(f"hub log (tail):\n{hub.log()}")
+        raise
     finally:
         hub.stop()
     log("hub stopped")
@@ -592,3 +632,54 @@ def test_the_guide_is_an_instructors_page():
     assert "book/course-guide" in site.toc_files(toc)
     assert "book/course-guide" not in site.toc_files(site.student_toc(toc))
     assert "book/instructors" not in site.toc_files(site.student_toc(toc))
+
+
+def test_an_exam_has_numbers_of_its_own(course_tmp):
+    """The guide's exam block, as the instructor (no hub: their environment and the shared config).
+
+    The exam's secret and numbers are compared with a coursework directory written for the same
+    roster and chapter (tools/course.py): every student's every parameterised exercise differs.
+    """
+    import json as _json
+    tmp_path = course_tmp
+    blocks = guide_blocks(GUIDE.read_text())
+    home, etc, exchange = tmp_path / "home", tmp_path / "etc", tmp_path / "exchange"
+    for d in (home, etc, exchange):
+        d.mkdir()
+    home.chmod(0o711)
+    exchange.chmod(0o777)
+    (home / "prp3-book-src").symlink_to(ROOT)
+    roster_text = blocks["guide-roster-csv"][1]
+    (home / "students.csv").write_text(roster_text)
+    ids = [row["id"] for row in csv.DictReader(roster_text.splitlines())]
+    shared = blocks["guide-shared-config"][1]
+    (etc / "nbgrader_config.py").write_text(shared.replace('"/srv/nbgrader/exchange"', repr(str(exchange))))
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("PRP3_", "JUPYTER"))}
+    env.update(HOME=str(home), JUPYTER_CONFIG_PATH=str(etc), JUPYTERHUB_USER=INSTRUCTOR,
+               PATH=f"{BIN}{os.pathsep}{env.get('PATH', '')}")
+    lang, script = blocks["guide-exam"]
+    res = subprocess.run(["bash", "-e", "-c", script], cwd=home, env=env, capture_output=True, text=True, timeout=900)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    exam = home / "prp3-exam"
+    m = re.search(r"CHAPTERS=(\S+)", script)
+    chapter = ROOT / m.group(1)
+    name = re.search(r"generate_assignment (\S+)", script).group(1)
+    released = exchange / COURSE_ID / "outbound" / name
+    assert (released / f"{chapter.stem}.ipynb").is_file() and (released / "prp3-params.json").is_file()
+    from nbgrader.api import Gradebook
+    with Gradebook(f"sqlite:///{exam / 'gradebook.db'}") as gb:
+        assert sorted(s.id for s in gb.students) == sorted(ids)
+    coursework = tmp_path / "coursework"
+    _tool("course").write_course(coursework, [chapter], roster=ids)
+    from prp3lib.exercises import read_secret
+    assert read_secret(exam) != read_secret(coursework)
+    tables = [_json.loads((d / "prp3-params.json").read_text())["students"]
+              for d in (released, coursework / "source" / chapter.stem)]
+    compared = 0
+    for student in ids:
+        for label, row in tables[0][student].items():
+            if row:
+                assert row != tables[1][student][label], (student, label)
+                compared += 1
+    assert compared >= len(ids)
+    log(f"exam {name}: {compared} exercise rows, each unlike the coursework's")

@@ -144,10 +144,9 @@ def judge(label, answer, student):
     """The verdict (``prp3lib.exercises.Feedback``) on ``answer`` to ``label`` for ``student``'s numbers.
 
     The one place that knows where the reference comes from: the instructor's
-    prp3lib, in the grader's process, with the course's seed. With personal
-    numbers (``prp3lib.exercises.grade`` and the course secret ``prp3-secret.txt``
-    in this directory) the last line becomes
-    ``return exercises.grade(label, answer, student=student, secret=exercises.read_secret(HERE))``.
+    prp3lib, in the grader's process: with personal numbers (a course written with a
+    roster: ``personal`` in prp3_course.json) ``prp3lib.exercises.grade`` with the
+    course secret ``prp3-secret.txt`` of this directory, else the course's seed.
     """
     from prp3lib import exercises
     if settings().get("personal"):         # written with a roster: the student's own numbers
