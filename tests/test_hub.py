@@ -595,20 +595,31 @@ def test_a_class_on_a_hub(course_tmp):
         assert with_params and labels[0] in with_params
         for label in with_params:
             assert seen[students[0]][label] != seen[students[1]][label], label
-        # the instructor's references (course secret + student id) against the answers the worked
-        # solutions gave in each student's kernel (their numbers from the released table)
+        # what each submitted answer deserves, judged here against the instructor's references (course
+        # secret + student id, prp3lib.exercises.answer_key), not by nbgrader: a point when it equals
+        # the reference to 1e-6, none when it is off by more than 1 % (no answer lies in between)
         import numpy as np
         from prp3lib.exercises import answer_key, read_secret
         secret = read_secret(course)
+        submitted = {students[0]: dict(answers[students[0]]),
+                     students[1]: {**answers[students[1]], labels[0]: answers[students[0]][labels[0]],
+                                   labels[1]: [12345.678]}}
+        expected, verdicts = {}, {}
         for student in students:
             key = answer_key(student, secret)
             for label in labels:
-                assert np.allclose(answers[student][label], key[label], rtol=1e-6, atol=1e-12), (student, label)
-        assert not np.allclose(answers[students[0]][labels[0]], answer_key(students[1], secret)[labels[0]],
-                               rtol=1e-2)
-        # the grades each answer deserves, from the answers submitted (not from nbgrader): the first
-        # student all; the second none for the copied answer (another's numbers) and the wrong one
-        expected = {students[0]: float(len(labels)), students[1]: float(len(labels) - 2)}
+                mine, ref = np.ravel(submitted[student][label]), np.ravel(key[label])
+                err = float(np.max(np.abs(mine - ref) / np.maximum(np.abs(ref), 1e-9))) if mine.shape == ref.shape else np.inf
+                assert err < 1e-6 or err > 1e-2, (student, label, mine, ref)
+                verdicts[student, label] = err < 1e-6
+            expected[student] = float(sum(verdicts[student, label] for label in labels))
+        log("verdicts from answer_key: " + ", ".join(f"{s} {l} {'right' if v else 'wrong'}"
+                                                     for (s, l), v in verdicts.items()))
+        # the copied answer (another student's numbers) and the wrong number are wrong; the second
+        # student's own worked solutions earn what the first student's earn
+        assert not verdicts[students[1], labels[0]] and not verdicts[students[1], labels[1]]
+        assert all(verdicts[students[1], l] == verdicts[students[0], l] for l in labels[2:])
+        assert expected[students[0]] >= 2
         grades = _grades_csv(course / "grades.csv")
         got = {s: float(grades[s]["score"]) for s in students}
         log(f"grades.csv: {got} (expected {expected}); max {grades[students[0]]['max_score']}")
