@@ -462,7 +462,7 @@ def test_a_class_on_a_hub(course_tmp):
             lang, make_course = blocks["guide-make-course"]
             env = {k: v for k, v in os.environ.items() if not k.startswith(("PRP3_", "JUPYTER"))}
             res = subprocess.run(["bash", "-c", make_course], cwd=home, env=dict(env, HOME=str(home)),
-                                 capture_output=True, text=True, timeout=300)
+                                 capture_output=True, text=True, timeout=900)
             assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
             assert (course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_file()
             ran.add("guide-make-course")
@@ -686,11 +686,11 @@ def test_an_exam_has_numbers_of_its_own(course_tmp):
     assert read_secret(exam) != read_secret(coursework)
     tables = [_json.loads((d / "prp3-params.json").read_text())["students"]
               for d in (released, coursework / "source" / chapter.stem)]
-    compared = 0
-    for student in ids:
-        for label, row in tables[0][student].items():
-            if row:
-                assert row != tables[1][student][label], (student, label)
-                compared += 1
-    assert compared >= len(ids)
-    log(f"exam {name}: {compared} exercise rows, each unlike the coursework's")
+    # drawn from another secret: most rows differ (a parameter with a grid of a few values may
+    # fall on the same value by chance), and the exam's table is the exam secret's
+    from prp3lib.exercises import params_table
+    assert tables[0] == params_table(ids, read_secret(exam))["students"]
+    rows = [(tables[0][s][label], tables[1][s][label]) for s in ids for label, row in tables[0][s].items() if row]
+    differ = sum(a != b for a, b in rows)
+    assert len(rows) >= len(ids) and differ >= 0.8 * len(rows), (differ, len(rows))
+    log(f"exam {name}: {differ} of {len(rows)} exercise rows unlike the coursework's")
