@@ -177,17 +177,6 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
     return out
 
 
-def _keep_kernel_env(out):
-    """Move an existing kernel environment (minutes of pip) aside, to survive the rewrite; its path or None."""
-    env = Path(out) / "kernel" / "env"
-    if not env.is_dir() or env.is_symlink():
-        return None
-    aside = Path(out).parent / f".{Path(out).name}-kernel-env"
-    shutil.rmtree(aside, ignore_errors=True)
-    env.rename(aside)
-    return aside
-
-
 # ------------------------------------------------------------------ personal numbers
 def keep_secret(out, secret=None):
     """The course secret of ``out``: the one given, else the existing prp3-secret.txt, else a new one."""
@@ -215,6 +204,17 @@ def write_params(assignment_dir, roster, secret):
 
 
 # ------------------------------------------------------------------ the course
+def _keep_kernel_env(out):
+    """Move an existing kernel environment (minutes of pip) aside, to survive the rewrite; its path or None."""
+    env = Path(out) / "kernel" / "env"
+    if not env.is_dir() or env.is_symlink():
+        return None
+    aside = Path(out).parent / f".{Path(out).name}-kernel-env"
+    shutil.rmtree(aside, ignore_errors=True)
+    env.rename(aside)
+    return aside
+
+
 def write_course(out, chapters=None, seed=None, roster=None, secret=None):
     """Write the course directory (emptied first, its secret kept); returns the source notebooks written.
 
@@ -229,7 +229,8 @@ def write_course(out, chapters=None, seed=None, roster=None, secret=None):
     write_secret(out, secret)
     (out / "nbgrader_config.py").write_text(CONFIG)
     shutil.copyfile(Path(prp3_grading.__file__), out / "prp3_grading.py")
-    (out / prp3_grading.SETTINGS_FILE).write_text(json.dumps({"seed": seed, "personal": bool(roster)}, indent=1) + "\n")
+    (out / prp3_grading.SETTINGS_FILE).write_text(json.dumps({"seed": seed, "personal": bool(roster)},
+                                                             indent=1) + "\n")
     if kept:
         (out / "kernel").mkdir()
         kept.rename(out / "kernel" / "env")

@@ -144,12 +144,13 @@ def judge(label, answer, student):
     """The verdict (``prp3lib.exercises.Feedback``) on ``answer`` to ``label`` for ``student``'s numbers.
 
     The one place that knows where the reference comes from: the instructor's
-    prp3lib, in the grader's process: with personal numbers (a course written with a
-    roster: ``personal`` in prp3_course.json) ``prp3lib.exercises.grade`` with the
-    course secret ``prp3-secret.txt`` of this directory, else the course's seed.
+    prp3lib, in the grader's process. A course with personal numbers (written with
+    a roster: ``"personal": true`` in the settings) judges against the student's own
+    reference, from the course secret ``prp3-secret.txt`` of this directory
+    (``prp3lib.exercises.grade``); any other course against the course's seed.
     """
     from prp3lib import exercises
-    if settings().get("personal"):         # written with a roster: the student's own numbers
+    if settings().get("personal"):
         return exercises.grade(label, answer, student=student, secret=exercises.read_secret(HERE))
     exercises.set_seed(settings().get("seed"))
     return exercises.check(label, answer)
