@@ -407,7 +407,10 @@ def course_tmp():
     path = Path(tempfile.mkdtemp(prefix="prp3-hub-"))
     path.chmod(0o711)
     yield path
-    shutil.rmtree(path, ignore_errors=True)
+    if os.environ.get("PRP3_KEEP_HUB_TMP"):          # to read the course and the logs after a failure
+        print(f"kept {path}")
+    else:
+        shutil.rmtree(path, ignore_errors=True)
 
 
 def _grades_csv(path):
