@@ -402,9 +402,11 @@ def published_repository(path, chapters):
 @pytest.fixture
 def course_tmp():
     """A temporary folder the grading kernel's user can traverse (pytest's own are 0700, as a home
-    the kernel's user cannot enter would be: the course set-up then refuses)."""
+    the kernel's user cannot enter would be: the course set-up then refuses), outside /tmp (the
+    grading kernel's mount namespace empties /tmp of other users' files)."""
     import tempfile
-    path = Path(tempfile.mkdtemp(prefix="prp3-hub-"))
+    (ROOT / "_build").mkdir(exist_ok=True)
+    path = Path(tempfile.mkdtemp(prefix="hub-test-", dir=ROOT / "_build"))
     path.chmod(0o711)
     yield path
     if os.environ.get("PRP3_KEEP_HUB_TMP"):          # to read the course and the logs after a failure
