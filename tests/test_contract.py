@@ -45,7 +45,7 @@ def time_limit(seconds):
 
 
 def held_statics(t, q, qd):
-    return bias_forces(R, [0, 0, 0], [0, 0, 0])[0]
+    return bias_forces(R, [0, 0, 0], [0, 0, 0])
 
 
 def test_simulate_refuses_degenerate_tolerances_instead_of_hanging():

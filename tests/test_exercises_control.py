@@ -26,7 +26,7 @@ def test_control_1_growth_rate_measured():
     from prp3lib.dynamics import bias_forces
     r = Robot()
     q0 = np.array([0.0, 0.05, 0.0])
-    f0 = bias_forces(r, q0, [0, 0, 0])[0]
+    f0 = bias_forces(r, q0, [0, 0, 0])
     t = np.linspace(0.0, 2.0, 101)
     sim = simulate(r, lambda tk, q, qd: f0, t, q0 + [1e-8, 0, 0], [0, 0, 0], method="DOP853",
                    rtol=1e-11, atol=1e-16)
@@ -55,6 +55,6 @@ def test_control_2_by_hand(seed):
 
 
 def test_control_3_by_hand():
-    # slider A at rest: f10^A = 31.859 N (chapter 8's statics), so kp = 31859 N/m for 1 mm
-    assert reference("control-3") == pytest.approx(31859.0, rel=1e-4)
-    assert not check("control-3", Robot().mass * Robot().g / 3 / 1e-3).ok
+    # slider A at rest: f10^A = 31.859 N (chapter 8's statics), so kp = 31.859 N / 1.5 mm
+    assert reference("control-3") == pytest.approx(31859.0 / 1.5, rel=1e-4)
+    assert not check("control-3", Robot().mass * Robot().g / 3 / 1.5e-3).ok

@@ -37,14 +37,17 @@ import math
 import numpy as np
 
 from .checks import count, finite_array, positive, real_number
-from .dynamics import _one_state
+from .dynamics import actuator_forces, slider_states
+from .engine import one_state
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .geometry import TOL_TYPE_I
 from .robot import Robot
 from .trajectory import PoseTrajectory, evaluate_motion
 from .velocities import TOL_TYPE_II
 
-__all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers"]
+__all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers",
+           "SliderFeedback", "sampled_pd_matrix", "largest_stable_period", "SamplingStudy",
+           "sampling_study"]
 
 
 def gains(wn, zeta=1.0, mass=1.0):
@@ -90,7 +93,7 @@ def _measured(who, t, q, qd):
 def _check_pose(robot, one, q, t, who, what="measured pose"):
     """Refuse a pose out of the strokes or at a singularity, as the library's motion checks do.
 
-    The fast measures of ``one`` (a ``_OneState``) decide; the error itself, naming
+    The fast measures of ``one`` (a :class:`prp3lib.engine.State`) decide; the error itself, naming
     the leg, value and limit, is that of :func:`~prp3lib.kinematics.inverse_kinematics`
     at this pose, with the controller, the time and the pose in front.
     """
@@ -166,7 +169,7 @@ class ComputedForce:
         _check_traj("ComputedForce", traj)
         self.model, self.traj = model, traj
         self.kp, self.kd = gains(wn, zeta)
-        self._one = _one_state(model)          # eq. (23) at one state, as actuator_forces
+        self._one = one_state(model)           # the margins of a pose, for _check_pose
 
     def __call__(self, t, q, qd):
         """The forces (3,) at time ``t`` for the measured ``q``, ``qd``, checked (see the module)."""
@@ -176,14 +179,15 @@ class ComputedForce:
                               f"the gains kp = {self.kp:g}, kd = {self.kd:g} are too large")
 
     def unchecked(self, t, q, qd):
-        """:meth:`__call__` without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
+        """The call of the controller without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
         return np.array(self._law(t, q.tolist(), qd.tolist()))
 
     def _law(self, t, q, qd):
         qp, qdp, qddp = _plan(self.traj, t)
         kp, kd = self.kp, self.kd
         v = [a + kd * (b - c) + kp * (d - e) for a, b, c, d, e in zip(qddp, qdp, qd, qp, q)]
-        return self._one.forces(q, qd, v)
+        # eq. (23) at one state (the pose is checked by the caller, or watched by simulate)
+        return actuator_forces(self.model, q, qd, v, check=False)
 
 
 class JointPD:
@@ -228,7 +232,7 @@ class JointPD:
         self.kp = real_number(kp, "kp", "JointPD", minimum=0.0)
         self.kd = real_number(kd, "kd", "JointPD", minimum=0.0)
         self.feedforward = feedforward
-        self._one = _one_state(robot)          # eq. (10) and (14) at one state, as lam10 and v10
+        self._one = one_state(robot)           # the margins of a pose, for _check_pose
 
     def _checked(self, t, q, qd):
         t, q, qd = _measured("JointPD", t, q, qd)
@@ -236,15 +240,15 @@ class JointPD:
         return t, q, qd
 
     def pd_forces(self, t, q, qd):
-        """The PD part of the forces alone, (3,), checked as :meth:`__call__`."""
+        """The PD part of the forces alone, (3,), checked as a call of the controller."""
         t, q, qd = self._checked(t, q, qd)
         return _finite_forces("JointPD", t, self._pd(t, q, qd),
                               f"the gains kp = {self.kp:g}, kd = {self.kd:g} are too large")
 
     def _pd(self, t, q, qd):
         qp, qdp, _ = _plan(self.traj, t)
-        lam_d, v_d = self._one.joints(qp, qdp)
-        lam, v = self._one.joints(q, qd)
+        lam_d, v_d = (a.tolist() for a in slider_states(self.robot, qp, qdp, check=False))
+        lam, v = (a.tolist() for a in slider_states(self.robot, q, qd, check=False))   # eq. (10), (14)
         kp, kd = self.kp, self.kd
         return [kp * (a - b) + kd * (c - d) for a, b, c, d in zip(lam_d, lam, v_d, v)]
 
@@ -258,7 +262,7 @@ class JointPD:
         return f
 
     def unchecked(self, t, q, qd):
-        """:meth:`__call__` without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
+        """The call of the controller without the checks (``q``, ``qd`` arrays of 3 finite floats)."""
         f = np.array(self._pd(t, q.tolist(), qd.tolist()))
         if self.feedforward is not None:
             f = f + np.asarray(self.feedforward(t), dtype=float)
@@ -298,7 +302,7 @@ class Disturbed:
                             shape=(3,)) + self.force
 
     def unchecked(self, t, q, qd):
-        """:meth:`__call__` with the controller's ``unchecked`` law if it has one, and no checks."""
+        """The call with the controller's ``unchecked`` law if it has one, and no checks."""
         law = getattr(self.controller, "unchecked", self.controller)
         return np.asarray(law(t, q, qd), dtype=float) + self.force
 
@@ -374,3 +378,273 @@ def compare_controllers(robot: Robot, traj, wn=20.0, *, mass_error=0.2, disturba
     }
     return {label: simulate(robot, ctl, t, q[:, 0], qd[:, 0], rtol=rtol, atol=atol)
             for label, ctl in cases.items()}
+
+
+# ---------------------------------------------------------------- slider encoders only
+class SliderFeedback:
+    r"""A sampled controller that measures only the three slider positions and rebuilds the state.
+
+    At each control instant :math:`t_k` it
+
+    1. reads the sliders: :math:`\tilde\lambda_{10} = Q(\lambda_{10}(q) + n_k)`, the true
+       positions (eq. 10) plus Gaussian noise :math:`n_k` of standard deviation ``noise``,
+       rounded to a multiple of ``quantum`` by :math:`Q` (an encoder's step);
+    2. rebuilds the pose with :func:`prp3lib.direct_kinematics.forward_kinematics`,
+       :math:`\hat q_k = \mathrm{FK}(\tilde\lambda_{10})`;
+    3. estimates the rates by a backward difference passed through a first-order
+       low-pass filter of time constant :math:`\tau` (``tau``), discretised by the
+       backward Euler rule:
+       :math:`\hat{\dot q}_k = \hat{\dot q}_{k-1} + \alpha\big((\hat q_k - \hat q_{k-1})/\Delta t
+       - \hat{\dot q}_{k-1}\big)`, :math:`\alpha = \Delta t/(\tau + \Delta t)`,
+       :math:`\Delta t = t_k - t_{k-1}` (``tau = 0``: the plain difference);
+    4. returns ``controller(t_k, q_hat, qd_hat)``.
+
+    It keeps state from call to call, so it must be called once per instant, at
+    increasing times: use it with ``simulate(..., control_period=T)`` or
+    :func:`prp3lib.mujoco.run`. A fresh one (or :meth:`reset`) per run.
+
+    Parameters
+    ----------
+    robot : Robot
+        The geometry of the sensors and of the reconstruction.
+    controller : callable
+        ``controller(t, q, qd) -> (3,)``, e.g. :class:`ComputedForce`.
+    noise : float
+        Standard deviation of the slider noise (m), >= 0.
+    quantum : float
+        Encoder step (m), >= 0 (0: no quantisation).
+    tau : float
+        Time constant of the velocity filter (s), >= 0.
+    seed : int, optional
+        Seed of the noise generator.
+    qd0 : sequence of 3 floats
+        The rate estimate before the first instant (default: at rest).
+
+    Attributes
+    ----------
+    log : dict of lists
+        ``t``, ``lam10`` (the readings), ``q`` and ``qd`` (the estimates) at every instant.
+
+    Notes
+    -----
+    Beyond the paper: eq. (10) as the sensor model, its closed-form inverse as the
+    reconstruction.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot
+    >>> fb = SliderFeedback(Robot(), lambda t, q, qd: np.asarray(q), quantum=1e-4)
+    >>> fb(0.0, [0.0, 0.02, 0.0], [0.0, 0.0, 0.0]).round(4).tolist()   # the pose rebuilt from 0.1 mm steps
+    [-0.0, 0.0199, 0.0]
+    >>> fb.log["lam10"][0].round(4).tolist()
+    [0.0231, -0.0115, -0.0115]
+    """
+
+    def __init__(self, robot: Robot, controller, *, noise=0.0, quantum=0.0, tau=0.0, seed=None,
+                 qd0=(0.0, 0.0, 0.0)):
+        if not isinstance(robot, Robot):
+            raise TypeError(f"SliderFeedback: robot must be a prp3lib.Robot, got {type(robot).__name__}")
+        if not callable(controller):
+            raise TypeError("SliderFeedback: controller must be a callable controller(t, q, qd) -> (3,), "
+                            f"got {type(controller).__name__}")
+        who = "SliderFeedback"
+        noise, quantum, tau = (real_number(v, name, who, minimum=0.0) for name, v in
+                               (("noise", noise), ("quantum", quantum), ("tau", tau)))
+        self.robot, self.controller = robot, controller
+        self.noise, self.quantum, self.tau = float(noise), float(quantum), float(tau)
+        self.seed, self.qd0 = seed, finite_array(qd0, "qd0", who, shape=(3,))
+        self.reset()
+
+    def reset(self):
+        """Forget the previous instants (and restart the noise from its seed)."""
+        self._rng = np.random.default_rng(self.seed)
+        self._last = None
+        self.log = {"t": [], "lam10": [], "q": [], "qd": []}
+
+    def measure(self, q):
+        """The slider readings (3,) at the true pose ``q``: eq. (10), noise, then the encoder step."""
+        from .geometry import leg_geometry
+        q = finite_array(q, "q", "SliderFeedback", shape=(3,))
+        lam = leg_geometry(self.robot, q.reshape(3, 1)).lam10[0]
+        if self.noise > 0.0:
+            lam = lam + self._rng.normal(0.0, self.noise, 3)
+        if self.quantum > 0.0:
+            lam = self.quantum * np.round(lam / self.quantum)
+        return lam
+
+    def __call__(self, t, q, qd=None):
+        from .direct_kinematics import forward_kinematics
+        t = real_number(t, "t", "SliderFeedback")
+        if self._last is not None and not t > self._last[0]:
+            raise ValueError(f"SliderFeedback is a sampled controller: called at t = {t:.9g} s after "
+                             f"t = {self._last[0]:.9g} s; call it once per instant at increasing times "
+                             "(simulate(..., control_period=T) or prp3lib.mujoco.run), or reset() it")
+        lam = self.measure(q)
+        q_hat = forward_kinematics(self.robot, lam).q
+        if self._last is None:
+            qd_hat = self.qd0.copy()
+        else:
+            t0, q0, qd0 = self._last
+            dt = t - t0
+            raw = (q_hat - q0) / dt
+            qd_hat = qd0 + dt / (self.tau + dt) * (raw - qd0)
+        self._last = (t, q_hat, qd_hat)
+        for key, v in zip(("t", "lam10", "q", "qd"), (t, lam, q_hat, qd_hat)):
+            self.log[key].append(v)
+        return np.asarray(self.controller(t, q_hat, qd_hat), dtype=float)
+
+
+# ---------------------------------------------------------------- sampling period
+def sampled_pd_matrix(kp, kd, period, mass=1.0):
+    r"""The one-step matrix :math:`\Phi` of a mass under a PD law sampled with a zero-order hold.
+
+    For :math:`m\ddot e = u`, :math:`u_k = -k_p e_k - k_d \dot e_k` held over
+    :math:`[t_k, t_k + T)`, the state :math:`x = (e, \dot e)` obeys
+    :math:`x_{k+1} = \Phi x_k`, :math:`\Phi = A - B K` with
+    :math:`A = \begin{bmatrix}1 & T\\ 0 & 1\end{bmatrix}`,
+    :math:`B = \tfrac1m[T^2/2,\ T]^T`, :math:`K = [k_p,\ k_d]`.
+
+    Parameters
+    ----------
+    kp, kd : float
+        Gains (N/m, N s/m), or (1/s^2, 1/s) with ``mass=1``, as :func:`gains` gives.
+    period : float
+        Sampling period T (s), > 0.
+    mass : float
+        The mass m (kg), > 0.
+
+    Returns
+    -------
+    ndarray (2, 2)
+
+    Notes
+    -----
+    Beyond the paper: under computed-force control with an exact model each pose
+    coordinate's error is such a unit mass (:class:`ComputedForce`), up to terms of
+    higher order in T.
+
+    Examples
+    --------
+    >>> sampled_pd_matrix(400.0, 40.0, 0.01).round(6).tolist()
+    [[0.98, 0.008], [-4.0, 0.6]]
+    """
+    who = "sampled_pd_matrix"
+    kp, kd = real_number(kp, "kp", who, minimum=0.0), real_number(kd, "kd", who, minimum=0.0)
+    T, m = positive(period, "period", who), positive(mass, "mass", who)
+    return np.array([[1.0 - kp * T * T / (2 * m), T - kd * T * T / (2 * m)],
+                     [-kp * T / m, 1.0 - kd * T / m]])
+
+
+def largest_stable_period(kp, kd, mass=1.0):
+    r"""The largest sampling period for which the sampled PD loop of :func:`sampled_pd_matrix` is stable (s).
+
+    The characteristic polynomial of :math:`\Phi` is :math:`z^2 + a_1 z + a_0` with
+    :math:`a_1 = k_pT^2/(2m) + k_dT/m - 2` and :math:`a_0 = 1 - k_dT/m + k_pT^2/(2m)`.
+    Jury's conditions: :math:`P(1) = k_pT^2/m > 0` always; :math:`P(-1) = 4 - 2k_dT/m > 0`,
+    so :math:`T < 2m/k_d`; and :math:`a_0 < 1`, so :math:`T < 2k_d/k_p` (the third,
+    :math:`a_0 > -1`, fails only beyond the first). Hence
+
+    .. math:: T_{\max} = \min\left(\frac{2m}{k_d},\ \frac{2k_d}{k_p}\right),
+
+    :math:`1/\omega_n` for critical damping (:math:`k_p = m\omega_n^2`, :math:`k_d = 2m\omega_n`).
+
+    Parameters
+    ----------
+    kp, kd : float
+        Gains, > 0.
+    mass : float
+        The mass m (kg), > 0.
+
+    Notes
+    -----
+    Beyond the paper: the discrete-time stability of one axis.
+
+    Examples
+    --------
+    >>> largest_stable_period(*gains(20.0))        # 1 / wn
+    0.05
+    """
+    kp, kd, m = (positive(v, name, "largest_stable_period") for name, v in
+                 (("kp", kp), ("kd", kd), ("mass", mass)))
+    return min(2.0 * m / kd, 2.0 * kd / kp)
+
+
+class SamplingStudy:
+    """Result of :func:`sampling_study`.
+
+    Attributes
+    ----------
+    periods : ndarray (K,)
+        Sampling periods (s).
+    error_G, error_phi : ndarray (K,)
+        Largest tracking error of G (m) and of phi (rad) over the motion; ``inf``
+        where the simulation stopped (see ``failure``).
+    failure : list of str or None
+        The error message of a run that left the workspace or met a singularity.
+    continuous : tuple of float
+        The same two errors under the continuous law.
+    t_max : float
+        :func:`largest_stable_period` of one axis for the gains.
+    """
+
+    __slots__ = ("periods", "error_G", "error_phi", "failure", "continuous", "t_max")
+
+
+def sampling_study(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
+    r"""Tracking error of computed-force control against its sampling period.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot, and the controller's (exact) model.
+    traj : trajectory
+        The planned motion, from its planned initial state, over its duration.
+    periods : sequence of float
+        Sampling periods (s), each > 0.
+    wn, zeta : float
+        Bandwidth and damping (:func:`gains`).
+    n : int
+        Output samples of each simulation.
+
+    Returns
+    -------
+    SamplingStudy
+
+    Notes
+    -----
+    Beyond the paper: ``simulate(..., control_period=T)`` under :class:`ComputedForce`.
+
+    Examples
+    --------
+    >>> from prp3lib import Robot, CosineTrajectory
+    >>> st = sampling_study(Robot(), CosineTrajectory(y_amp=0.025, duration=0.2), [0.01], n=3)
+    >>> bool(st.error_G[0] > st.continuous[0]), st.t_max
+    (True, 0.05)
+    """
+    from .dynamics import simulate
+    from .errors import PRP3Error
+    if not isinstance(robot, Robot):
+        raise TypeError(f"sampling_study: robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    periods = np.asarray(periods, dtype=float).reshape(-1)
+    t = np.linspace(0.0, traj.duration, n)
+    _, q, qd, _ = evaluate_motion(traj, t[:1])
+
+    def errors(period):
+        sim = simulate(robot, ComputedForce(robot, traj, wn, zeta), t, q[:, 0], qd[:, 0],
+                       control_period=period)
+        e = np.abs(tracking_error(sim, traj))
+        return float(e[:, :2].max()), float(e[:, 2].max())
+
+    out = SamplingStudy()
+    out.periods, out.continuous = periods, errors(None)
+    out.error_G, out.error_phi = np.empty((2, periods.shape[0]))
+    out.failure = []
+    for k, T in enumerate(periods.tolist()):
+        try:
+            out.error_G[k], out.error_phi[k] = errors(T)
+            out.failure.append(None)
+        except PRP3Error as exc:
+            out.error_G[k] = out.error_phi[k] = math.inf
+            out.failure.append(str(exc))
+    out.t_max = largest_stable_period(*gains(wn, zeta))
+    return out

@@ -22,7 +22,7 @@ from .robot import Robot
 from .trajectory import CosineTrajectory
 
 __all__ = ["F_LIMIT", "plot_growth", "plot_errors", "plot_forces", "control_figure",
-           "control_interact"]
+           "control_interact", "plot_sampling_study"]
 
 #: The actuator force limit assumed in the book (N), per slider.
 F_LIMIT = 40.0
@@ -34,7 +34,7 @@ _COLORS = ("#0072B2", "#E69F00", "#009E73", "#CC79A7", "#D55E00")
 
 
 def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
-    r"""An error norm on a log scale and the growth :math:`e^{\lambda t}` that the eigenvalue predicts.
+    r"""An error norm on a log scale and the growth :math:`e^{\sigma t}` that the eigenvalue predicts.
 
     Parameters
     ----------
@@ -42,7 +42,7 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     error : (N,) array
         Positive error norm (m).
     rate : float
-        The eigenvalue :math:`\lambda` (1/s); the reference line passes through
+        The eigenvalue :math:`\sigma` (1/s); the reference line passes through
         the last sample.
 
     Returns
@@ -59,7 +59,7 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     >>> matplotlib.use("Agg")
     >>> t = np.linspace(0, 1, 11)
     >>> [l.get_label() for l in plot_growth(t, 1e-8 * np.exp(6 * t), 6.0)]
-    ['simulated error', '$e^{\\lambda t}$, $\\lambda$ = 6 1/s']
+    ['simulated error', '$e^{\\sigma t}$, $\\sigma$ = 6 1/s']
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     ax = _axes(ax)
@@ -67,7 +67,7 @@ def plot_growth(t, error, rate, ax=None, *, label="simulated error"):
     (a,) = ax.semilogy(t, error, color=_COLORS[0], lw=2, label=label)
     ref = error[-1] * np.exp(rate * (t - t[-1]))
     (b,) = ax.semilogy(t, ref, "--", color=_COLORS[4], lw=1.5,
-                       label=rf"$e^{{\lambda t}}$, $\lambda$ = {rate:.3g} 1/s")
+                       label=rf"$e^{{\sigma t}}$, $\sigma$ = {rate:.3g} 1/s")
     ax.set_xlabel("$t$ (s)")
     ax.set_ylabel("error (m)")
     ax.grid(True, which="both", alpha=0.3)
@@ -261,3 +261,49 @@ def control_interact(robot=None):
         control_figure(wn, mass_error, disturbance, robot=robot, fig=fig)
 
     return live_figure(draw, controls, figsize=_FIGSIZE)
+
+
+def plot_sampling_study(study, ax=None):
+    r"""Tracking error of G against the sampling period, from :func:`~prp3lib.control.sampling_study`.
+
+    Log-log; the continuous law as a dotted line, the periods whose simulation
+    stopped as crosses at the top, and the one-axis stability limit
+    :math:`T_{\max}` as a vertical dashed line.
+
+    Returns
+    -------
+    list of artists
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from types import SimpleNamespace
+    >>> st = SimpleNamespace(periods=np.array([0.01, 0.1]), error_G=np.array([1e-6, np.inf]),
+    ...                      continuous=(1e-11, 0.0), t_max=0.05)
+    >>> len(plot_sampling_study(st))
+    4
+    """
+    ax = _axes(ax, (6.0, 3.6))
+    T = 1e3 * np.asarray(study.periods, dtype=float)
+    e = np.asarray(study.error_G, dtype=float)
+    ok = np.isfinite(e)
+    art = ax.loglog(T[ok], e[ok], "o-", color=_COLORS[0], label="sampled, held forces")
+    top = (e[ok].max() if ok.any() else 1e-6) * 10.0
+    art.append(ax.plot(T[~ok], np.full((~ok).sum(), top), "x", color=_COLORS[4], ms=9, mew=2,
+                       label="simulation stopped (diverged)")[0])
+    art.append(ax.axhline(max(study.continuous[0], 1e-14), color="0.4", ls=":",
+                          label="continuous law"))
+    art.append(ax.axvline(1e3 * study.t_max, color="k", ls="--", lw=1,
+                          label=r"$T_{\max}$ of one axis"))
+    from matplotlib.ticker import NullFormatter
+    ax.set_xticks(T, [f"{v:g}" for v in T])
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.set_xlabel("sampling period T (ms)")
+    ax.set_ylabel("max error of G (m)")
+    ax.legend(fontsize=8, loc="lower right")
+    return art
