@@ -492,7 +492,11 @@ def test_a_class_on_a_hub(course_tmp):
                          for c in source.cells
                          if c.cell_type == "code" and c.metadata.get("nbgrader", {}).get("solution")]
             labels = [label for label, _ in solutions]
+            # the chapter's set-up cell and the imports of its later cells (a student runs them on the way
+            # to the exercises)
             setup = next(c.source for c in source.cells[1:] if c.cell_type == "code" and "import" in c.source)
+            setup += "\n" + "\n".join(line for c in source.cells if c.cell_type == "code" and "nbgrader" not in c.metadata
+                                       for line in c.source.splitlines() if re.match(r"(import|from) \w", line))
 
             def student_works(student):
                 """Follow the book's hub links and the student Binder link's pull."""
@@ -602,7 +606,8 @@ def test_a_class_on_a_hub(course_tmp):
             assert seen[students[0]][label] != seen[students[1]][label], label
         # what each submitted answer deserves, judged here against the instructor's references (course
         # secret + student id, prp3lib.exercises.answer_key), not by nbgrader: a point when it equals
-        # the reference to 1e-6, none when it is off by more than 1 % (no answer lies in between)
+        # the reference to 1e-3 (a worked solution read off a fine grid is that close: well inside three
+        # significant figures), none when it is off by more than 1 % (no answer lies in between)
         import numpy as np
         from prp3lib.exercises import answer_key, read_secret
         secret = read_secret(course)
@@ -615,8 +620,8 @@ def test_a_class_on_a_hub(course_tmp):
             for label in labels:
                 mine, ref = np.ravel(submitted[student][label]), np.ravel(key[label])
                 err = float(np.max(np.abs(mine - ref) / np.maximum(np.abs(ref), 1e-9))) if mine.shape == ref.shape else np.inf
-                assert err < 1e-6 or err > 1e-2, (student, label, mine, ref)
-                verdicts[student, label] = err < 1e-6
+                assert err < 1e-3 or err > 1e-2, (student, label, mine, ref)
+                verdicts[student, label] = err < 1e-3
             expected[student] = float(sum(verdicts[student, label] for label in labels))
         log("verdicts from answer_key: " + ", ".join(f"{s} {l} {'right' if v else 'wrong'}"
                                                      for (s, l), v in verdicts.items()))
@@ -624,7 +629,8 @@ def test_a_class_on_a_hub(course_tmp):
         # student's own worked solutions earn what the first student's earn
         assert not verdicts[students[1], labels[0]] and not verdicts[students[1], labels[1]]
         assert all(verdicts[students[1], l] == verdicts[students[0], l] for l in labels[2:])
-        assert expected[students[0]] >= 2
+        # the worked solutions are right for every student's numbers (the instructor's notebook earns every point)
+        assert all(verdicts[students[0], label] for label in labels), verdicts
         grades = _grades_csv(course / "grades.csv")
         got = {s: float(grades[s]["score"]) for s in students}
         log(f"grades.csv: {got} (expected {expected}); max {grades[students[0]]['max_score']}")

@@ -58,8 +58,9 @@ register(Exercise(
     unit="m",
     params={"phi_deg": Param(0.0, 45.0, 0.0, 0.01, "the platform's fixed orientation phi (deg)"),
             "x0": Param(-0.05, 0.05, 0.0, 0.0001, "the vertical line x = x0 along which G moves (m)")},
-    hint="Along x = 0, phi = 0 every joint value is linear in y (eq. 10): plot the six joint "
-         "values against y with the stroke limits and find the first crossing on the way down.",
+    hint="At a fixed phi every joint value is linear in the position of G (eq. 10): plot the six "
+         "joint values against y along x = x0 with the stroke limits and find the first crossing "
+         "on the way down.",
     mistakes=[
         (lambda phi_deg, x0: -Robot().l0,
          "y = -l0 is the base vertex A0; a joint reaches its stroke end well before that."),
