@@ -35,7 +35,7 @@ from importlib import resources
 
 import numpy as np
 
-from ._core import Feedback, _as_numbers, _parse_seed, unit_slips
+from ._core import Feedback, _as_numbers, _parse_seed, table_values, unit_slips
 
 __all__ = ["Feedback", "check", "exercises", "values", "substitutions", "set_seed", "get_seed"]
 
@@ -67,12 +67,23 @@ def set_seed(seed):
 
 
 def values(label, seed=None):
-    """The parameter values of exercise ``label`` in this kit."""
+    """The parameter values of exercise ``label`` in this kit.
+
+    A kit of the book's numbers (seed None) gives the student's own numbers when
+    the course has them (``_core.table_values``: the student of this kernel in
+    ``prp3-params.json``), as the book's ``values`` does: the grading kernel of a
+    course with personal numbers runs this kit.
+    """
     if seed is not None:
         set_seed(seed)
     if label not in _DATA["exercises"]:
         raise KeyError(f"No exercise {label!r}.")
-    return dict(_DATA["values"].get(label, {}))
+    book = dict(_DATA["values"].get(label, {}))
+    if seed is None and _SEED is None and book:
+        mine = table_values(label, list(book))
+        if mine is not None:
+            return mine
+    return book
 
 
 def substitutions(seed=None):

@@ -75,7 +75,7 @@ import numpy as np
 
 __all__ = ["Param", "Exercise", "Feedback", "register", "check", "exercises", "get", "reference",
            "values", "substitutions", "set_seed", "get_seed", "student_values", "answer_key", "grade",
-           "read_secret", "params_table", "personal_values", "current_student", "numbers_table",
+           "read_secret", "params_table", "personal_values", "table_values", "current_student", "numbers_table",
            "STUDENT_ENV", "SECRET_FILE", "PARAMS_FILE", "BOOK"]
 
 _REGISTRY: dict[str, "Exercise"] = {}
@@ -686,15 +686,33 @@ def personal_values(label, student=None):
     secret = os.environ.get("PRP3_SECRET", "").strip()
     if secret:
         return student_values(label, student, secret)
+    return table_values(label, ex.params, student)
+
+
+def table_values(label, names, student=None):
+    """The values ``names`` of ``label`` in the course table's row of ``student``, else None.
+
+    The table is ``PRP3_PARAMS``, else ``prp3-params.json`` in the working folder or
+    one of its parents (released with every assignment); ``student`` defaults to
+    :func:`current_student`. The student kit reads its students' numbers this way.
+
+    Examples
+    --------
+    >>> table_values("geometry-1", ["y_amp", "t"], student=BOOK) is None
+    True
+    """
+    student = student or current_student()
+    if not student or student == BOOK:
+        return None
     table = _find_table()
     if table is None or student not in table:
         return None
     row = table[student].get(label, {})
-    missing = set(ex.params) - set(row)
+    missing = set(names) - set(row)
     if missing:
         raise ValueError(f"the parameter table has no {sorted(missing)} of {label!r} for {student!r}: "
                          "ask your instructor for the course's current prp3-params.json")
-    return {name: row[name] for name in ex.params}
+    return {name: row[name] for name in names}
 
 
 def _live_values(label):
