@@ -115,6 +115,28 @@ def test_the_kit_checker_judges_as_the_book(kit):
     assert same >= 0.9 * len(cases), same
 
 
+def test_the_kit_gives_the_students_own_numbers(kit, tmp_path):
+    """A course with personal numbers: the kit's values() reads this kernel's student's row of
+    prp3-params.json (the grading kernel runs the kit in the submission's folder), else the book's."""
+    _, site = kit
+    row = {"geometry-1": {"t": 2.45, "y_amp": 0.0311}, "geometry-3": {"x": 0.02914}}
+    (tmp_path / "prp3-params.json").write_text(json.dumps({"format": "prp3-params 1", "students": {"alice": row}}))
+    code = (f"import sys, json; sys.path.insert(0, {str(site)!r})\n"
+            "from prp3lib.exercises import values\n"
+            "print(json.dumps([values('geometry-1'), values('geometry-3')]))")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PRP3_SEED", "PRP3_PARAMS",
+                                                           "PRP3_SECRET", "JUPYTERHUB_USER")}
+    seen = {}
+    for student in ("alice", "carol", ""):
+        res = subprocess.run([sys.executable, "-I", "-c", code], capture_output=True, text=True, timeout=300,
+                             cwd=tmp_path, env=dict(env, PRP3_STUDENT=student))
+        assert res.returncode == 0, res.stderr[-3000:]
+        seen[student] = json.loads(res.stdout)
+    book = [{"y_amp": 0.02, "t": 2.0}, {"x": 0.035}]           # the statements' defaults
+    assert seen["alice"] == [row["geometry-1"], row["geometry-3"]]
+    assert seen["carol"] == book and seen[""] == book          # not in the table, no student: the book's
+
+
 def test_the_kit_refuses_malformed_answers(kit):
     _, site = kit
     out = _run_kit(site, "from prp3lib.exercises import check\n"
