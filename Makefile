@@ -40,7 +40,7 @@ EXPLORE_DIR  ?= _build/explore
 EXPLORE_PORT ?= 0
 EXPLORE_NB   := 11-explorer.md
 
-.PHONY: all help setup venv vendor book notebooks student student-notebooks course course-setup answers pages \
+.PHONY: all help setup venv vendor book notebooks student student-notebooks course course-setup answers pages release \
         pdf student-pdf \
         test check unit nbval test-student test-coursework test-pdf \
         browser browser-lab browser-explorer browser-stress lab explore bench bench-explorer clean distclean
@@ -124,14 +124,26 @@ student: student-notebooks
 
 # The grading kernel runs as the user KERNEL_USER (created by course-setup; root needed).
 KERNEL_USER ?= prp3-kernel
-## nbgrader course directory in _build/course (SEED=N: numbers of seed N) with its grading kernel; see book/instructors.md.
+## nbgrader course directory in _build/course (SEED=N, ROSTER=csv, CHAPTERS=book/NN-x.md ...) with its grading kernel; see book/instructors.md.
 course: setup
-	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)"
+	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)" $(CHAPTERS)
 	$(MAKE) --no-print-directory course-setup
 
 ## The course's grading kernel (as root): user KERNEL_USER, kernel/env with the student kit, permissions, boundary check.
 course-setup: setup
 	$(PY) tools/course_setup.py --course $(COURSE) --user $(KERNEL_USER)
+
+# The student notebooks' first cell installs RELEASE_WHEEL from the GitHub release v$(VERSION)
+# (tools/bookconfig.py release_source): attach it to that release.
+VERSION   = $(shell sed -n 's/^version = "\(.*\)"/\1/p' pyproject.toml)
+RELEASE   := _build/release
+RELEASE_WHEEL = $(RELEASE)/prp3lib-$(VERSION)-py3-none-any.whl
+## The release's assets in _build/release: the student kit and its wheel (attach both to the GitHub release vVERSION).
+release: student
+	rm -rf $(RELEASE) && mkdir -p $(RELEASE)
+	cp $(KIT) $(RELEASE)/prp3-student-kit-$(VERSION).zip
+	$(PY) -c 'import sys, zipfile; z = zipfile.ZipFile(sys.argv[1]); n = [x for x in z.namelist() if x.endswith(".whl")]; open(sys.argv[2], "wb").write(z.read(n[0]))' $(KIT) $(RELEASE_WHEEL)
+	@echo "Release v$(VERSION): attach $(abspath $(RELEASE))/* to the GitHub release v$(VERSION)"
 
 ## Answer sheets (HTML + JSON) in _build/answers, instructors only: STUDENT=id, or ROSTER=file.csv (header id),
 ## or the book's numbers; the course secret from COURSE=dir (default _build/course), SECRET= or SECRET_FILE=.

@@ -270,11 +270,13 @@ def exercise_labels(nb):
     return out
 
 
-def install_cell(config, seed=None, kit=False, labels=None):
+def install_cell(config, seed=None, kit=False, labels=None, edition="reader"):
     """The first cell of a notebook edition: install prp3lib when it is not importable.
 
-    From the configured repository (``config.pip_source()``), or, in the student
-    kit (``kit=True``), from the kit's wheel; for a seed it also sets the seed.
+    The reader edition from the configured repository (``config.pip_source()``), the
+    student and course editions the student kit's wheel of the released version
+    (``config.release_source``), the student kit (``kit=True``) the kit's own wheel;
+    for a seed it also sets the seed.
     With ``labels`` (the chapter's exercises) it then shows the numbers of the
     statements for the user of the kernel (``prp3lib.exercises.numbers_table``:
     the student's own in a course, else the book's).
@@ -290,8 +292,8 @@ def install_cell(config, seed=None, kit=False, labels=None):
                   "`pip install -r requirements.txt` in the kit's folder\")",
                   '    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", wheels[0]])']
     elif config.pip_source():
-        lines.append(f'    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", '
-                     f'{config.pip_source()!r}])')
+        source = config.pip_source() if edition == "reader" else config.release_source(bookconfig.version())
+        lines.append(f'    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", {source!r}])')
     else:
         lines.append('    raise ModuleNotFoundError("prp3lib is not installed: install it from the book\'s '
                      'repository (pip install -e . in a clone)")')
@@ -320,7 +322,8 @@ def finish(nb, name, config, seed=None, substitutions=None, bibfile=None, fmt="i
         For an unknown citation key or substitution.
     """
     labels = [lb for lb in exercise_labels(nb) if _has_params(lb)] if numbers else None
-    nb.cells.insert(0, install_cell(config, seed, kit=kit, labels=labels))
+    nb.cells.insert(0, install_cell(config, seed, kit=kit, labels=labels,
+                                    edition=nb.metadata.get("prp3_edition", "reader")))
     if fmt == "ipynb":
         for k, cell in enumerate(nb.cells):
             if cell.get("cell_type") == "markdown":
