@@ -13,7 +13,7 @@ counts the syncing of the controls and the readout table.
 
 Two clocks: the wall clock, and the CPU time of this process, which the
 other jobs of a shared machine disturb much less (the update is single
-threaded, so on an idle machine the two agree). The targets (issue 8) apply
+threaded, so on an idle machine the two agree). The targets apply
 to the median CPU time: at most 40 ms when an amplitude changes, 15 ms for
 the time cursor.
 

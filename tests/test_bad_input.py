@@ -213,7 +213,7 @@ def test_type_i_singularity_on_the_cosine_law():
     k = int(np.argmax(np.abs(np.sin(phi - np.pi / 3)) < 1e-3))
     assert T[k] == pytest.approx(2.95)
     # the type II measure -sqrt3 tan((phi - pi/3)/2) enters its band one sample earlier:
-    # that is the first failure, the one reported (issue 8, item 2)
+    # that is the first failure, the one reported
     k2 = int(np.argmax(np.abs(S3 * np.tan((phi - np.pi / 3) / 2)) < 1e-3))
     assert k2 == k - 1
     with pytest.raises(SingularityError) as info:
@@ -443,7 +443,7 @@ def test_kin_computed_at_other_times_is_refused():
 
 
 # ---------------------------------------------------------------------------
-# issue 8, item 8: the smaller items
+# the smaller items
 # ---------------------------------------------------------------------------
 @pytest.mark.parametrize("t", [[0.0, True], [np.True_, 1.0], np.array([True, False]), (0.5, False)])
 def test_t_with_booleans_is_refused(t):

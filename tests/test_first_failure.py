@@ -1,4 +1,4 @@
-"""The earliest failing sample is reported, whatever the check, and every crossing is found (issue 8, items 2-3)."""
+"""The earliest failing sample is reported, whatever the check, and every crossing is found."""
 
 import math
 

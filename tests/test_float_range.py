@@ -1,4 +1,4 @@
-"""Robots and motions beyond float64: a clear ValueError, never an inf, a NaN or an OverflowError (issue 8, item 1)."""
+"""Robots and motions beyond float64: a clear ValueError, never an inf, a NaN or an OverflowError."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""newton_euler is held to the main route's contract: same refusals, same error types, blockwise (issue 8, item 4)."""
+"""newton_euler is held to the main route's contract: same refusals, same error types, blockwise."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""A Kinematics handed to inverse_dynamics or newton_euler is checked, never trusted (issue 8, item 1)."""
+"""A Kinematics handed to inverse_dynamics or newton_euler is checked, never trusted."""
 
 import numpy as np
 import pytest
