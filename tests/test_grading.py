@@ -203,7 +203,7 @@ def test_cheats_earn_nothing():
     name = make_course(SEED)
     labels = [grade_id(c).removesuffix("-check") for c in notebook("source", name).cells
               if (grade_id(c) or "").endswith("-check")]
-    assert len(labels) == 3
+    assert labels[:3] == ["geometry-1", "geometry-2", "geometry-3"] and len(labels) >= 3
     differ = [label for label in labels
               if not get(label).accepts(reference(label, seed=None), reference(label, seed=SEED))]
     assert differ, "seed 7 gives chapter 3 the book's numbers everywhere: pick another seed"
@@ -235,8 +235,8 @@ def test_cheats_earn_nothing():
     assert all(score is None for _, _, manual in table.values() for score in manual)   # no manual score
     assert {p: tree_digest(COURSE / p) for p in before} == before
     assert table["deleter"][1] and table["renamer"][1]
-    assert table["deleter"][0] == {"geometry-1": 1, "geometry-2": 0, "geometry-3": 1}
-    assert table["renamer"][0] == {"geometry-1": 1, "geometry-2": 1, "geometry-3": 0}
+    assert table["deleter"][0] == {label: int(label != "geometry-2") for label in labels}
+    assert table["renamer"][0] == {label: int(label != "geometry-3") for label in labels}
     for student in ("honest", "blank", "patched", "oracle", "book", "gradebook", "source"):
         assert not table[student][1], student
     assert "the answer cell of geometry-2 was deleted or renamed" in res.stderr
