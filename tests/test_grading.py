@@ -235,8 +235,10 @@ def test_cheats_earn_nothing():
     assert all(score is None for _, _, manual in table.values() for score in manual)   # no manual score
     assert {p: tree_digest(COURSE / p) for p in before} == before
     assert table["deleter"][1] and table["renamer"][1]
-    assert table["deleter"][0] == {label: int(label != "geometry-2") for label in labels}
-    assert table["renamer"][0] == {label: int(label != "geometry-3") for label in labels}
+    # the exercises the two scenarios touch (geometry-1 to 3): the cell deleted or renamed scores 0
+    first = labels[:3]
+    assert {k: table["deleter"][0][k] for k in first} == {k: int(k != "geometry-2") for k in first}
+    assert {k: table["renamer"][0][k] for k in first} == {k: int(k != "geometry-3") for k in first}
     for student in ("honest", "blank", "patched", "oracle", "book", "gradebook", "source"):
         assert not table[student][1], student
     assert "the answer cell of geometry-2 was deleted or renamed" in res.stderr

@@ -39,7 +39,7 @@ import numpy as np
 
 from ._core import Feedback, _as_numbers, _parse_seed, table_values, unit_slips
 
-__all__ = ["Feedback", "check", "exercises", "values", "substitutions", "set_seed", "get_seed"]
+__all__ = ["Feedback", "check", "exercises", "values", "numbers_table", "substitutions", "set_seed", "get_seed"]
 
 _DATA = json.loads(resources.files(__name__).joinpath("kit_answers.json").read_text())
 _SEED = _DATA["seed"]
@@ -86,6 +86,27 @@ def values(label, seed=None):
         if mine is not None:
             return mine
     return book
+
+
+def numbers_table(labels=None, student=None):
+    """The statement values of this kernel's student, as Markdown (the set-up cell shows it).
+
+    The kit's counterpart of the book's ``numbers_table``: one line per exercise
+    of ``labels`` that has parameters, with the values :func:`values` gives (the
+    student's own row of ``prp3-params.json`` when the course has one).
+    """
+    labels = exercises() if labels is None else list(labels)
+    rows = []
+    for label in labels:
+        if label not in _DATA["exercises"]:
+            continue
+        book = dict(_DATA["values"].get(label, {}))
+        vals = (table_values(label, list(book), student) if student and book else None) or values(label)
+        if vals:
+            rows.append(f"* **{label}**: " + "; ".join(f"{k} = {v:g}" for k, v in vals.items()))
+    if not rows:
+        return ""
+    return "**The numbers of your exercises:**\n\n" + "\n".join(rows)
 
 
 def substitutions(seed=None):
