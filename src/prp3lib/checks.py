@@ -10,7 +10,9 @@ an IndexError or a "too many values to unpack" from inside).
 The checks of values follow: finiteness, the singularity margins (type I
 and type II) and the strokes, along a motion or at states, with the errors
 that name the sample, time, leg, value and limit. This module imports only
-:mod:`prp3lib.robot`, :mod:`prp3lib.trajectory` and :mod:`prp3lib.errors`.
+:mod:`prp3lib.robot` and :mod:`prp3lib.errors`; it owns the checks of real
+arrays and times (:func:`real_array`, :func:`all_finite`, :func:`as_time`),
+which :mod:`prp3lib.trajectory` imports from it.
 """
 
 from __future__ import annotations
@@ -24,7 +26,107 @@ import numpy as np
 
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .robot import LEGS, Robot, leg_index
-from .trajectory import _all_finite, _real_array, as_time
+
+
+def all_finite(arr):
+    """True if every element of a float array is finite (one pass in the usual case).
+
+    A sum is finite only if every term is; a non-finite sum (a NaN, an infinity or
+    an overflow of huge finite values) falls back to the element-wise test.
+    """
+    if arr.size < 4096:
+        return bool(np.isfinite(arr).all())
+    with np.errstate(all="ignore"):
+        total = np.add.reduce(arr, axis=None)
+    return math.isfinite(total) or bool(np.isfinite(arr).all())
+
+
+def _is_real_scalar(v):
+    return isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
+
+
+def real_array(v, name, who=None):
+    """``v`` as a float64 array, refusing what is not a real number (TypeError) or masked (ValueError).
+
+    Booleans, strings, bytes, complex numbers, dates and objects are refused,
+    not converted; a masked array is refused if a value is masked (its mask
+    would be lost); an integer too large for a float raises ValueError. The
+    values are not yet checked finite (see :func:`finite_array`). The messages
+    name ``who`` (the function, if given) and the argument ``name``.
+
+    Examples
+    --------
+    >>> real_array([1, 2], "q").tolist()
+    [1.0, 2.0]
+    >>> real_array([1j, 0], "q", "bias_forces")
+    Traceback (most recent call last):
+    ...
+    TypeError: bias_forces: q must be an array of real numbers, got dtype complex128
+    """
+    what = f"{who}: {name}" if who else name
+    if isinstance(v, np.ma.MaskedArray):
+        if np.ma.getmaskarray(v).any():
+            k = int(np.argmax(np.ma.getmaskarray(v).ravel()))
+            raise ValueError(f"{what} has masked values (the first at flat index {k}); "
+                             "fill or drop them first")
+        v = np.ma.getdata(v)
+    if isinstance(v, (str, bytes)):
+        raise TypeError(f"{what} must be an array of real numbers, got a string {v!r}")
+    if isinstance(v, (list, tuple)):
+        for e in v:
+            if isinstance(e, (bool, np.bool_)):
+                raise TypeError(f"{what} must be an array of real numbers, got a boolean {e!r}")
+    try:
+        raw = np.asarray(v)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{what} must be an array of real numbers: {exc}") from None
+    kind = raw.dtype.kind
+    if kind == "O":
+        for e in raw.flat:
+            if not _is_real_scalar(e):
+                raise TypeError(f"{what} must be an array of real numbers, got an element {e!r}")
+    elif kind not in "iuf":
+        raise TypeError(f"{what} must be an array of real numbers, got dtype {raw.dtype}")
+    try:
+        return raw.astype(np.float64, copy=False)
+    except OverflowError:
+        raise ValueError(f"{what} has a value too large for a float (above 1.8e308)") from None
+
+
+def as_time(t):
+    """Check a time array: 1-D, finite, real; returns a float64 array.
+
+    A single number (a Python or numpy scalar, or a 0-d array) is one time.
+    Strings (even ``"1.5"``), booleans (also inside a list), dates, ``None``
+    and complex numbers are refused with :class:`TypeError`; a masked array
+    with masked values and a value beyond the float range with
+    :class:`ValueError`.
+
+    Examples
+    --------
+    >>> as_time([0.0, 1.0]).dtype
+    dtype('float64')
+    >>> as_time(np.array(1.5)).tolist()
+    [1.5]
+    >>> as_time([[0.0]])
+    Traceback (most recent call last):
+    ...
+    ValueError: t must be a 1-D array of times, got shape (1, 1)
+    """
+    if isinstance(t, (int, float, np.integer, np.floating)) and not isinstance(t, (bool, np.bool_)):
+        t = [t]
+    if type(t) is np.ndarray and t.dtype == np.float64:
+        arr = t
+    else:
+        arr = real_array(t, "t")
+    if arr.ndim == 0:
+        arr = arr.reshape(1)
+    if arr.ndim != 1:
+        raise ValueError(f"t must be a 1-D array of times, got shape {arr.shape}")
+    if not all_finite(arr):
+        i = int(np.argmax(~np.isfinite(arr)))
+        raise ValueError(f"t must be finite: t[{i}] = {arr[i]}")
+    return arr
 
 
 def _robot(v, fn, name):
@@ -49,7 +151,7 @@ def _leg(v, fn, name):
 
 
 def _rows(v, fn, name):
-    arr = _real_array(v, f"{fn}: {name}")
+    arr = real_array(v, f"{fn}: {name}")
     if arr.ndim == 1 and arr.shape[0] == 3:
         arr = arr.reshape(3, 1)
     if arr.ndim != 2 or arr.shape[0] != 3:
@@ -59,7 +161,7 @@ def _rows(v, fn, name):
 
 
 def _legcols(v, fn, name):
-    arr = _real_array(v, f"{fn}: {name}")
+    arr = real_array(v, f"{fn}: {name}")
     if arr.ndim != 2 or arr.shape[1] != 3:
         raise ValueError(f"{fn}: {name} must have shape (N, 3), one column a leg (A, B, C); "
                          f"got shape {arr.shape}")
@@ -67,11 +169,11 @@ def _legcols(v, fn, name):
 
 
 def _real(v, fn, name):
-    return _real_array(v, f"{fn}: {name}")
+    return real_array(v, f"{fn}: {name}")
 
 
 def _scalar(v, fn, name):
-    arr = _real_array(v, f"{fn}: {name}")
+    arr = real_array(v, f"{fn}: {name}")
     if arr.ndim != 0:
         raise TypeError(f"{fn}: {name} must be a real number, got an array of shape {arr.shape}")
     return float(arr)
@@ -79,7 +181,7 @@ def _scalar(v, fn, name):
 
 def _vector(size):
     def check(v, fn, name):
-        arr = _real_array(v, f"{fn}: {name}")
+        arr = real_array(v, f"{fn}: {name}")
         if arr.size != size:
             raise ValueError(f"{fn}: {name} must have {size} components, got shape {arr.shape}")
         return arr.reshape(size)
@@ -180,7 +282,7 @@ def triple(v):
 
 def states(name, a, n=None):
     """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong."""
-    arr = _real_array(a, name) if not (type(a) is np.ndarray and a.dtype == np.float64) else a
+    arr = real_array(a, name) if not (type(a) is np.ndarray and a.dtype == np.float64) else a
     if arr.ndim == 1 and arr.shape[0] == 3:
         arr = arr[None, :]
     if arr.ndim != 2 or arr.shape[1] != 3:
@@ -458,7 +560,7 @@ def non_finite_error(kin, buffers, rows):
     rows of the array (``(name, leg or None)``).
     """
     for what, buf in buffers:
-        if buf.size == 0 or _all_finite(buf):
+        if buf.size == 0 or all_finite(buf):
             continue
         flat = buf.reshape(-1, buf.shape[-1])
         bad = ~np.isfinite(flat)
@@ -500,7 +602,7 @@ def leg_states(v, fn, name):
     ...
     TypeError: f: lam10 must be an array of real numbers, got a string '0.1'
     """
-    arr = _real_array(v, f"{fn}: {name}")
+    arr = real_array(v, f"{fn}: {name}")
     one = arr.ndim == 1 and arr.shape[0] == 3
     return _legcols(arr.reshape(1, 3) if one else arr, fn, name), one
 
@@ -604,7 +706,7 @@ def count(v, name, who=None, *, minimum=1, maximum=MAX_SAMPLES):
 
 
 def sorted_times(t, who=None):
-    """A time array checked by :func:`~prp3lib.trajectory.as_time` and non-decreasing.
+    """A time array checked by :func:`as_time` and non-decreasing.
 
     The library reports the *earliest* failure of a motion, which only means
     something if the samples run forward in time: times out of order raise
@@ -627,21 +729,6 @@ def sorted_times(t, who=None):
             raise ValueError(f"{_prefix(who)}t must be sorted (non-decreasing): t[{k}] = "
                              f"{float(arr[k])!r} s comes after t[{k - 1}] = {float(arr[k - 1])!r} s")
     return arr
-
-
-def real_array(v, name, who=None):
-    """``v`` as a float64 array of real numbers, not yet checked finite (see :func:`finite_array`).
-
-    Examples
-    --------
-    >>> real_array([1, 2], "q").tolist()
-    [1.0, 2.0]
-    >>> real_array([1j, 0], "q", "bias_forces")
-    Traceback (most recent call last):
-    ...
-    TypeError: bias_forces: q must be an array of real numbers, got dtype complex128
-    """
-    return _real_array(v, f"{_prefix(who)}{name}")
 
 
 def finite_array(v, name, who=None, *, shape=None):

@@ -129,7 +129,7 @@ def _plan(traj, t):
     The library's trajectories evaluate one time in floats; any other goes
     through the checked protocol of :func:`~prp3lib.trajectory.evaluate_motion`.
     """
-    one = getattr(traj, "_evaluate_one", None)
+    one = getattr(traj, "evaluate_one", None)
     if one is not None:
         return one(t)
     _, q, qd, qdd = evaluate_motion(traj, [t])

@@ -16,105 +16,22 @@ largest orientation over each step ``[t[k], t[k+1]]``. With it the library
 finds every passage through a singular orientation between two samples,
 however many there are (the laws of this module have it); without it, see
 :func:`prp3lib.kinematics.inverse_kinematics` for what is guaranteed.
+
+An optional method ``evaluate_one(t)`` returns the same three quantities at
+one time ``t`` (a float, not checked) as three lists of 3 floats: the
+controllers of :mod:`prp3lib.control` use it, one state per call, when it is
+there (the laws of this module have it), and :meth:`evaluate` otherwise.
 """
 
 from __future__ import annotations
 
 import math
-import numbers
 
 import numpy as np
 
+from .checks import all_finite, as_time, real_array
+
 __all__ = ["CosineTrajectory", "QuinticTrajectory", "PoseTrajectory", "evaluate_motion", "as_time"]
-
-
-def _all_finite(arr):
-    """True if every element of a float array is finite (one pass in the usual case).
-
-    A sum is finite only if every term is; a non-finite sum (a NaN, an infinity or
-    an overflow of huge finite values) falls back to the element-wise test.
-    """
-    if arr.size < 4096:
-        return bool(np.isfinite(arr).all())
-    with np.errstate(all="ignore"):
-        total = np.add.reduce(arr, axis=None)
-    return math.isfinite(total) or bool(np.isfinite(arr).all())
-
-
-def _is_real_scalar(v):
-    return isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
-
-
-def _real_array(v, what):
-    """``v`` as a float64 array, refusing what is not a real number (TypeError) or masked (ValueError).
-
-    Booleans, strings, bytes, complex numbers, dates and objects are refused,
-    not converted; a masked array is refused if a value is masked (its mask
-    would be lost); an integer too large for a float raises ValueError.
-    """
-    if isinstance(v, np.ma.MaskedArray):
-        if np.ma.getmaskarray(v).any():
-            k = int(np.argmax(np.ma.getmaskarray(v).ravel()))
-            raise ValueError(f"{what} has masked values (the first at flat index {k}); "
-                             "fill or drop them first")
-        v = np.ma.getdata(v)
-    if isinstance(v, (str, bytes)):
-        raise TypeError(f"{what} must be an array of real numbers, got a string {v!r}")
-    if isinstance(v, (list, tuple)):
-        for e in v:
-            if isinstance(e, (bool, np.bool_)):
-                raise TypeError(f"{what} must be an array of real numbers, got a boolean {e!r}")
-    try:
-        raw = np.asarray(v)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{what} must be an array of real numbers: {exc}") from None
-    kind = raw.dtype.kind
-    if kind == "O":
-        for e in raw.flat:
-            if not _is_real_scalar(e):
-                raise TypeError(f"{what} must be an array of real numbers, got an element {e!r}")
-    elif kind not in "iuf":
-        raise TypeError(f"{what} must be an array of real numbers, got dtype {raw.dtype}")
-    try:
-        return raw.astype(np.float64, copy=False)
-    except OverflowError:
-        raise ValueError(f"{what} has a value too large for a float (above 1.8e308)") from None
-
-
-def as_time(t):
-    """Check a time array: 1-D, finite, real; returns a float64 array.
-
-    A single number (a Python or numpy scalar, or a 0-d array) is one time.
-    Strings (even ``"1.5"``), booleans (also inside a list), dates, ``None``
-    and complex numbers are refused with :class:`TypeError`; a masked array
-    with masked values and a value beyond the float range with
-    :class:`ValueError`.
-
-    Examples
-    --------
-    >>> as_time([0.0, 1.0]).dtype
-    dtype('float64')
-    >>> as_time(np.array(1.5)).tolist()
-    [1.5]
-    >>> as_time([[0.0]])
-    Traceback (most recent call last):
-    ...
-    ValueError: t must be a 1-D array of times, got shape (1, 1)
-    """
-    if isinstance(t, (int, float, np.integer, np.floating)) and not isinstance(t, (bool, np.bool_)):
-        t = [t]
-    if type(t) is np.ndarray and t.dtype == np.float64:
-        arr = t
-    else:
-        arr = _real_array(t, "t")
-    if arr.ndim == 0:
-        arr = arr.reshape(1)
-    if arr.ndim != 1:
-        raise ValueError(f"t must be a 1-D array of times, got shape {arr.shape}")
-    if not _all_finite(arr):
-        i = int(np.argmax(~np.isfinite(arr)))
-        raise ValueError(f"t must be finite: t[{i}] = {arr[i]}")
-    return arr
 
 
 def _check_amplitude(name, value):
@@ -169,11 +86,21 @@ class _RestToRest:
             shape *= self.phi_amp
         return out[0], out[1], out[2]
 
-    def _evaluate_one(self, t):
+    def evaluate_one(self, t):
         """:meth:`evaluate` at one time ``t`` (a float), as three lists of 3 floats.
 
         The single-state path of the controllers of :mod:`prp3lib.control`,
         with the same arithmetic as :meth:`evaluate`; ``t`` is not checked.
+
+        Notes
+        -----
+        Eq. (4) at one time: ``q = q* (1 - cos(pi t / duration))`` for the cosine law.
+
+        Examples
+        --------
+        >>> q, qd, qdd = CosineTrajectory(y_amp=0.025).evaluate_one(1.5)
+        >>> q == CosineTrajectory(y_amp=0.025).evaluate([1.5])[0][:, 0].tolist()
+        True
         """
         amp = (self.x_amp, self.y_amp, self.phi_amp)
         return [[v * a for a in amp] for v in self._shape_at(t)]
@@ -319,7 +246,7 @@ class PoseTrajectory:
     def __init__(self, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0)):
         vals = []
         for name, v in (("q", q), ("qd", qd), ("qdd", qdd)):
-            v = _real_array(v, f"PoseTrajectory: {name}")
+            v = real_array(v, f"PoseTrajectory: {name}")
             if v.size != 3:
                 raise ValueError(f"PoseTrajectory: {name} must have 3 components (xG, yG, phi), "
                                  f"got {v.size}")
@@ -334,8 +261,8 @@ class PoseTrajectory:
         n = as_time(t).shape[0]
         return tuple(np.repeat(v, n, axis=1) for v in (self.q, self.qd, self.qdd))
 
-    def _evaluate_one(self, t):
-        """The fixed state as three lists of 3 floats (see ``_RestToRest._evaluate_one``)."""
+    def evaluate_one(self, t):
+        """The fixed state as three lists of 3 floats (see :meth:`CosineTrajectory.evaluate_one`)."""
         return [v[:, 0].tolist() for v in (self.q, self.qd, self.qdd)]
 
     def phi_bounds(self, t, phi):
@@ -370,10 +297,10 @@ def evaluate_motion(traj, t):
     res = []
     for name, v in (("pose", q), ("velocity", qd), ("acceleration", qdd)):
         if not (type(v) is np.ndarray and v.dtype == np.float64):
-            v = _real_array(v, f"trajectory {name}")
+            v = real_array(v, f"trajectory {name}")
         if v.shape != (3, t.shape[0]):
             raise ValueError(f"trajectory {name} must have shape (3, {t.shape[0]}), got {v.shape}")
-        if not _all_finite(v):
+        if not all_finite(v):
             r, c = np.argwhere(~np.isfinite(v))[0]
             comp = ("xG", "yG", "phi")[r]
             raise ValueError(f"trajectory {name} is not finite: {comp} = {v[r, c]} at t = {t[c]} s")
