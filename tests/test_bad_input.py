@@ -129,7 +129,7 @@ def test_duration_not_positive(cls, duration):
 def test_amplitude_not_finite(cls, name):
     with pytest.raises(ValueError, match=re.escape(f"{name} must be finite, got nan")):
         cls(**{name: math.nan})
-    with pytest.raises(TypeError, match=re.escape(f"{name} must be a real number, got str")):
+    with pytest.raises(TypeError, match=re.escape(f"{name} must be a real number, got the string '0.1'")):
         cls(**{name: "0.1"})
 
 

@@ -63,7 +63,7 @@ def real_array(v, name, who=None):
     ...
     TypeError: bias_forces: q must be an array of real numbers, got dtype complex128
     """
-    what = f"{who}: {name}" if who else name
+    what = f"{_prefix(who)}{name}"
     if isinstance(v, np.ma.MaskedArray):
         if np.ma.getmaskarray(v).any():
             k = int(np.argmax(np.ma.getmaskarray(v).ravel()))
@@ -130,9 +130,7 @@ def as_time(t):
 
 
 def _robot(v, fn, name):
-    if not isinstance(v, Robot):
-        raise TypeError(f"{fn}: {name} must be a prp3lib.Robot, got {type(v).__name__}")
-    return v
+    return robot_arg(v, name, fn)
 
 
 def _has(attrs, what):
@@ -151,7 +149,7 @@ def _leg(v, fn, name):
 
 
 def _rows(v, fn, name):
-    arr = real_array(v, f"{fn}: {name}")
+    arr = real_array(v, name, fn)
     if arr.ndim == 1 and arr.shape[0] == 3:
         arr = arr.reshape(3, 1)
     if arr.ndim != 2 or arr.shape[0] != 3:
@@ -161,19 +159,15 @@ def _rows(v, fn, name):
 
 
 def _legcols(v, fn, name):
-    arr = real_array(v, f"{fn}: {name}")
-    if arr.ndim != 2 or arr.shape[1] != 3:
-        raise ValueError(f"{fn}: {name} must have shape (N, 3), one column a leg (A, B, C); "
-                         f"got shape {arr.shape}")
-    return arr
+    return states(name, v, who=fn, finite=False, one=False)
 
 
 def _real(v, fn, name):
-    return real_array(v, f"{fn}: {name}")
+    return real_array(v, name, fn)
 
 
 def _scalar(v, fn, name):
-    arr = real_array(v, f"{fn}: {name}")
+    arr = real_array(v, name, fn)
     if arr.ndim != 0:
         raise TypeError(f"{fn}: {name} must be a real number, got an array of shape {arr.shape}")
     return float(arr)
@@ -181,7 +175,7 @@ def _scalar(v, fn, name):
 
 def _vector(size):
     def check(v, fn, name):
-        arr = real_array(v, f"{fn}: {name}")
+        arr = real_array(v, name, fn)
         if arr.size != size:
             raise ValueError(f"{fn}: {name} must have {size} components, got shape {arr.shape}")
         return arr.reshape(size)
@@ -247,10 +241,18 @@ _COORDS = ("xG", "yG", "phi")
 _REALS = (float, int)
 
 
-def robot_arg(robot, name="robot"):
-    """Raise TypeError unless ``robot`` is a :class:`~prp3lib.robot.Robot`."""
+def robot_arg(robot, name="robot", who=None):
+    """``robot`` if it is a :class:`~prp3lib.robot.Robot`, else a TypeError naming ``who`` (the function) and ``name``.
+
+    Examples
+    --------
+    >>> robot_arg(None, who="f")
+    Traceback (most recent call last):
+    ...
+    TypeError: f: robot must be a prp3lib.Robot, got NoneType
+    """
     if not isinstance(robot, Robot):
-        raise TypeError(f"{name} must be a prp3lib.Robot, got {type(robot).__name__}")
+        raise TypeError(f"{_prefix(who)}{name} must be a prp3lib.Robot, got {type(robot).__name__}")
     return robot
 
 
@@ -280,19 +282,33 @@ def triple(v):
     return None
 
 
-def states(name, a, n=None):
-    """A float (N, 3) array of states; a (3,) vector is one sample. ValueError names what is wrong."""
-    arr = real_array(a, name) if not (type(a) is np.ndarray and a.dtype == np.float64) else a
-    if arr.ndim == 1 and arr.shape[0] == 3:
+def states(name, a, n=None, who=None, *, finite=True, one=True):
+    """A float (N, 3) array of states (poses or leg values); with ``one``, a (3,) vector is one sample.
+
+    ``n``: the number of rows required. TypeError for what is not real,
+    ValueError for a wrong shape or (with ``finite``) a value that is not
+    finite, naming ``who`` (the function, if given), ``name`` and the sample.
+
+    Examples
+    --------
+    >>> states("q", [0.0, 0.1, 0.2]).shape
+    (1, 3)
+    >>> states("lam10", np.zeros((2, 2)), who="f", one=False)
+    Traceback (most recent call last):
+    ...
+    ValueError: f: lam10 must have shape (N, 3) (columns xG, yG, phi or legs A, B, C), got shape (2, 2)
+    """
+    arr = real_array(a, name, who) if not (type(a) is np.ndarray and a.dtype == np.float64) else a
+    if one and arr.ndim == 1 and arr.shape[0] == 3:
         arr = arr[None, :]
     if arr.ndim != 2 or arr.shape[1] != 3:
-        raise ValueError(f"{name} must have shape (N, 3) (columns {', '.join(_COORDS)} or legs "
-                         f"A, B, C), got {arr.shape}")
+        raise ValueError(f"{_prefix(who)}{name} must have shape (N, 3) (columns {', '.join(_COORDS)} "
+                         f"or legs A, B, C), got shape {arr.shape}")
     if n is not None and arr.shape[0] != n:
-        raise ValueError(f"{name} must have {n} rows like q, got {arr.shape[0]}")
-    if not np.isfinite(arr).all():
+        raise ValueError(f"{_prefix(who)}{name} must have {n} rows like q, got {arr.shape[0]}")
+    if finite and not np.isfinite(arr).all():
         k, j = np.argwhere(~np.isfinite(arr))[0]
-        raise ValueError(f"{name} is not finite at sample {k}, column {j}: {arr[k, j]}")
+        raise ValueError(f"{_prefix(who)}{name} is not finite at sample {k}, column {j}: {arr[k, j]}")
     return arr
 
 
@@ -576,19 +592,6 @@ def non_finite_error(kin, buffers, rows):
 
 
 # ---------------------------------------------------------------- direct kinematics
-def robot_argument(v, fn, name="robot"):
-    """``v`` if it is a :class:`~prp3lib.robot.Robot`, else a TypeError naming ``fn`` and ``name``.
-
-    Examples
-    --------
-    >>> robot_argument(None, "f")
-    Traceback (most recent call last):
-    ...
-    TypeError: f: robot must be a prp3lib.Robot, got NoneType
-    """
-    return _robot(v, fn, name)
-
-
 def leg_states(v, fn, name):
     """One state ``(3,)`` or N states ``(N, 3)`` of leg values as an (N, 3) float64 array, and whether it was one.
 
@@ -602,9 +605,8 @@ def leg_states(v, fn, name):
     ...
     TypeError: f: lam10 must be an array of real numbers, got a string '0.1'
     """
-    arr = real_array(v, f"{fn}: {name}")
-    one = arr.ndim == 1 and arr.shape[0] == 3
-    return _legcols(arr.reshape(1, 3) if one else arr, fn, name), one
+    arr = real_array(v, name, fn)
+    return states(name, arr, who=fn, finite=False), arr.ndim == 1
 
 
 # --- the dynamics, control and MuJoCo layers

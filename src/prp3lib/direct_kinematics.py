@@ -69,7 +69,7 @@ def _sliders(robot, lam10):
 
 
 def _checked_lam10(robot, lam10, fn):
-    robot = checks.robot_argument(robot, fn)
+    robot = checks.robot_arg(robot, who=fn)
     lam, one = checks.leg_states(lam10, fn, "lam10")
     try:
         check_strokes(robot, lam, np.zeros_like(lam))
@@ -104,7 +104,7 @@ def closure_sum(robot: Robot, lam10):
     >>> [round(float(v[0]), 6) for v in (a, b, c)]        # 3 l0 / 2, sqrt3 l0 / 2, 3 l0 / 2
     [0.45, 0.259808, 0.45]
     """
-    robot = checks.robot_argument(robot, "closure_sum")
+    robot = checks.robot_arg(robot, who="closure_sum")
     lam, _ = checks.leg_states(lam10, "closure_sum", "lam10")
     _, _, d0, _, kappa = _frame(robot)
     Bx, By = _sliders(robot, lam)
@@ -144,7 +144,7 @@ def pose_at(robot: Robot, lam10, phi):
     >>> bool(np.allclose([x[0], y[0]], 0.0) and np.allclose(lam32, 0.0))
     True
     """
-    robot = checks.robot_argument(robot, "pose_at")
+    robot = checks.robot_arg(robot, who="pose_at")
     lam = checks.leg_states(lam10, "pose_at", "lam10")[0]
     phi = np.asarray(phi, dtype=float).reshape(-1, 1)
     _, _, d0, p, kappa = _frame(robot)

@@ -29,22 +29,9 @@ import math
 
 import numpy as np
 
-from .checks import all_finite, as_time, real_array
+from .checks import all_finite, as_time, real_array, real_number
 
 __all__ = ["CosineTrajectory", "QuinticTrajectory", "PoseTrajectory", "evaluate_motion", "as_time"]
-
-
-def _check_amplitude(name, value):
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    try:
-        value = float(value)
-    except OverflowError:
-        raise ValueError(f"{name} is too large for a float (above 1.8e308), "
-                         f"got an integer of {len(str(abs(int(value))))} digits") from None
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
-    return value
 
 
 class _RestToRest:
@@ -55,10 +42,10 @@ class _RestToRest:
     """
 
     def __init__(self, *, x_amp=0.0, y_amp=0.0, phi_amp=0.0, duration=3.0):
-        self.x_amp = _check_amplitude("x_amp", x_amp)
-        self.y_amp = _check_amplitude("y_amp", y_amp)
-        self.phi_amp = _check_amplitude("phi_amp", phi_amp)
-        duration = _check_amplitude("duration", duration)
+        self.x_amp = real_number(x_amp, "x_amp")
+        self.y_amp = real_number(y_amp, "y_amp")
+        self.phi_amp = real_number(phi_amp, "phi_amp")
+        duration = real_number(duration, "duration")
         if duration <= 0.0:
             raise ValueError(f"duration must be > 0 s, got {duration}")
         self.duration = duration
