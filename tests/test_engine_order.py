@@ -67,7 +67,10 @@ def test_the_compiled_block_form_is_the_stages_run_on_arrays():
             np.testing.assert_array_equal(a, b)
     src = block._fused("dynamics").source
     called = {ast.unparse(n.func) for n in ast.walk(ast.parse(src)) if isinstance(n, ast.Call)}
-    assert all(c.startswith("np.") for c in called), called
+    # nothing but numpy's ufuncs (bound as np_<name>) and its copyto, each into a buffer
+    from prp3lib.engine.inline import _UFUNCS
+    assert called <= {f"np_{u}" for u in _UFUNCS}, called
+    assert "np_take" not in called and "take" not in src      # the cyclic rows are not copied
     assert inverse_dynamics(robot, CosineTrajectory(y_amp=0.025), t).f10.shape == (23, 3)
     inverse_kinematics(robot, CosineTrajectory(y_amp=0.025), t)
 

@@ -219,7 +219,31 @@ def compile_driver(name, args, body, results, namespace=None):
 # ---------------------------------------------------------------------------
 # the block form: the same inlined statements as numpy ufunc calls into buffers
 # ---------------------------------------------------------------------------
-_UFUNC = {ast.Add: "add", ast.Sub: "subtract", ast.Mult: "multiply", ast.Div: "divide"}
+_UFUNC = {ast.Add: "np_add", ast.Sub: "np_subtract", ast.Mult: "np_multiply", ast.Div: "np_divide"}
+
+#: The ufuncs the generated code calls, bound as plain names, each called with its output
+#: positional (cheaper than a lookup in ``np`` and an ``out=`` keyword, some 2000 calls a call
+#: of the block form at N = 1e5).
+_UFUNCS = ("add", "subtract", "multiply", "divide", "negative", "cos", "sin", "copyto")
+
+
+class _Leg(ast.NodeTransformer):
+    """An expression over leg arrays, written for leg ``j`` alone: ``x`` -> ``x[j]``, ``p`` -> ``base[perm[j]]``."""
+
+    def __init__(self, gen, j):
+        self.gen, self.j = gen, j
+
+    def visit_Name(self, node):
+        if node.id in self.gen.perm:
+            base, perm = self.gen.perm[node.id]
+            return ast.Subscript(value=ast.Name(id=base, ctx=ast.Load()),
+                                 slice=ast.Constant(value=perm[self.j]), ctx=ast.Load())
+        if self.gen.shape.get(node.id) in ("l", "c"):
+            return ast.Subscript(value=node, slice=ast.Constant(value=self.j), ctx=ast.Load())
+        return node
+
+    def visit_Subscript(self, node):               # already a row
+        return node
 
 
 class _BlockGen:
@@ -230,9 +254,11 @@ class _BlockGen:
     taken from two pools and given back after a name's last use.
     """
 
-    def __init__(self, shapes, outputs):
+    def __init__(self, shapes, outputs, namespace=None):
         self.shape = dict(shapes)
         self.outputs = outputs           # name -> output parameter
+        self.namespace = namespace or {}
+        self.perm = {}                   # name -> (leg array, its rows in the order of the legs)
         self.free = {"r": [], "l": []}
         self.count = {"r": 0, "l": 0}
         self.where = {}                  # name -> buffer expression
@@ -288,7 +314,7 @@ class _BlockGen:
         """Lines that compute ``node`` into the buffer ``dest``."""
         r = self.ref(node)
         if r is not None:
-            self.lines.append(f"np.copyto({dest}, {r})")
+            self.lines.append(f"np_copyto({dest}, {r})")
         elif isinstance(node, ast.BinOp):
             fn = _UFUNC[type(node.op)]
             a = self.operand(node.left)
@@ -307,7 +333,7 @@ class _BlockGen:
                 tmp = self.take(kind)
                 self.emit(node.right, tmp)
                 b = tmp
-            self.lines.append(f"np.{fn}({a}, {b}, out={dest})")
+            self.lines.append(f"{fn}({a}, {b}, {dest})")
             if tmp is not None:
                 self.free[kind].append(tmp)
             if ltmp is not None:
@@ -317,12 +343,11 @@ class _BlockGen:
             if a is None:
                 self.emit(node.operand, dest)
                 a = dest
-            self.lines.append(f"np.negative({a}, out={dest})")
+            self.lines.append(f"np_negative({a}, {dest})")
         elif isinstance(node, ast.Call):           # xp.cos, xp.sin
-            self.lines.append(f"np.{node.func.attr}({self.ref(node.args[0])}, out={dest})")
-        else:                                      # fancy rows of a leg array
-            self.lines.append(f"np.take({self.ref(node.value)}, {self.plain(node.slice)}, axis=0, "
-                              f"out={dest})")
+            self.lines.append(f"np_{node.func.attr}({self.ref(node.args[0])}, {dest})")
+        else:
+            raise ValueError(f"cannot compile {ast.unparse(node)} into the block form")
 
     def run(self, stmts):
         last = {}
@@ -332,18 +357,31 @@ class _BlockGen:
                     last[n.id] = i
         for st in reversed(stmts):                   # a row view keeps its array alive
             if isinstance(st, ast.Assign) and isinstance(st.value, ast.Subscript) and \
-                    isinstance(st.value.slice, ast.Constant) and isinstance(st.value.value, ast.Name):
+                    isinstance(st.value.value, ast.Name):
                 base, view = st.value.value.id, st.targets[0].id
                 last[base] = max(last.get(base, 0), last.get(view, 0))
         for i, st in enumerate(stmts):
             if isinstance(st, ast.AugAssign):       # ``leg[row] += value``
                 tgt, val = self.ref(st.target), self.ref(st.value)
-                self.lines.append(f"np.{_UFUNC[type(st.op)]}({tgt}, {val}, out={tgt})")
+                self.lines.append(f"{_UFUNC[type(st.op)]}({tgt}, {val}, {tgt})")
             else:
                 name = st.targets[0].id
+                value = st.value
+                if isinstance(value, ast.Subscript) and isinstance(value.slice, ast.Name) and \
+                        isinstance(value.value, ast.Name):
+                    # the legs in another order (the cyclic successors of the cofactors): no
+                    # copy, the expressions that use it are written leg by leg
+                    self.perm[name] = (value.value.id, list(self.namespace[value.slice.id]))
+                    self.shape[name] = "l"
+                    continue
                 kind = self.kind(st.value)
                 self.shape[name] = kind
-                if kind in "sc":
+                if any(isinstance(n, ast.Name) and n.id in self.perm for n in ast.walk(value)):
+                    dest = self.outputs.get(name) or self.take(kind)
+                    for j in range(3):
+                        self.emit(_Leg(self, j).visit(copy.deepcopy(value)), f"{dest}[{j}]")
+                    self.where[name] = dest
+                elif kind in "sc":
                     self.lines.append(f"{name} = {self.plain(st.value)}")
                 else:
                     if isinstance(st.value, ast.Subscript) and isinstance(st.value.slice, ast.Constant) \
@@ -380,7 +418,8 @@ def compile_block(name, args, shapes, body, outputs, namespace=None):
     if rename:                                   # an output known under another name: rename it
         kept = [_Sub(rename).visit(st) for st in kept]
     consts = {k: "s" for k, v in vars(S).items() if isinstance(v, float)}
-    gen = _BlockGen({**consts, **{a: shapes[a] for a in args}}, {o: f"out_{o}" for o in outputs})
+    gen = _BlockGen({**consts, **{a: shapes[a] for a in args}}, {o: f"out_{o}" for o in outputs},
+                    namespace)
     lines = gen.run(kept)
     head = [f"def {name}({', '.join(args)}, {', '.join('out_' + o for o in outputs)}, R, L):"]
     head += [f"    {','.join(f'R{i}' for i in range(gen.count['r']))}{',' if gen.count['r'] == 1 else ''} = R"
@@ -388,8 +427,9 @@ def compile_block(name, args, shapes, body, outputs, namespace=None):
     head += [f"    {','.join(f'L{i}' for i in range(gen.count['l']))}{',' if gen.count['l'] == 1 else ''} = L"
              if gen.count["l"] else "    pass"]
     src = "\n".join(head + ["    " + ln for ln in lines])
-    ns = {"np": __import__("numpy"), **{k: v for k, v in vars(S).items() if isinstance(v, float)},
-          **(namespace or {})}
+    np = __import__("numpy")
+    ns = {"np": np, **{f"np_{u}": getattr(np, u) for u in _UFUNCS},
+          **{k: v for k, v in vars(S).items() if isinstance(v, float)}, **(namespace or {})}
     exec(compile(src, f"<prp3lib.engine {name}>", "exec"), ns)
     f = ns[name]
     f.source, f.rows, f.legs = src, gen.count["r"], gen.count["l"]
