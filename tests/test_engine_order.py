@@ -55,7 +55,7 @@ def test_the_compiled_block_form_is_the_stages_run_on_arrays():
                   **{k: getattr(F, k) for k in block._FORCE})
     ns = block.evaluate(block._KIN_TEMPLATE + block._FORCES_TEMPLATE, **inputs)
     plain = [ns[k] for k in block._KIN_OUT + ("f10", "p10", "f21y", "f21z")]
-    for size in (4, 8192):
+    for size in (4, 16384):
         old = block.BLOCK
         block.BLOCK = size
         try:

@@ -25,7 +25,7 @@ from . import stages as S
 
 #: Samples per block. The temporaries of a block are allocated, used and freed
 #: while it is in the cache.
-BLOCK = 8192
+BLOCK = 16384
 
 #: The rows of leg A and the cyclic successors of each leg (for the cofactors of K).
 _NEXT1, _NEXT2 = [1, 2, 0], [2, 0, 1]
