@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from prp3lib import (CosineTrajectory, Robot, SingularityError, WorkspaceError, forward_kinematics,
                      inverse_kinematics)
-from prp3lib.direct_kinematics import assembly_modes, closure_sum
+from prp3lib.direct_kinematics import assembly_modes, closure_sum, pose_at
 from prp3lib.geometry import leg_geometry, loop_closure_residual
 from prp3lib.velocities import v10 as inverse_v10
 
@@ -167,3 +167,25 @@ def test_just_off_the_singularity_is_accepted():
     q = np.array([[2e-4], [-1e-4], [math.pi / 3 - 0.01]])
     lam10 = leg_geometry(robot, q).lam10
     assert abs(forward_kinematics(robot, lam10).q[0, 2] - q[2, 0]) < 1e-12
+
+
+@pytest.mark.parametrize("lam10, what", [([0.0, math.nan, 0.0], r"closure_sum: lam10 is not finite at sample 0, column 1: nan"),
+                                         ([[0.0, 0.0, -math.inf]], r"closure_sum: lam10 is not finite at sample 0, column 2: -inf")])
+def test_closure_sum_refuses_slider_positions_that_are_not_finite(lam10, what):
+    with pytest.raises(ValueError, match=what):
+        closure_sum(Robot(), lam10)
+
+
+@pytest.mark.parametrize("phi, error, what", [
+    (True, TypeError, "pose_at: phi must be an array of real numbers, got dtype bool"),
+    ("0.1", TypeError, "pose_at: phi must be an array of real numbers, got a string '0.1'"),
+    (None, TypeError, "pose_at: phi must be an array of real numbers"),
+    ([1j], TypeError, "pose_at: phi must be an array of real numbers, got dtype complex128"),
+    ([math.nan], ValueError, r"pose_at: phi must be finite, got nan at index \(0,\)"),
+    ([0.1, 0.2], ValueError, r"pose_at: phi must have shape \(1,\), one orientation a row of lam10, got shape \(2,\)"),
+])
+def test_pose_at_checks_its_orientations(phi, error, what):
+    with pytest.raises(error, match=what):
+        pose_at(Robot(), np.zeros((1, 3)), phi)
+    x, y, lam32 = pose_at(Robot(), np.zeros((1, 3)), 0.0)      # one number for one row: accepted
+    assert abs(x[0]) < 1e-15 and abs(y[0]) < 1e-15

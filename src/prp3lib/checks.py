@@ -592,8 +592,10 @@ def non_finite_error(kin, buffers, rows):
 
 
 # ---------------------------------------------------------------- direct kinematics
-def leg_states(v, fn, name):
+def leg_states(v, fn, name, *, finite=False):
     """One state ``(3,)`` or N states ``(N, 3)`` of leg values as an (N, 3) float64 array, and whether it was one.
+
+    ``finite``: refuse a value that is not finite here (else the caller names the leg).
 
     Examples
     --------
@@ -606,7 +608,7 @@ def leg_states(v, fn, name):
     TypeError: f: lam10 must be an array of real numbers, got a string '0.1'
     """
     arr = real_array(v, name, fn)
-    return states(name, arr, who=fn, finite=False), arr.ndim == 1
+    return states(name, arr, who=fn, finite=finite), arr.ndim == 1
 
 
 # --- the dynamics, control and MuJoCo layers

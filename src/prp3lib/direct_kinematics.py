@@ -86,7 +86,7 @@ def closure_sum(robot: Robot, lam10):
     ----------
     robot : Robot
     lam10 : array_like, shape (3,) or (N, 3)
-        Slider positions (m), one column a leg; not checked against the strokes.
+        Slider positions (m), one column a leg; finite, not checked against the strokes.
 
     Returns
     -------
@@ -105,7 +105,7 @@ def closure_sum(robot: Robot, lam10):
     [0.45, 0.259808, 0.45]
     """
     robot = checks.robot_arg(robot, who="closure_sum")
-    lam, _ = checks.leg_states(lam10, "closure_sum", "lam10")
+    lam, _ = checks.leg_states(lam10, "closure_sum", "lam10", finite=True)
     _, _, d0, _, kappa = _frame(robot)
     Bx, By = _sliders(robot, lam)
     a = (Bx * d0[:, 1] - By * d0[:, 0]).sum(axis=1)
@@ -145,8 +145,12 @@ def pose_at(robot: Robot, lam10, phi):
     True
     """
     robot = checks.robot_arg(robot, who="pose_at")
-    lam = checks.leg_states(lam10, "pose_at", "lam10")[0]
-    phi = np.asarray(phi, dtype=float).reshape(-1, 1)
+    lam = checks.leg_states(lam10, "pose_at", "lam10", finite=True)[0]
+    phi = checks.finite_array(phi, "phi", "pose_at")
+    if phi.ndim > 1 or phi.size != lam.shape[0]:
+        raise ValueError(f"pose_at: phi must have shape ({lam.shape[0]},), one orientation a row "
+                         f"of lam10, got shape {phi.shape}")
+    phi = phi.reshape(-1, 1)
     _, _, d0, p, kappa = _frame(robot)
     c, s = np.cos(phi), np.sin(phi)
     dx, dy = c * d0[:, 0] - s * d0[:, 1], s * d0[:, 0] + c * d0[:, 1]
