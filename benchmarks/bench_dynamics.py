@@ -53,7 +53,7 @@ import numpy as np  # noqa: E402
 from prp3lib import CosineTrajectory, PRP3Error, Robot, inverse_dynamics  # noqa: E402
 from prp3lib import mujoco as pm  # noqa: E402
 from prp3lib.control import ComputedForce, JointPD, gains  # noqa: E402
-from prp3lib.dynamics import bias_forces, forward_dynamics, mass_matrix, simulate  # noqa: E402
+from prp3lib.dynamics import actuator_forces, bias_forces, forward_dynamics, mass_matrix, simulate  # noqa: E402
 from prp3lib.newton_euler import newton_euler  # noqa: E402
 
 ROBOT = Robot()
@@ -107,10 +107,16 @@ def main(argv=None):
 
     k = min(calls, n)
     one = [(q[i:i + 1], qd[i:i + 1], dyn.f10[i:i + 1], t[i:i + 1]) for i in range(k)]
-    row("`inverse_dynamics`, one sample per call", "as above",
+    state = [(q[i], qd[i], dyn.f10[i]) for i in range(k)]
+    row("`inverse_dynamics`, one sample of a motion per call", "as above (a Dynamics result)",
         best_time(lambda: [inverse_dynamics(ROBOT, TRAJ, ti) for _, _, _, ti in one], 3), k)
-    row("`forward_dynamics`, one sample per call", "as above",
+    row("`forward_dynamics`, one (1, 3) block per call", "as above (the block form)",
         best_time(lambda: [forward_dynamics(ROBOT, a, b, f) for a, b, f, _ in one], 3), k)
+    row("`forward_dynamics`, one state (3,) per call", "as above (the single-state form)",
+        best_time(lambda: [forward_dynamics(ROBOT, a, b, f) for a, b, f in state], 3), k)
+    row("`actuator_forces`, one state (3,) per call", "f10 (the single-state form)",
+        best_time(lambda: [actuator_forces(ROBOT, a, b, c) for a, b, c in
+                           zip(q[:k], qd[:k], qdd[:k])], 3), k)
 
     m, d = pm.load(ROBOT)
     qpos, qvel, qacc = pm.joint_state(dyn.kin)
