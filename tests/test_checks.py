@@ -28,15 +28,16 @@ def _module_name(path, root):
     return ".".join(parts)
 
 
-def private_uses(root):
+def private_uses(root, also=(), objects=True):
     """(module, what, line) for every private name of another module of the package under ``root``.
 
     Three forms: ``from .x import _y`` (relative or absolute), ``x._y`` where ``x``
-    names a module of the package, and an attribute ``obj._y`` (or ``getattr(obj,
-    "_y")``) that the module itself never defines (a private attribute of an object
-    made by another module).
+    names a module of the package (or of the packages ``also``), and, with ``objects``,
+    an attribute ``obj._y`` (or ``getattr(obj, "_y")``) that the module itself never
+    defines (a private attribute of an object made by another module).
     """
     pkg = root.name
+    ours = {pkg, *also}
     found = []
     for path in sorted(root.rglob("*.py")):
         mod = _module_name(path, root)
@@ -49,7 +50,7 @@ def private_uses(root):
                 if n.level:
                     parent = here[:len(here) - (n.level - 1)]
                     base = ".".join(parent + ([base] if base else []))
-                if base.split(".")[0] != pkg:
+                if base.split(".")[0] not in ours:
                     continue
                 for a in n.names:
                     if _private(a.name):
@@ -57,8 +58,8 @@ def private_uses(root):
                     modules[a.asname or a.name] = f"{base}.{a.name}"
             elif isinstance(n, ast.Import):
                 for a in n.names:
-                    if a.name.split(".")[0] == pkg:
-                        modules[a.asname or a.name.split(".")[0]] = a.name if a.asname else pkg
+                    if a.name.split(".")[0] in ours:
+                        modules[a.asname or a.name.split(".")[0]] = a.name if a.asname else a.name.split(".")[0]
             elif isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
                 defined.add(n.name)
             elif isinstance(n, ast.Name) and isinstance(n.ctx, ast.Store):
@@ -76,9 +77,9 @@ def private_uses(root):
                 owner = n.value.id if isinstance(n.value, ast.Name) else None
                 if owner in modules and owner not in defined:
                     found.append((mod, f"{modules[owner]}.{n.attr}", n.lineno))
-                elif n.attr not in defined:
+                elif objects and n.attr not in defined:
                     found.append((mod, f"{ast.unparse(n.value)}.{n.attr}", n.lineno))
-            elif (isinstance(n, ast.Call) and isinstance(n.func, ast.Name)
+            elif (objects and isinstance(n, ast.Call) and isinstance(n.func, ast.Name)
                   and n.func.id in ("getattr", "hasattr", "setattr") and len(n.args) > 1
                   and isinstance(n.args[1], ast.Constant) and isinstance(n.args[1].value, str)
                   and _private(n.args[1].value) and n.args[1].value not in defined):
@@ -89,6 +90,17 @@ def private_uses(root):
 def test_no_module_uses_a_private_name_of_another():
     bad = [f"{m} line {line}: {what}" for m, what, line in private_uses(SRC)
            if (m, what) not in PENDING]
+    assert not bad, "private names used across modules:\n" + "\n".join(bad)
+
+
+def test_the_tools_use_no_private_name_of_the_library_or_of_each_other():
+    # the tools' modules import each other (``editions``, the kit's ``_core``) and prp3lib;
+    # attributes of other objects (``sys._base_executable``, ``os._exit``) are the standard
+    # library's, not the project's, so only the imports and the modules' attributes count
+    tools = SRC.parent.parent / "tools"
+    bad = [f"{m} line {line}: {what}" for m, what, line in
+           private_uses(tools, also=("prp3lib", "editions", "myst2md", "bookconfig", "prp3_grading",
+                                     "answers", "kit", "kit_hash"), objects=False)]
     assert not bad, "private names used across modules:\n" + "\n".join(bad)
 
 

@@ -125,24 +125,24 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
 
     for index, cell in enumerate(nb.cells):
         kind = cell.get("cell_type")
-        tags = editions._tags(cell)
+        tags = editions.tags_of(cell)
         if kind == "markdown":
             lines = cell.source.splitlines(keepends=True)
             for line in lines:
-                m = editions._DIRECTIVE.match(line.rstrip("\n"))
+                m = editions.DIRECTIVE.match(line.rstrip("\n"))
                 if m and m.group("name") == "solution-start":
                     label = m.group("arg").strip().removeprefix("ex-")
             was = in_gate
-            kept, in_gate, found = editions._split_markdown(lines, in_gate)
+            kept, in_gate, found = editions.split_markdown(lines, in_gate)
             if was or in_gate or found:
-                inside = [ln for ln in lines if ln not in kept and not editions._DIRECTIVE.match(ln.rstrip("\n"))
+                inside = [ln for ln in lines if ln not in kept and not editions.DIRECTIVE.match(ln.rstrip("\n"))
                           and not re.match(r"^\s*(`{3,}|:{3,})\s*$", ln) and not re.match(r"^\s*:\w+:", ln)]
                 if "".join(inside).strip():
                     model.append("".join(inside).strip())
             text = "".join(kept).strip("\n") if found else (cell.source if not was else "")
             if text.strip():
                 cells.append(nbformat.v4.new_markdown_cell(text))
-            if (was or found) and not in_gate and label and editions._is_written(label):
+            if (was or found) and not in_gate and label and editions.is_written(label):
                 flush_solution(label)           # a written answer is graded by hand, check cell or not
                 seen.add(label)
             continue
@@ -157,7 +157,7 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
                 raise editions.EditionError(f"{name}: check cell {index} has no check(\"label\", answer) call")
             check_label = m.group(1)
             if check_label in seen:
-                if editions._is_written(check_label):
+                if editions.is_written(check_label):
                     continue                     # its manually graded cell is already there
                 raise editions.EditionError(f"{name}: exercise {check_label} is checked twice")
             seen.add(check_label)
@@ -167,7 +167,7 @@ def course_notebook(nb, name="notebook", seed=None, substitutions=None, bibfile=
             test.metadata = _meta(f"{check_label}-check", solution=False, grade=True, locked=True, points=POINTS)
             cells.append(test)
             continue
-        cells.append(editions._clean_code(cell))
+        cells.append(editions.clean_code(cell))
     out = nbformat.v4.new_notebook(cells=cells, metadata={
         "kernelspec": {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"},
         "language_info": {"name": "python"}, "prp3_edition": "course"})

@@ -78,7 +78,7 @@ SKIP_TAG = "nbval-skip"
 DEFAULT_OUT = {"reader": ROOT / "_build" / "notebooks", "student": ROOT / "_build" / "student"}
 
 #: The opening line of a MyST directive: a fence of ``` or ~~~ or :::, then {name}.
-_DIRECTIVE = re.compile(r"^(?P<indent>\s*)(?P<fence>`{3,}|~{3,}|:{3,})\{(?P<name>[\w:-]+)\}(?P<arg>.*)$")
+DIRECTIVE = re.compile(r"^(?P<indent>\s*)(?P<fence>`{3,}|~{3,}|:{3,})\{(?P<name>[\w:-]+)\}(?P<arg>.*)$")
 _SOLUTION_NAMES = {"solution", "solution-start", "solution-end"}
 _IMAGE_LINK = re.compile(r"!\[[^\]]*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
 _IMAGE_DIRECTIVE = re.compile(r"^\s*(?:`{3,}|:{3,})\{(?:image|figure)\}\s*(\S+)\s*$", re.M)
@@ -96,7 +96,7 @@ def _closes(line, fence):
     return len(s) >= len(fence) and set(s) == {fence[0]}
 
 
-def _split_markdown(lines, in_solution):
+def split_markdown(lines, in_solution):
     """Drop the solution parts of one markdown cell.
 
     Returns ``(kept_lines, in_solution, found)``: the lines outside any
@@ -107,7 +107,7 @@ def _split_markdown(lines, in_solution):
     i = 0
     while i < len(lines):
         line = lines[i]
-        m = _DIRECTIVE.match(line.rstrip("\n"))
+        m = DIRECTIVE.match(line.rstrip("\n"))
         if m and m.group("name") in _SOLUTION_NAMES:
             found = True
             fence, name = m.group("fence"), m.group("name")
@@ -130,7 +130,7 @@ def _gate_labels(lines):
     """The exercise labels of the ``{solution-start} ex-LABEL`` directives among ``lines``."""
     out = []
     for line in lines:
-        m = _DIRECTIVE.match(line.rstrip("\n"))
+        m = DIRECTIVE.match(line.rstrip("\n"))
         if m and m.group("name") == "solution-start":
             out.append(m.group("arg").strip().removeprefix("ex-"))
     return out
@@ -145,7 +145,7 @@ def _has_params(label):
         return False
 
 
-def _is_written(label):
+def is_written(label):
     """Is ``label`` a written exercise (graded by hand)? Unknown labels are not."""
     try:
         from prp3lib.exercises import get
@@ -154,11 +154,13 @@ def _is_written(label):
         return False
 
 
-def _tags(cell):
+def tags_of(cell):
+    """The tags of a notebook cell, a list (empty when it has none)."""
     return list(cell.get("metadata", {}).get("tags", []) or [])
 
 
-def _clean_code(cell):
+def clean_code(cell):
+    """A copy of a code cell without outputs, execution count or execution metadata."""
     cell = copy.deepcopy(cell)
     cell["outputs"] = []
     cell["execution_count"] = None
@@ -168,12 +170,12 @@ def _clean_code(cell):
 
 def _answer_cells(check_cell, index):
     """The two cells that replace a check cell: the answer placeholder and the check call."""
-    tags = [t for t in _tags(check_cell) if t not in ("check", SKIP_TAG)]
+    tags = [t for t in tags_of(check_cell) if t not in ("check", SKIP_TAG)]
     base = check_cell.get("id") or f"cell-{index}"
     answer = nbformat.v4.new_code_cell(ANSWER_SOURCE)
     answer["metadata"] = {"tags": ["answer", SKIP_TAG]}
     answer["id"] = f"{base}-answer"[:64]
-    check = _clean_code(check_cell)
+    check = clean_code(check_cell)
     check["metadata"] = dict(check.get("metadata", {}), tags=tags + ["check", SKIP_TAG])
     return [answer, check]
 
@@ -195,7 +197,7 @@ def student_notebook(nb, name="notebook"):
         if kind == "markdown":
             lines = cell.source.splitlines(keepends=True)
             was_open = in_solution
-            kept, in_solution, found = _split_markdown(lines, in_solution)
+            kept, in_solution, found = split_markdown(lines, in_solution)
             if in_solution and not was_open:
                 opened_at = index
             if not found:
@@ -209,7 +211,7 @@ def student_notebook(nb, name="notebook"):
                 cells.append(new)
             labels = _gate_labels(lines)
             has_cell = bool(cells) and _YOUR_ANSWER.match(cells[-1].get("source", ""))
-            if labels and _is_written(labels[-1]) and not has_cell:
+            if labels and is_written(labels[-1]) and not has_cell:
                 answer = nbformat.v4.new_markdown_cell(WRITTEN_SOURCE)
                 answer["metadata"] = {"tags": ["answer"]}
                 answer["id"] = f"{cell.get('id') or index}-written"[:64]
@@ -217,13 +219,13 @@ def student_notebook(nb, name="notebook"):
             continue
         if in_solution:
             continue
-        tags = _tags(cell)
+        tags = tags_of(cell)
         if "solution" in tags:
             continue
         if kind == "code" and "check" in tags:
             cells.extend(_answer_cells(cell, index))
             continue
-        cells.append(_clean_code(cell) if kind == "code" else copy.deepcopy(cell))
+        cells.append(clean_code(cell) if kind == "code" else copy.deepcopy(cell))
     if in_solution:
         raise EditionError(f"{name}: the {{solution-start}} of cell {opened_at} has no {{solution-end}}")
     out.cells = cells
@@ -248,7 +250,7 @@ def local_assets(nb):
 def reader_notebook(nb, name="notebook"):
     """The reader edition of a notebook: every cell, no output (a new NotebookNode)."""
     out = copy.deepcopy(nb)
-    out.cells = [_clean_code(c) if c.get("cell_type") == "code" else copy.deepcopy(c) for c in nb.cells]
+    out.cells = [clean_code(c) if c.get("cell_type") == "code" else copy.deepcopy(c) for c in nb.cells]
     out.metadata["prp3_edition"] = "reader"
     return out
 

@@ -37,7 +37,7 @@ from importlib import resources
 
 import numpy as np
 
-from ._core import Feedback, _as_numbers, _parse_seed, table_values, unit_slips
+from ._core import Feedback, as_numbers, parse_seed, table_values, unit_slips
 
 __all__ = ["Feedback", "check", "exercises", "values", "numbers_table", "substitutions", "set_seed", "get_seed"]
 
@@ -63,7 +63,7 @@ def get_seed():
 
 def set_seed(seed):
     """Accept the kit's own seed; any other seed needs another kit (ValueError)."""
-    seed = _parse_seed(seed)
+    seed = parse_seed(seed)
     if seed != _DATA["seed"]:
         raise ValueError(f"this kit was built for seed {_DATA['seed']}, not {seed}: ask for the kit of your seed")
 
@@ -134,7 +134,7 @@ def check(label, answer) -> Feedback:
         return Feedback(False, f"No exercise {label!r}. The labels are the ex-... names of the statements.")
     if entry["kind"] == "written":
         return Feedback(None, f"Written answer ({label}): it is graded by your instructor.")
-    a, why = _as_numbers(answer)
+    a, why = as_numbers(answer)
     if why:
         return Feedback(False, why)
     size = int(np.prod(entry["shape"]))

@@ -379,7 +379,20 @@ def get(label) -> Exercise:
 
 
 # ------------------------------------------------------------------ seeds
-def _parse_seed(seed, where="seed"):
+def parse_seed(seed, where="seed"):
+    """A seed as an ``int`` >= 0, or None for the book's numbers (also ``""``, ``"none"``, ``"default"``).
+
+    A string of digits is read as an integer; anything else raises ValueError naming ``where``.
+
+    Examples
+    --------
+    >>> parse_seed(" 7 "), parse_seed("default")
+    (7, None)
+    >>> parse_seed(-1, "PRP3_SEED")
+    Traceback (most recent call last):
+    ...
+    ValueError: PRP3_SEED must be a non-negative integer or None, got -1
+    """
     if seed is None:
         return None
     if isinstance(seed, str):
@@ -405,14 +418,14 @@ def set_seed(seed):
     >>> set_seed(None)
     """
     global _SEED
-    _SEED = _parse_seed(seed)
+    _SEED = parse_seed(seed)
 
 
 def get_seed():
     """The global seed; at first use it is read from the environment variable ``PRP3_SEED``."""
     global _SEED
     if _SEED is _UNSET:
-        _SEED = _parse_seed(os.environ.get("PRP3_SEED"), "PRP3_SEED")
+        _SEED = parse_seed(os.environ.get("PRP3_SEED"), "PRP3_SEED")
     return _SEED
 
 
@@ -442,7 +455,7 @@ def values(label, seed=None) -> dict:
 def _seed_values(label, seed=None) -> dict:
     """The values of a seed (None: the global seed, else the book's), never a student's."""
     ex = get(label)
-    seed = _parse_seed(seed) if seed is not None else get_seed()
+    seed = parse_seed(seed) if seed is not None else get_seed()
     out = {}
     for name, p in ex.params.items():
         if seed is None:
@@ -747,8 +760,16 @@ def numbers_table(labels=None, student=None):
 
 
 # ------------------------------------------------------------------ checking
-def _as_numbers(answer):
-    """``(array, None)`` for a real finite numeric answer, else ``(None, why)``."""
+def as_numbers(answer):
+    """``(array, None)`` for a real finite numeric answer, else ``(None, why)``: why, in words for a student.
+
+    Examples
+    --------
+    >>> as_numbers([1, 2.5])[0].tolist()
+    [1.0, 2.5]
+    >>> as_numbers("0.1")[1]
+    "The answer '0.1' is text (a str), not a number: write the number without quotes."
+    """
     if answer is None or answer is Ellipsis:
         return None, "No answer yet: replace ... with your result."
     if isinstance(answer, (str, bytes)):
@@ -822,7 +843,7 @@ def _judge(ex, answer, params) -> Feedback:
     if ex.kind == "written":
         return _written(ex)
     unit = f" {ex.unit}" if ex.unit else ""
-    a, why = _as_numbers(answer)
+    a, why = as_numbers(answer)
     if why:
         return Feedback(False, why)
     try:
