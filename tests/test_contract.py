@@ -123,8 +123,8 @@ def test_times_out_of_order_are_refused_naming_the_sample():
 
 
 def test_degenerate_steps_gains_and_times_raise_instead_of_returning_nan():
-    with pytest.raises(ValueError, match="state_matrix: h must be > 0"):
-        state_matrix(R, [0, 0, 0], h=0.0)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'h'"):   # exact: no step
+        state_matrix(R, [0, 0, 0], h=1e-6)
     with pytest.raises(ValueError, match="kp = inf"):        # 1e300 squared overflows
         gains(1e300)
     with pytest.raises(ValueError, match="kp = inf"):
@@ -220,8 +220,8 @@ def test_messages_name_the_argument_and_the_real_cause():
 
     with pytest.raises(ValueError, match=r"48 extra times .* phi_bounds method .* shape \(3, 48\)"):
         inverse_kinematics(R, FourSamples(), [0.0, 1.0, 2.0, 3.0])
-    with pytest.raises(TypeError, match="state_matrix: h must be a real number, got the string"):
-        state_matrix(R, [0, 0, 0], h="1e-6")
+    with pytest.raises(ValueError, match="qdd is not finite at sample 0, column 1: nan"):
+        state_matrix(R, [0, 0, 0], qdd=[0, math.nan, 0])
     xml = pm.model_xml(R, impedance=np.float32(0.9))          # a float32 is a real number
     assert repr(float(np.float32(0.9))) in xml
     with pytest.raises(TypeError, match="model_xml: timestep must be a real number, got True"):

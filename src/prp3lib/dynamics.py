@@ -50,7 +50,8 @@ from .trajectory import as_time
 from .velocities import inverse_jacobian, type_ii_measure
 
 __all__ = ["actuator_forces", "slider_states", "mass_matrix", "bias_forces", "pose_mass_matrix",
-           "forward_dynamics", "state_matrix", "open_loop_eigenvalues", "Simulation",
+           "forward_dynamics", "mass_matrix_derivatives", "bias_derivatives", "state_matrix",
+           "open_loop_eigenvalues", "Simulation",
            "simulate", "sample_times"]
 
 _COORDS = ("xG", "yG", "phi")
@@ -319,25 +320,108 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
                                index=k) from None
 
 
-def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=1e-6):
+def _derivatives(robot, q, qd, qdd=None):
+    r"""M, b, dM/dq, db/dq, db/dqd (and the tangents at qdd) from one tangent pass of the engine.
+
+    The pass runs at 4 states at rest per pose (unit accelerations and none: M and dM/dq, as
+    :func:`_model` differences them) and at the given rates (b and its derivatives), and, with
+    ``qdd``, at the state itself. Inputs checked by the caller.
+    """
+    from .engine.derivatives import tangents
+    n = q.shape[0]
+    blocks = 5 if qdd is None else 6
+    Q = np.tile(q, (blocks, 1))
+    Qd = np.zeros((blocks * n, 3))
+    Qd[4 * n:] = np.tile(qd, (blocks - 4, 1))
+    Qdd = np.zeros((blocks * n, 3))
+    for k in range(3):
+        Qdd[k * n:(k + 1) * n, k] = 1.0
+    if qdd is not None:
+        Qdd[5 * n:] = qdd
+    tg = tangents(robot, Q, Qd, Qdd)
+    f, fq = tg.f10.reshape(blocks, n, 3), tg.df10_dq.reshape(blocks, n, 3, 3)
+    M = np.transpose(f[:3] - f[3], (1, 2, 0))                     # M[:, i, j]
+    dM = np.transpose(fq[:3] - fq[3], (1, 2, 0, 3))               # dM[:, i, j, k] = dM_ij / dq_k
+    b, db_dq, db_dqd = f[4], fq[4], tg.df10_dqd.reshape(blocks, n, 3, 3)[4]
+    return M, b, dM, db_dq, db_dqd, tg
+
+
+def mass_matrix_derivatives(robot: Robot, q):
+    r"""The derivatives of the mass matrix along the pose, :math:`\partial\mathbf M_{ij}/\partial q_k`; (N, 3, 3, 3), or (3, 3, 3) for one pose.
+
+    ``dM[n, i, j, k]`` is the rate of change of :func:`mass_matrix` entry
+    ``(i, j)`` (leg *i*, acceleration *j*) with coordinate *k* of the pose
+    (xG, yG, phi). Exact: the chain rule through every stage of the engine
+    (:mod:`prp3lib.engine.derivatives`), no finite step.
+
+    Notes
+    -----
+    Beyond the paper: eq. (10), (17) and (19)-(25) differentiated along the pose.
+
+    Examples
+    --------
+    At the centre slider A does not feel a horizontal acceleration (entry (A, xG) is 0), but
+    a small turn of the platform makes it feel one, at the rate of minus entry (A, yG):
+
+    >>> dM = mass_matrix_derivatives(Robot(), [0, 0, 0])
+    >>> dM.shape, round(float(dM[0, 0, 2]), 4), round(float(mass_matrix(Robot(), [0, 0, 0])[0, 1]), 4)
+    ((3, 3, 3), -3.7528, 3.7528)
+    """
+    robot_arg(robot)
+    q, one = states("q", q), np.ndim(q) == 1
+    _model(robot, q, np.zeros_like(q), True)                       # the checks of a pose
+    dM = _derivatives(robot, q, np.zeros_like(q))[2]
+    return dM[0] if one else dM
+
+
+def bias_derivatives(robot: Robot, q, qd):
+    r"""The derivatives of the bias forces, :math:`\partial f_{\rm bias}/\partial q` and :math:`\partial f_{\rm bias}/\partial\dot q`; two (N, 3, 3), or (3, 3) for one state.
+
+    Row *i* is leg *i*, column *k* the coordinate (xG, yG, phi) or its rate.
+    Exact: the chain rule through every stage of the engine.
+
+    Notes
+    -----
+    Beyond the paper: eq. (23) at :math:`\ddot q = 0` differentiated.
+
+    Examples
+    --------
+    At rest the bias forces are the static forces: they change with the pose, not with the rates.
+
+    >>> dq, dqd = bias_derivatives(Robot(), [0, 0, 0], [0, 0, 0])
+    >>> float(abs(dqd).max()), bool(abs(dq).max() > 1)
+    (0.0, True)
+    """
+    robot_arg(robot)
+    q, one = states("q", q), np.ndim(q) == 1
+    qd = states("qd", qd, q.shape[0])
+    _model(robot, q, qd, True)                                     # the checks of a state
+    _, _, _, db_dq, db_dqd, _ = _derivatives(robot, q, qd)
+    return (db_dq[0], db_dqd[0]) if one else (db_dq, db_dqd)
+
+
+def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0)):
     r"""Linearisation of the forward dynamics with the actuator forces held; (N, 6, 6).
 
     With :math:`f_{10}` held at the value that produces ``qdd`` at the state
     ``(q, qd)``, a small state error :math:`\delta = (\delta q, \delta\dot q)`
-    obeys :math:`\dot\delta = A\,\delta` with
+    obeys :math:`\dot\delta = H\,\delta` with
 
     .. math::
 
-       A = \begin{pmatrix} 0 & I \\ -M^{-1}\,\partial f/\partial q &
-           -M^{-1}\,\partial f/\partial\dot q \end{pmatrix},
+       H = \begin{pmatrix} 0 & I \\
+           -M^{-1}\big(\tfrac{\partial M}{\partial q}\ddot q + \tfrac{\partial b}{\partial q}\big) &
+           -M^{-1}\,\tfrac{\partial b}{\partial\dot q} \end{pmatrix},
 
-    where :math:`f(q, \dot q, \ddot q)` is the inverse dynamics at fixed
-    :math:`\ddot q`. The derivatives are central finite differences of step
-    ``h`` (a finite float > 0; ValueError if the differences are not finite).
+    where :math:`(\tfrac{\partial M}{\partial q}\ddot q)_{ik} = \sum_j
+    \tfrac{\partial M_{ij}}{\partial q_k}\ddot q_j`: differentiate
+    :math:`M(q)\ddot q + b(q, \dot q) = f_{10}` at fixed :math:`f_{10}`. The
+    derivatives are exact (:func:`mass_matrix_derivatives`,
+    :func:`bias_derivatives`), with no finite step.
 
     Notes
     -----
-    Beyond the paper: eq. (23) differentiated numerically.
+    Beyond the paper: eq. (23) differentiated along the state, stage by stage.
 
     Examples
     --------
@@ -346,30 +430,20 @@ def state_matrix(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=
     ((1, 6, 6), [1.0, 0.0, 0.0])
     """
     robot_arg(robot)
-    h = positive(h, "h", "state_matrix")
     q = states("q", q)
     n = q.shape[0]
     qd = states("qd", qd, n)
     qdd = states("qdd", qdd, n)
-    M = _model(robot, q, qd, True)[0]
-    # 12 perturbed copies of every state: +-h along each of the 6 state coordinates
-    Q, Qd = np.tile(q, (12, 1)), np.tile(qd, (12, 1))
-    for k in range(6):
-        for s, sign in enumerate((1.0, -1.0)):
-            rows = slice((2 * k + s) * n, (2 * k + s + 1) * n)
-            (Q if k < 3 else Qd)[rows, k % 3] += sign * h
-    f = _forces(robot, Q, Qd, np.tile(qdd, (12, 1)), True).reshape(6, 2, n, 3)
-    dfdx = np.transpose((f[:, 0] - f[:, 1]) / (2.0 * h), (1, 2, 0))      # (n, 3 legs, 6 coords)
+    _model(robot, q, qd, True)                                     # the checks of a state
+    M, _, dM, db_dq, db_dqd, _ = _derivatives(robot, q, qd)
     A = np.zeros((n, 6, 6))
     A[:, :3, 3:] = np.eye(3)
-    A[:, 3:, :] = -np.linalg.solve(M, dfdx)
-    if not np.isfinite(A).all() or not (np.abs(dfdx) > 0).any():
-        raise ValueError(f"state_matrix: the finite differences of step h = {h!r} are not finite "
-                         "or all zero (a step beyond the precision of the states); use h ~ 1e-6")
+    A[:, 3:, :3] = -np.linalg.solve(M, np.einsum("nijk,nj->nik", dM, qdd) + db_dq)
+    A[:, 3:, 3:] = -np.linalg.solve(M, db_dqd)
     return A
 
 
-def open_loop_eigenvalues(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, h=1e-6):
+def open_loop_eigenvalues(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0)):
     r"""Eigenvalues (1/s) of :func:`state_matrix`, sorted by decreasing real part; (N, 6) complex.
 
     A positive real part is an error mode that grows like :math:`e^{\lambda t}`
@@ -387,7 +461,7 @@ def open_loop_eigenvalues(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.
     >>> round(float(lam[0].real), 2)
     6.18
     """
-    A = state_matrix(robot, q, qd, qdd, h=h)
+    A = state_matrix(robot, q, qd, qdd)
     lam = np.linalg.eigvals(A)
     order = np.argsort(-lam.real, axis=1, kind="stable")
     return np.take_along_axis(lam, order, axis=1)
