@@ -273,3 +273,44 @@ def test_sizes_are_bounded_with_a_clear_error():
             pm.track(R, LIFT, 1e4, timestep=1e-4)
         with pytest.raises(ValueError, match="more than 10000000 steps"):
             simulate(R, held_statics, [0.0, 1.0], [0, 0, 0], [0, 0, 0], max_step=1e-12)
+
+
+def test_the_sampled_loop_refuses_bad_periods_times_and_controllers():
+    from prp3lib.control import sampling_study
+    from prp3lib.linearisation import (closed_loop_matrix, sampled_loop_matrix, sampling_stability,
+                                       spectral_radius, stable_period_limit, zoh)
+    ctl = ComputedForce(R, PoseTrajectory([0, 0, 0]), wn=20.0)
+    with pytest.raises(ValueError, match="sampled_loop_matrix: period must be > 0, got 0.0"):
+        sampled_loop_matrix(R, ctl, 0.0)
+    with pytest.raises(ValueError, match="sampled_loop_matrix: period must be > 0, got -0.01"):
+        sampled_loop_matrix(R, ctl, -0.01)
+    with pytest.raises(ValueError, match="sampled_loop_matrix: period must be finite, got nan"):
+        sampled_loop_matrix(R, ctl, math.nan)
+    with pytest.raises(TypeError, match="sampled_loop_matrix: period must be a real number, got "
+                                        "the string"):
+        sampled_loop_matrix(R, ctl, "0.01")
+    with pytest.raises(ValueError, match=r"spectral_radius: periods\[1\] must be finite, got inf"):
+        spectral_radius(R, ctl, [0.01, math.inf])
+    with pytest.raises(ValueError, match=r"sampling_stability: periods\[0\] must be > 0"):
+        sampling_stability(R, LIFT, [0.0])
+    with pytest.raises(ValueError, match="spectral_radius: periods is empty"):
+        spectral_radius(R, ctl, [])
+    with pytest.raises(ValueError, match="closed_loop_matrix: t must be finite, got nan"):
+        closed_loop_matrix(R, ctl, t=math.nan)
+    with pytest.raises(TypeError, match="stable_period_limit: controller must be a "
+                                        "prp3lib.control.ComputedForce or JointPD, got function"):
+        stable_period_limit(R, lambda t, q, qd: np.zeros(3))
+    with pytest.raises(TypeError, match="robot must be a prp3lib.Robot"):
+        spectral_radius(None, ctl, 0.01)
+    with pytest.raises(PRP3Error, match="the continuous closed loop is not stable"):
+        stable_period_limit(R, JointPD(R, PoseTrajectory([0, 0, 0]), 100.0, 0.0))   # no damping
+    with pytest.raises(ValueError, match="stable_period_limit: rtol must be below 0.1"):
+        stable_period_limit(R, ctl, rtol=0.5)
+    with pytest.raises(ValueError, match="zoh: period must be > 0"):
+        zoh([[0.0]], [[1.0]], 0.0)
+    with pytest.raises(ValueError, match=r"zoh: H must be square \(n, n\) and B \(n, m\)"):
+        zoh([[0.0, 1.0]], [[1.0]], 0.1)
+    with pytest.raises(ValueError, match="zoh: H and B must be finite"):
+        zoh([[math.nan]], [[1.0]], 0.1)
+    with pytest.raises(TypeError, match="sampling_study: law must be a callable"):
+        sampling_study(R, LIFT, [0.01], law=3)

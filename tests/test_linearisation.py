@@ -132,3 +132,117 @@ def test_dual_numbers_by_hand():
     assert np.allclose(np.tanh(x).d, 1 / np.cosh(v) ** 2)
     assert np.allclose(np.sqrt(x).d, 0.5 / np.sqrt(v)) and np.allclose(np.exp(x).d, np.exp(v))
     assert math.isclose(float((2.0 - x / 4.0).d[0]), -0.25)
+
+
+# ---------------------------------------------------------------------------
+# the closed loop, continuous and sampled
+# ---------------------------------------------------------------------------
+from prp3lib import PoseTrajectory  # noqa: E402
+from prp3lib.control import (ComputedForce, JointPD, gains, largest_stable_period,  # noqa: E402
+                             sampled_pd_matrix)
+from prp3lib.dynamics import pose_mass_matrix, simulate  # noqa: E402
+from prp3lib.linearisation import (closed_loop_matrix, feedback_matrix,  # noqa: E402
+                                   sampled_loop_matrix, spectral_radius, stable_period_limit, zoh)
+
+CENTRE = PoseTrajectory([0.0, 0.0, 0.0])
+WN = 20.0
+KP, KD = WN * WN, 2.0 * WN
+
+
+def test_zoh_of_a_saddle_by_its_closed_form():
+    # x'' = s^2 x + u: e^{HT} = [[ch, sh/s], [s sh, ch]], Gamma = [(ch - 1)/s^2, sh/s]
+    s, T = 6.0, 0.07
+    ch, sh = math.cosh(s * T), math.sinh(s * T)
+    Ad, G = zoh([[0.0, 1.0], [s * s, 0.0]], [[0.0], [1.0]], T)
+    assert rel(Ad, [[ch, sh / s], [s * sh, ch]]) < 1e-14
+    assert rel(G[:, 0], [(ch - 1) / s ** 2, sh / s]) < 1e-14
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_computed_force_with_the_exact_model_cancels_the_dynamics(seed):
+    # about any planned state, moving or not: the error obeys e'' = -Kp e - Kd e'
+    robot, q, qd, qdd = random_state(seed)
+    ctl = ComputedForce(robot, PoseTrajectory(q, qd, qdd), WN)
+    A = closed_loop_matrix(robot, ctl)
+    expect = np.block([[np.zeros((3, 3)), np.eye(3)], [-KP * np.eye(3), -KD * np.eye(3)]])
+    assert rel(A, expect) < 1e-10
+    # a model whose platform is 20 % light does not cancel them
+    wrong = ComputedForce(robot.replace(m3=0.8 * robot.m3), PoseTrajectory(q, qd, qdd), WN)
+    assert rel(closed_loop_matrix(robot, wrong), expect) > 1e-3
+
+
+def test_without_gravity_computed_force_is_three_sampled_unit_masses():
+    r = ROBOT.replace(g=0.0)
+    ctl = ComputedForce(r, CENTRE, WN)
+    for T in (0.005, 0.03, 0.05):
+        Phi = sampled_loop_matrix(r, ctl, T)
+        for k in range(3):
+            idx = np.ix_([k, k + 3], [k, k + 3])
+            assert rel(Phi[idx], sampled_pd_matrix(KP, KD, T)) < 1e-12
+        mask = np.ones((6, 6), bool)
+        for k in range(3):
+            mask[np.ix_([k, k + 3], [k, k + 3])] = False
+        assert np.abs(Phi[mask]).max() < 1e-12                      # no coupling
+    assert stable_period_limit(r, ctl) == pytest.approx(largest_stable_period(KP, KD), rel=1e-9)
+
+
+def mode_masses(robot, q):
+    """Masses of the modes of a joint PD loop at rest without gravity, by hand.
+
+    The loop is M_q e'' = -J^-T (kp J^-1 e + kd J^-1 e'); with W = J^-T J^-1 each generalised
+    eigenvector u of W u = mu M_q u is one axis of mass 1/mu under the slider gains.
+    """
+    Mq = pose_mass_matrix(robot, q)[0]
+    Jinv = inverse_jacobian(robot, np.asarray(q, float)[:, None])[0]
+    W = Jinv.T @ Jinv
+    mu = np.linalg.eigvals(np.linalg.solve(Mq, W)).real
+    return 1.0 / mu
+
+
+@pytest.mark.parametrize("q", [[0.0, 0.0, 0.0], [0.02, -0.01, 0.2]])
+def test_without_gravity_joint_pd_is_three_sampled_masses(q):
+    r = ROBOT.replace(g=0.0)
+    kp, kd = gains(WN, mass=ROBOT.mass / 3)
+    pd = JointPD(r, PoseTrajectory(q), kp, kd)
+    masses = mode_masses(r, q)
+    by_hand = min(largest_stable_period(kp, kd, m) for m in masses)
+    assert stable_period_limit(r, pd) == pytest.approx(by_hand, rel=1e-8)
+    for T in (0.01, 0.04, 1.02 * by_hand):
+        rho = max(np.abs(np.linalg.eigvals(sampled_pd_matrix(kp, kd, T, m))).max() for m in masses)
+        assert spectral_radius(r, pd, T) == pytest.approx(rho, rel=1e-9)
+
+
+def test_joint_pd_feedback_is_the_slider_gains_times_the_inverse_jacobian():
+    pd = JointPD(ROBOT, CENTRE, 100.0, 10.0)
+    F = feedback_matrix(pd)
+    Jinv = inverse_jacobian(ROBOT, np.zeros((3, 1)))[0]
+    assert rel(F, np.hstack([-100.0 * Jinv, -10.0 * Jinv])) < 1e-12     # at rest
+
+
+def test_gravity_moves_the_limit_of_computed_force_a_little():
+    # the open loop's saddle (6.2 1/s) is not cancelled between two samples: the limit is
+    # a little below the one-axis 1 / wn, and the radius crosses 1 there
+    T_max = stable_period_limit(ROBOT, ComputedForce(ROBOT, CENTRE, WN))
+    assert 0.049 < T_max < 0.05
+    ctl = ComputedForce(ROBOT, CENTRE, WN)
+    lo, hi = spectral_radius(ROBOT, ctl, [0.999 * T_max, 1.001 * T_max])
+    assert lo < 1.0 < hi
+
+
+def _settles(robot, make, T, periods=80):
+    """Largest pose error over the last 20 periods of a sampled run from a small error."""
+    t = np.arange(periods + 1) * T
+    sim = simulate(robot, make(), t, [1e-4, 1e-4, 1e-3], [0.0, 0.0, 0.0], control_period=T)
+    return float(np.abs(sim.q - np.zeros(3)).max(axis=1)[-20:].max())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("law", ["computed force", "joint PD"])
+def test_the_nonlinear_sampled_simulation_is_stable_just_below_the_limit_only(law):
+    kp, kd = gains(WN, mass=ROBOT.mass / 3)
+    f0 = bias_forces(ROBOT, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+    make = {"computed force": lambda: ComputedForce(ROBOT, CENTRE, WN),
+            "joint PD": lambda: JointPD(ROBOT, CENTRE, kp, kd, feedforward=lambda t: f0)}[law]
+    T_max = stable_period_limit(ROBOT, make())
+    assert _settles(ROBOT, make, 0.97 * T_max) < 1e-6              # from 1e-3: shrinks
+    assert _settles(ROBOT, make, 1.03 * T_max) > 3e-3              # grows

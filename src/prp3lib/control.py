@@ -590,8 +590,8 @@ class SamplingStudy:
     __slots__ = ("periods", "error_G", "error_phi", "failure", "continuous", "t_max")
 
 
-def sampling_study(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
-    r"""Tracking error of computed-force control against its sampling period.
+def sampling_study(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61, law=None):
+    r"""Tracking error of computed-force control (or of another law) against its sampling period.
 
     Parameters
     ----------
@@ -605,6 +605,10 @@ def sampling_study(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
         Bandwidth and damping (:func:`gains`).
     n : int
         Output samples of each simulation.
+    law : callable, optional
+        ``law()`` returns a fresh controller for each run (default:
+        ``ComputedForce(robot, traj, wn, zeta)``); ``t_max`` stays that of one
+        axis under the gains of ``wn`` and ``zeta``.
 
     Returns
     -------
@@ -628,10 +632,15 @@ def sampling_study(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
     periods = np.asarray(periods, dtype=float).reshape(-1)
     t = np.linspace(0.0, traj.duration, n)
     _, q, qd, _ = evaluate_motion(traj, t[:1])
+    if law is None:
+        def law():
+            return ComputedForce(robot, traj, wn, zeta)
+    elif not callable(law):
+        raise TypeError(f"sampling_study: law must be a callable law() -> controller or None, "
+                        f"got {type(law).__name__}")
 
     def errors(period):
-        sim = simulate(robot, ComputedForce(robot, traj, wn, zeta), t, q[:, 0], qd[:, 0],
-                       control_period=period)
+        sim = simulate(robot, law(), t, q[:, 0], qd[:, 0], control_period=period)
         e = np.abs(tracking_error(sim, traj))
         return float(e[:, :2].max()), float(e[:, 2].max())
 
