@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .checks import positive, real_number, robot_arg
+from .checks import count, positive, real_number, robot_arg
 from .control import ComputedForce, JointPD, gains, sampling_study
 from .dynamics import mass_matrix, state_matrix
 from .engine.derivatives import tangents
@@ -308,19 +308,21 @@ class SamplingStability:
     Attributes
     ----------
     periods : ndarray (K,)
-        Sampling periods (s).
-    radius : dict of ndarray (K,)
-        Spectral radius of :math:`\Phi` at the start of the plan.
+        Sampling periods (s) of the simulations.
+    grid : ndarray (G,)
+        A finer, geometric grid of periods (s) for the spectral radius.
+    radius : dict of ndarray (G,)
+        Spectral radius of :math:`\Phi` at the start of the plan, on ``grid``.
     t_max : dict of float
         :func:`stable_period_limit` at the start of the plan (s).
     study : dict of :class:`~prp3lib.control.SamplingStudy`
         The tracking errors of the nonlinear sampled simulations.
     """
 
-    __slots__ = ("periods", "radius", "t_max", "study")
+    __slots__ = ("periods", "grid", "radius", "t_max", "study")
 
 
-def sampling_stability(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
+def sampling_stability(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61, grid=121):
     r"""Spectral radius, stability limit and tracking error against the sampling period, for two laws.
 
     Computed force with the exact model (:class:`~prp3lib.control.ComputedForce`), and
@@ -341,6 +343,9 @@ def sampling_stability(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
         Bandwidth (rad/s) and damping.
     n : int
         Output samples of each simulation.
+    grid : int
+        Number of periods of the radius's grid, from half the shortest period to
+        twice the longest.
 
     Returns
     -------
@@ -354,8 +359,8 @@ def sampling_stability(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
     --------
     >>> from prp3lib import Robot, CosineTrajectory
     >>> st = sampling_stability(Robot(), CosineTrajectory(y_amp=0.025, duration=0.1), [0.01], n=3)
-    >>> sorted(st.t_max), bool(st.radius["joint PD"][0] < 1)
-    (['computed force', 'joint PD'], True)
+    >>> sorted(st.t_max), bool(st.radius["joint PD"][0] < 1), st.grid.shape
+    (['computed force', 'joint PD'], True, (121,))
     """
     from .virtual_work import inverse_dynamics
     robot_arg(robot)
@@ -368,10 +373,12 @@ def sampling_stability(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
     laws = {"computed force": lambda: ComputedForce(robot, traj, wn, zeta),
             "joint PD": lambda: JointPD(robot, traj, kp, kd, feedforward=planned)}
     out = SamplingStability()
+    grid = count(grid, "grid", "sampling_stability", minimum=2)
     out.periods, out.radius, out.t_max, out.study = periods, {}, {}, {}
+    out.grid = np.geomspace(0.5 * periods.min(), 2.0 * periods.max(), grid)
     for label, law in laws.items():
         ctl = law()
-        out.radius[label] = spectral_radius(robot, ctl, periods)
+        out.radius[label] = spectral_radius(robot, ctl, out.grid)
         out.t_max[label] = stable_period_limit(robot, ctl)
         out.study[label] = sampling_study(robot, traj, periods, wn, zeta, n=n, law=law)
     return out

@@ -22,7 +22,7 @@ from .robot import Robot
 from .trajectory import CosineTrajectory
 
 __all__ = ["F_LIMIT", "plot_growth", "plot_errors", "plot_forces", "control_figure",
-           "control_interact", "plot_sampling_study"]
+           "control_interact", "plot_sampling_study", "plot_sampling_errors", "plot_spectral_radius"]
 
 #: The actuator force limit assumed in the book (N), per slider.
 F_LIMIT = 40.0
@@ -306,4 +306,101 @@ def plot_sampling_study(study, ax=None):
     ax.set_xlabel("sampling period T (ms)")
     ax.set_ylabel("max error of G (m)")
     ax.legend(fontsize=8, loc="lower right")
+    return art
+
+
+_LAW_STYLES = ("o-", "s--")
+
+
+def _laws(st):
+    """(label, colour, style) of each law of a :class:`~prp3lib.linearisation.SamplingStability`."""
+    return [(label, _COLORS[k % len(_COLORS)], _LAW_STYLES[k % len(_LAW_STYLES)])
+            for k, label in enumerate(st.t_max)]
+
+
+def plot_sampling_errors(st, ax=None):
+    r"""Largest tracking error of G against the sampling period for each law, log-log.
+
+    From :func:`~prp3lib.linearisation.sampling_stability`: one line per law, a cross
+    at the top for a period whose simulation stopped, and each law's largest stable
+    period :math:`T_{\max}` as a vertical dotted line of its colour.
+
+    Returns
+    -------
+    list of artists
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from types import SimpleNamespace
+    >>> err = SimpleNamespace(error_G=np.array([1e-6, np.inf]))
+    >>> st = SimpleNamespace(periods=np.array([0.01, 0.1]), t_max={"a": 0.05},
+    ...                      study={"a": err})
+    >>> len(plot_sampling_errors(st))
+    3
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
+    ax = _axes(ax, (6.0, 3.6))
+    T = 1e3 * np.asarray(st.periods, dtype=float)
+    finite = [np.asarray(st.study[k].error_G, dtype=float) for k in st.t_max]
+    tops = [e[np.isfinite(e)].max() for e in finite if np.isfinite(e).any()]
+    top = 10.0 * max(tops) if tops else 1e-6
+    art = []
+    for (label, color, style), e in zip(_laws(st), finite):
+        ok = np.isfinite(e)
+        art += ax.loglog(T[ok], e[ok], style, color=color, lw=1.8, label=label)
+        if (~ok).any():
+            art += ax.plot(T[~ok], np.full((~ok).sum(), top), "x", color=color, ms=9, mew=2)
+        art.append(ax.axvline(1e3 * st.t_max[label], color=color, ls=":", lw=1.5))
+    ax.set_xlabel("sampling period T (ms)")
+    ax.set_ylabel("max error of G (m)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
+    return art
+
+
+def plot_spectral_radius(st, ax=None):
+    r"""Spectral radius of the sampled loop's one-step matrix against the period, for each law.
+
+    From :func:`~prp3lib.linearisation.sampling_stability`: the radius on its grid of
+    periods, the stability boundary 1 (dashed), and each law's :math:`T_{\max}` marked
+    where its curve crosses it.
+
+    Returns
+    -------
+    list of artists
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from types import SimpleNamespace
+    >>> st = SimpleNamespace(grid=np.array([0.01, 0.1]), radius={"a": np.array([0.8, 1.3])},
+    ...                      t_max={"a": 0.05})
+    >>> len(plot_spectral_radius(st))
+    3
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
+    ax = _axes(ax, (6.0, 3.6))
+    T = 1e3 * np.asarray(st.grid, dtype=float)
+    art = [ax.axhline(1.0, color="0.3", ls="--", lw=1, label="stability boundary")]
+    for label, color, style in _laws(st):
+        art += ax.plot(T, st.radius[label], style[1:], color=color, lw=1.8, label=label)
+        tm = 1e3 * st.t_max[label]
+        art += ax.plot([tm], [1.0], style[0], color=color, ms=8, mfc="white", mew=2,
+                       label=f"$T_{{\\max}}$ = {tm:.2f} ms")
+    ax.set_xscale("log")
+    ax.set_xlabel("sampling period T (ms)")
+    ax.set_ylabel(r"spectral radius of $\Phi$")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
     return art
