@@ -37,14 +37,48 @@ import numpy as np
 
 from .checks import count, positive, real_number, robot_arg
 from .control import ComputedForce, JointPD, gains, sampling_study
-from .dynamics import mass_matrix, state_matrix
+from .dynamics import actuator_forces, forward_dynamics, mass_matrix, state_matrix
 from .engine.derivatives import tangents
 from .errors import PRP3Error
 from .robot import Robot
 from .trajectory import evaluate_motion
 
-__all__ = ["zoh", "feedback_matrix", "closed_loop_matrix", "sampled_loop_matrix",
+__all__ = ["state_matrix_residual", "zoh", "feedback_matrix", "closed_loop_matrix", "sampled_loop_matrix",
            "spectral_radius", "stable_period_limit", "SamplingStability", "sampling_stability"]
+
+
+def state_matrix_residual(robot: Robot, q, qd=(0.0, 0.0, 0.0), qdd=(0.0, 0.0, 0.0), *, step=1e-6):
+    r"""The exact state matrix against central differences of the forward dynamics; (N,) relative differences.
+
+    An independent check of :func:`prp3lib.dynamics.state_matrix`: with the forces
+    :math:`f_{10}` that give ``qdd`` at each state held, the accelerations of
+    :func:`~prp3lib.dynamics.forward_dynamics` are differenced by ``step`` along
+    each of the six state coordinates; the result is the largest difference over
+    the largest entry of each sample's matrix.
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> bool(state_matrix_residual(Robot(), [0.0, 0.0, 0.0])[0] < 1e-8)
+    True
+    """
+    H = state_matrix(robot, q, qd, qdd)
+    step = positive(step, "step", "state_matrix_residual")
+    q, qd, qdd = (np.atleast_2d(np.asarray(a, dtype=float)) for a in (q, qd, qdd))
+    n = q.shape[0]
+    f10 = np.tile(actuator_forces(robot, q, qd, qdd), (12, 1))
+    Q, Qd = np.tile(q, (12, 1)), np.tile(qd, (12, 1))
+    for k in range(6):
+        for s, sign in enumerate((1.0, -1.0)):
+            (Q if k < 3 else Qd)[(2 * k + s) * n:(2 * k + s + 1) * n, k % 3] += sign * step
+    a = forward_dynamics(robot, Q, Qd, f10).reshape(6, 2, n, 3)
+    fd = np.zeros_like(H)
+    fd[:, :3, 3:] = np.eye(3)
+    fd[:, 3:, :] = np.transpose((a[:, 0] - a[:, 1]) / (2.0 * step), (1, 2, 0))
+    return np.abs(H - fd).max(axis=(1, 2)) / np.abs(H).max(axis=(1, 2))
 
 
 def zoh(H, B, period):

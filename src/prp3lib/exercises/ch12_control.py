@@ -104,3 +104,31 @@ register(Exercise(
          "conditions on the characteristic polynomial of Phi."),
     ],
 ))
+
+
+def _pd_limit(wn, y):
+    """Largest stable sampling period (s) of the chapter's joint PD loop holding (0, y, 0) at rest."""
+    from ..control import JointPD, gains
+    from ..linearisation import stable_period_limit
+    from ..trajectory import PoseTrajectory
+    r = Robot()
+    return stable_period_limit(r, JointPD(r, PoseTrajectory([0.0, y, 0.0]), *gains(wn, mass=r.mass / 3)))
+
+
+register(Exercise(
+    label="control-6",
+    reference=_pd_limit,
+    unit="s",
+    params={"wn": Param(10.0, 40.0, 25.0, 0.5, "the bandwidth omega_n (rad/s)"),
+            "y": Param(-0.020, 0.050, 0.030, 0.001, "the height y of the held pose (m)")},
+    hint=("Linearise the robot with its PD loop about the held pose, hold the forces over a "
+          "period (the one-step matrix Phi), and find the first period at which the spectral "
+          "radius of Phi reaches 1."),
+    mistakes=[
+        (lambda wn, y: 1.0 / wn,
+         "That is the limit of one axis with the nominal mass m_tot / 3, 1 / wn; the robot's "
+         "slowest axis carries more than that mass per unit of slider gain."),
+        (lambda wn, y: 1.0 / _pd_limit(wn, y),
+         "That is a sampling rate (1/s), the inverse of the period asked for."),
+    ],
+))
