@@ -246,3 +246,11 @@ def test_the_nonlinear_sampled_simulation_is_stable_just_below_the_limit_only(la
     T_max = stable_period_limit(ROBOT, make())
     assert _settles(ROBOT, make, 0.97 * T_max) < 1e-6              # from 1e-3: shrinks
     assert _settles(ROBOT, make, 1.03 * T_max) > 3e-3              # grows
+
+
+def test_the_residual_against_central_differences_is_small_and_can_fail():
+    from prp3lib.linearisation import state_matrix_residual
+    robot, q, qd, qdd = random_state(7)
+    assert state_matrix_residual(robot, q, qd, qdd)[0] < RTOL
+    # a coarse step leaves the truncation error of the differences visible
+    assert state_matrix_residual(robot, q, qd, qdd, step=3e-2)[0] > 1e-5
