@@ -357,6 +357,14 @@ def plot_sampling_errors(st, ax=None):
         if (~ok).any():
             art += ax.plot(T[~ok], np.full((~ok).sum(), top), "x", color=color, ms=9, mew=2)
         art.append(ax.axvline(1e3 * st.t_max[label], color=color, ls=":", lw=1.5))
+    from matplotlib.ticker import NullFormatter
+    labels, last = [], -np.inf
+    for v in T:                               # a label only where it clears the last one
+        far = np.log10(v) - last > 0.15
+        labels.append(f"{v:g}" if far else "")
+        last = np.log10(v) if far else last
+    ax.set_xticks(T, labels)
+    ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("sampling period T (ms)")
     ax.set_ylabel("max error of G (m)")
     ax.grid(True, which="both", alpha=0.3)
@@ -368,8 +376,8 @@ def plot_spectral_radius(st, ax=None):
     r"""Spectral radius of the sampled loop's one-step matrix against the period, for each law.
 
     From :func:`~prp3lib.linearisation.sampling_stability`: the radius on its grid of
-    periods, the stability boundary 1 (dashed), and each law's :math:`T_{\max}` marked
-    where its curve crosses it.
+    periods (drawn up to 2), the stability boundary 1 (dashed), and each law's
+    :math:`T_{\max}` marked where its curve crosses it.
 
     Returns
     -------
@@ -399,6 +407,7 @@ def plot_spectral_radius(st, ax=None):
         art += ax.plot([tm], [1.0], style[0], color=color, ms=8, mfc="white", mew=2,
                        label=f"$T_{{\\max}}$ = {tm:.2f} ms")
     ax.set_xscale("log")
+    ax.set_ylim(0.0, 2.0)
     ax.set_xlabel("sampling period T (ms)")
     ax.set_ylabel(r"spectral radius of $\Phi$")
     ax.grid(True, which="both", alpha=0.3)
