@@ -300,13 +300,23 @@ def plot_sampling_study(study, ax=None):
                           label="continuous law"))
     art.append(ax.axvline(1e3 * study.t_max, color="k", ls="--", lw=1,
                           label=r"$T_{\max}$ of one axis"))
+    _period_axis(ax, T)
+    ax.legend(fontsize=8, loc="lower right")
+    return art
+
+
+def _period_axis(ax, T):
+    """The axes of an error against the sampling period: a tick at each period T (ms), labelled where it clears the last."""
     from matplotlib.ticker import NullFormatter
-    ax.set_xticks(T, [f"{v:g}" for v in T])
+    labels, last = [], -np.inf
+    for v in T:
+        far = np.log10(v) - last > 0.15
+        labels.append(f"{v:g}" if far else "")
+        last = np.log10(v) if far else last
+    ax.set_xticks(T, labels)
     ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("sampling period T (ms)")
     ax.set_ylabel("max error of G (m)")
-    ax.legend(fontsize=8, loc="lower right")
-    return art
 
 
 _LAW_STYLES = ("o-", "s--")
@@ -357,16 +367,7 @@ def plot_sampling_errors(st, ax=None):
         if (~ok).any():
             art += ax.plot(T[~ok], np.full((~ok).sum(), top), "x", color=color, ms=9, mew=2)
         art.append(ax.axvline(1e3 * st.t_max[label], color=color, ls=":", lw=1.5))
-    from matplotlib.ticker import NullFormatter
-    labels, last = [], -np.inf
-    for v in T:                               # a label only where it clears the last one
-        far = np.log10(v) - last > 0.15
-        labels.append(f"{v:g}" if far else "")
-        last = np.log10(v) if far else last
-    ax.set_xticks(T, labels)
-    ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.set_xlabel("sampling period T (ms)")
-    ax.set_ylabel("max error of G (m)")
+    _period_axis(ax, T)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="upper left")
     return art
