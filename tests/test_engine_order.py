@@ -109,7 +109,7 @@ def test_the_engine_imports_only_the_layer_below():
 def test_no_module_imports_a_private_name_of_another():
     # (the one exception: checks takes the trajectory module's test of real arrays)
     for path in SRC.rglob("*.py"):
-        if path.name in ("checks.py", "plot_control.py"):
+        if path.name == "checks.py":
             continue
         tree = ast.parse(path.read_text())
         for n in ast.walk(tree):

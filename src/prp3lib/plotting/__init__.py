@@ -11,13 +11,13 @@ import math
 
 import numpy as np
 
-from .accelerations import ACCELERATION_TERMS, acceleration_terms
-from .frames import a10, a20, a30
-from .geometry import leg_geometry
-from .kinematics import Kinematics, inverse_kinematics
-from .robot import E_RAIL, LEGS, Robot, leg_index as _leg
-from .trajectory import PoseTrajectory
-from .velocities import virtual_twist, virtual_velocities
+from ..accelerations import ACCELERATION_TERMS, acceleration_terms
+from ..frames import a10, a20, a30
+from ..geometry import leg_geometry
+from ..kinematics import Kinematics, inverse_kinematics
+from ..robot import E_RAIL, LEGS, Robot, leg_index as _leg
+from ..trajectory import PoseTrajectory
+from ..velocities import virtual_twist, virtual_velocities
 
 __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "BOOK_WIDTH", "book_figure", "draw_leg_dimensions",
            "draw_incline", "draw_trammel", "plot_force_residuals",
@@ -37,7 +37,7 @@ LEG_MARKERS = ("o", "s", "^")
 SET_LABELS = {"a": r"$\mathcal{A}$", "y": r"$\mathcal{Y}$", "z": r"$\mathcal{Z}$"}
 
 
-def _axes(ax, figsize=(6.0, 4.0)):
+def axes(ax, figsize=(6.0, 4.0)):
     if ax is None:
         import matplotlib.pyplot as plt
         _, ax = plt.subplots(figsize=figsize, layout="constrained")
@@ -126,7 +126,7 @@ def draw_robot(robot: Robot, q=(0.0, 0.0, 0.0), ax=None, *, labels=True, frames=
     ['G', 'base', 'collars', 'frames']
     """
     import matplotlib.patches as mpatches
-    ax = _axes(ax, (5.5, 5.5))
+    ax = axes(ax, (5.5, 5.5))
     P = robot_points(robot, q)
     base = P["base"]
     art = {}
@@ -226,7 +226,7 @@ def plot_legs(t, values, ax=None, *, ylabel="", title=None, symbol=None, unit=No
     >>> [l.get_label() for l in lines]
     ['$f_{10}^A$', '$f_{10}^B$', '$f_{10}^C$']
     """
-    ax = _axes(ax)
+    ax = axes(ax)
     values = np.asarray(values)
     lines = []
     for i, name in enumerate(LEGS):
@@ -322,8 +322,8 @@ def plot_workspace(robot: Robot, phi=0.0, ax=None, *, n=161, outline=True, legen
     >>> sorted(plot_workspace(Robot(), 0.0, n=41))
     ['boundary', 'handles', 'legend', 'region', 'robot']
     """
-    from .singularities import workspace_map
-    ax = _axes(ax, (5.5, 5.5))
+    from ..singularities import workspace_map
+    ax = axes(ax, (5.5, 5.5))
     m = workspace_map(robot, phi, n=n)
     art = {}
     art["robot"] = draw_robot(robot, (0.0, 0.0, phi), ax, labels=False, frames=False) if outline else None
@@ -357,9 +357,9 @@ def plot_singularity_measures(robot: Robot, ax=None, *, phi_range=(-math.pi, mat
     >>> sorted(plot_singularity_measures(Robot(), n=61))
     ['marks', 'type_i', 'type_ii']
     """
-    from .singularities import type_i_measure
-    from .velocities import type_ii_measure
-    ax = _axes(ax, (7.0, 4.0))
+    from ..singularities import type_i_measure
+    from ..velocities import type_ii_measure
+    ax = axes(ax, (7.0, 4.0))
     phi = np.linspace(phi_range[0], phi_range[1], n)
     q = np.zeros((3, n))
     q[2] = phi
@@ -401,9 +401,9 @@ def plot_condition_map(robot: Robot, phi=0.0, ax=None, *, n=81, levels=15):
     >>> sorted(plot_condition_map(Robot(), 0.0, n=21))
     ['boundary', 'colorbar', 'field']
     """
-    from .singularities import workspace_map
-    from .velocities import inverse_jacobian
-    ax = _axes(ax, (6.0, 5.0))
+    from ..singularities import workspace_map
+    from ..velocities import inverse_jacobian
+    ax = axes(ax, (6.0, 5.0))
     m = workspace_map(robot, phi, n=n)
     inside = m.inside.ravel()
     q = np.stack([m.x.ravel()[inside], m.y.ravel()[inside], np.full(int(inside.sum()), m.phi)])
@@ -439,7 +439,7 @@ def animate_motion(robot: Robot, kin, *, frames=40, interval=80, ax=None):
     'FuncAnimation'
     """
     from matplotlib.animation import FuncAnimation
-    ax = _axes(ax, (5.0, 5.0))
+    ax = axes(ax, (5.0, 5.0))
     idx = np.linspace(0, kin.t.shape[0] - 1, frames).round().astype(int)
     art = draw_robot(robot, kin.q[:, 0], ax, labels=False, frames=True, path=kin.q[:2])
     stamp = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top")
@@ -485,7 +485,7 @@ def plot_residual(t, residual, ax=None, *, label="", ylabel="residual"):
     >>> plot_residual(np.arange(3.0), np.zeros((3, 3)))[0].get_label()
     'leg A'
     """
-    ax = _axes(ax)
+    ax = axes(ax)
     r = np.abs(np.asarray(residual, dtype=float))
     r = np.maximum(r, np.finfo(float).tiny)
     if r.ndim == 1:
@@ -541,7 +541,7 @@ def plot_force_residuals(t, residuals, *, ylabel, floor=1e-17, height=6.6):
     (['$f_{10}$', '$f_{21y}$', '$f_{21z}$'], 'r (N)')
     """
     import matplotlib.pyplot as plt
-    from .crosschecks import with_floor
+    from ..crosschecks import with_floor
     fig, axes = plt.subplots(3, 1, figsize=(BOOK_WIDTH, height), layout="constrained",
                              sharex=True, sharey=True)
     for ax, name in zip(axes, ("f10", "f21y", "f21z")):
@@ -604,7 +604,7 @@ def draw_platform_frame(robot: Robot, q, ax, *, length=None, points=True, color=
     >>> len(draw_platform_frame(Robot(), (0.0, 0.0, 0.2), ax)) > 4
     True
     """
-    from .plotting import LEG_COLORS, robot_points
+    from . import LEG_COLORS, robot_points
     x, y, phi = (float(v) for v in q)
     L = 0.4 * robot.l0 if length is None else float(length)
     c, s = math.cos(phi), math.sin(phi)
@@ -667,7 +667,7 @@ def draw_leg_frames(robot: Robot, q, ax, leg="A", *, length=None, labels=True):
     >>> len(draw_leg_frames(Robot(), (0.02, 0.01, 0.3), ax, "B")) >= 14
     True
     """
-    from .plotting import LEG_COLORS, robot_points
+    from . import LEG_COLORS, robot_points
     j = LEGS.index(leg) if isinstance(leg, str) else int(leg)
     x, y, phi = (float(v) for v in q)
     L = 0.3 * robot.l0 if length is None else float(length)
@@ -737,7 +737,7 @@ def draw_force_lines(robot: Robot, q, ax, *, half_length=None):
     >>> [l.get_label() for l in draw_force_lines(Robot(), (0.0, 0.0, 0.0), ax)]
     ['force line A', 'force line B', 'force line C']
     """
-    from .plotting import LEG_COLORS, robot_points
+    from . import LEG_COLORS, robot_points
     P = robot_points(robot, q)
     h = 1.2 * robot.l0 if half_length is None else float(half_length)
     lines = []
@@ -829,7 +829,7 @@ def draw_virtual_motion(robot: Robot, q, key, leg, ax=None, *, scale=0.08):
     >>> sorted(draw_virtual_motion(Robot(), (0.0, 0.0, 0.0), "a", "A"))
     ['input', 'platform', 'robot']
     """
-    from .plotting import LEG_COLORS, draw_robot, robot_points
+    from . import LEG_COLORS, draw_robot, robot_points
     if ax is None:
         import matplotlib.pyplot as plt
         _, ax = plt.subplots(figsize=(5.5, 5.5), layout="constrained")
@@ -965,7 +965,7 @@ def draw_leg_dimensions(robot: Robot, q=(0.06, 0.04, 0.3), leg="A", ax=None):
     [0.0579, 0.3, 0.0748]
     """
     import matplotlib.patches as mpatches
-    ax = _axes(ax, (BOOK_WIDTH, 5.2))
+    ax = axes(ax, (BOOK_WIDTH, 5.2))
     j = _leg(leg)
     name = LEGS[j]
     col = LEG_COLORS[j]
@@ -1101,8 +1101,8 @@ def free_body_loads(robot: Robot, traj, t, body, leg="A"):
     >>> [(L["symbol"], round(L["value"], 2)) for L in loads][:2]
     [('$f_{10}^A$', 31.2), ('$n_{10}^A$', 18.0)]
     """
-    from .newton_euler import newton_euler
-    from .virtual_work import inverse_dynamics
+    from ..newton_euler import newton_euler
+    from ..virtual_work import inverse_dynamics
     if body not in ("slider", "collar", "platform"):
         raise ValueError(f"body must be 'slider', 'collar' or 'platform', got {body!r}")
     t = float(t)
@@ -1191,7 +1191,7 @@ def draw_free_body(robot: Robot, traj, t, body, leg="A", ax=None, *, length=None
     (4, 2.381)
     """
     import matplotlib.patches as mpatches
-    ax = _axes(ax, (3.5, 3.5))
+    ax = axes(ax, (3.5, 3.5))
     loads = free_body_loads(robot, traj, t, body, leg)
     l0 = robot.l0
     fmax = max(np.linalg.norm(L["force"]) for L in loads if L["force"] is not None)
@@ -1327,7 +1327,7 @@ def pose_at(robot: Robot, traj, t):
     >>> pose_at(Robot(), CosineTrajectory(y_amp=0.025), 3.0).round(3).tolist()
     [0.0, 0.05, 0.0]
     """
-    from .trajectory import evaluate_motion
+    from ..trajectory import evaluate_motion
     return evaluate_motion(traj, np.array([float(t)]))[1][:, 0]
 
 
@@ -1374,7 +1374,7 @@ def draw_virtual_displacement(robot: Robot, q, key, leg="A", ax=None, *, step=0.
     import matplotlib.patches as mpatches
     if key not in ("a", "y", "z"):
         raise ValueError(f"key must be 'a', 'y' or 'z', got {key!r}")
-    ax = _axes(ax, (3.5, 3.5))
+    ax = axes(ax, (3.5, 3.5))
     j = _leg(leg)
     kin = inverse_kinematics(robot, PoseTrajectory(q), [0.0])
     vv = virtual_velocities(kin.geom, cof=kin.cof)
@@ -1444,8 +1444,8 @@ def plot_workspace_area(robot: Robot, ax=None, *, n=720):
     >>> plot_workspace_area(Robot(), n=24).get_label()
     'area'
     """
-    from .singularities import workspace_area
-    ax = _axes(ax)
+    from ..singularities import workspace_area
+    ax = axes(ax)
     phis = np.radians(np.linspace(-179.75, 179.75, n))
     area = [1e4 * workspace_area(robot, ph) for ph in phis]
     (ln,) = ax.plot(np.degrees(phis), area, color="k", lw=2, label="area")
@@ -1544,7 +1544,7 @@ def draw_incline(m=2.0, beta=math.radians(30.0), s_ddot=1.0, ax=None, *, g=9.81)
     ([11.81, 16.99], ['N', 'W'])
     """
     import matplotlib.patches as mpatches
-    from .incline import incline_virtual_work
+    from ..incline import incline_virtual_work
     Q, N = incline_virtual_work(m, beta, s_ddot, g)
     if not math.radians(10.0) <= beta <= math.radians(45.0):
         raise ValueError(f"beta must be between 10 and 45 degrees for the sketch, got {beta!r} rad")
@@ -1628,12 +1628,12 @@ def draw_trammel(m_h=1.0, m_v=2.0, L=0.5, psi=math.radians(60.0), ax=None, *, g=
     [11.33, 22.66, 29.43, 11.33]
     """
     import matplotlib.patches as mpatches
-    from .trammel import trammel_newton, trammel_virtual_displacements
+    from ..trammel import trammel_newton, trammel_virtual_displacements
     values = trammel_newton(m_h, m_v, L, psi, g=g)
     if not math.radians(40.0) <= psi <= math.radians(70.0):
         raise ValueError(f"psi must be between 40 and 70 degrees for the sketch, got {psi!r} rad")
     dx, dy = trammel_virtual_displacements(L, psi)
-    ax = _axes(ax, (4.0, 3.6))
+    ax = axes(ax, (4.0, 3.6))
     u = 1.0 / L                                         # the sketch is drawn for L = 1
     H = np.array([math.cos(psi), 0.0])
     V = np.array([0.0, math.sin(psi)])
@@ -1816,7 +1816,7 @@ def draw_assembly(robot: Robot, lam10, mode=0, ax=None, *, labels=True):
     True
     """
     import matplotlib.patches as mpatches
-    from .direct_kinematics import assembly_modes
+    from ..direct_kinematics import assembly_modes
     if mode not in (0, 1):
         raise ValueError(f"draw_assembly: mode must be 0 (the robot's pose) or 1 (the other root), got {mode!r}")
     lam = np.asarray(lam10, dtype=float).reshape(3)
@@ -1824,7 +1824,7 @@ def draw_assembly(robot: Robot, lam10, mode=0, ax=None, *, labels=True):
     q = m.q[0, mode]
     P = robot_points(robot, q)
     joints = robot.r00 + (robot.l0 / math.sqrt(3.0) + lam)[:, None] * robot.e
-    ax = _axes(ax, (4.5, 4.5))
+    ax = axes(ax, (4.5, 4.5))
     art = {"base": mpatches.Polygon(robot.r00, closed=True, fill=False, lw=2.5, ec="0.35")}
     ax.add_patch(art["base"])
     style = (dict(fc="#F0E442", ec="k", lw=1.5, alpha=0.55) if mode == 0 else

@@ -15,11 +15,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .control import compare_controllers, tracking_error
-from .errors import PRP3Error
-from .plotting import BOOK_WIDTH, _axes, plot_legs, show_message
-from .robot import Robot
-from .trajectory import CosineTrajectory
+from ..control import compare_controllers, tracking_error
+from ..errors import PRP3Error
+from . import BOOK_WIDTH, axes as _axes, plot_legs, show_message
+from ..robot import Robot
+from ..trajectory import CosineTrajectory
 
 __all__ = ["F_LIMIT", "plot_growth", "plot_errors", "plot_forces", "control_figure",
            "control_interact", "plot_sampling_study"]
@@ -246,7 +246,7 @@ def control_interact(robot=None):
     """
     import ipywidgets as widgets
 
-    from .widgets import live_figure
+    from ..widgets import live_figure
 
     def slider(desc, value, lo, hi, step, fmt):
         return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, description=desc,
