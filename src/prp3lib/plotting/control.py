@@ -17,7 +17,8 @@ import numpy as np
 
 from ..control import compare_controllers, tracking_error
 from ..errors import PRP3Error
-from . import BOOK_WIDTH, axes as _axes, plot_legs, show_message
+from .common import BOOK_WIDTH, axes as _axes, show_message
+from .motion import plot_legs
 from ..robot import Robot
 from ..trajectory import CosineTrajectory
 
