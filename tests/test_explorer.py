@@ -14,7 +14,8 @@ import pytest  # noqa: E402
 
 from prp3lib import CosineTrajectory, QuinticTrajectory, Robot  # noqa: E402
 from prp3lib.errors import SingularityError, WorkspaceError  # noqa: E402
-from prp3lib.explorer import DEFAULTS, SLIDERS, Explorer, _describe, explorer  # noqa: E402
+from prp3lib.explorer import DEFAULTS, SLIDERS, Explorer, explorer  # noqa: E402
+from prp3lib.explorer.compute import describe as _describe  # noqa: E402
 from prp3lib.kinematics import inverse_kinematics  # noqa: E402
 from prp3lib.virtual_work import inverse_dynamics  # noqa: E402
 
