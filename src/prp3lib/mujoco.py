@@ -1,4 +1,6 @@
-r"""The robot as a MuJoCo model: an independent check of the dynamics (beyond the paper).
+r"""Kept whole (over 600 lines): the MJCF model and the checks that run it change together.
+
+The robot as a MuJoCo model: an independent check of the dynamics (beyond the paper).
 
 :func:`model_xml` writes an MJCF model of a :class:`~prp3lib.robot.Robot`:
 
