@@ -125,7 +125,7 @@ def browser():
     try:
         from playwright.sync_api import sync_playwright
     except ImportError as exc:  # pragma: no cover - depends on the venv
-        _unavailable(f"playwright for Python is not installed: {exc}")
+        _unavailable(f"needs playwright for Python (requirements.txt, `make setup`): {exc}")
     playwright = sync_playwright().start()
     try:
         browser = playwright.chromium.launch(
@@ -133,7 +133,7 @@ def browser():
         )
     except Exception as exc:
         playwright.stop()
-        _unavailable(f"could not launch Chromium at {CHROMIUM}: {exc}")
+        _unavailable(f"needs Chromium at {CHROMIUM} (apt-get install chromium, or set $CHROMIUM): {exc}")
     try:
         yield browser
     finally:

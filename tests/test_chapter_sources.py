@@ -41,7 +41,7 @@ def test_no_tracked_notebook_generator_or_tracker_name():
         files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True,
                                check=True).stdout.split()
     except (OSError, subprocess.CalledProcessError):
-        pytest.skip("not a git checkout")
+        pytest.skip("needs a git checkout: git ls-files lists the tracked files")
     assert not [f for f in files if f.endswith(".ipynb")]
     assert not [f for f in files if f.startswith("tools/make_ch") or f.endswith("nbgen.py")]
     assert not [f for f in files if "issue" in Path(f).name.lower()], "a file named after a tracker item"

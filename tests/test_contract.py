@@ -55,12 +55,10 @@ def test_simulate_refuses_degenerate_tolerances_instead_of_hanging():
                      (dict(rtol=-1e-6), "rtol"), (dict(max_step=math.nan), "max_step")):
         with time_limit(10.0), pytest.raises(ValueError, match=f"simulate: {name} must be"):
             simulate(R, held_statics, [0.0, 0.5], [0, 0, 0], [0, 0, 0], **kw)
-    # a tiny but positive tolerance still ends (in an answer or a PRP3Error), it does not hang
+    # a tiny but positive tolerance still ends, at the end of the interval: it does not hang
     with time_limit(60.0), np.errstate(over="ignore"):     # (scipy's error norm of 1e300 terms)
-        try:
-            simulate(R, held_statics, [0.0, 0.01], [0, 0, 0], [0, 0, 0], atol=1e-300, rtol=1e-12)
-        except PRP3Error:
-            pass
+        sim = simulate(R, held_statics, [0.0, 0.01], [0, 0, 0], [0, 0, 0], atol=1e-300, rtol=1e-12)
+    assert sim.status == 0 and sim.t[-1] == pytest.approx(0.01) and np.isfinite(sim.q).all()
 
 
 def test_mujoco_tracking_refuses_nan_gains_and_stops_where_the_robot_leaves_the_strokes():

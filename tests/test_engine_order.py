@@ -1,7 +1,6 @@
 """The engine reads one way: each stage once, in the paper's order, run by both forms."""
 
 import ast
-import math
 import pathlib
 
 import numpy as np
@@ -116,4 +115,3 @@ def test_no_module_imports_a_private_name_of_another():
             if isinstance(n, ast.ImportFrom) and n.level:
                 for a in n.names:
                     assert not (a.name.startswith("_") and a.name != "__version__"), (path, a.name)
-    assert math.isfinite(1.0)

@@ -194,7 +194,7 @@ def _owner(path):
 
 
 @pytest.mark.coursework
-@pytest.mark.skipif(os.geteuid() != 0, reason="the grading kernel runs as another user: root only")
+@pytest.mark.skipif(os.geteuid() != 0, reason="needs root: the grading kernel runs as another user (prp3-kernel-test)")
 def test_cheats_earn_nothing():
     from nbgrader.api import Gradebook
     from prp3lib.exercises import get, reference

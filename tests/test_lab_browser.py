@@ -191,7 +191,7 @@ def write_quiet_settings(settings_dir):
 def lab(tmp_path_factory):
     """JupyterLab serving temporary copies of the chapters; yields (base URL, token, root)."""
     if not JUPYTER.exists():
-        _unavailable(f"no jupyter next to {sys.executable}")
+        _unavailable(f"needs jupyter next to {sys.executable}: run `make setup`")
     tmp = tmp_path_factory.mktemp("lab")
     root = tmp / "root"
     root.mkdir()
@@ -249,13 +249,13 @@ def browser():
     try:
         from playwright.sync_api import sync_playwright
     except ImportError as exc:  # pragma: no cover - depends on the venv
-        _unavailable(f"playwright for Python is not installed: {exc}")
+        _unavailable(f"needs playwright for Python (requirements.txt, `make setup`): {exc}")
     pw = sync_playwright().start()
     try:
         b = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
     except Exception as exc:
         pw.stop()
-        _unavailable(f"could not launch Chromium at {CHROMIUM}: {exc}")
+        _unavailable(f"needs Chromium at {CHROMIUM} (apt-get install chromium, or set $CHROMIUM): {exc}")
     try:
         yield b
     finally:
