@@ -19,6 +19,8 @@ from prp3lib import CosineTrajectory, QuinticTrajectory, Robot, inverse_kinemati
 from prp3lib.geometry import (leg_geometry, lam10, lam32, loop_closure_residual, phi21, r3G, r10,
                               sin_type_i)
 from prp3lib.velocities import type_ii_matrix, type_ii_measure
+from prp3lib import geometry
+from _shared import hand_eq10
 
 S3 = math.sqrt(3.0)
 ALPHA = np.array([math.pi / 3.0, math.pi, -math.pi / 3.0])
@@ -294,3 +296,19 @@ def test_type_ii_measure_depends_on_phi_only():
 def test_type_ii_measure_of_kinematics():
     kin = inverse_kinematics(Robot(), MOTIONS["mixed"], T)
     np.testing.assert_allclose(kin.type_ii, 1.0 - 2.0 / (S3 * 0.3) * kin.lam32.sum(axis=1), atol=1e-12)
+
+
+@pytest.mark.parametrize("phi", [-0.7, -0.2, 0.0, 0.4, 0.9])
+def test_translation_shift_and_lam32_sum(phi):
+    rng = np.random.default_rng(11)
+    for _ in range(5):
+        x, y = rng.uniform(-0.05, 0.05, 2)
+        dx, dy = rng.uniform(-0.03, 0.03, 2)
+        l10a, l32a = hand_eq10(x, y, phi)
+        l10b, l32b = hand_eq10(x + dx, y + dy, phi)
+        d10, d32 = geometry.translation_shift(phi, (dx, dy))
+        np.testing.assert_allclose(l10b - l10a, d10, atol=1e-13)
+        np.testing.assert_allclose(l32b - l32a, d32, atol=1e-13)
+        assert math.isclose(l32a.sum(), geometry.lam32_sum(Robot(), phi), abs_tol=1e-13)
+    with pytest.raises(ValueError):
+        geometry.translation_shift(math.pi / 3, (0.01, 0.0))

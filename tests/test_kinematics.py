@@ -20,6 +20,7 @@ from prp3lib.accelerations import (angular_accelerations, eps21, gamma10, gamma3
 from prp3lib.frames import a10, a20, a30
 from prp3lib.velocities import (angular_velocities, connectivity_residual, inverse_jacobian,
                                 joint_velocities, omega21, v10, v32)
+from _shared import hand_velocities_1
 
 S3 = math.sqrt(3.0)
 H = 1e-5
@@ -233,3 +234,11 @@ def test_inverse_jacobian_random_twists():
         _close(Jinv @ qd, fd, "random twist")
         kin = inverse_kinematics(robot, PoseTrajectory(q, qd), [0.0])
         _close(kin.v10[0], fd, "kin.v10")
+
+
+def test_v10_reference_is_a_derivative():
+    traj = CosineTrajectory(phi_amp=math.pi / 12)
+    kin = inverse_kinematics(Robot(), traj, [1.5])
+    q, qd, _ = traj.evaluate([1.5])
+    np.testing.assert_allclose(v10(Robot(), q, qd)[0], kin.v10[0])
+    np.testing.assert_allclose(kin.v10[0], hand_velocities_1(), rtol=1e-6)

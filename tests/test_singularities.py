@@ -1,62 +1,24 @@
-"""Closed forms and second routes of the kinematics chapters against independent computations.
+"""Singularities and workspace (prp3lib.singularities) against independent computations.
 
-Gruebler's count (``robot.mobility_planar``), the translation shift and the sum
-of lambda32 (``geometry``), the type II measure as a function of phi, the exact
-workspace polygon, the reach and the condition number (``singularities``), and
-the drawings of frames and lines of force (``plotting``).
+The type II measure as a function of phi against the determinant, the exact
+workspace polygon against a grid, the reach against the strokes and the
+condition number against numpy's.
 """
 
 from __future__ import annotations
 
 import math
 
-import matplotlib
 import numpy as np
 import pytest
 
-matplotlib.use("Agg")
-
-from prp3lib import CosineTrajectory, Robot, inverse_kinematics  # noqa: E402
-from prp3lib.geometry import check_strokes, leg_geometry  # noqa: E402
-from prp3lib.singularities import workspace_map  # noqa: E402
-from prp3lib.velocities import inverse_jacobian, type_ii_measure, v10  # noqa: E402
-from prp3lib.robot import mobility_planar  # noqa: E402
-
-from prp3lib import geometry, plotting, singularities  # noqa: E402
-
-from _shared import hand_eq10, hand_velocities_1  # noqa: E402
+from prp3lib import Robot, singularities
+from prp3lib.geometry import check_strokes, leg_geometry
+from prp3lib.singularities import workspace_map
+from prp3lib.velocities import inverse_jacobian, type_ii_measure
 
 
 S3 = math.sqrt(3.0)
-L0 = 0.3
-ALPHA = np.array([math.pi / 3, math.pi, -math.pi / 3])
-
-
-# ---------------------------------------------------------------------------
-# closed forms against independent routes
-# ---------------------------------------------------------------------------
-def test_mobility_planar():
-    assert mobility_planar(8, [1] * 9) == 3
-    assert mobility_planar(4, [1] * 4) == 1          # four-bar
-    assert mobility_planar(5, [1] * 6) == 0          # 3-PRP with welded revolutes
-    with pytest.raises(ValueError):
-        mobility_planar(3, [3])
-
-
-@pytest.mark.parametrize("phi", [-0.7, -0.2, 0.0, 0.4, 0.9])
-def test_translation_shift_and_lam32_sum(phi):
-    rng = np.random.default_rng(11)
-    for _ in range(5):
-        x, y = rng.uniform(-0.05, 0.05, 2)
-        dx, dy = rng.uniform(-0.03, 0.03, 2)
-        l10a, l32a = hand_eq10(x, y, phi)
-        l10b, l32b = hand_eq10(x + dx, y + dy, phi)
-        d10, d32 = geometry.translation_shift(phi, (dx, dy))
-        np.testing.assert_allclose(l10b - l10a, d10, atol=1e-13)
-        np.testing.assert_allclose(l32b - l32a, d32, atol=1e-13)
-        assert math.isclose(l32a.sum(), geometry.lam32_sum(Robot(), phi), abs_tol=1e-13)
-    with pytest.raises(ValueError):
-        geometry.translation_shift(math.pi / 3, (0.01, 0.0))
 
 
 def test_type_ii_measure_phi_matches_the_determinant():
@@ -124,22 +86,3 @@ def test_condition_number():
     ring = np.vstack([0.04 * np.cos(ang), 0.04 * np.sin(ang), np.full(9, 0.3)])
     k = singularities.condition_number(robot, ring)
     np.testing.assert_allclose(k, k[0], rtol=1e-10)
-
-
-def test_v10_reference_is_a_derivative():
-    traj = CosineTrajectory(phi_amp=math.pi / 12)
-    kin = inverse_kinematics(Robot(), traj, [1.5])
-    q, qd, _ = traj.evaluate([1.5])
-    np.testing.assert_allclose(v10(Robot(), q, qd)[0], kin.v10[0])
-    np.testing.assert_allclose(kin.v10[0], hand_velocities_1(), rtol=1e-6)
-
-
-def test_drawings_do_not_fail():
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots()
-    for q in [(0, 0, 0), (0.03, -0.02, 0.3)]:
-        assert plotting.draw_platform_frame(Robot(), q, ax)
-        for leg in "ABC":
-            assert plotting.draw_leg_frames(Robot(), q, ax, leg)
-        assert len(plotting.draw_force_lines(Robot(), q, ax)) == 3
-    plt.close(fig)

@@ -265,3 +265,14 @@ def test_the_sketches_say_which_forces_work():
     dy = np.subtract(dy_arrow.xy, dy_arrow.xyann)[1]
     assert dy / dx == pytest.approx(-1.0 / math.tan(math.radians(50)), rel=1e-12)
     plt.close("all")
+
+
+def test_drawings_do_not_fail():
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots()
+    for q in [(0, 0, 0), (0.03, -0.02, 0.3)]:
+        assert plotting.draw_platform_frame(Robot(), q, ax)
+        for leg in "ABC":
+            assert plotting.draw_leg_frames(Robot(), q, ax, leg)
+        assert len(plotting.draw_force_lines(Robot(), q, ax)) == 3
+    plt.close(fig)
