@@ -1,4 +1,4 @@
-"""The docs name what the tree holds: README's module table, CONTRIBUTING's chapters and targets.
+"""The docs name what the tree holds: README's module table (and subpackages), CONTRIBUTING's lists.
 
 Each test reads the tree (``src/prp3lib/``, ``book/``, the ``Makefile``) and the
 document, and fails naming what is missing from the document or named there but
@@ -44,6 +44,29 @@ def readme_module_table(text: str) -> set[str]:
     return names
 
 
+def subpackage_modules() -> dict[str, set[str]]:
+    """``{"engine/": {"stages.py", ...}, ...}``: the public modules (no ``_`` prefix) of each subpackage."""
+    return {f"{d.name}/": {p.name for p in d.glob("*.py") if not p.name.startswith("_")}
+            for d in sorted(PKG.iterdir()) if (d / "__init__.py").is_file()}
+
+
+def readme_subpackage_rows(text: str) -> dict[str, set[str]]:
+    """``{"engine/": {"stages.py", ...}}``: the ``name.py`` in backticks in the row of each ``pkg/`` of the table."""
+    rows, in_table = {}, False
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")] if line.startswith("|") else []
+        if not cells:
+            in_table = False
+            continue
+        if cells[0] == "module":
+            in_table = True
+            continue
+        if in_table:
+            for name in re.findall(r"`([^`]+/)`", cells[0]):
+                rows[name] = set(re.findall(r"`([A-Za-z0-9_]+\.py)`", " ".join(cells[1:])))
+    return rows
+
+
 def makefile_targets() -> dict[str, bool]:
     """``{target: listed by make help}``: a target is listed when a ``## `` comment sits above it."""
     targets, described = {}, False
@@ -71,6 +94,18 @@ def test_readme_module_table_lists_exactly_the_modules_of_prp3lib():
     assert not missing and not gone, (
         f"README.md's module table: modules of src/prp3lib/ not listed {missing}; "
         f"listed but not in src/prp3lib/ {gone}")
+
+
+def test_readme_names_every_module_of_each_subpackage():
+    rows = readme_subpackage_rows(README.read_text(encoding="utf-8"))
+    tree = subpackage_modules()
+    assert {"engine/", "plotting/", "explorer/", "exercises/"} <= set(tree), sorted(tree)
+    for pkg, modules in tree.items():
+        named = rows.get(pkg, set())
+        missing, gone = sorted(modules - named), sorted(named - modules)
+        assert not missing and not gone, (
+            f"README.md's row of {pkg}: modules of src/prp3lib/{pkg} not named {missing}; "
+            f"named but not in src/prp3lib/{pkg} {gone}")
 
 
 def test_contributing_names_every_chapter():
@@ -109,5 +144,8 @@ def test_the_parsers_see_what_they_should():
     table = ("text\n\n| module | the paper |\n|---|---|\n| `robot` | data |\n"
              "| `plotting`, `engine/` | none |\n\n| other | x |\n|---|---|\n| `no` | y |\n")
     assert readme_module_table(table) == {"robot", "plotting", "engine/"}
+    rows = ("| module | x |\n|---|---|\n| `engine/` | eq. | `stages.py` and `block.py`, `f(x)` |\n"
+            "| `robot` | data | `robot.py` |\n")
+    assert readme_subpackage_rows(rows) == {"engine/": {"stages.py", "block.py"}}
     assert RULE.match("check: setup").group(1) == "check"
     assert RULE.match("VENV := .venv") is None

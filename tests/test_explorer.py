@@ -418,3 +418,26 @@ def test_limits_round_out_and_frame_the_data(ex):
     ex.update(y_amp=0.0251)                         # a nearby motion: the same limits, frames kept
     assert [ex.axes[k].get_ylim() for k in ("p10", "f21y", "f21z")] == before
     assert [len(f) for f in ex._frames] == frames
+
+
+def test_the_computation_imports_no_figure_and_no_widget():
+    """explorer/compute.py evaluates the parameters without matplotlib or ipywidgets (the figure
+    and the widget read what it computed); the figure imports no ipywidgets."""
+    import ast
+    from pathlib import Path
+
+    import prp3lib.explorer as pkg
+
+    def imported(name):
+        tree = ast.parse((Path(pkg.__file__).parent / f"{name}.py").read_text())
+        found = set()
+        for n in ast.walk(tree):
+            if isinstance(n, ast.Import):
+                found |= {a.name.split(".")[0] for a in n.names}
+            elif isinstance(n, ast.ImportFrom):
+                found.add("." * n.level + (n.module or "").split(".")[0])
+        return found
+
+    assert not imported("compute") & {"matplotlib", "ipywidgets", "..plotting", ".figure", ".ui"}
+    assert "ipywidgets" not in imported("figure") and ".ui" not in imported("figure")
+    assert "ipywidgets" in imported("ui")                  # the parser sees a lazy import
