@@ -172,7 +172,7 @@ def solve(base_robot, p, n):
     """Robot, motion, kinematics and dynamics for the parameters ``p`` (errors caught).
 
     ``base_robot`` gives the geometry and gravity, ``p`` the masses, inertias and
-    motion (the keys of :data:`DEFAULTS`), ``n`` the number of time samples.
+    motion (the keys of ``DEFAULTS``), ``n`` the number of time samples.
 
     A :class:`~prp3lib.errors.PRP3Error` along the motion (a singularity,
     a stroke) is kept in ``error`` with the valid part before it; a robot

@@ -37,7 +37,7 @@ class Explorer(ExplorerFigure, ExplorerWidget):
         at which JupyterLab shows the figure at the size it is drawn).
     **params
         Initial values of the parameters of :meth:`update` (default
-        :data:`DEFAULTS`, with the robot's masses and inertias).
+        :data:`~prp3lib.explorer.compute.DEFAULTS`, with the robot's masses and inertias).
 
     Raises
     ------

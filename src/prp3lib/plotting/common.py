@@ -18,15 +18,10 @@ __all__ = ["LEG_COLORS", "LEG_STYLES", "LEG_MARKERS", "SET_LABELS", "BOOK_WIDTH"
 
 #: One colour per leg, A, B, C (colour-blind safe).
 LEG_COLORS = ("#0072B2", "#D55E00", "#009E73")
-
-
 #: Line style and marker per leg A, B, C (Okabe-Ito colours above): colour is never the only cue.
 LEG_STYLES = ("-", "--", "-.")
-
-
+#: Marker per leg A, B, C.
 LEG_MARKERS = ("o", "s", "^")
-
-
 #: Mathtext of the virtual sets of eq. (16), by code key: the actuator set and sets Y, Z.
 SET_LABELS = {"a": r"$\mathcal{A}$", "y": r"$\mathcal{Y}$", "z": r"$\mathcal{Z}$"}
 

@@ -228,7 +228,7 @@ def plot_force_residuals(t, residuals, *, ylabel, floor=1e-17, height=6.6):
     floor : float
         Where exact zeros are drawn (a log axis cannot show 0).
     height : float
-        Figure height (in); the width is :data:`BOOK_WIDTH`.
+        Figure height (in); the width is :data:`~prp3lib.plotting.common.BOOK_WIDTH`.
 
     Returns
     -------
