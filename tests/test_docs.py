@@ -149,3 +149,13 @@ def test_the_parsers_see_what_they_should():
     assert readme_subpackage_rows(rows) == {"engine/": {"stages.py", "block.py"}}
     assert RULE.match("check: setup").group(1) == "check"
     assert RULE.match("VENV := .venv") is None
+
+
+def test_long_modules_state_why_they_stay_whole():
+    """A module of the library or the tools over 600 lines says at its top why it is not split."""
+    long = []
+    for path in sorted((ROOT / "src" / "prp3lib").rglob("*.py")) + sorted((ROOT / "tools").glob("*.py")):
+        lines = path.read_text(encoding="utf-8").splitlines()
+        if len(lines) > 600 and not lines[0].startswith("# Kept whole (over 600 lines): "):
+            long.append(f"{path.relative_to(ROOT)} ({len(lines)} lines)")
+    assert not long, "split these modules or state why they stay whole on line 1: " + ", ".join(long)

@@ -1,6 +1,5 @@
-"""Kept whole (over 600 lines): the one input contract of the library, in one place.
-
-Argument checks shared by the library's functions, by parameter name (the one input contract of the library).
+# Kept whole (over 600 lines): the one input contract of the library, in one place.
+"""Argument checks shared by the library's functions, by parameter name (the one input contract of the library).
 
 :func:`checked` wraps a function so that its arguments named ``robot``,
 ``kin``, ``dyn``, ``geom``, ``leg``, ``q``, ``qd``, ``qdd`` (and the arrays named

@@ -1,6 +1,5 @@
-r"""Kept whole (over 600 lines): every controller of the chapter, one protocol ``f10(t, q, qd)``.
-
-Tracking controllers for :func:`prp3lib.dynamics.simulate` (beyond the paper).
+# Kept whole (over 600 lines): every controller of the chapter, one protocol ``f10(t, q, qd)``.
+r"""Tracking controllers for :func:`prp3lib.dynamics.simulate` (beyond the paper).
 
 Each controller is a callable ``f10(t, q, qd) -> (3,)`` that returns the
 actuator forces of legs A, B, C (N) for the measured pose ``q`` and rates

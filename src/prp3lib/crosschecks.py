@@ -1,6 +1,5 @@
-r"""Kept whole (over 600 lines): the residuals of chapter 10, every route against the model.
-
-Residuals that show why the library's numbers can be trusted (chapter 10).
+# Kept whole (over 600 lines): the residuals of chapter 10, every route against the model.
+r"""Residuals that show why the library's numbers can be trusted (chapter 10).
 
 Each function compares a result of ``prp3lib`` with a quantity obtained by
 another route and returns the difference, so that a plot on a log scale

@@ -1,6 +1,5 @@
-r"""Kept whole (over 600 lines): the mass matrix, the bias forces and ``simulate`` are one model.
-
-Forward dynamics from the virtual-work model (beyond the paper).
+# Kept whole (over 600 lines): the mass matrix, the bias forces and ``simulate`` are one model.
+r"""Forward dynamics from the virtual-work model (beyond the paper).
 
 The paper stops at inverse dynamics: given the platform's motion, eq. (23)
 gives the actuator forces. Those forces are affine in the platform's

@@ -1,6 +1,5 @@
-r"""Kept whole (over 600 lines): the MJCF model and the checks that run it change together.
-
-The robot as a MuJoCo model: an independent check of the dynamics (beyond the paper).
+# Kept whole (over 600 lines): the MJCF model and the checks that run it change together.
+r"""The robot as a MuJoCo model: an independent check of the dynamics (beyond the paper).
 
 :func:`model_xml` writes an MJCF model of a :class:`~prp3lib.robot.Robot`:
 

@@ -1,6 +1,5 @@
-"""Kept whole (over 600 lines): the registry and the one checking contract of every exercise.
-
-Answer checkers for the book's exercises.
+# Kept whole (over 600 lines): the registry and the one checking contract of every exercise.
+"""Answer checkers for the book's exercises.
 
 A student calls :func:`check` with the exercise's label and an answer; it says
 right or wrong, with a hint (the idea to use, units, the usual mistake). The
