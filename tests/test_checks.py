@@ -11,12 +11,6 @@ from prp3lib import checks, trajectory
 
 SRC = pathlib.Path(prp3lib.__file__).parent
 
-#: Cross-module private names known and owned by another change of this session: the
-#: plotting split moves ``_axes`` (plot_control's imports belong to it). Remove the entry
-#: when it has landed; a new entry needs the same reason.
-PENDING = {("prp3lib.plot_control", "prp3lib.plotting._axes")}
-
-
 def _private(name):
     return name.startswith("_") and not name.startswith("__")
 
@@ -34,7 +28,8 @@ def private_uses(root, also=(), objects=True):
     Three forms: ``from .x import _y`` (relative or absolute), ``x._y`` where ``x``
     names a module of the package (or of the packages ``also``), and, with ``objects``,
     an attribute ``obj._y`` (or ``getattr(obj, "_y")``) that the module itself never
-    defines (a private attribute of an object made by another module).
+    defines (a private attribute of an object made by another module). ``self._y`` and
+    ``cls._y`` are the class's own, also when a base class in another module defines them.
     """
     pkg = root.name
     ours = {pkg, *also}
@@ -77,7 +72,7 @@ def private_uses(root, also=(), objects=True):
                 owner = n.value.id if isinstance(n.value, ast.Name) else None
                 if owner in modules and owner not in defined:
                     found.append((mod, f"{modules[owner]}.{n.attr}", n.lineno))
-                elif objects and n.attr not in defined:
+                elif objects and owner not in ("self", "cls") and n.attr not in defined:
                     found.append((mod, f"{ast.unparse(n.value)}.{n.attr}", n.lineno))
             elif (objects and isinstance(n, ast.Call) and isinstance(n.func, ast.Name)
                   and n.func.id in ("getattr", "hasattr", "setattr") and len(n.args) > 1
@@ -88,8 +83,7 @@ def private_uses(root, also=(), objects=True):
 
 
 def test_no_module_uses_a_private_name_of_another():
-    bad = [f"{m} line {line}: {what}" for m, what, line in private_uses(SRC)
-           if (m, what) not in PENDING]
+    bad = [f"{m} line {line}: {what}" for m, what, line in private_uses(SRC)]
     assert not bad, "private names used across modules:\n" + "\n".join(bad)
 
 
