@@ -17,13 +17,34 @@ from prp3lib.explorer import SLIDERS, Explorer  # noqa: E402
 from prp3lib.newton_euler import newton_euler  # noqa: E402
 
 from _exercise_checks import assert_chapter_mix, assert_contract, assert_written  # noqa: E402
-from _shared import chapter_cells, run_worked_solutions  # noqa: E402
+from _shared import chapter_cells, hand_eq10, run_worked_solutions  # noqa: E402
 
 L0 = Robot().l0
+
+
+def _within_strokes(l0, y_amp, phi_amp):
+    """Every joint of the printed eq. (10) within [-l0/sqrt3, 2 l0/sqrt3] at the 301 samples of 3 s."""
+    s = 1 - np.cos(np.pi * np.linspace(0.0, 3.0, 301) / 3.0)
+    lo, hi = -l0 / math.sqrt(3), 2 * l0 / math.sqrt(3)
+    for y, phi in zip(y_amp * s, phi_amp * s):
+        joints = np.concatenate(hand_eq10(0.0, y, phi, l0))
+        if np.any(joints < lo - 1e-12) or np.any(joints > hi + 1e-12):
+            return False
+    return True
+
+
+def _hand_limits(l0, phi_amp):
+    out = []
+    for far in (-0.5, 0.5):
+        ok, bad = 0.0, far
+        while abs(bad - ok) > 1e-10:
+            mid = (ok + bad) / 2
+            ok, bad = (mid, bad) if _within_strokes(l0, mid, phi_amp) else (ok, mid)
+        out.append(ok)
+    return out
 HAND = {
-    # G ends at 2 y* = -l0/2 (bottom edge of the workspace triangle): y* = -l0/4, or the
-    # slider value just above it
-    "explorer-1": lambda l0: -math.floor(l0 / 4 / 0.0025 + 1e-9) * 0.0025,
+    # the strokes of the printed eq. (10) along the sampled motion, bisected on y*
+    "explorer-1": lambda l0, phi_deg: _hand_limits(l0, math.radians(phi_deg)),
     "explorer-2": lambda m3: newton_euler(Robot(m3=m3), CosineTrajectory(y_amp=0.025), [1.5]).f10[0],
     # the right edge of the triangle crosses y = 0 at x = l0 / sqrt3; x* is half of it
     "explorer-3": lambda l0: l0 / math.sqrt(3) / 2,
@@ -55,22 +76,22 @@ def test_explorer_1_limit_by_hand():
     assert g.lam10[0, 0] == pytest.approx(r.lam_min) and g.lam32[0, 1] == pytest.approx(r.lam_min)
 
 
-def test_explorer_1_from_the_slider():
-    """The last slider value without a message passes; the next one, which has a message, is refused."""
-    lo, hi, step, *_ = SLIDERS["y_amp"]
-    assert get("explorer-1").resolution == step
-    ex = Explorer()
-    last_ok, first_bad = None, None
-    for y in np.round(np.arange(0.0, lo - step / 2, -step), 6):
-        if ex.update(y_amp=float(y), render=False).message:
-            assert "Workspace exit" in ex.message
-            first_bad = float(y)
-            break
-        last_ok = float(y)
-    assert check("explorer-1", last_ok).ok
-    fb = check("explorer-1", first_bad)
-    assert fb.ok is False and "workspace exit" in fb.message
-    assert np.all(get("explorer-1").tolerance(last_ok) < step / 2)
+def test_explorer_1_by_bisection_with_the_explorer():
+    """The student's route: the explorer's messages bisected on y*; the slider's steps are refused."""
+    ex = Explorer(Robot(l0=0.3), phi_amp=math.radians(10.0))
+    limits = []
+    for far in (-0.2, 0.2):
+        ok, bad = 0.0, far
+        while abs(bad - ok) > 1e-5:
+            mid = (ok + bad) / 2
+            ok, bad = (mid, bad) if not ex.update(y_amp=mid, render=False).message else (ok, mid)
+        assert "Workspace exit" in ex.update(y_amp=bad, render=False).message
+        limits.append(ok)
+    assert check("explorer-1", limits).ok
+    steps = [math.ceil(limits[0] / 0.0025) * 0.0025, math.floor(limits[1] / 0.0025) * 0.0025]
+    fb = check("explorer-1", steps)
+    assert fb.ok is False and "slider values" in fb.message
+    assert check("explorer-1", [-L0 / 4, L0 / 2]).message.startswith("Those are the limits of the pure")
 
 
 def test_explorer_2_from_the_readouts():

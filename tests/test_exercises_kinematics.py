@@ -39,6 +39,15 @@ def _collar_side(phi, l0=L0):
     return float(np.linalg.norm(A2[0] - A2[1]))
 
 
+def _pins(l0, lam_a, lam_b):
+    """Pins A1, B1 on the sides A0 -> B0 and B0 -> C0 of the printed base triangle."""
+    A0, B0, C0 = hand_base(l0)[0]
+    edge = S3 * l0
+    A1 = A0 + (1 / 3 + lam_a / edge) * (B0 - A0)
+    B1 = B0 + (1 / 3 + lam_b / edge) * (C0 - B0)
+    return [*A1, *B1]
+
+
 def _y(y_amp, t):
     return y_amp * (1 - math.cos(math.pi * t / 3))
 
@@ -68,8 +77,8 @@ def _lowest_y(phi, x0, l0=L0):
 
 
 HAND = {
-    # dof = 3 (n - 1) - 2 j with n = 8 - k links and j = 9 - k joints: dof = 3 - k
-    "robot-1": lambda locked: 3 - locked,
+    # a pin divides its side of the base: a third of the way from i0, plus lambda10 of the edge l
+    "robot-1": lambda l0, lam_a, lam_b: _pins(l0, lam_a, lam_b),
     # m3 (sqrt3 l0)^2 / 12 + m3 (l0 / sqrt3)^2 = 7 m3 l0^2 / 12
     "robot-2": lambda m3: 7.0 * m3 * L0 ** 2 / 12.0,
     # the side falls with phi on [-pi/6, pi/6]: the largest at -pi/6

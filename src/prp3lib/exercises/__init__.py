@@ -51,8 +51,8 @@ False
 "The answer '-0.5' is text (a str)"
 >>> check("GEOMETRY-2", -0.5).message
 "No exercise 'GEOMETRY-2'. Did you mean 'geometry-2'?"
->>> values("robot-1"), values("robot-1", seed=3) == values("robot-1", seed=3)
-({'locked': 2}, True)
+>>> values("robot-2"), values("robot-2", seed=3) == values("robot-2", seed=3)
+({'m3': 4.0}, True)
 """
 
 from __future__ import annotations

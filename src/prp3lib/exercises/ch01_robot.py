@@ -3,7 +3,7 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("robot-1", 3).ok      # the count of the robot with no slider welded
+>>> check("robot-1", [0.0, -0.3, 0.26, 0.15]).ok      # the base vertices A0 and B0
 False
 """
 
@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from ..robot import Robot, mobility_planar
+from ..robot import Robot
 from . import Exercise, Param, register
 
 
@@ -28,24 +28,38 @@ def _plate(m3, edge):
     return m3 * edge ** 2 / 12.0
 
 
+def pins(l0, lam_a, lam_b, *, offset=None, e=None):
+    """Base coordinates of the pins A1 and B1 when sliders A and B have moved by ``lam_a``, ``lam_b`` (m).
+
+    A pin stands on its rail at ``offset + lambda10`` from the rail's start ``i0``;
+    ``offset`` is l0/sqrt(3), the central place, unless given (a mistake's value).
+    Returns ``[xA, yA, xB, yB]``.
+    """
+    robot = Robot(l0=l0)
+    offset = l0 / math.sqrt(3) if offset is None else offset
+    e = robot.e if e is None else np.asarray(e, dtype=float)
+    A = robot.r00[0] + (offset + lam_a) * e[0]
+    B = robot.r00[1] + (offset + lam_b) * e[1]
+    return np.concatenate([A, B])
+
+
 register(Exercise(
     label="robot-1",
-    reference=lambda locked: mobility_planar(8 - locked, [1] * (9 - locked)),
-    unit="degrees of freedom",
-    params={"locked": Param(1, 3, 2, 1, "the number of legs whose slider is welded")},
-    hint="Gruebler for a planar linkage: dof = 3(N_L - 1) - 2 N_J, where N_L counts every link, "
-         "the fixed base included, and N_J the one-freedom joints. A slider welded to the base "
-         "becomes part of the base: one link and one joint fewer.",
+    reference=lambda l0, lam_a, lam_b: pins(l0, lam_a, lam_b),
+    unit="m",
+    params={"l0": Param(0.24, 0.36, 0.30, 0.0002, "the robot's size l0 (m)"),
+            "lam_a": Param(-0.060, 0.060, 0.020, 0.0002, "slider A's displacement lambda10^A (m)"),
+            "lam_b": Param(-0.060, 0.050, -0.030, 0.0002, "slider B's displacement lambda10^B (m)")},
+    hint="A pin stands on its rail: start at the base vertex i0, go l0/sqrt(3) along the rail's "
+         "unit vector e_i = (cos alpha_i, sin alpha_i) to the central place, then lambda10 further.",
     mistakes=[
-        (lambda locked: 3,
-         "That is the count of the robot with every actuator free; welding a slider to the base "
-         "removes a link and a joint."),
-        (lambda locked: 3 * (6 - locked) - 2 * (9 - locked),
-         "You left the fixed base out of N_L: the base is a link too."),
-        (lambda locked: 3 * (7 - locked) - 2 * 9,
-         "A welded slider is no longer joined to the base by a prismatic joint: remove that joint too."),
-        (lambda locked: 3 * 7 - 2 * (9 - locked),
-         "A slider welded to the base is no longer a moving link: remove it from N_L as well."),
+        (lambda l0, lam_a, lam_b: pins(l0, lam_a, lam_b, offset=0.0),
+         "lambda10 is counted from the slider's central place, a third of the rail from i0, "
+         "not from the base vertex: add l0/sqrt(3) first."),
+        (lambda l0, lam_a, lam_b: pins(l0, lam_a, lam_b, offset=2 * l0 / math.sqrt(3)),
+         "The central place is a third of the rail from i0 (l0/sqrt(3)), not two thirds."),
+        (lambda l0, lam_a, lam_b: pins(l0, lam_a, lam_b, e=[Robot().e[0], (1.0, 0.0)]),
+         "Rail B runs from B0 towards C0, alpha_B = pi: its unit vector is (-1, 0)."),
     ],
 ))
 

@@ -3,7 +3,7 @@
 Examples
 --------
 >>> from prp3lib.exercises import check
->>> check("explorer-1", 0.05).ok      # upwards: the exercise asks how far down
+>>> check("explorer-1", [0.05, -0.05]).ok      # the two limits swapped
 False
 """
 
@@ -15,6 +15,7 @@ from ..errors import PRP3Error
 from ..robot import Robot
 from ..singularities import reach
 from . import Exercise, Param, register
+from ..trajectory import CosineTrajectory
 from ._motions import N_SAMPLES, vertical
 
 T_MOTION = 3.0
@@ -22,21 +23,38 @@ T_MOTION = 3.0
 SLIDER_STEP = 0.0025
 
 
-def _feasible(y_amp, robot=None):
+def _feasible(y_amp, phi_amp, robot):
     from ..kinematics import inverse_kinematics
+    traj = CosineTrajectory(y_amp=y_amp, phi_amp=phi_amp, duration=T_MOTION)
     try:
-        inverse_kinematics(robot or Robot(), vertical(y_amp, T_MOTION), np.linspace(0.0, T_MOTION, N_SAMPLES))
+        inverse_kinematics(robot, traj, np.linspace(0.0, T_MOTION, N_SAMPLES))
     except PRP3Error:
         return False
     return True
 
 
-def lowest_feasible_y_amp(robot=None, *, step=SLIDER_STEP, limit=-0.1):
-    """The most negative slider value y* (a multiple of ``step``) whose vertical motion stays feasible (m)."""
-    k = 0
-    while -(k + 1) * step >= limit - 1e-12 and _feasible(round(-(k + 1) * step, 10), robot):
-        k += 1
-    return round(-k * step, 10)
+def feasible_y_range(robot=None, phi_amp=0.0, *, span=0.5, xtol=1e-9):
+    """The most negative and the most positive y* (m) whose cosine motion with ``phi_amp`` stays feasible.
+
+    Bisection, from y* = 0 (feasible) towards -``span`` and +``span``, on the
+    feasibility of the motion sampled as the explorer samples it (301 samples of 3 s),
+    to ``xtol``. Returns ``[y_min, y_max]``.
+    """
+    robot = robot or Robot()
+    if not _feasible(0.0, phi_amp, robot):
+        raise ValueError(f"the rotation phi_amp = {phi_amp!r} rad alone is not feasible")
+    out = []
+    for sign in (-1.0, 1.0):
+        lo, hi = 0.0, sign * span
+        while abs(hi - lo) > xtol:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if _feasible(mid, phi_amp, robot) else (lo, mid)
+        out.append(lo)
+    return out
+
+
+def _limits(l0, phi_deg):
+    return feasible_y_range(Robot(l0=l0), math.radians(phi_deg))
 
 
 def _f10_at(robot, t=1.5, y_amp=0.025):
@@ -52,20 +70,23 @@ def _slider_below(exact):
 
 register(Exercise(
     label="explorer-1",
-    reference=lambda l0: lowest_feasible_y_amp(Robot(l0=l0)),
+    reference=_limits,
     unit="m",
-    resolution=SLIDER_STEP,
-    params={"l0": Param(0.20, 0.36, 0.30, 0.0002, "the robot's size l0 (m)")},
-    hint=("Keep x* = 0, phi* = 0 and the cosine law; lower y* step by step until the message "
-          "reports a workspace exit, and give the last value without a message."),
+    params={"l0": Param(0.22, 0.38, 0.30, 0.0002, "the robot's size l0 (m)"),
+            "phi_deg": Param(4.0, 16.0, 10.0, 0.02, "the amplitude phi* of the rotation (deg)")},
+    hint=("Keep x* = 0, the cosine law and 3 s; build Explorer(Robot(l0=...)) and give phi_amp in rad. "
+          "Bisect on y*: a value whose update(...) has no message is feasible; go down from 0, then up."),
     mistakes=[
-        (lambda l0: lowest_feasible_y_amp(Robot(l0=l0)) - SLIDER_STEP,
-         "At that value the explorer reports a workspace exit: give the last value without a message."),
-        (lambda l0: 2 * lowest_feasible_y_amp(Robot(l0=l0)),
+        (lambda l0, phi_deg: [2 * y for y in _limits(l0, phi_deg)],
          "That is where G ends up (2 y*): the law of eq. (4) ends at twice the amplitude. "
-         "Give the amplitude y*."),
-        (lambda l0: -lowest_feasible_y_amp(Robot(l0=l0)),
-         "That is upwards; the exercise asks how far down (y* < 0)."),
+         "Give the amplitudes y*."),
+        (lambda l0, phi_deg: [-l0 / 4, l0 / 2],
+         "Those are the limits of the pure translation (phi* = 0); the rotation of the statement "
+         "moves them."),
+        (lambda l0, phi_deg: [math.copysign(math.floor(abs(y) / SLIDER_STEP) * SLIDER_STEP, y)
+                              for y in _limits(l0, phi_deg)],
+         "Those are slider values (steps of 0.0025 m); the limits lie between two steps: bisect "
+         "with Explorer.update."),
     ],
 ))
 
