@@ -1,20 +1,30 @@
 #!/usr/bin/env python3
-"""Time one hash of the student kit and the brute force of its answers of several numbers.
+"""Time the student kit's hash and the brute force of every answer it hides.
 
 Usage::
 
-    .venv/bin/python benchmarks/bench_kit_hash.py [--repeats 10]
+    .venv/bin/python benchmarks/bench_kit_hash.py [--repeats 5] [--iterations N]
 
-The kit hashes a whole answer once (PBKDF2-HMAC-SHA256, ``tools/kit.py`` ITERATIONS). An
-attacker who knows each element's step (its tolerance) and scans grid points by increasing
-size needs, on average, half the product over the elements of 2|k| + 1 hashes
-(tests/test_student_kit.py ``search_space``). Prints the CPU time of one hash and, for every
-answer of two numbers or more (the book's numbers), the days of one core: a Markdown table.
+The kit hashes the grid point of a whole answer once (PBKDF2-HMAC-SHA256,
+tools/kit.py ``ITERATIONS``; tools/kit_hash.py). Its grid has a step of twice the tolerance
+per number, so one cell per number is accepted, and the step gives the number's decade away.
+An attacker who knows the steps needs, for each answer (the book's numbers), at most the
+smaller of two searches:
+
+* the plausible range: every cell of the decade the step reveals, both signs
+  (``2 * 10**ceil(log10 |x|) / step`` cells per number, one for a zero);
+* a scan outwards from zero: the product over the numbers of ``2|k| + 1``, ``k`` the number
+  in steps (tests/test_student_kit.py ``search_space``).
+
+On average half of that search, times the CPU time of one hash, is the brute force of one core
+(printed in days). A practice check of a right answer costs one hash; a wrong one up to five
+(the answer, its sign flip, its absolute values, two unit slips). Prints a Markdown table.
 """
 from __future__ import annotations
 
 import argparse
 import importlib.util
+import math
 import time
 from pathlib import Path
 
@@ -30,27 +40,43 @@ def _load(path, name):
     return module
 
 
+def plausible_cells(ref, steps):
+    """Cells of the decade each number's step reveals, both signs, multiplied over the numbers."""
+    return math.prod(max(1.0, 2.0 * 10.0 ** math.ceil(math.log10(abs(x))) / s) if x else 1.0
+                     for x, s in zip(ref, steps))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--repeats", type=int, default=10)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--iterations", type=int, default=None, help="PBKDF2 iterations (default: the kit's)")
     args = ap.parse_args(argv)
     kit = _load(ROOT / "tools" / "kit.py", "kit")
-    space = _load(ROOT / "tests" / "test_student_kit.py", "test_student_kit").search_space
-    digest = kit._kit_digest().digest
+    iterations = args.iterations or kit.ITERATIONS
+    scan = _load(ROOT / "tests" / "test_student_kit.py", "test_student_kit").search_space
     t0 = time.process_time()
     for k in range(args.repeats):
-        digest(bytes(16), kit.ITERATIONS, "frames-1", (k, 2, 3))
+        kit.kit_hash.digest(bytes(16), iterations, "frames-1", (k, 2, 3))
     per_hash = (time.process_time() - t0) / args.repeats
     from prp3lib.exercises import exercises, get, reference
-    print(f"one hash: {per_hash * 1e3:.1f} ms CPU ({kit.ITERATIONS} PBKDF2-SHA256 iterations)\n")
-    print("| exercise | numbers | grid points | days of one core |\n|---|---|---|---|")
+    print(f"one hash (a practice check of a right answer): {per_hash:.3f} s CPU "
+          f"({iterations} PBKDF2-SHA256 iterations); a wrong answer: up to {5 * per_hash:.2f} s\n")
+    print("| exercise | numbers | plausible cells | scan from 0 | searched | days of one core |\n"
+          "|---|---|---|---|---|---|")
     rows = []
     for label in exercises():
-        if get(label).kind == "numeric" and np.size(reference(label)) >= 2:
-            n = space(label)
-            rows.append((n / 2 * per_hash / 86400, label, np.size(reference(label)), n))
-    for days, label, size, n in sorted(rows):
-        print(f"| {label} | {size} | {n:.3g} | {days:.3g} |")
+        ex = get(label)
+        if ex.kind != "numeric":
+            continue
+        ref = np.asarray(reference(label), dtype=float).ravel()
+        steps = [2.0 * float(t) for t in ex.tolerance(ref).ravel()]
+        band, scanned = plausible_cells(ref, steps), float(scan(label))
+        space = min(band, scanned)
+        rows.append((space / 2 * per_hash / 86400, label, ref.size, band, scanned, space))
+    for days, label, size, band, scanned, space in sorted(rows, key=lambda r: (-r[2] < -2, r[0])):
+        print(f"| {label} | {size} | {band:.3g} | {scanned:.3g} | {space:.3g} | {days:.3g} |")
+    weakest = min((r for r in rows if r[2] >= 3), key=lambda r: r[0])
+    print(f"\nweakest answer of three numbers or more: {weakest[1]}, {weakest[0]:.3g} days")
     return 0
 
 

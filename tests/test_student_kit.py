@@ -141,6 +141,49 @@ def test_the_kit_gives_the_students_own_numbers(kit, tmp_path):
     assert seen["carol"] == book and seen[""] == book          # not in the table, no student: the book's
 
 
+def _table_rows(text):
+    """``{label: {name: value}}`` of the Markdown lines ``* **label**: name = value; ...``."""
+    rows = {}
+    for line in text.splitlines():
+        m = re.fullmatch(r"\* \*\*([\w-]+)\*\*: (.+)", line)
+        if m:
+            rows[m.group(1)] = {k: float(v) for k, v in (item.split(" = ") for item in m.group(2).split("; "))}
+    return rows
+
+
+def test_the_kits_numbers_table(kit, tmp_path):
+    """The set-up cell's table of numbers, from the kit: every exercise with parameters and the
+    book's values without a course table; a student's own row of prp3-params.json with one."""
+    from prp3lib.exercises import exercises, get, params_table, values
+    _, site = kit
+    table = params_table(["alice", "bob"], "a course secret for the kit's test")
+    (tmp_path / "prp3-params.json").write_text(json.dumps(table))
+    row = table["students"]["alice"]
+    code = (f"import sys, json; sys.path.insert(0, {str(site)!r})\n"
+            "from prp3lib.exercises import numbers_table\n"
+            "print(json.dumps([numbers_table(), numbers_table(['robot-2', 'robot-4', 'nope']),"
+            " numbers_table(['robot-4']), numbers_table(['geometry-1'], student='alice')]))")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PRP3_SEED", "PRP3_PARAMS",
+                                                           "PRP3_SECRET", "JUPYTERHUB_USER", "PRP3_STUDENT")}
+    seen = {}
+    for student in ("", "alice"):
+        res = subprocess.run([sys.executable, "-I", "-c", code], capture_output=True, text=True, timeout=300,
+                             cwd=tmp_path, env=dict(env, PRP3_STUDENT=student))
+        assert res.returncode == 0, res.stderr[-3000:]
+        seen[student] = json.loads(res.stdout)
+    book = {lb: values(lb) for lb in exercises() if get(lb).params}       # the instructor's registry
+    every, subset, written, named = seen[""]
+    assert every.startswith("**The numbers of your exercises:**")
+    assert _table_rows(every) == book and len(book) >= 38
+    assert _table_rows(subset) == {"robot-2": book["robot-2"]}            # a written and an unknown label: no line
+    assert written == ""
+    assert _table_rows(named) == {"geometry-1": row["geometry-1"]}         # the student named, not the kernel's
+    mine = _table_rows(seen["alice"][0])
+    assert mine == row and sorted(mine) == sorted(book)
+    assert all(mine[lb] != book[lb] for lb in book)                       # never the book's numbers
+    assert _table_rows(seen["alice"][1]) == {"robot-2": row["robot-2"]}
+
+
 def test_the_kit_refuses_malformed_answers(kit):
     _, site = kit
     out = _run_kit(site, "from prp3lib.exercises import check\n"
@@ -204,7 +247,7 @@ def test_the_kit_hashes_the_whole_answer_slowly():
     every answer of three numbers or more spans at least 1e5 grid points (the time per hash
     and the days they make are measured by benchmarks/bench_kit_hash.py)."""
     kit_tool = _tool("kit")
-    digest = kit_tool._kit_digest().digest
+    digest = kit_tool.kit_hash.digest
     salt = bytes(16)
     assert kit_tool.ITERATIONS >= 100_000
     assert digest(salt, 50, "x", (1, 2, 3)) != digest(salt, 50, "x", (1, 2, 4))      # the whole answer

@@ -3,13 +3,14 @@
 
 Usage::
 
-    python tools/kit.py [--out _build/student-kit.zip] [--seed N] [--iterations 1000000]
+    python tools/kit.py [--out _build/student-kit.zip] [--seed N] [--iterations 3000000]
 
 The zip holds one folder, ``prp3-student-kit/``:
 
 * ``notebooks/``: the student edition of every chapter (tools/editions.py), whose
   first cell installs the kit's wheel if prp3lib is missing;
-* ``prp3lib-VERSION-py3-none-any.whl``: the library without the chapters' checker
+* ``prp3lib-VERSION-py3-none-any.whl``, built by setuptools (the project's build backend)
+  from a staged copy of the library: the library without the chapters' checker
   modules (``exercises/chNN_*.py``, which compute the reference answers) and
   without ``reference``: its ``exercises`` package is tools/kit_checker.py, which
   judges a whole answer from one salted, slow hash on the tolerance grid (``kit_answers.json``,
@@ -21,9 +22,6 @@ The zip holds one folder, ``prp3-student-kit/``:
 from __future__ import annotations
 
 import argparse
-import base64
-import hashlib
-import io
 import itertools
 import json
 import math
@@ -38,6 +36,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import editions  # noqa: E402
+import kit_hash  # noqa: E402
 
 ROOT = editions.ROOT
 TOOLS = Path(__file__).resolve().parent
@@ -47,8 +46,10 @@ KIT_DIR = "prp3-student-kit"
 NOTEBOOK_PACKAGES = ("ipykernel", "jupyterlab", "ipywidgets", "matplotlib")
 _CHECKERS = re.compile(r"^exercises/ch\d\d_[\w]+\.py$")
 MAX_POINTS = 4          # a mistake (or the sizes with wrong signs) on more grid points gets no hash set: each hash is slow
-#: PBKDF2-SHA256 iterations of each hash of the kit (tests/test_student_kit.py measures the time).
-ITERATIONS = 1_000_000
+#: PBKDF2-SHA256 iterations of each hash of the kit: about 0.75 s of CPU per hash on a quiet core,
+#: so that every answer of three numbers or more takes a day of one core to brute-force
+#: (benchmarks/bench_kit_hash.py measures it; figures in benchmarks/README.md).
+ITERATIONS = 3_000_000
 
 
 def _grid_point(value, steps, offset):
@@ -74,22 +75,9 @@ def _grid_set(label, value, tol, steps, offset, digest):
     return sorted(digest(label, ks) for ks in itertools.product(*ranges))
 
 
-def _kit_digest():
-    """tools/kit_checker.py's ``digest`` (the kit hashes an answer as the build did), without its imports."""
-    import ast
-    import types
-    tree = ast.parse((TOOLS / "kit_checker.py").read_text())
-    fn = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == "digest")
-    module = types.ModuleType("kit_digest")
-    module.hashlib = hashlib
-    exec(compile(ast.Module([fn], []), str(TOOLS / "kit_checker.py"), "exec"), module.__dict__)
-    return module
-
-
 def answer_data(seed=None, iterations=ITERATIONS):
     """What the kit's checker needs to judge every exercise for ``seed``, and no reference value."""
     from prp3lib.exercises import exercises, get, substitutions, values
-    kd = _kit_digest()
     out = {"seed": seed, "iterations": iterations, "exercises": {},
            "values": {}, "substitutions": substitutions(seed)}
     for label in exercises():
@@ -106,7 +94,7 @@ def answer_data(seed=None, iterations=ITERATIONS):
         steps = [2.0 * float(t) if t > 0 else 1e-15 for t in tol.ravel()]
         offset = _offset(ref, steps)
         salt = secrets.token_bytes(16)                       # the exercise's own salt
-        digest = lambda label, ks, salt=salt: kd.digest(salt, iterations, label, ks)  # noqa: E731
+        digest = lambda label, ks, salt=salt: kit_hash.digest(salt, iterations, label, ks)  # noqa: E731
         mistakes = []
         for wrong, hint in ex.mistakes:
             try:
@@ -128,10 +116,6 @@ def answer_data(seed=None, iterations=ITERATIONS):
     return out
 
 
-def _record_hash(data):
-    return "sha256=" + base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=").decode()
-
-
 def _project():
     return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
 
@@ -149,45 +133,65 @@ def _dist_name(requirement):
     return re.match(r"^[A-Za-z0-9_.-]+", requirement).group(0).lower()
 
 
-def wheel_bytes(answers):
-    """The kit's wheel of prp3lib (name, bytes): no checker module, the kit's exercises package."""
+def _toml(value):
+    """``value`` (str, list of str, dict of lists) as TOML."""
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, list):
+        return "[" + ", ".join(_toml(v) for v in value) + "]"
+    return "{" + ", ".join(f"{json.dumps(k)} = {_toml(v)}" for k, v in value.items()) + "}"
+
+
+def _stage(answers, where):
+    """The kit's source tree in ``where``: the library without its checker modules, the kit's
+    exercises package (tools/kit_checker.py, tools/kit_hash.py, the book's ``__init__`` as
+    ``_core``, ``kit_answers.json``) and a pyproject.toml of the project's metadata."""
     project = _project()
-    name, version = project["name"], project["version"]
-    files = {}
+    pkg = where / "src" / "prp3lib"
     for path in sorted(SRC.rglob("*")):
         rel = path.relative_to(SRC).as_posix()
         if path.is_dir() or "__pycache__" in rel or path.suffix == ".pyc":
             continue
         if _CHECKERS.match(rel) or rel == "exercises/__init__.py":
             continue
-        files[f"prp3lib/{rel}"] = path.read_bytes()
-    files["prp3lib/exercises/_core.py"] = (SRC / "exercises" / "__init__.py").read_bytes()
-    files["prp3lib/exercises/__init__.py"] = (TOOLS / "kit_checker.py").read_bytes()
-    files["prp3lib/exercises/kit_answers.json"] = json.dumps(answers, indent=0).encode()
-    info = f"{name}-{version}.dist-info"
-    requires = list(project.get("dependencies", []))
-    for extra, reqs in project.get("optional-dependencies", {}).items():
-        requires += [f'{r}; extra == "{extra}"' for r in reqs]
-    meta = ["Metadata-Version: 2.4", f"Name: {name}", f"Version: {version}",
-            f"Summary: {project.get('description', '')} (student kit: no reference answers)",
-            f"Requires-Python: {project.get('requires-python', '>=3.11')}",
-            f"License-Expression: {project.get('license', 'MIT')}"]
-    meta += [f"License-File: {lic}" for lic in project.get("license-files", []) if (ROOT / lic).is_file()]
-    meta += [f"Provides-Extra: {e}" for e in project.get("optional-dependencies", {})]
-    meta += [f"Requires-Dist: {r}" for r in requires]
-    files[f"{info}/METADATA"] = ("\n".join(meta) + "\n").encode()
-    files[f"{info}/WHEEL"] = b"Wheel-Version: 1.0\nGenerator: prp3-book tools/kit.py\nRoot-Is-Purelib: true\nTag: py3-none-any\n"
-    files[f"{info}/top_level.txt"] = b"prp3lib\n"
-    for lic in ("LICENSE", "LICENSE-CODE"):
-        if (ROOT / lic).is_file():
-            files[f"{info}/licenses/{lic}"] = (ROOT / lic).read_bytes()
-    record = [f"{p},{_record_hash(d)},{len(d)}" for p, d in files.items()] + [f"{info}/RECORD,,"]
-    files[f"{info}/RECORD"] = ("\n".join(record) + "\n").encode()
-    buf = io.BytesIO()
-    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
-        for p, d in files.items():
-            zf.writestr(zipfile.ZipInfo(p, date_time=(2026, 1, 1, 0, 0, 0)), d)
-    return f"{name}-{version}-py3-none-any.whl", buf.getvalue()
+        (pkg / rel).parent.mkdir(parents=True, exist_ok=True)
+        (pkg / rel).write_bytes(path.read_bytes())
+    kit_pkg = pkg / "exercises"
+    kit_pkg.mkdir(parents=True, exist_ok=True)
+    (kit_pkg / "_core.py").write_bytes((SRC / "exercises" / "__init__.py").read_bytes())
+    (kit_pkg / "__init__.py").write_bytes((TOOLS / "kit_checker.py").read_bytes())
+    (kit_pkg / "_kit_hash.py").write_bytes((TOOLS / "kit_hash.py").read_bytes())
+    (kit_pkg / "kit_answers.json").write_text(json.dumps(answers, indent=0))
+    licences = [lic for lic in project.get("license-files", []) if (ROOT / lic).is_file()]
+    for lic in licences:
+        (where / lic).write_bytes((ROOT / lic).read_bytes())
+    lines = ["[build-system]", 'requires = ["setuptools>=77"]', 'build-backend = "setuptools.build_meta"', "",
+             "[project]", f"name = {_toml(project['name'])}", f"version = {_toml(project['version'])}",
+             f"description = {_toml(project.get('description', '') + ' (student kit: no reference answers)')}",
+             f"requires-python = {_toml(project.get('requires-python', '>=3.11'))}",
+             f"license = {_toml(project.get('license', 'MIT'))}", f"license-files = {_toml(licences)}",
+             f"dependencies = {_toml(list(project.get('dependencies', [])))}", "",
+             "[project.optional-dependencies]"]
+    lines += [f"{extra} = {_toml(list(reqs))}" for extra, reqs in project.get("optional-dependencies", {}).items()]
+    lines += ["", "[tool.setuptools.packages.find]", 'where = ["src"]', "",
+              "[tool.setuptools.package-data]", '"prp3lib.exercises" = ["kit_answers.json"]', ""]
+    (where / "pyproject.toml").write_text("\n".join(lines))
+
+
+def wheel_bytes(answers):
+    """The kit's wheel of prp3lib (name, bytes), built by setuptools from the staged kit tree (_stage)."""
+    import subprocess
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        _stage(answers, tmp / "kit-src")
+        res = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
+                              "--disable-pip-version-check", "-q", "-w", str(tmp / "dist"), str(tmp / "kit-src")],
+                             capture_output=True, text=True)
+        wheels = sorted((tmp / "dist").glob("*.whl"))
+        if res.returncode != 0 or len(wheels) != 1:
+            raise SystemExit(f"the kit's wheel did not build (setuptools):\n{res.stdout}{res.stderr}")
+        return wheels[0].name, wheels[0].read_bytes()
 
 
 def requirements(wheel):
@@ -244,11 +248,11 @@ instructor grades those.
 
 The kit does not contain the answers. For each number of an answer it holds a grid
 (a step of twice the tolerance, the answer at the centre of its cell), and for the whole
-answer one salted, slow hash (PBKDF2-SHA256, 1,000,000 iterations, a salt per exercise)
+answer one salted, slow hash (PBKDF2-SHA256, {iterations:,} iterations, a salt per exercise)
 of the answer's grid point; `check` hashes the grid point of your answer, all its numbers
 together, and compares. This keeps the answers out of sight. An answer of one number can
 still be found by trying grid points (minutes of computing): hashing cannot protect it.
-An answer of several numbers takes hours to weeks of computing. The point of the exercises is the work: the checker is there
+An answer of two numbers takes hours to a day, one of three numbers or more a day to years. The point of the exercises is the work: the checker is there
 to tell you when you got it, and your course grades your own numbers, not the kit's.
 
 ## Licence
@@ -274,7 +278,7 @@ def write_kit(out, seed=None, iterations=ITERATIONS):
             zf.writestr(f"{KIT_DIR}/{wheel}", data)
             zf.writestr(f"{KIT_DIR}/requirements.txt", requirements(wheel))
             seed_line = f"\n\nYour numbers are those of seed {seed}." if seed is not None else ""
-            zf.writestr(f"{KIT_DIR}/README.md", README.format(title=title, seed_line=seed_line))
+            zf.writestr(f"{KIT_DIR}/README.md", README.format(title=title, seed_line=seed_line, iterations=iterations))
             for lic in ("LICENSE", "LICENSE-CODE"):
                 if (ROOT / lic).is_file():
                     zf.write(ROOT / lic, f"{KIT_DIR}/{lic}")

@@ -1,7 +1,8 @@
 """Answer checkers of the student kit: ``prp3lib.exercises`` without the reference answers.
 
-This module is the kit's ``prp3lib/exercises/__init__.py`` (written by tools/kit.py);
-the book's own ``__init__.py`` is shipped beside it as ``_core.py`` (the shared
+This module is the kit's ``prp3lib/exercises/__init__.py`` (tools/kit.py stages it
+so, and setuptools builds the wheel); the hash is tools/kit_hash.py, shipped as
+``_kit_hash.py``; the book's own ``__init__.py`` is shipped beside it as ``_core.py`` (the shared
 machinery: :class:`Feedback`, the parsing of an answer and of a seed) and the
 chapters' checker modules, which compute the reference answers, are left out.
 
@@ -30,7 +31,6 @@ numbers.
 """
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 from importlib import resources
@@ -38,17 +38,12 @@ from importlib import resources
 import numpy as np
 
 from ._core import Feedback, _as_numbers, _parse_seed, table_values, unit_slips
+from ._kit_hash import digest
 
 __all__ = ["Feedback", "check", "exercises", "values", "numbers_table", "substitutions", "set_seed", "get_seed"]
 
 _DATA = json.loads(resources.files(__name__).joinpath("kit_answers.json").read_text())
 _SEED = _DATA["seed"]
-
-
-def digest(salt, iterations, label, ks):
-    """The hash of the grid point ``ks`` (one integer per element) of a whole answer to ``label`` (hex, 64 bits)."""
-    word = label + "|" + ",".join(str(int(k)) for k in ks)
-    return hashlib.pbkdf2_hmac("sha256", word.encode(), salt, iterations)[:8].hex()
 
 
 def exercises():
