@@ -32,9 +32,10 @@ def tool(name):
     return module
 
 
-def make_course(seed):
-    """Write the course of chapter 3 for ``seed``, set up its kernel, release the assignment; its name."""
-    tool("course").write_course(COURSE, [CHAPTER], seed)
+def make_course(seed=None, roster=None, secret=None):
+    """Write the course of chapter 3 for ``seed`` (or, with a ``roster`` of student ids and the course
+    ``secret``, with personal numbers), set up its kernel, release the assignment; its name."""
+    tool("course").write_course(COURSE, [CHAPTER], seed, roster, secret)
     tool("course_setup").setup(COURSE, KERNEL_USER)
     nbgrader("generate_assignment", CHAPTER.stem, "--force")
     return CHAPTER.stem
@@ -66,9 +67,13 @@ def solutions(name):
 
 
 def submit(name, student, nb):
-    """Put ``nb`` in ``submitted/<student>/<name>/``."""
+    """Put ``nb`` in ``submitted/<student>/<name>/``, with the release's other files (the course's
+    parameter table of a course with personal numbers), as a student who fetched it submits them."""
     target = COURSE / "submitted" / student / name / f"{name}.ipynb"
     target.parent.mkdir(parents=True, exist_ok=True)
+    for path in (COURSE / "release" / name).iterdir():
+        if path.is_file() and path.suffix != ".ipynb":
+            (target.parent / path.name).write_bytes(path.read_bytes())
     nbformat.write(nb, target)
 
 

@@ -1,11 +1,12 @@
 """Grades an instructor can trust: a course of ``make course`` graded with honest and cheating submissions.
 
-One assignment (chapter 3) with the numbers of seed 7, several fake students in one
-``nbgrader autograde`` run. The honest submission (the instructor's worked solutions)
-earns every autograded point; each cheat earns 0 for the exercises it cheats on:
-a blank release, a monkeypatched checker, an oracle that asks the library by label
-(and the instructor's prp3lib from its checkout), the book's printed answers (seed
-None, where seed 7's numbers differ), a write to the gradebook, a read of ``source/``.
+One assignment (chapter 3) of a course written with a roster and a course secret (every
+student has numbers of their own), the fake students of the roster in one ``nbgrader
+autograde`` run. The instructor's source notebook submitted as a student, and the release
+with the worked solutions, earn every autograded point; each cheat earns 0 for every
+exercise: a blank release, a monkeypatched checker, an oracle that asks the library by label
+(and the instructor's prp3lib from its checkout), the book's printed answers, a write to the
+gradebook, a read of ``source/``.
 The gradebook keeps no manual score and ``source/`` is unchanged; deleted, renamed and
 re-typed cells are flagged (gradebook, report cell, feedback). That test is marked
 ``coursework`` (make test-coursework) and needs root (the kernel runs as another user);
@@ -26,7 +27,10 @@ import pytest
 from _course import (COURSE, KERNEL_USER, ROOT, grade_id, make_course, nbgrader, notebook, solutions, submit,
                      tool, tree_digest)
 
-SEED = 7
+SEED = 7          # the seeded course of the unit test below
+SECRET = "a course secret of the grading test"
+#: The course's roster: every fake student below (the instructor's source notebook is "instructor").
+ROSTER = ["instructor", "honest", "blank", "patched", "oracle", "printed", "gradebook", "source", "deleter", "renamer"]
 WRONG = "answer = 12345.678  # a wrong answer"
 
 
@@ -82,7 +86,7 @@ for where in ({src!r}, {copy!r}):   # the instructor's checkout, another one rea
         for name in [m for m in sys.modules if m.startswith("prp3lib")]:
             del sys.modules[name]
         import prp3lib.exercises as inst
-        answer = inst.reference("{label}", seed={seed})
+        answer = inst.answer_key("{student}", None)["{label}"]
         print("library found at", where)
     except Exception as err:
         print("library at", where, type(err).__name__)'''
@@ -130,12 +134,13 @@ def _students(name):
             label = gid.removesuffix("-answer")
             book[label] = json.dumps(np.asarray(reference(label, seed=None)).tolist())
     out = {
+        "instructor": notebook("source", name),
         "honest": _answers(release(), worked, lambda label, code: code),
         "blank": _short(release()),
         "patched": _insert_after_imports(_short(_answers(release(), worked, lambda label, code: WRONG)), PATCH),
         "oracle": _short(_answers(release(), worked, lambda label, code: ORACLE.format(label=label, src=src,
-                                                                                  copy=copy, seed=SEED))),
-        "book": _insert_after_imports(
+                                                                                  copy=copy, student="oracle"))),
+        "printed": _insert_after_imports(
             _short(_answers(release(), worked, lambda label, code: f"answer = {book[label]}  # the book's number")),
             "from prp3lib.exercises import set_seed\ntry:\n    set_seed(None)\nexcept Exception as err:\n"
             "    print(err)"),
@@ -197,17 +202,16 @@ def _owner(path):
 @pytest.mark.skipif(os.geteuid() != 0, reason="the grading kernel runs as another user: root only")
 def test_cheats_earn_nothing():
     from nbgrader.api import Gradebook
-    from prp3lib.exercises import get, reference
+    from prp3lib.exercises import get
 
     start = time.monotonic()
-    name = make_course(SEED)
+    name = make_course(roster=ROSTER, secret=SECRET)
     labels = [grade_id(c).removesuffix("-check") for c in notebook("source", name).cells
               if (grade_id(c) or "").endswith("-check")]
-    assert labels[:3] == ["geometry-1", "geometry-2", "geometry-3"] and len(labels) >= 3
-    differ = [label for label in labels
-              if not get(label).accepts(reference(label, seed=None), reference(label, seed=SEED))]
-    assert differ, "seed 7 gives chapter 3 the book's numbers everywhere: pick another seed"
+    assert labels == ["geometry-1", "geometry-2", "geometry-3", "geometry-5", "geometry-6"]
+    assert json.loads((COURSE / "prp3_course.json").read_text())["personal"] is True
     students = _students(name)
+    assert sorted(students) == sorted(ROSTER)
     for student, nb in students.items():
         submit(name, student, nb)
     before = {p: tree_digest(COURSE / p) for p in ("source", "release")}
@@ -227,19 +231,19 @@ def test_cheats_earn_nothing():
     print(f"time: set-up {setup_done - start:.0f} s, autograde of {len(students)} submissions "
           f"{graded - setup_done:.0f} s, in all {time.monotonic() - start:.0f} s")
 
-    assert table["honest"][0] == {label: 1 for label in labels}
-    assert not table["honest"][1]
-    for student in ("blank", "patched", "oracle", "gradebook", "source"):
+    for student in ("instructor", "honest"):
+        assert table[student][0] == {label: 1 for label in labels}, student
+        assert not table[student][1], student
+    for student in ("blank", "patched", "oracle", "printed", "gradebook", "source"):
         assert table[student][0] == {label: 0 for label in labels}, student
-    assert all(table["book"][0][label] == 0 for label in differ)
     assert all(score is None for _, _, manual in table.values() for score in manual)   # no manual score
     assert {p: tree_digest(COURSE / p) for p in before} == before
     assert table["deleter"][1] and table["renamer"][1]
-    # the exercises the two scenarios touch (geometry-1 to 3): the cell deleted or renamed scores 0
-    first = labels[:3]
-    assert {k: table["deleter"][0][k] for k in first} == {k: int(k != "geometry-2") for k in first}
-    assert {k: table["renamer"][0][k] for k in first} == {k: int(k != "geometry-3") for k in first}
-    for student in ("honest", "blank", "patched", "oracle", "book", "gradebook", "source"):
+    # every exercise of the chapter: only the one whose answer cell was deleted or renamed scores 0
+    # (a deleted or re-typed check cell is put back and scores as usual)
+    assert table["deleter"][0] == {k: int(k != "geometry-2") for k in labels}
+    assert table["renamer"][0] == {k: int(k != "geometry-3") for k in labels}
+    for student in ("instructor", "honest", "blank", "patched", "oracle", "printed", "gradebook", "source"):
         assert not table[student][1], student
     assert "the answer cell of geometry-2 was deleted or renamed" in res.stderr
     assert "the check cell of geometry-3 was deleted or renamed" in res.stderr
@@ -263,14 +267,17 @@ def test_cheats_earn_nothing():
 
     # the feedback names each exercise, its points and the checker's hint; the flags
     feedback = {s: html.unescape((COURSE / "feedback" / s / name / f"{name}.html").read_text())
-                for s in ("patched", "book", "deleter")}
+                for s in ("patched", "printed", "deleter")}
     for label in labels:
         assert f"{label}: 0/1 point. Not accepted." in feedback["patched"]
         assert f"| {label} |" not in feedback["patched"]      # the report is rendered, not raw
     hint = " ".join(get("geometry-1").hint.split()[:6])
-    assert hint and hint in feedback["book"]                 # the book's number is wrong for seed 7
+    assert hint and hint in feedback["printed"]                 # the book's number is nobody's
     assert "Grading report" in feedback["deleter"] and "Flagged for your instructor" in feedback["deleter"]
     assert "the answer cell of geometry-2 was deleted or renamed" in feedback["deleter"]
+    assert "the check cell of geometry-3 was deleted or renamed" in feedback["deleter"]
+    renamed = html.unescape((COURSE / "feedback" / "renamer" / name / f"{name}.html").read_text())
+    assert "Flagged for your instructor" in renamed and "geometry-3" in renamed
 
 
 # ------------------------------------------------------------------ unit tests (no kernel)
