@@ -75,44 +75,57 @@ def _grid_set(label, value, tol, steps, offset, digest):
     return sorted(digest(label, ks) for ks in itertools.product(*ranges))
 
 
+def _entry(label, seed, iterations):
+    """The kit's data of exercise ``label`` for ``seed``: its parameter values and its entry (hashes, grid)."""
+    from prp3lib.exercises import get, values
+    ex = get(label)
+    params = values(label, seed)
+    if ex.kind == "written":
+        return params, {"kind": "written"}
+    ref = np.asarray(ex.reference(**params), dtype=float)
+    tol = ex.tolerance(ref)
+    # a cell of twice the tolerance centred on the reference: one hash accepts exactly the
+    # answers within the tolerance (the offsets say nothing of the integer grid point)
+    steps = [2.0 * float(t) if t > 0 else 1e-15 for t in tol.ravel()]
+    offset = _offset(ref, steps)
+    salt = secrets.token_bytes(16)                       # the exercise's own salt
+    digest = lambda label, ks, salt=salt: kit_hash.digest(salt, iterations, label, ks)  # noqa: E731
+    mistakes = []
+    for wrong, hint in ex.mistakes:
+        try:
+            w = np.asarray(wrong(**params), dtype=float).reshape(ref.shape)
+        except Exception:
+            continue
+        hashes = (_grid_set(label, w, ex.tolerance(w), steps, offset, digest)
+                  if np.all(np.isfinite(w)) else None)
+        if hashes:
+            mistakes.append({"hint": hint, "set": hashes})
+    return params, {
+        "kind": "numeric", "shape": list(ref.shape), "unit": ex.unit, "hint": ex.hint,
+        "rule": ex.describe_tolerance(), "step": steps, "offset": offset, "salt": salt.hex(),
+        "nonzero": bool(np.any(ref != 0)),
+        "ref": [digest(label, _grid_point(ref, steps, offset))],
+        # on the reference's grid too (offsets of their own would give the signs away)
+        "abs": _grid_set(label, np.abs(ref), tol, steps, offset, digest) if ref.size > 1 else None,
+        "mistakes": mistakes}
+
+
 def answer_data(seed=None, iterations=ITERATIONS):
-    """What the kit's checker needs to judge every exercise for ``seed``, and no reference value."""
-    from prp3lib.exercises import exercises, get, substitutions, values
+    """What the kit's checker needs to judge every exercise for ``seed``, and no reference value.
+
+    The exercises are hashed in threads, one per core (``hashlib.pbkdf2_hmac`` releases the GIL).
+    """
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+    from prp3lib.exercises import exercises, substitutions
     out = {"seed": seed, "iterations": iterations, "exercises": {},
            "values": {}, "substitutions": substitutions(seed)}
-    for label in exercises():
-        ex = get(label)
-        params = values(label, seed)
+    labels = exercises()
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        entries = list(pool.map(lambda label: _entry(label, seed, iterations), labels))
+    for label, (params, entry) in zip(labels, entries):
         out["values"][label] = params
-        if ex.kind == "written":
-            out["exercises"][label] = {"kind": "written"}
-            continue
-        ref = np.asarray(ex.reference(**params), dtype=float)
-        tol = ex.tolerance(ref)
-        # a cell of twice the tolerance centred on the reference: one hash accepts exactly the
-        # answers within the tolerance (the offsets say nothing of the integer grid point)
-        steps = [2.0 * float(t) if t > 0 else 1e-15 for t in tol.ravel()]
-        offset = _offset(ref, steps)
-        salt = secrets.token_bytes(16)                       # the exercise's own salt
-        digest = lambda label, ks, salt=salt: kit_hash.digest(salt, iterations, label, ks)  # noqa: E731
-        mistakes = []
-        for wrong, hint in ex.mistakes:
-            try:
-                w = np.asarray(wrong(**params), dtype=float).reshape(ref.shape)
-            except Exception:
-                continue
-            hashes = (_grid_set(label, w, ex.tolerance(w), steps, offset, digest)
-                      if np.all(np.isfinite(w)) else None)
-            if hashes:
-                mistakes.append({"hint": hint, "set": hashes})
-        out["exercises"][label] = {
-            "kind": "numeric", "shape": list(ref.shape), "unit": ex.unit, "hint": ex.hint,
-            "rule": ex.describe_tolerance(), "step": steps, "offset": offset, "salt": salt.hex(),
-            "nonzero": bool(np.any(ref != 0)),
-            "ref": [digest(label, _grid_point(ref, steps, offset))],
-            # on the reference's grid too (offsets of their own would give the signs away)
-            "abs": _grid_set(label, np.abs(ref), tol, steps, offset, digest) if ref.size > 1 else None,
-            "mistakes": mistakes}
+        out["exercises"][label] = entry
     return out
 
 
