@@ -55,12 +55,10 @@ def test_simulate_refuses_degenerate_tolerances_instead_of_hanging():
                      (dict(rtol=-1e-6), "rtol"), (dict(max_step=math.nan), "max_step")):
         with time_limit(10.0), pytest.raises(ValueError, match=f"simulate: {name} must be"):
             simulate(R, held_statics, [0.0, 0.5], [0, 0, 0], [0, 0, 0], **kw)
-    # a tiny but positive tolerance still ends (in an answer or a PRP3Error), it does not hang
+    # a tiny but positive tolerance still ends, at the end of the interval: it does not hang
     with time_limit(60.0), np.errstate(over="ignore"):     # (scipy's error norm of 1e300 terms)
-        try:
-            simulate(R, held_statics, [0.0, 0.01], [0, 0, 0], [0, 0, 0], atol=1e-300, rtol=1e-12)
-        except PRP3Error:
-            pass
+        sim = simulate(R, held_statics, [0.0, 0.01], [0, 0, 0], [0, 0, 0], atol=1e-300, rtol=1e-12)
+    assert sim.status == 0 and sim.t[-1] == pytest.approx(0.01) and np.isfinite(sim.q).all()
 
 
 def test_mujoco_tracking_refuses_nan_gains_and_stops_where_the_robot_leaves_the_strokes():
@@ -123,8 +121,8 @@ def test_times_out_of_order_are_refused_naming_the_sample():
 
 
 def test_degenerate_steps_gains_and_times_raise_instead_of_returning_nan():
-    with pytest.raises(ValueError, match="state_matrix: h must be > 0"):
-        state_matrix(R, [0, 0, 0], h=0.0)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'h'"):   # exact: no step
+        state_matrix(R, [0, 0, 0], h=1e-6)
     with pytest.raises(ValueError, match="kp = inf"):        # 1e300 squared overflows
         gains(1e300)
     with pytest.raises(ValueError, match="kp = inf"):
@@ -220,8 +218,8 @@ def test_messages_name_the_argument_and_the_real_cause():
 
     with pytest.raises(ValueError, match=r"48 extra times .* phi_bounds method .* shape \(3, 48\)"):
         inverse_kinematics(R, FourSamples(), [0.0, 1.0, 2.0, 3.0])
-    with pytest.raises(TypeError, match="state_matrix: h must be a real number, got the string"):
-        state_matrix(R, [0, 0, 0], h="1e-6")
+    with pytest.raises(ValueError, match="qdd is not finite at sample 0, column 1: nan"):
+        state_matrix(R, [0, 0, 0], qdd=[0, math.nan, 0])
     xml = pm.model_xml(R, impedance=np.float32(0.9))          # a float32 is a real number
     assert repr(float(np.float32(0.9))) in xml
     with pytest.raises(TypeError, match="model_xml: timestep must be a real number, got True"):
@@ -273,3 +271,44 @@ def test_sizes_are_bounded_with_a_clear_error():
             pm.track(R, LIFT, 1e4, timestep=1e-4)
         with pytest.raises(ValueError, match="more than 10000000 steps"):
             simulate(R, held_statics, [0.0, 1.0], [0, 0, 0], [0, 0, 0], max_step=1e-12)
+
+
+def test_the_sampled_loop_refuses_bad_periods_times_and_controllers():
+    from prp3lib.control import sampling_study
+    from prp3lib.linearisation import (closed_loop_matrix, sampled_loop_matrix, sampling_stability,
+                                       spectral_radius, stable_period_limit, zoh)
+    ctl = ComputedForce(R, PoseTrajectory([0, 0, 0]), wn=20.0)
+    with pytest.raises(ValueError, match="sampled_loop_matrix: period must be > 0, got 0.0"):
+        sampled_loop_matrix(R, ctl, 0.0)
+    with pytest.raises(ValueError, match="sampled_loop_matrix: period must be > 0, got -0.01"):
+        sampled_loop_matrix(R, ctl, -0.01)
+    with pytest.raises(ValueError, match="sampled_loop_matrix: period must be finite, got nan"):
+        sampled_loop_matrix(R, ctl, math.nan)
+    with pytest.raises(TypeError, match="sampled_loop_matrix: period must be a real number, got "
+                                        "the string"):
+        sampled_loop_matrix(R, ctl, "0.01")
+    with pytest.raises(ValueError, match=r"spectral_radius: periods\[1\] must be finite, got inf"):
+        spectral_radius(R, ctl, [0.01, math.inf])
+    with pytest.raises(ValueError, match=r"sampling_stability: periods\[0\] must be > 0"):
+        sampling_stability(R, LIFT, [0.0])
+    with pytest.raises(ValueError, match="spectral_radius: periods is empty"):
+        spectral_radius(R, ctl, [])
+    with pytest.raises(ValueError, match="closed_loop_matrix: t must be finite, got nan"):
+        closed_loop_matrix(R, ctl, t=math.nan)
+    with pytest.raises(TypeError, match="stable_period_limit: controller must be a "
+                                        "prp3lib.control.ComputedForce or JointPD, got function"):
+        stable_period_limit(R, lambda t, q, qd: np.zeros(3))
+    with pytest.raises(TypeError, match="robot must be a prp3lib.Robot"):
+        spectral_radius(None, ctl, 0.01)
+    with pytest.raises(PRP3Error, match="the continuous closed loop is not stable"):
+        stable_period_limit(R, JointPD(R, PoseTrajectory([0, 0, 0]), 100.0, 0.0))   # no damping
+    with pytest.raises(ValueError, match="stable_period_limit: rtol must be below 0.1"):
+        stable_period_limit(R, ctl, rtol=0.5)
+    with pytest.raises(ValueError, match="zoh: period must be > 0"):
+        zoh([[0.0]], [[1.0]], 0.0)
+    with pytest.raises(ValueError, match=r"zoh: H must be square \(n, n\) and B \(n, m\)"):
+        zoh([[0.0, 1.0]], [[1.0]], 0.1)
+    with pytest.raises(ValueError, match="zoh: H and B must be finite"):
+        zoh([[math.nan]], [[1.0]], 0.1)
+    with pytest.raises(TypeError, match="sampling_study: law must be a callable"):
+        sampling_study(R, LIFT, [0.01], law=3)

@@ -1,3 +1,4 @@
+# Kept whole (over 600 lines): the registry and the one checking contract of every exercise.
 """Answer checkers for the book's exercises.
 
 A student calls :func:`check` with the exercise's label and an answer; it says
