@@ -185,10 +185,26 @@ def _scores(gb, name, student):
             sub.flagged, [g.manual_score for g in sub.grades])
 
 
-def _kernel_processes():
+def _kernel_processes(wait=20.0):
+    """The live processes of the kernel's user (zombies, already dead, left out), after waiting up to
+    ``wait`` s for the kills to take effect (a killed process leaves /proc when it is reaped)."""
     import pwd
     uid = pwd.getpwnam(KERNEL_USER).pw_uid
-    return [p.name for p in Path("/proc").iterdir() if p.name.isdigit() and _owner(p) == uid]
+    deadline = time.monotonic() + wait
+    while True:
+        alive = [p.name for p in Path("/proc").iterdir()
+                 if p.name.isdigit() and _owner(p) == uid and _state(p) not in ("Z", "X", None)]
+        if not alive or time.monotonic() > deadline:
+            return alive
+        time.sleep(0.5)
+
+
+def _state(path):
+    """The state letter of /proc/PID (R, S, Z, ...), None if it is gone."""
+    try:
+        return (path / "stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return None
 
 
 def _owner(path):
