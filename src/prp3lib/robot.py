@@ -31,6 +31,15 @@ Model and conventions (used by the whole library and by the book)
 * Stroke limits: a slider stays on its base edge,
   :math:`0 \le l_0/\sqrt3 + \lambda_{10} \le l`, and a collar on its platform
   edge; both give :math:`-l_0/\sqrt3 \le \lambda \le 2 l_0/\sqrt3`.
+* Past the paper, a real robot's forces (all off by default, so that the
+  paper's robot and its figures are unchanged): a force limit
+  :math:`\bar f_i` per actuator (the force it delivers is
+  :math:`\mathrm{clip}(f_{10}, -\bar f_i, \bar f_i)`), rail friction on each
+  slider, the force :math:`F_{c,i}\tanh(v_{10}/v_\epsilon) + c_{v,i} v_{10}`
+  against its motion (Coulomb's law smoothed over the speed
+  :math:`v_\epsilon`, plus viscous), and a payload fixed to the platform: a
+  mass :math:`m_p` with the inertia :math:`J_p` about its own centre P, at
+  the offset :math:`\rho^0 = (\rho_x, \rho_y)` from G in the platform frame.
 """
 
 from __future__ import annotations
@@ -71,9 +80,61 @@ def _check_positive(name, value, allow_zero=False):
     return value
 
 
+def _per_slider(name, value, *, allow_inf=False):
+    """A value per slider (legs A, B, C) from one number or three: a tuple of 3 floats >= 0."""
+    if value is None and allow_inf:
+        return (math.inf,) * 3
+    if isinstance(value, (bool, np.bool_, int, float, np.integer, np.floating)):
+        values = [value] * 3
+    else:
+        try:
+            values = list(value)
+        except TypeError:
+            raise TypeError(f"Robot: {name} must be a number or 3 numbers (legs A, B, C), "
+                            f"got {type(value).__name__}") from None
+        if len(values) != 3:
+            raise ValueError(f"Robot: {name} must be a number or 3 numbers (legs A, B, C), "
+                             f"got {len(values)} values")
+    out = []
+    for leg, v in zip(LEGS, values):
+        if allow_inf and isinstance(v, (float, np.floating)) and v == math.inf:
+            out.append(math.inf)
+            continue
+        v = _check_positive(f"{name} of leg {leg}", v, allow_zero=not allow_inf)
+        out.append(v)
+    return tuple(out)
+
+
+def _offset(value):
+    """The payload's offset from G in the platform frame: a tuple of 2 finite floats."""
+    try:
+        values = list(value)
+    except TypeError:
+        raise TypeError("Robot: payload_offset must be 2 numbers (x, y in the platform frame, m), "
+                        f"got {type(value).__name__}") from None
+    if len(values) != 2:
+        raise ValueError("Robot: payload_offset must be 2 numbers (x, y in the platform frame, m), "
+                         f"got {len(values)} values")
+    out = []
+    for axis, v in zip("xy", values):
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.integer, np.floating)):
+            raise TypeError(f"Robot: payload_offset {axis} must be a real number, got {type(v).__name__}")
+        v = float(v)
+        if not math.isfinite(v):
+            raise ValueError(f"Robot: payload_offset {axis} must be finite, got {v}")
+        out.append(v)
+    return tuple(out)
+
+
+#: The parameters past the paper and their defaults (no limit, no friction, no payload).
+REAL_FORCES = dict(force_limit=(math.inf,) * 3, coulomb=(0.0,) * 3, viscous=(0.0,) * 3,
+                   friction_speed=1e-3, payload_mass=0.0, payload_inertia=0.0,
+                   payload_offset=(0.0, 0.0))
+
+
 @dataclass(frozen=True)
 class Robot:
-    """Lengths, masses, inertias and gravity of a 3-PRP robot.
+    r"""Lengths, masses, inertias and gravity of a 3-PRP robot.
 
     Parameters
     ----------
@@ -89,11 +150,28 @@ class Robot:
         ``None`` (the default) means the uniform plate, ``m3 * l**2 / 12``.
     g : float
         Gravitational acceleration (m/s^2), >= 0, acting along ``-y0``.
+    force_limit : float, 3 floats or None
+        The largest force each actuator delivers (N), > 0; ``None`` (the
+        default) or ``inf``: no limit. Stored as 3 floats.
+    coulomb, viscous : float or 3 floats
+        Rail friction on each slider: the Coulomb force :math:`F_c` (N) and
+        the viscous coefficient :math:`c_v` (N s/m), >= 0; default 0.
+    friction_speed : float
+        The speed :math:`v_\epsilon` (m/s) over which Coulomb's force is
+        smoothed, :math:`F_c\tanh(v_{10}/v_\epsilon)`; > 0, default 1e-3.
+    payload_mass : float
+        A payload fixed to the platform (kg), >= 0; default 0 (none).
+    payload_inertia : float
+        Its moment of inertia about its own centre P (kg m^2), >= 0.
+    payload_offset : 2 floats
+        P - G in the platform frame (m), at phi = 0 the base frame.
 
     Notes
     -----
     The data follow the application after Fig. 4-5 of the paper; the
-    angles are those of eq. (1). All arguments are keyword-only.
+    angles are those of eq. (1). All arguments are keyword-only. The
+    parameters from ``force_limit`` on are past the paper; at their
+    defaults every result is the paper's robot's, bit for bit.
 
     Examples
     --------
@@ -106,6 +184,12 @@ class Robot:
     Traceback (most recent call last):
     ...
     ValueError: Robot: m1 must be > 0, got -1.0
+    >>> Robot(coulomb=(2.0, 2.0, -1.0))
+    Traceback (most recent call last):
+    ...
+    ValueError: Robot: coulomb of leg C must be >= 0, got -1.0
+    >>> Robot(payload_mass=0.5, payload_offset=(0.05, 0.0)).has_payload
+    True
     """
 
     l0: float = 0.3
@@ -117,8 +201,17 @@ class Robot:
     g: float = 9.81
     #: Whether ``J3`` was given (kept by :meth:`replace`) or is the plate's ``m3 l**2 / 12``.
     J3_given: bool = field(default=False, compare=False, repr=False)
+    force_limit: tuple = field(default=REAL_FORCES["force_limit"], repr=False)
+    coulomb: tuple = field(default=REAL_FORCES["coulomb"], repr=False)
+    viscous: tuple = field(default=REAL_FORCES["viscous"], repr=False)
+    friction_speed: float = field(default=1e-3, repr=False)
+    payload_mass: float = field(default=0.0, repr=False)
+    payload_inertia: float = field(default=0.0, repr=False)
+    payload_offset: tuple = field(default=(0.0, 0.0), repr=False)
 
-    def __init__(self, *, l0=0.3, m1=1.0, m2=0.75, m3=3.0, J2=6.25e-4, J3=None, g=9.81):
+    def __init__(self, *, l0=0.3, m1=1.0, m2=0.75, m3=3.0, J2=6.25e-4, J3=None, g=9.81,
+                 force_limit=None, coulomb=0.0, viscous=0.0, friction_speed=1e-3,
+                 payload_mass=0.0, payload_inertia=0.0, payload_offset=(0.0, 0.0)):
         l0 = _check_positive("l0", l0)
         m1 = _check_positive("m1", m1)
         m2 = _check_positive("m2", m2)
@@ -127,10 +220,79 @@ class Robot:
         J3_plate = J3 is None
         J3 = m3 * 3.0 * l0 * l0 / 12.0 if J3_plate else _check_positive("J3", J3, allow_zero=True)
         g = _check_positive("g", g, allow_zero=True)
+        real = dict(force_limit=_per_slider("force_limit", force_limit, allow_inf=True),
+                    coulomb=_per_slider("coulomb", coulomb),
+                    viscous=_per_slider("viscous", viscous),
+                    friction_speed=_check_positive("friction_speed", friction_speed),
+                    payload_mass=_check_positive("payload_mass", payload_mass, allow_zero=True),
+                    payload_inertia=_check_positive("payload_inertia", payload_inertia,
+                                                    allow_zero=True),
+                    payload_offset=_offset(payload_offset))
+        if real["payload_mass"] == 0.0 and (real["payload_inertia"] > 0.0
+                                            or real["payload_offset"] != (0.0, 0.0)):
+            raise ValueError("Robot: a payload_inertia or a payload_offset needs a payload_mass "
+                             f"> 0, got payload_mass = 0 with payload_inertia = "
+                             f"{real['payload_inertia']!r} and payload_offset = "
+                             f"{real['payload_offset']!r}")
         for name, value in dict(l0=l0, m1=m1, m2=m2, m3=m3, J2=J2, J3=J3, g=g,
-                                J3_given=not J3_plate).items():
+                                J3_given=not J3_plate, **real).items():
             object.__setattr__(self, name, value)
         self._check_derived(J3_plate)
+
+    def __repr__(self):
+        head = (f"Robot(l0={self.l0!r}, m1={self.m1!r}, m2={self.m2!r}, m3={self.m3!r}, "
+                f"J2={self.J2!r}, J3={self.J3!r}, g={self.g!r}")
+        extra = "".join(f", {k}={getattr(self, k)!r}" for k, v in REAL_FORCES.items()
+                        if getattr(self, k) != v)
+        return head + extra + ")"
+
+    # --- past the paper ---------------------------------------------------
+    @property
+    def has_friction(self):
+        """Whether any rail has friction (a Coulomb or a viscous coefficient > 0)."""
+        return any(self.coulomb) or any(self.viscous)
+
+    @property
+    def has_payload(self):
+        """Whether the platform carries a payload (``payload_mass > 0``)."""
+        return self.payload_mass > 0.0
+
+    @property
+    def has_limit(self):
+        """Whether any actuator has a finite force limit."""
+        return any(math.isfinite(f) for f in self.force_limit)
+
+    @property
+    def ideal(self):
+        """The paper's robot: no force limit, no friction, no payload (``self`` if it is one)."""
+        if not (self.has_friction or self.has_payload or self.has_limit):
+            return self
+        return self.replace(**REAL_FORCES)
+
+    def friction(self, v10):
+        r"""The rail friction force each slider's actuator must overcome (N), against its rate.
+
+        :math:`F_{c,i}\tanh(v_{10,i}/v_\epsilon) + c_{v,i}\,v_{10,i}`: the
+        force of the rail on slider *i* is minus this, along :math:`e_i`;
+        its power :math:`-\sum_i F_i v_{10,i} \le 0` is dissipated.
+
+        Parameters
+        ----------
+        v10 : array_like, shape (..., 3)
+            Slider rates (m/s), columns legs A, B, C.
+
+        Notes
+        -----
+        Past the paper: it adds to :math:`f_{10}` of eq. (23).
+
+        Examples
+        --------
+        >>> Robot(coulomb=2.0, viscous=10.0).friction([0.1, 0.0, -0.1]).round(6).tolist()
+        [3.0, 0.0, -3.0]
+        """
+        v = np.asarray(v10, dtype=float)
+        return (np.asarray(self.coulomb) * np.tanh(v / self.friction_speed)
+                + np.asarray(self.viscous) * v)
 
     def _check_derived(self, J3_plate):
         """Refuse parameters whose derived constants are not finite, or vanish, in float64.
@@ -223,7 +385,8 @@ class Robot:
         0.0675
         """
         kw = dict(l0=self.l0, m1=self.m1, m2=self.m2, m3=self.m3, J2=self.J2,
-                  J3=self.J3 if self.J3_given else None, g=self.g)
+                  J3=self.J3 if self.J3_given else None, g=self.g,
+                  **{k: getattr(self, k) for k in REAL_FORCES})
         kw.update(changes)
         return Robot(**kw)
 

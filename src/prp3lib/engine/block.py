@@ -73,7 +73,8 @@ def legs_of(K):
 class ForceConstants:
     """The constants of eq. (19)-(25) for a robot, as the block and single-state forms use them."""
 
-    __slots__ = ("m1", "m2", "m3", "g", "Jsum", "ge1", "m2ge0", "e00", "e01")
+    __slots__ = ("m1", "m2", "m3", "g", "Jsum", "ge1", "m2ge0", "e00", "e01",
+                 "ox", "oy", "mp", "Jp", "Fc", "ive", "cv")
 
     def __init__(self, robot, e0, e1):
         self.m1, self.m2, self.m3, self.g = robot.m1, robot.m2, robot.m3, robot.g
@@ -81,6 +82,19 @@ class ForceConstants:
         self.ge1 = robot.g * e1
         self.m2ge0 = robot.m2 * robot.g * e0
         self.e00, self.e01 = float(RAILS.e0[0, 0]), float(RAILS.e1[0, 0])
+        # past the paper: the payload (offset, mass, inertia) and the rails' friction per leg
+        (self.ox, self.oy), self.mp, self.Jp = robot.payload_offset, robot.payload_mass, \
+            robot.payload_inertia
+        self.Fc, self.cv = robot.coulomb, robot.viscous
+        self.ive = 1.0 / robot.friction_speed
+
+
+def loaded(robot, wrench):
+    """Whether the loaded drivers are needed: a payload, rail friction or an applied wrench.
+
+    Otherwise the paper's drivers run, unchanged (a force limit acts outside the engine).
+    """
+    return wrench is not None or robot.has_payload or robot.has_friction
 
 
 # ---------------------------------------------------------------------------
@@ -120,12 +134,21 @@ cx, cy, cm = S.cofactor(dx[NEXT1], dy[NEXT1], m[NEXT1], dx[NEXT2], dy[NEXT2], m[
 det = S.determinant(dx[0], dy[0], m[0], cx[0], cy[0], cm[0])
 """
 
-_FORCES_TEMPLATE = _COFACTORS + """
+_LEG_A = """
 dx0 = dx[0]
 dy0 = dy[0]
 rx0 = rx[0]
 ry0 = ry[0]
+"""
+_PLATFORM = """
 F3x, F3y, M2, F3z = S.platform_wrench(ax, ay, eps, dx0, dy0, rx0, ry0, m3, g, Jsum)
+"""
+#: Past the paper: the payload and the applied wrench add to the platform's load (a loaded robot).
+_PLATFORM_LOADED = """
+F3xi, F3yi, M2i, F3zi = S.platform_wrench(ax, ay, eps, dx0, dy0, rx0, ry0, m3, g, Jsum)
+F3x, F3y, M2, F3z = S.platform_load(F3xi, F3yi, M2i, ax, ay, eps, w, c, s, dx0, dy0, rx0, ry0, ox, oy, mp, Jp, g, Fex, Fey, Mez)
+"""
+_VIRTUAL_WORK = """
 gA, gY = S.gains(c, s, D, det)
 mom = S.edge_moment(dx0, dy0, rx0, ry0)
 P = S.virtual_collar(cx, cy, cm, dx0, dy0, mom)
@@ -133,20 +156,37 @@ base, f21y, f21z = S.joint_forces(gamma10, P, cm, F3z, M2, gA, gY, ge1, m2, m2ge
 ya, za = S.collar_a(F3x, F3y, F3z, dx0, dy0, e00, e01)
 f21y[0] += ya
 f21z[0] += za
+"""
+_ACTUATOR = """
 f10 = S.actuator_force(base, f21z, m1)
 p10 = f10 * v10
 """
+#: Past the paper: the rails' friction adds to the actuator force.
+_ACTUATOR_LOADED = """
+f10i = S.actuator_force(base, f21z, m1)
+f10 = S.rail_friction(np, f10i, v10, Fc, ive, cv)
+p10 = f10 * v10
+"""
+_FORCES_TEMPLATE = _COFACTORS + _LEG_A + _PLATFORM + _VIRTUAL_WORK + _ACTUATOR
+_FORCES_LOADED = _COFACTORS + _LEG_A + _PLATFORM_LOADED + _VIRTUAL_WORK + _ACTUATOR_LOADED
 
 #: The forces of kinematics already solved (``inverse_dynamics(kin=...)``).
 _FORCES_ONLY = _LEVER + _FORCES_TEMPLATE
+_FORCES_ONLY_LOADED = _LEVER + _FORCES_LOADED
 
 _SHAPES = dict(**dict.fromkeys(("x", "y", "phi", "vx", "vy", "w", "ax", "ay", "eps"), "r"),
                **dict.fromkeys(("cb", "sb", "e0", "e1", "A0x", "A0y", "px", "py", "ge1", "m2ge0"), "c"),
                **dict.fromkeys(("l0s3", "m1", "m2", "m3", "g", "Jsum", "e00", "e01"), "s"),
+               **dict.fromkeys(("ox", "oy", "mp", "Jp", "ive"), "s"),
+               **dict.fromkeys(("Fc", "cv"), "c"),
+               **dict.fromkeys(("Fex", "Fey", "Mez"), "r"),
                **dict.fromkeys(("c", "s", "D", "invD"), "r"),
                **dict.fromkeys(("dx", "dy", "rx", "ry", "gamma10", "v10", "v32"), "l"))
 _LEGS = ("cb", "sb", "e0", "e1", "A0x", "A0y", "px", "py", "l0s3")
 _FORCE = ("m1", "m2", "m3", "g", "Jsum", "ge1", "m2ge0", "e00", "e01")
+#: The constants of a loaded robot (payload, friction) and the applied wrench's rows.
+_LOAD = ("ox", "oy", "mp", "Jp", "Fc", "ive", "cv")
+_WRENCH = ("Fex", "Fey", "Mez")
 _NS = dict(NEXT1=_NEXT1, NEXT2=_NEXT2)
 _KIN_OUT = ("c", "s", "D", "det", "dx", "dy", "rx", "ry", "lam10", "lam32", "v10", "v32",
             "gamma10", "gamma32")
@@ -168,6 +208,11 @@ DRIVERS = {
     "accelerations": (("ax", "ay", "eps", "w", "v32") + _LEG_ROWS + ("e0", "e1", "invD"),
                       _ACCELERATION, ("gamma10", "gamma32")),
     "cofactors": (_LEG_ROWS, _LEVER + _COFACTORS, ("cx", "cy", "cm", "det")),
+    "dynamics_loaded": (_MOTION + _WRENCH + _LEGS + _FORCE + _LOAD,
+                        _KIN_TEMPLATE + _FORCES_LOADED, _KIN_OUT + ("f10", "p10", "f21y", "f21z")),
+    "forces_loaded": (("c", "s", "D", "ax", "ay", "eps", "w") + _WRENCH + _LEG_ROWS
+                      + ("gamma10", "v10") + _FORCE + _LOAD,
+                      _FORCES_ONLY_LOADED, ("f10", "p10", "f21y", "f21z")),
 }
 
 
@@ -211,7 +256,7 @@ def _drive(fn, n, ins, consts, outs, total_of=(), tail=()):
     return total
 
 
-def solve(robot, q, qd, qdd, with_forces):
+def solve(robot, q, qd, qdd, with_forces, wrench=None):
     """The whole route over N samples: eq. (10), (14), (17), (15)-(16) and, ``with_forces``, (19)-(25).
 
     ``q, qd, qdd`` are (3, N) rows (checked finite by the caller). Returns
@@ -222,11 +267,22 @@ def solve(robot, q, qd, qdd, with_forces):
     gamma10, det K``: the outputs that every intermediate enters; IEEE
     arithmetic carries a NaN or an infinity from any input to them, and the
     only divisions are by ``D`` and ``det K``).
+
+    Past the paper, ``wrench`` (3, N) rows :math:`F_{ex}, F_{ey}, M_e` applied
+    to the platform (or None); with it, or for a robot with a payload or rail
+    friction, the loaded drivers run (:func:`loaded`).
     """
     n = q.shape[1]
     buf = np.empty((34, n))
     rows = [buf[0], buf[1], buf[2], buf[3]] + list(buf[4:].reshape(10, 3, n))
     K = constants(robot.l0)
+    if with_forces and loaded(robot, wrench):
+        out = np.empty((4, 3, n))
+        we = np.zeros((3, n)) if wrench is None else wrench
+        total = _drive(_fused("dynamics_loaded"), n, [*q, *qd, *qdd, *we],
+                       [*legs_of(K), *_forces(robot), *_loads(robot)], rows + list(out),
+                       (9, 13, 15, 16))
+        return buf, out, total
     if with_forces:
         out = np.empty((4, 3, n))
         total = _drive(_fused("dynamics"), n, [*q, *qd, *qdd], [*legs_of(K), *_forces(robot)],
@@ -239,6 +295,13 @@ def solve(robot, q, qd, qdd, with_forces):
 def _forces(robot):
     F = ForceConstants(robot, RAILS.e0, RAILS.e1)
     return [F.m1, F.m2, F.m3, F.g, F.Jsum, F.ge1, F.m2ge0, F.e00, F.e01]
+
+
+def _loads(robot):
+    """The constants of :data:`_LOAD`: the payload's as floats, the friction's as (3, 1) columns."""
+    F = ForceConstants(robot, RAILS.e0, RAILS.e1)
+    col = lambda v: np.array(v, dtype=float).reshape(3, 1)   # noqa: E731
+    return [F.ox, F.oy, F.mp, F.Jp, col(F.Fc), F.ive, col(F.cv)]
 
 
 def geometry_of(robot, q):
@@ -279,10 +342,18 @@ def cofactors_of(dx, dy, rx, ry):
     return out[0], out[1], out[2], det
 
 
-def forces_of(robot, c, s, D, qdd, dx, dy, rx, ry, gamma10, v10):
-    """Eq. (15)-(16) and (19)-(25) for kinematics already solved: (4, 3, N) ``f10, p10, f21y, f21z``."""
+def forces_of(robot, c, s, D, qdd, dx, dy, rx, ry, gamma10, v10, w=None, wrench=None):
+    """Eq. (15)-(16) and (19)-(25) for kinematics already solved: (4, 3, N) ``f10, p10, f21y, f21z``.
+
+    A loaded robot or a ``wrench`` (3, N) needs the rate ``w`` (N,) of the platform too.
+    """
     n = D.shape[0]
     out = np.empty((4, 3, n))
+    if loaded(robot, wrench):
+        we = np.zeros((3, n)) if wrench is None else wrench
+        _drive(_fused("forces_loaded"), n, [c, s, D, *qdd, w, *we, dx, dy, rx, ry, gamma10, v10],
+               [*_forces(robot), *_loads(robot)], list(out))
+        return out
     _drive(_fused("forces"), n, [c, s, D, *qdd, dx, dy, rx, ry, gamma10, v10], _forces(robot),
            list(out))
     return out

@@ -168,3 +168,47 @@ def collar_a(F3x, F3y, F3z, dx0, dy0, e00, e01):
 def actuator_force(base, f21z, m1):
     r"""Eq. (23): :math:`f_{10} = m_1(\gamma_{10} + g e_y) + f_{21z}` (the slider's required force plus the joint's)."""
     return base * m1 + f21z
+
+
+# ---------------------------------------------------------------------------
+# past the paper: a payload, an applied wrench and rail friction
+# ---------------------------------------------------------------------------
+def platform_load(F3x, F3y, M2, ax, ay, eps, w, c, s, dx0, dy0, rx0, ry0, ox, oy, mp, Jp, g,
+                  Fex, Fey, Mez):
+    r"""A payload fixed to the platform and a wrench applied to it, added to the platform's load.
+
+    The payload's centre :math:`P = G + \rho`, :math:`\rho = R(\phi)\rho^0`
+    (``ox, oy`` are :math:`\rho^0`), accelerates at
+    :math:`\ddot{\vec r}^P = \ddot{\vec r}^G + \ddot\phi\,\vec k\times\rho - \dot\phi^2\rho`;
+    its required force is :math:`\vec F_p = m_p(\ddot{\vec r}^P + g\vec y_0)` and its
+    moment about P :math:`J_p\ddot\phi`. The applied wrench :math:`(\vec F_e, M_e)`,
+    the force at G, is subtracted: the actuators need not supply it. Returns the
+    platform's ``F3x, F3y``, the moment ``M2`` about leg A's :math:`A_2` as
+    :func:`platform_wrench` gives it, and ``F3z``:
+
+    .. math::
+
+       M_2' = M_2 + J_p\ddot\phi + \rho\times\vec F_p - M_e - (A_1^A - G)\times(\vec F_p - \vec F_e).
+    """
+    qx = c * ox - s * oy
+    qy = s * ox + c * oy
+    w2 = w * w
+    Fpx = (ax - eps * qy - w2 * qx) * mp
+    Fpy = (ay + eps * qx - w2 * qy + g) * mp
+    Fx = Fpx - Fex
+    Fy = Fpy - Fey
+    Fx3 = F3x + Fx
+    Fy3 = F3y + Fy
+    Mp = eps * Jp + qx * Fpy - qy * Fpx - Mez
+    return Fx3, Fy3, M2 + Mp - (rx0 * Fy - ry0 * Fx), dx0 * Fx3 + dy0 * Fy3
+
+
+def rail_friction(xp, f10, v10, Fc, ive, cv):
+    r"""The actuator force with the rail's friction overcome: :math:`f_{10} + F_c\tanh(v_{10}/v_\epsilon) + c_v v_{10}`.
+
+    Coulomb's force :math:`F_c` smoothed over the speed :math:`v_\epsilon`
+    (``ive`` is :math:`1/v_\epsilon`) plus the viscous :math:`c_v v_{10}`; the
+    rail pushes the slider with minus this along :math:`e`, against its rate.
+    """
+    u = v10 * ive
+    return f10 + Fc * xp.tanh(u) + cv * v10

@@ -23,7 +23,7 @@ import functools
 
 from ..errors import SingularityError
 from ..robot import Robot
-from .block import ForceConstants, RAILS, constants, det_scale, legs_of
+from .block import ForceConstants, RAILS, constants, det_scale, legs_of, loaded
 from .inline import compile_driver
 
 LEGS3 = (0, 1, 2)
@@ -48,14 +48,25 @@ def pose_body(K):
     return "\n".join(lines)
 
 
-def forces_body(F, tag, vx, vy, w, ax, ay, eps, gravity=True):
-    """Eq. (14), (17), (19)-(25) at one state, names suffixed by ``tag``."""
+def forces_body(F, tag, vx, vy, w, ax, ay, eps, gravity=True, load=None):
+    """Eq. (14), (17), (19)-(25) at one state, names suffixed by ``tag``.
+
+    ``load``: the names of the applied wrench ``(Fex, Fey, Mez)`` for a loaded
+    robot (its payload and rail friction from ``F``, past the paper), or None.
+    """
     e = [(float(RAILS.e0[j, 0]), float(RAILS.e1[j, 0])) for j in LEGS3]
     g = F.g if gravity else 0.0
     # the platform's wrench (eq. 19-22) needs only the pose and the accelerations: it comes
     # first, then each leg's eq. (14), (17) and (24)-(25) in turn
-    L = [f"F3x{tag}, F3y{tag}, M2{tag}, F3z{tag} = S.platform_wrench({ax}, {ay}, {eps}, dx0, "
-         f"dy0, rx0, ry0, {F.m3!r}, {g!r}, {F.Jsum!r})"]
+    wrench = (f"S.platform_wrench({ax}, {ay}, {eps}, dx0, dy0, rx0, ry0, {F.m3!r}, {g!r}, "
+              f"{F.Jsum!r})")
+    if load is None:
+        L = [f"F3x{tag}, F3y{tag}, M2{tag}, F3z{tag} = {wrench}"]
+    else:
+        L = [f"F3xi{tag}, F3yi{tag}, M2i{tag}, F3zi{tag} = {wrench}",
+             f"F3x{tag}, F3y{tag}, M2{tag}, F3z{tag} = S.platform_load(F3xi{tag}, F3yi{tag}, "
+             f"M2i{tag}, {ax}, {ay}, {eps}, {w}, c, s, dx0, dy0, rx0, ry0, {F.ox!r}, {F.oy!r}, "
+             f"{F.mp!r}, {F.Jp!r}, {g!r}, {', '.join(load)})"]
     for j in LEGS3:
         e0, e1 = e[j]
         L += [f"v10_{j}{tag}, v32_{j}{tag} = S.leg_velocity({vx}, {vy}, {w}, dx{j}, dy{j}, "
@@ -69,7 +80,12 @@ def forces_body(F, tag, vx, vy, w, ax, ay, eps, gravity=True):
     L.append(f"f21y_A{tag} = f21y_0{tag} + ya{tag}")
     L.append(f"f21z_A{tag} = f21z_0{tag} + za{tag}")
     for j, z in zip(LEGS3, ("A", 1, 2)):
-        L.append(f"f10_{j}{tag} = S.actuator_force(base{j}{tag}, f21z_{z}{tag}, {F.m1!r})")
+        if load is None:
+            L.append(f"f10_{j}{tag} = S.actuator_force(base{j}{tag}, f21z_{z}{tag}, {F.m1!r})")
+        else:
+            L.append(f"f10i_{j}{tag} = S.actuator_force(base{j}{tag}, f21z_{z}{tag}, {F.m1!r})")
+            L.append(f"f10_{j}{tag} = S.rail_friction(math, f10i_{j}{tag}, v10_{j}{tag}, "
+                     f"{F.Fc[j]!r}, {F.ive!r}, {F.cv[j]!r})")
     return L
 
 
@@ -79,27 +95,34 @@ SHARED = ["gA, gY = S.gains(c, s, D, det)", "mom = S.edge_moment(dx0, dy0, rx0, 
 
 
 @functools.lru_cache(maxsize=64)
-def _drivers(robot):
+def _drivers(robot, with_load=False):
+    """The compiled drivers of a robot; ``with_load``: its payload, friction and an applied wrench
+    (the drivers that take forces then take the wrench ``Fex, Fey, Mez`` after their arguments)."""
     K = constants(robot.l0)
     F = ForceConstants(robot, 0.0, 0.0)
+    load = ("Fex", "Fey", "Mez") if with_load else None
+    extra = load or ()
     pose = compile_driver("pose", ("x", "y", "phi"), pose_body(K), POSE)
     head = [_UNPACK] + SHARED
-    full = "\n".join(head + forces_body(F, "", "vx", "vy", "w", "ax", "ay", "eps"))
+    full = "\n".join(head + forces_body(F, "", "vx", "vy", "w", "ax", "ay", "eps", load=load))
     out = tuple(f"{n}_{j}" for n in ("v10", "v32", "g10", "g32", "f10") for j in LEGS3) + (
         "f21y_A", "f21y_1", "f21y_2", "f21z_A", "f21z_1", "f21z_2")
-    dynamics = compile_driver("dynamics", ("P", "vx", "vy", "w", "ax", "ay", "eps"), full, out)
-    forces = compile_driver("forces", ("P", "vx", "vy", "w", "ax", "ay", "eps"), full,
-                            ("f10_0", "f10_1", "f10_2"))
+    args = ("P", "vx", "vy", "w", "ax", "ay", "eps") + extra
+    dynamics = compile_driver("dynamics", args, full, out)
+    forces = compile_driver("forces", args, full, ("f10_0", "f10_1", "f10_2"))
     # column k of M: eq. (23) at rest for a unit acceleration k less eq. (23) at rest, as the
-    # block form differences it (the same arithmetic: the two forms give the same M)
-    cols = [forces_body(F, f"_k{k}", "0.0", "0.0", "0.0", *u)
+    # block form differences it (the same arithmetic: the two forms give the same M); the
+    # applied wrench, constant in the accelerations, is left out of the columns
+    rest = ("0.0", "0.0", "0.0") if with_load else None
+    cols = [forces_body(F, f"_k{k}", "0.0", "0.0", "0.0", *u, load=rest)
             for k, u in enumerate((("1.0", "0.0", "0.0"), ("0.0", "1.0", "0.0"),
                                    ("0.0", "0.0", "1.0"), ("0.0", "0.0", "0.0")))]
     cols.append([f"M{i}{k} = f10_{i}_k{k} - f10_{i}_k3" for i in LEGS3 for k in range(3)])
     M = tuple(f"M{i}{k}" for i in LEGS3 for k in range(3))
     mass = compile_driver("mass_matrix", ("P",), "\n".join(head + sum(cols, [])), M)
-    bias = forces_body(F, "_b", "vx", "vy", "w", "0.0", "0.0", "0.0")
-    model = compile_driver("model", ("P", "vx", "vy", "w"), "\n".join(head + sum(cols, []) + bias),
+    bias = forces_body(F, "_b", "vx", "vy", "w", "0.0", "0.0", "0.0", load=load)
+    model = compile_driver("model", ("P", "vx", "vy", "w") + extra,
+                           "\n".join(head + sum(cols, []) + bias),
                            M + ("f10_0_b", "f10_1_b", "f10_2_b"))
     joints = compile_driver("joints", ("P", "vx", "vy", "w"), "\n".join(
         [_UNPACK] + [f"v10_{j}, v32_{j} = S.leg_velocity(vx, vy, w, dx{j}, dy{j}, rx{j}, ry{j}, "
@@ -124,12 +147,14 @@ class State:
     """
 
     __slots__ = ("robot", "_pose", "_dynamics", "_forces", "_mass", "_model", "_joints",
-                 "lo", "hi", "scale", "_key", "_value")
+                 "lo", "hi", "scale", "_key", "_value", "_loaded")
 
     def __init__(self, robot):
         self.robot = robot
+        #: a payload or rail friction: the loaded drivers always (past the paper)
+        self._loaded = loaded(robot, None)
         (self._pose, self._dynamics, self._forces, self._mass, self._model,
-         self._joints) = _drivers(robot)
+         self._joints) = _drivers(robot, self._loaded)
         self.lo, self.hi = robot.lam_min, robot.lam_max
         self.scale = det_scale(robot)
         self._key = self._value = None
@@ -154,25 +179,37 @@ class State:
             raise SingularityError("type II singularity: det K = 0", kind="type II",
                                    value=0.0) from None
 
-    def dynamics(self, q, qd, qdd):
-        """Everything at one state: v10, v32, gamma10, gamma32, f10, f21y, f21z (three each), a flat tuple."""
-        return self._guard(self.pose(*q), self._dynamics, *qd, *qdd)
+    def _with(self, which, wrench):
+        """The driver ``which`` (1 dynamics, 2 forces, 4 model) and the wrench arguments it takes."""
+        if wrench is None:
+            return _drivers(self.robot, self._loaded)[which], ((0.0, 0.0, 0.0) if self._loaded else ())
+        return _drivers(self.robot, True)[which], tuple(wrench)
 
-    def forces(self, q, qd, qdd):
+    def dynamics(self, q, qd, qdd, wrench=None):
+        """Everything at one state: v10, v32, gamma10, gamma32, f10, f21y, f21z (three each), a flat tuple.
+
+        ``wrench``: three floats applied to the platform (past the paper), or None.
+        """
+        fn, we = self._with(1, wrench)
+        return self._guard(self.pose(*q), fn, *qd, *qdd, *we)
+
+    def forces(self, q, qd, qdd, wrench=None):
         """f10 (eq. 23) at one state: three floats."""
-        return self._guard(self.pose(*q), self._forces, *qd, *qdd)
+        fn, we = self._with(2, wrench)
+        return self._guard(self.pose(*q), fn, *qd, *qdd, *we)
 
     def mass_matrix(self, q):
         """M(q), nine floats row by row (row i: leg i): f10 at rest for a unit acceleration k, less f10 at rest."""
         return self._guard(self.pose(*q), self._mass)
 
-    def model(self, q, qd):
+    def model(self, q, qd, wrench=None):
         """M(q) (nine floats) and b(q, qd) (three), twelve floats."""
-        return self._guard(self.pose(*q), self._model, *qd)
+        fn, we = self._with(4, wrench)
+        return self._guard(self.pose(*q), fn, *qd, *we)
 
-    def accelerations(self, q, qd, f10):
+    def accelerations(self, q, qd, f10, wrench=None):
         """Solve M qdd = f10 - b at one state: three floats."""
-        a, b, c, d, e, f, g, h, k, b0, b1, b2 = self.model(q, qd)
+        a, b, c, d, e, f, g, h, k, b0, b1, b2 = self.model(q, qd, wrench)
         return solve3(((a, b, c), (d, e, f), (g, h, k)), (f10[0] - b0, f10[1] - b1, f10[2] - b2))
 
     def joints(self, q, qd):
