@@ -695,3 +695,107 @@ def first_mismatch(mine, theirs, rtol):
     if not bad.any():
         return None
     return tuple(int(i) for i in np.unravel_index(int(np.argmax(bad)), bad.shape))
+
+
+# ---------------------------------------------------------------------------
+# past the paper: a wrench applied to the platform, as a function of time
+# ---------------------------------------------------------------------------
+class Wrench:
+    r"""A wrench applied to the platform as a function of time, checked at every call.
+
+    ``wrench(t)`` of the user's function must return 3 finite real numbers
+    :math:`(F_{ex}, F_{ey}, M_e)`: the force at G (N, base frame) and the
+    moment (N m) applied *to* the platform by its surroundings (a tool, a
+    contact, a spring). A ``Wrench`` called at ``t`` returns them as a tuple
+    of floats; :meth:`rows` gives them at the times of an array, (3, N).
+
+    Raises
+    ------
+    TypeError
+        At construction for a wrench that is not callable; at a call for a
+        value that is not 3 real numbers (naming the time and the value).
+    ValueError
+        At a call for a value of another length, or NaN or infinite, naming
+        the time and the value.
+
+    Examples
+    --------
+    >>> w = Wrench(lambda t: (0.0, -5.0 * t, 0.0), "simulate")
+    >>> w(0.5)
+    (0.0, -2.5, 0.0)
+    >>> Wrench(lambda t: (0.0, float("nan"), 0.0), "simulate")(0.25)
+    Traceback (most recent call last):
+    ...
+    ValueError: simulate: the wrench at t = 0.25 s is (0.0, nan, 0.0); it must be 3 finite numbers (Fx, Fy, Mz)
+    >>> Wrench((0.0, 1.0, 0.0), "simulate")
+    Traceback (most recent call last):
+    ...
+    TypeError: simulate: wrench must be a function of time t -> (Fx, Fy, Mz) (N, N, N m), got tuple
+    """
+
+    __slots__ = ("fn", "who")
+
+    def __init__(self, fn, who=None):
+        if isinstance(fn, Wrench):
+            fn = fn.fn
+        if not callable(fn):
+            raise TypeError(f"{_prefix(who)}wrench must be a function of time t -> (Fx, Fy, Mz) "
+                            f"(N, N, N m), got {type(fn).__name__}")
+        self.fn, self.who = fn, who
+
+    def __call__(self, t):
+        v = self.fn(t)
+        p = _prefix(self.who)
+        try:
+            values = tuple(v)
+        except TypeError:
+            raise TypeError(f"{p}the wrench at t = {t:.6g} s is {v!r}; it must be 3 finite "
+                            "numbers (Fx, Fy, Mz)") from None
+        if len(values) != 3:
+            raise ValueError(f"{p}the wrench at t = {t:.6g} s is {v!r}; it must be 3 finite "
+                             "numbers (Fx, Fy, Mz)")
+        if not all(isinstance(x, (numbers.Real, np.integer, np.floating))
+                   and not isinstance(x, (bool, np.bool_)) for x in values):
+            raise TypeError(f"{p}the wrench at t = {t:.6g} s is {v!r}; it must be 3 finite "
+                            "real numbers (Fx, Fy, Mz)")
+        out = tuple(float(x) for x in values)
+        if not all(math.isfinite(x) for x in out):
+            raise ValueError(f"{p}the wrench at t = {t:.6g} s is {out!r}; it must be 3 finite "
+                             "numbers (Fx, Fy, Mz)")
+        return out
+
+    def rows(self, t):
+        """The wrench at the times ``t`` (N,), as (3, N) rows ``Fex, Fey, Me``."""
+        t = np.asarray(t, dtype=float).reshape(-1)
+        return np.array([self(float(tk)) for tk in t], dtype=float).reshape(-1, 3).T.copy()
+
+
+def wrench_arg(wrench, who=None):
+    """``None``, or a :class:`Wrench` checking ``wrench`` (a callable of time) at every call."""
+    return None if wrench is None else Wrench(wrench, who)
+
+
+def wrench_values(wrench, n, who=None):
+    """A wrench given as values at N states (past the paper): None or a finite (3, N) array of rows.
+
+    ``wrench`` is (3,) (one state, or the same at every state) or (N, 3),
+    columns (Fx, Fy, Mz).
+
+    Examples
+    --------
+    >>> wrench_values([1.0, 2.0, 0.5], 2).tolist()
+    [[1.0, 1.0], [2.0, 2.0], [0.5, 0.5]]
+    >>> wrench_values([1.0, float("inf"), 0.5], 1, "bias_forces")
+    Traceback (most recent call last):
+    ...
+    ValueError: bias_forces: wrench must be finite, got inf at index (1,)
+    """
+    if wrench is None:
+        return None
+    arr = finite_array(wrench, "wrench", who)
+    if arr.shape == (3,):
+        return np.repeat(arr[:, None], n, axis=1)
+    if arr.shape != (n, 3):
+        raise ValueError(f"{_prefix(who)}wrench must have shape (3,) or ({n}, 3) (columns Fx, Fy, "
+                         f"Mz), got shape {arr.shape}")
+    return arr.T.copy()

@@ -31,6 +31,29 @@ numbers (shape (3,)): :func:`actuator_forces`, :func:`mass_matrix`,
 :func:`bias_forces` and :func:`forward_dynamics` then return (3,) (or
 (3, 3)) and run the engine's single-state form (``prp3lib.engine.state``),
 checks included, in a few microseconds.
+
+Past the paper, a real robot's forces (parameters of :class:`~prp3lib.robot.Robot`,
+all off by default):
+
+* a **payload** on the platform is part of the rigid bodies: it enters
+  :math:`M(q)` and :math:`b(q, \dot q)` (the engine's stage
+  ``platform_load``);
+* **rail friction** depends on the slider rates only, like the velocity
+  terms: it enters :math:`b(q, \dot q)` as the force
+  :math:`F_c\tanh(v_{10}/v_\epsilon) + c_v v_{10}` the actuators must add
+  (stage ``rail_friction``), never :math:`M`;
+* a **wrench applied to the platform** :math:`w_e = (F_{ex}, F_{ey}, M_e)`
+  is an argument, ``wrench=``: values at the states for the state functions
+  (:func:`actuator_forces`, :func:`bias_forces`, :func:`forward_dynamics`),
+  a function of time for :func:`simulate` (and
+  :func:`~prp3lib.virtual_work.inverse_dynamics`); it enters :math:`b`,
+  so :math:`f_{10} = M\ddot q + b(q, \dot q; w_e)`;
+* a **force limit** acts on the forces the actuators deliver:
+  :func:`forward_dynamics` and :func:`simulate` apply
+  :math:`\mathrm{clip}(f_{10}, -\bar f, \bar f)` (:meth:`Robot.saturate
+  <prp3lib.robot.Robot.saturate>`), and :func:`simulate` reports the time
+  each actuator spent saturated. The inverse dynamics gives the force the
+  motion *needs*, which may exceed the limit.
 """
 
 from __future__ import annotations
@@ -42,7 +65,7 @@ import numpy as np
 
 from . import engine
 from .checks import (MAX_SAMPLES, TOL_TYPE_I, TOL_TYPE_II, margins_pass, positive, robot_arg,
-                     state_errors, states, triple)
+                     state_errors, states, triple, wrench_arg, wrench_values)
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .kinematics import from_engine
 from .robot import LEGS, Robot
@@ -65,9 +88,12 @@ def _one(robot, q, check):
     return one
 
 
-def _kinematics(robot, q, qd, qdd, check, forces=False):
-    """The engine's block form at (N, 3) states: (kin, forces (4, 3, N) or None), checked."""
-    buf, out, total = engine.solve(robot, q.T, qd.T, qdd.T, forces)
+def _kinematics(robot, q, qd, qdd, check, forces=False, wrench=None):
+    """The engine's block form at (N, 3) states: (kin, forces (4, 3, N) or None), checked.
+
+    ``wrench``: None or (3, N) rows applied to the platform (with ``forces``).
+    """
+    buf, out, total = engine.solve(robot, q.T, qd.T, qdd.T, forces, wrench)
     kin = from_engine(robot, None, np.zeros(q.shape[0]), q.T, qd.T, qdd.T, buf, total, False,
                       forces=out)
     if check:
@@ -75,12 +101,17 @@ def _kinematics(robot, q, qd, qdd, check, forces=False):
     return kin, out
 
 
-def _forces(robot, q, qd, qdd, check):
+def _forces(robot, q, qd, qdd, check, wrench=None):
     """f10 of eq. (23) at (N, 3) states; (N, 3)."""
-    return _kinematics(robot, q, qd, qdd, check, forces=True)[1][0].T
+    return _kinematics(robot, q, qd, qdd, check, forces=True, wrench=wrench)[1][0].T
 
 
-def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
+def _one_wrench(wrench, who):
+    """One state's wrench as three floats, or None."""
+    return None if wrench is None else tuple(wrench_values(wrench, 1, who)[:, 0].tolist())
+
+
+def actuator_forces(robot: Robot, q, qd, qdd, *, wrench=None, check=True):
     r"""Actuator forces :math:`f_{10}` (N) at given states and accelerations; (N, 3).
 
     The inverse dynamics of :func:`~prp3lib.virtual_work.inverse_dynamics` at
@@ -92,6 +123,9 @@ def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
     q, qd, qdd : array_like, shape (N, 3) or (3,)
         Poses, rates and accelerations, columns (xG, yG, phi); for one state
         of shape (3,) the result has shape (3,).
+    wrench : array_like, shape (3,) or (N, 3), optional
+        A wrench applied to the platform at each state, columns
+        :math:`(F_{ex}, F_{ey}, M_e)` (N, N, N m; the force at G).
     check : bool
         Raise :class:`~prp3lib.errors.SingularityError` near type I or II
         singularities and :class:`~prp3lib.errors.WorkspaceError` outside the
@@ -99,20 +133,31 @@ def actuator_forces(robot: Robot, q, qd, qdd, *, check=True):
 
     Notes
     -----
-    Eq. (23), beyond the paper only in its input (states instead of a motion).
+    Eq. (23), beyond the paper in its input (states instead of a motion) and,
+    for a robot with a payload or rail friction or for a ``wrench``, in the
+    terms of :mod:`prp3lib.dynamics`' note.
 
     Examples
     --------
     >>> actuator_forces(Robot(), [0, 0, 0], [0, 0, 0], [0, 0, 0]).round(3).tolist()   # statics
     [31.859, -8.496, -23.363]
+
+    Pushing the platform up with its own weight, 3 kg x 9.81 m/s^2, leaves the
+    sliders and collars to carry:
+
+    >>> actuator_forces(Robot(), [0, 0, 0], [0, 0, 0], [0, 0, 0],
+    ...                 wrench=[0.0, 29.43, 0.0]).round(3).tolist()
+    [14.868, 0.0, -14.868]
     """
     robot_arg(robot)
     a, b, c = triple(q), triple(qd), triple(qdd)
     if a is not None and b is not None and c is not None:
-        return np.array(_one(robot, a, check).forces(a, b, c))
+        return np.array(_one(robot, a, check).forces(a, b, c, _one_wrench(wrench,
+                                                                          "actuator_forces")))
     q, one = states("q", q), np.ndim(q) == 1
     n = q.shape[0]
-    f = _forces(robot, q, states("qd", qd, n), states("qdd", qdd, n), check)
+    f = _forces(robot, q, states("qd", qd, n), states("qdd", qdd, n), check,
+                wrench_values(wrench, n, "actuator_forces"))
     return f[0] if one else f
 
 
@@ -153,21 +198,26 @@ def slider_states(robot: Robot, q, qd, *, check=True):
     lam, v = np.array(kin.lam10), np.array(kin.v10)
     return (lam[0], v[0]) if one else (lam, v)
 
-def _model(robot, q, qd, check):
+def _model(robot, q, qd, check, wrench=None):
     """M (N, 3, 3) and b (N, 3) from one block call of the engine on 4N (moving: 5N) states.
 
     M does not depend on the rates: its columns are differenced at rest, where the
     velocity terms (at huge rates far larger than the inertial forces) cannot swamp them.
+    ``wrench`` (3, N) rows or None: applied in b's block only (it is constant in qdd).
     """
     n = q.shape[0]
-    blocks = 5 if qd.any() else 4
+    blocks = 5 if qd.any() or wrench is not None else 4
     Q = np.tile(q, (blocks, 1))
     Qd = np.zeros((blocks * n, 3))
     Qd[(blocks - 1) * n:] = qd                   # the last block: b at the given rates
     Qdd = np.zeros((blocks * n, 3))
     for k in range(3):
         Qdd[k * n:(k + 1) * n, k] = 1.0
-    f = _forces(robot, Q, Qd, Qdd, check).reshape(blocks, n, 3)
+    W = None
+    if wrench is not None:
+        W = np.zeros((3, blocks * n))
+        W[:, (blocks - 1) * n:] = wrench
+    f = _forces(robot, Q, Qd, Qdd, check, W).reshape(blocks, n, 3)
     b = f[-1]
     M = np.transpose(f[:3] - f[3], (1, 2, 0))    # M[:, i, k] = f10_i(e_k) - f10_i(0), at rest
     return M, b
@@ -208,11 +258,14 @@ def mass_matrix(robot: Robot, q):
     return M[0] if one else M
 
 
-def bias_forces(robot: Robot, q, qd):
+def bias_forces(robot: Robot, q, qd, *, wrench=None):
     r"""The actuator forces at zero platform acceleration, :math:`b(q, \dot q)` (N); (N, 3), or (3,) for one state.
 
     They hold the velocity (centripetal and Coriolis) terms and gravity:
-    :math:`f_{10} = M(q)\ddot q + b(q, \dot q)`.
+    :math:`f_{10} = M(q)\ddot q + b(q, \dot q)`; for a real robot also its
+    payload's, its rail friction and a ``wrench`` applied to the platform
+    ((3,) or (N, 3), columns :math:`F_{ex}, F_{ey}, M_e`), as the module's
+    note says.
 
     Notes
     -----
@@ -224,13 +277,24 @@ def bias_forces(robot: Robot, q, qd):
 
     >>> bias_forces(Robot(), [0, 0, 0], [0, 0, 0]).round(3).tolist()
     [31.859, -8.496, -23.363]
+
+    Sliding up at 0.1 m/s along y, the rails' Coulomb force of 2 N (smoothed
+    over 1 mm/s: all of it at these speeds) adds to each slider its 2 N
+    against the slider's rate:
+
+    >>> r = Robot(coulomb=2.0)
+    >>> (bias_forces(r, [0, 0, 0], [0, 0.1, 0]) - bias_forces(Robot(), [0, 0, 0], [0, 0.1, 0])).round(6).tolist()
+    [2.0, -2.0, -2.0]
     """
     robot_arg(robot)
     a, b = triple(q), triple(qd)
     if a is not None and b is not None:
-        return np.array(_one(robot, a, True).forces(a, b, (0.0, 0.0, 0.0)))
+        return np.array(_one(robot, a, True).forces(a, b, (0.0, 0.0, 0.0),
+                                                    _one_wrench(wrench, "bias_forces")))
     q, one = states("q", q), np.ndim(q) == 1
-    b = _forces(robot, q, states("qd", qd, q.shape[0]), np.zeros_like(q), True)
+    n = q.shape[0]
+    b = _forces(robot, q, states("qd", qd, n), np.zeros_like(q), True,
+                wrench_values(wrench, n, "bias_forces"))
     return b[0] if one else b
 
 
@@ -263,7 +327,7 @@ def pose_mass_matrix(robot: Robot, q):
     return np.einsum("nik,nij->nkj", Jinv, M)
 
 
-def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
+def forward_dynamics(robot: Robot, q, qd, f10, *, wrench=None, check=True):
     r"""Platform accelerations produced by actuator forces: solve :math:`M\ddot q = f_{10} - b`; (N, 3), or (3,) for one state.
 
     Parameters
@@ -272,7 +336,10 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
     q, qd : array_like, shape (N, 3) or (3,)
         Poses (xG, yG, phi) and their rates.
     f10 : array_like, shape (N, 3) or (3,)
-        Actuator forces of legs A, B, C (N).
+        Actuator forces of legs A, B, C (N), as commanded: the robot's force
+        limit clips them (:meth:`Robot.saturate <prp3lib.robot.Robot.saturate>`).
+    wrench : array_like, shape (3,) or (N, 3), optional
+        A wrench applied to the platform, columns :math:`(F_{ex}, F_{ey}, M_e)`.
     check : bool
         Raise :class:`~prp3lib.errors.SingularityError` near a type I or a type
         II singularity (where :math:`M` grows without bound and
@@ -299,16 +366,19 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, check=True):
     robot_arg(robot)
     a, b, c = triple(q), triple(qd), triple(f10)
     if a is not None and b is not None and c is not None:
+        if robot.has_limit:
+            c = tuple(robot.saturate(c).tolist())
         try:
-            return np.array(_one(robot, a, check).accelerations(a, b, c))
+            return np.array(_one(robot, a, check).accelerations(
+                a, b, c, _one_wrench(wrench, "forward_dynamics")))
         except ZeroDivisionError:       # only at a singular pose, with check=False
             raise SingularityError(f"forward_dynamics: the mass matrix is singular (pose {list(a)}): "
                                    "no unique accelerations", index=0) from None
     q, one = states("q", q), np.ndim(q) == 1
     n = q.shape[0]
     qd = states("qd", qd, n)
-    f10 = states("f10", f10, n)
-    M, b = _model(robot, q, qd, check)
+    f10 = robot.saturate(states("f10", f10, n))
+    M, b = _model(robot, q, qd, check, wrench_values(wrench, n, "forward_dynamics"))
     try:
         qdd = np.linalg.solve(M, (f10 - b)[:, :, None])[:, :, 0]
         return qdd[0] if one else qdd
@@ -403,7 +473,13 @@ class Simulation:
     q, qd : ndarray (N, 3)
         Pose (xG, yG, phi) and its rates at ``t``.
     f10 : ndarray (N, 3)
-        Actuator forces applied at ``t`` (N), legs A, B, C.
+        Actuator forces applied at ``t`` (N), legs A, B, C: for a robot with
+        a force limit, the forces the actuators delivered (saturated).
+    saturated_time : ndarray (3,)
+        The time (s) each actuator spent at its limit (zeros without one):
+        exact under a sampled law (the held intervals whose force exceeds the
+        limit), otherwise measured on the integrator's steps (the trapezoidal
+        rule on the indicator "commanded force beyond the limit").
     stats : dict
         ``solve_ivp``'s statistics: ``nfev``, ``njev``, ``nlu``, ``status``,
         ``message``, ``method``; also attributes of the result (``sim.nfev``...).
@@ -423,7 +499,7 @@ class Simulation:
     (Simulation(N=2, t=0..0.1 s), 0, True)
     """
 
-    __slots__ = ("t", "q", "qd", "f10", "stats")
+    __slots__ = ("t", "q", "qd", "f10", "saturated_time", "stats")
 
     nfev = property(lambda self: self.stats["nfev"], doc="Evaluations of the right-hand side.")
     njev = property(lambda self: self.stats["njev"], doc="Evaluations of the Jacobian.")
@@ -486,7 +562,7 @@ def _margins(robot, q):
 
 
 def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e-10,
-             max_step=math.inf, rhs="fast", control_period=None):
+             max_step=math.inf, rhs="fast", control_period=None, wrench=None):
     r"""Integrate the forward dynamics under given actuator forces.
 
     Parameters
@@ -521,6 +597,16 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         at every instant. ``None`` (the default): the law is evaluated at every
         stage of the integrator, a continuous controller. ``stats`` then also
         holds ``law_calls`` and ``control_period``. See :func:`sample_times`.
+    wrench : callable, optional
+        A wrench applied to the platform, ``wrench(t) -> (Fex, Fey, Me)``
+        (N, N, N m; the force at G, base frame), evaluated at every stage
+        of the integrator (it is physical, never held); checked at each call
+        (:class:`prp3lib.checks.Wrench`).
+
+    The robot's force limit clips the forces of ``f10`` (the law's, or the
+    samples') before they act (:meth:`Robot.saturate
+    <prp3lib.robot.Robot.saturate>`); its friction and payload are in the
+    model (the module's note).
 
     Returns
     -------
@@ -563,9 +649,11 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     (True, (2, 3))
     """
     from scipy.integrate import solve_ivp
+    wrench = wrench_arg(wrench, "simulate")
     if control_period is not None:
         return _simulate_sampled(robot, f10, t, q0, qd0, control_period,
-                                 dict(method=method, rtol=rtol, atol=atol, max_step=max_step, rhs=rhs))
+                                 dict(method=method, rtol=rtol, atol=atol, max_step=max_step, rhs=rhs,
+                                      wrench=wrench))
     robot_arg(robot)
     if rhs not in ("fast", "vectorised"):
         raise ValueError(f"rhs must be 'fast' or 'vectorised', got {rhs!r}")
@@ -587,7 +675,11 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
     law = _force_law(f10, t)
     z = np.zeros((1, 3))
     _kinematics(robot, y0[None, :3], y0[None, 3:], z, True)
-    log_t, log_f = [], []
+    log_t, log_f, log_c = [], [], []
+    limit = robot.force_limit if robot.has_limit else None
+    if limit is not None:
+        law = _saturated(law, limit, log_c)
+    wrench_at = wrench if wrench is not None else (lambda tk: None)
 
     if rhs == "fast":
         one = engine.one_state(robot)
@@ -598,7 +690,7 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
             log_t.append(tk)
             log_f.append(f)
             qdl = qd.tolist()
-            return np.array([*qdl, *one.accelerations(q.tolist(), qdl, f)])
+            return np.array([*qdl, *one.accelerations(q.tolist(), qdl, f, wrench_at(tk))])
 
         def measures(q):
             return one.margins(q.tolist())
@@ -608,7 +700,9 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
             f = law(tk, q, qd)
             log_t.append(tk)
             log_f.append(f)
-            M, b = _model(robot, q[None], qd[None], False)
+            we = wrench_at(tk)
+            M, b = _model(robot, q[None], qd[None], False,
+                          None if we is None else np.array(we)[:, None])
             return np.concatenate([qd, np.linalg.solve(M[0], f - b[0])])
 
         def measures(q):
@@ -641,6 +735,8 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         res.f10 = np.array([law(tk) for tk in res.t]) if res.t.size else np.zeros((0, 3))
     else:
         res.f10 = _logged_forces(log_t, log_f, sol, res.t)
+    res.saturated_time = (np.zeros(3) if limit is None
+                          else _saturated_time(log_t, log_c, sol, limit))
     res.stats = dict(nfev=sol.nfev, njev=sol.njev, nlu=sol.nlu, status=sol.status,
                      message=sol.message, method=method)
     if sol.status == -1:
@@ -652,6 +748,33 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         err.result = res
         raise err
     return res
+
+
+def _saturated(law, limit, log_c):
+    """The law with its forces clipped at the limits (the commanded forces logged in ``log_c``)."""
+    lo = [-x for x in limit]
+
+    def clipped(tk, q=None, qd=None):
+        f = law(tk, q, qd)
+        log_c.append(f)
+        return [min(max(x, a), b) for x, a, b in zip(f, lo, limit)]
+    return clipped
+
+
+def _saturated_time(log_t, log_c, sol, limit):
+    """The time (s) each actuator's commanded force is beyond its limit, on the integrator's steps; (3,).
+
+    The indicator at each step's time (its last evaluation) integrated by the trapezoidal rule.
+    """
+    if not log_t:
+        return np.zeros(3)
+    at = dict(zip(log_t, log_c))
+    steps = [tk for tk in (sol.sol.ts.tolist() if sol.sol is not None else sorted(at)) if tk in at]
+    if len(steps) < 2:
+        return np.zeros(3)
+    ts = np.array(steps)
+    over = (np.abs(np.array([at[tk] for tk in steps])) > np.asarray(limit)).astype(float)
+    return (0.5 * (over[1:] + over[:-1]) * np.diff(ts)[:, None]).sum(axis=0)
 
 
 def _logged_forces(log_t, log_f, sol, t):
@@ -723,10 +846,14 @@ def _simulate_sampled(robot, f10, t, q0, qd0, period, options):
     qd = states("qd0", qd0)[0]
     out_q, out_qd, out_f = [], [], []
     nfev = 0
+    saturated = np.zeros(3)
+    lim = np.asarray(robot.force_limit)
     j = 0                                           # next output time to record
     for k in range(tk.shape[0]):
         a, b = float(tk[k]), float(ends[k])
         u = np.array(law(a, q, qd))                 # the one call of instant k
+        saturated += (b - a) * (np.abs(u) > lim)
+        u = robot.saturate(u)                       # the force the actuators deliver
         last = k == tk.shape[0] - 1
         stop = np.searchsorted(t, b, side="right" if last else "left")
         outs = t[j:stop]
@@ -740,7 +867,8 @@ def _simulate_sampled(robot, f10, t, q0, qd0, period, options):
                 out_q += list(part.q[keep])
                 out_qd += list(part.qd[keep])
                 out_f += [u] * int(keep.sum())
-            err.result = _sampled_result(t[:len(out_q)], out_q, out_qd, out_f, nfev, k + 1, period)
+            err.result = _sampled_result(t[:len(out_q)], out_q, out_qd, out_f, nfev, k + 1, period,
+                                         saturated=saturated)
             raise
         nfev += part.stats["nfev"]
         keep = np.isin(ts, outs)
@@ -749,13 +877,15 @@ def _simulate_sampled(robot, f10, t, q0, qd0, period, options):
         out_f += [u] * int(keep.sum())
         j = stop
         q, qd = part.q[-1].copy(), part.qd[-1].copy()
-    return _sampled_result(t, out_q, out_qd, out_f, nfev, tk.shape[0], period, options["method"])
+    return _sampled_result(t, out_q, out_qd, out_f, nfev, tk.shape[0], period, options["method"],
+                           saturated)
 
 
-def _sampled_result(t, q, qd, f, nfev, calls, period, method=None):
+def _sampled_result(t, q, qd, f, nfev, calls, period, method=None, saturated=None):
     res = Simulation()
     res.t = np.asarray(t, dtype=float).copy()
     res.q, res.qd, res.f10 = (np.array(v, dtype=float).reshape(-1, 3) for v in (q, qd, f))
+    res.saturated_time = np.zeros(3) if saturated is None else saturated
     res.stats = dict(nfev=nfev, njev=0, nlu=0, status=0, message="sampled-data control",
                      method=method, law_calls=calls, control_period=float(period))
     return res

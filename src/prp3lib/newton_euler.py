@@ -64,6 +64,17 @@ Balance equations (per leg, then the platform; :math:`\hat y_0` is up):
 
 (the collar's moments are taken about :math:`A_2`, its mass centre; the
 revolute joint carries no moment).
+
+Past the paper, a real robot's forces enter this route on its own terms:
+rail friction is a force :math:`-F_i e_i` of the rail on slider *i*,
+:math:`F_i = F_{c,i}\tanh(v_{10,i}/v_\epsilon) + c_{v,i} v_{10,i}` (added to
+the slider's balance); a payload of mass :math:`m_p` and inertia
+:math:`J_p` at :math:`P = G + R(\phi)\rho^0` is welded to the platform (the
+platform's balance is that of the two bodies: the force
+:math:`m_3\ddot r_G + m_p\ddot r_P` and the moment about G
+:math:`(J_3 + J_p)\ddot\phi + (P - G)\times m_p(\ddot r_P + g\hat y_0)`);
+an applied wrench :math:`(F_e, M_e)` at G adds to the platform's
+external forces.
 """
 
 from __future__ import annotations
@@ -75,7 +86,7 @@ import numpy as np
 
 import types
 
-from .checks import checked as _checked, finite_array, sorted_times
+from .checks import checked as _checked, finite_array, sorted_times, wrench_arg
 from .checks import TOL_TYPE_I, type_i_error as _type_i_error
 from .kinematics import Kinematics, check_finite as _check_finite, check_reused, motion_error
 from .robot import LEGS, Robot
@@ -268,7 +279,7 @@ class NewtonEulerResult:
     residual: np.ndarray
 
 
-def newton_euler(robot, traj, t, kin=None):
+def newton_euler(robot, traj, t, kin=None, wrench=None):
     r"""Inverse dynamics of the 3-PRP robot by the Newton-Euler equations.
 
     Parameters
@@ -288,6 +299,10 @@ def newton_euler(robot, traj, t, kin=None):
         against the robot, times and motion as
         :func:`~prp3lib.virtual_work.inverse_dynamics` checks it. The geometry
         (A1, the edge directions) is always computed here.
+    wrench : callable, optional
+        A wrench applied to the platform, ``wrench(t) -> (Fex, Fey, Me)``
+        (N, N, N m; the force at G), as
+        :func:`~prp3lib.virtual_work.inverse_dynamics` takes it.
 
     Returns
     -------
@@ -345,6 +360,7 @@ def newton_euler(robot, traj, t, kin=None):
     """
     if not isinstance(robot, Robot):
         raise TypeError(f"robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    wrench = wrench_arg(wrench, "newton_euler")
     t, q, qd, qdd = evaluate_motion(traj, sorted_times(t, "newton_euler"))
     n = t.shape[0]
     if isinstance(kin, Kinematics):
@@ -381,10 +397,11 @@ def newton_euler(robot, traj, t, kin=None):
     out = {name: np.empty((n, 3)) for name in UNKNOWNS}
     residual = np.empty(n)
     template = _template(robot)
+    we = np.zeros((3, n)) if wrench is None else wrench.rows(t)
     for b in _blocks(n):
         with np.errstate(over="ignore", invalid="ignore"):          # finiteness checked below
             x, residual[b] = _solve_block(robot, template, q[:, b], qdd[:, b], own.d[b],
-                                          own.A1[b], gamma10[b])
+                                          own.A1[b], gamma10[b], qd[2, b], v10[b], we[:, b])
         X = x.reshape(-1, 3, 7)
         for k, name in enumerate(UNKNOWNS):
             out[name][b] = X[:, :, k]
@@ -450,8 +467,12 @@ def _template(robot):
     return A, e
 
 
-def _solve_block(robot, template, q, qdd, d, A1, gamma10):
-    """The 21 balance equations of one block of samples, solved; returns (x (n, 21), residual (n,))."""
+def _solve_block(robot, template, q, qdd, d, A1, gamma10, w=None, v10=None, wrench=None):
+    """The 21 balance equations of one block of samples, solved; returns (x (n, 21), residual (n,)).
+
+    ``w`` (n,), ``v10`` (n, 3) and ``wrench`` (3, n): the platform's rate, the sliders' rates
+    and the applied wrench, for the payload, the rail friction and the wrench (past the paper).
+    """
     A0, e = template
     n = q.shape[1]
     m1, m2, m3, J2, J3, g = robot.m1, robot.m2, robot.m3, robot.J2, robot.J3, robot.g
@@ -465,8 +486,11 @@ def _solve_block(robot, template, q, qdd, d, A1, gamma10):
         rc = rs + 3
         # slider: f10 e + n10 y1 - (f21y y1 + f21z e) - m1 g y0 = m1 gamma10 e
         # collar: f21y y1 + f21z e - f32 n - m2 g y0 = m2 gamma10 e
+        # rail friction: the rail pushes the slider with -F e, F against the slider's rate
+        F = (robot.coulomb[i] * np.tanh(v10[:, i] / robot.friction_speed)
+             + robot.viscous[i] * v10[:, i]) if v10 is not None else 0.0
         for j in range(2):
-            b[:, rs + j] = m1 * gamma10[:, i] * e[i, j]
+            b[:, rs + j] = m1 * gamma10[:, i] * e[i, j] + F * e[i, j]
             A[:, rc + j, c + 5] = -nd[:, i, j]
             b[:, rc + j] = m2 * gamma10[:, i] * e[i, j]
         b[:, rs + 1] += m1 * g
@@ -479,6 +503,20 @@ def _solve_block(robot, template, q, qdd, d, A1, gamma10):
     b[:, 18] = m3 * qdd[0]
     b[:, 19] = m3 * qdd[1] + m3 * g
     b[:, 20] = J3 * eps
+    if robot.payload_mass > 0.0:
+        # the payload welded to the platform at P = G + rho: its momentum and its moment about G
+        mp, ox, oy = robot.payload_mass, *robot.payload_offset
+        cphi, sphi = np.cos(q[2]), np.sin(q[2])
+        rho = np.stack([cphi * ox - sphi * oy, sphi * ox + cphi * oy])            # (2, n)
+        aP = qdd[:2] + eps * np.stack([-rho[1], rho[0]]) - w ** 2 * rho
+        Fp = mp * (aP + np.array([[0.0], [g]]))
+        b[:, 18] += Fp[0]
+        b[:, 19] += Fp[1]
+        b[:, 20] += robot.payload_inertia * eps + rho[0] * Fp[1] - rho[1] * Fp[0]
+    if wrench is not None:                  # applied at G: it takes its share off the reactions
+        b[:, 18] -= wrench[0]
+        b[:, 19] -= wrench[1]
+        b[:, 20] -= wrench[2]
     x = np.linalg.solve(A, b[..., None])[..., 0]                            # (n, 21)
     residual = np.abs(np.einsum("nij,nj->ni", A, x) - b).max(axis=1)
     return x, residual

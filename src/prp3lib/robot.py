@@ -269,6 +269,30 @@ class Robot:
             return self
         return self.replace(**REAL_FORCES)
 
+    def saturate(self, f10):
+        r"""The forces the actuators deliver for the commanded ``f10``: :math:`\mathrm{clip}(f_{10}, -\bar f, \bar f)`.
+
+        Parameters
+        ----------
+        f10 : array_like, shape (..., 3)
+            Commanded forces (N), columns legs A, B, C.
+
+        Notes
+        -----
+        Past the paper. Without a limit (the default) the forces are returned
+        unchanged, bit for bit.
+
+        Examples
+        --------
+        >>> Robot(force_limit=(40.0, 40.0, 10.0)).saturate([50.0, -20.0, -25.0]).tolist()
+        [40.0, -20.0, -10.0]
+        """
+        f = np.asarray(f10, dtype=float)
+        if not self.has_limit:
+            return f
+        lim = np.asarray(self.force_limit)
+        return np.clip(f, -lim, lim)
+
     def friction(self, v10):
         r"""The rail friction force each slider's actuator must overcome (N), against its rate.
 

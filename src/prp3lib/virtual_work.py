@@ -28,7 +28,7 @@ import numpy as np
 
 from . import engine
 from .checks import checked as _checked
-from .checks import robot_arg
+from .checks import robot_arg, wrench_arg
 from .frames import u2, u3
 from .kinematics import (Kinematics, check_finite, check_reused, from_engine, inverse_kinematics,
                          motion_rows)
@@ -59,12 +59,13 @@ class Dynamics:
         return f"Dynamics(N={self.kin.t.shape[0]}, legs=A,B,C)"
 
 
-def _forces_planar(robot, kin):
+def _forces_planar(robot, kin, wrench=None):
     """Eq. (15)-(16) and (19)-(25) of the engine's block form for a given Kinematics; (4, 3, N)."""
     geom = kin.geom
     return engine.block.forces_of(robot, np.asarray(geom.c), np.asarray(geom.s), np.asarray(geom.D),
                              np.asarray(kin.qdd, dtype=float), geom.dx.T, geom.dy.T, geom.rx.T,
-                             geom.ry.T, np.asarray(kin.gamma10).T, np.asarray(kin.v10).T)
+                             geom.ry.T, np.asarray(kin.gamma10).T, np.asarray(kin.v10).T,
+                             np.ascontiguousarray(np.asarray(kin.qd, dtype=float)[2]), wrench)
 
 
 def _forces_matrix(robot, kin):
@@ -84,7 +85,8 @@ def _forces_matrix(robot, kin):
     return tuple(out)
 
 
-def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, method="planar") -> Dynamics:
+def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, method="planar",
+                     wrench=None) -> Dynamics:
     r"""Actuator forces and powers and the joint forces at :math:`A_2` along a platform motion.
 
     Parameters
@@ -105,7 +107,15 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     method : {"planar", "matrix"}
         ``"planar"`` (default, fast) evaluates eq. (19)-(25) with component
         arrays; ``"matrix"`` with the paper's 3x3 matrix recursions. They agree
-        to rounding.
+        to rounding. The matrix route is the paper's robot only (ValueError
+        for a payload, rail friction or a ``wrench``).
+    wrench : callable, optional
+        A wrench applied to the platform, ``wrench(t) -> (Fex, Fey, Me)``
+        (N, N, N m; the force at G), checked at each time
+        (:class:`prp3lib.checks.Wrench`). Past the paper, as the robot's
+        payload and rail friction (:mod:`prp3lib.dynamics`' note); the
+        robot's force limit does not act here: ``f10`` is the force the
+        motion needs.
 
     Returns
     -------
@@ -136,6 +146,10 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     if method not in ("planar", "matrix"):
         raise ValueError(f"method must be 'planar' or 'matrix', got {method!r}")
     robot_arg(robot)
+    wrench = wrench_arg(wrench, "inverse_dynamics")
+    if method == "matrix" and (wrench is not None or robot.has_payload or robot.has_friction):
+        raise ValueError("inverse_dynamics: method='matrix' is the paper's robot: no payload, "
+                         "rail friction or wrench (use method='planar')")
     if kin is not None:
         check_reused(robot, traj, t, kin)
     d = Dynamics()
@@ -143,10 +157,11 @@ def inverse_dynamics(robot: Robot, traj, t, *, kin: Kinematics | None = None, me
     if method == "planar":
         if kin is None:               # kinematics and dynamics in one pass over the samples
             t, q, qd, qdd = motion_rows(traj, t)
-            buf, out, total = engine.solve(robot, q, qd, qdd, True)
+            we = None if wrench is None else wrench.rows(t)
+            buf, out, total = engine.solve(robot, q, qd, qdd, True, we)
             kin = from_engine(robot, traj, t, q, qd, qdd, buf, total, True, forces=out)
         else:
-            out = _forces_planar(robot, kin)
+            out = _forces_planar(robot, kin, None if wrench is None else wrench.rows(kin.t))
         d.f10, d.p10, d.f21y, d.f21z = (o.T for o in out)
     else:
         if kin is None:
