@@ -25,10 +25,28 @@ Every joint coordinate equals the library's: ``lam10_i`` is
 them a time constant and ``solimp`` an impedance (at most 0.9999); with
 ``refsafe`` on, MuJoCo raises a time constant below two timesteps to two
 timesteps, so the model turns it off and uses one timestep.
+
+A real robot's forces (past the paper) in the model, each the library's law:
+
+* a payload is a body ``payload`` welded to the platform (no joint) at its
+  offset from G, with its mass and its inertia about its own centre;
+* viscous rail friction is the ``damping`` of the joints ``lam10_i``
+  (MuJoCo's passive force :math:`-c_v\dot\lambda_{10}`, in every stage of
+  its integrator); the smoothed Coulomb force
+  :math:`-F_c\tanh(\dot\lambda_{10}/v_\epsilon)` is added to the passive
+  forces by a ``mjcb_passive`` callback, installed only while :func:`run` or
+  :func:`track` steps a robot with Coulomb friction (MuJoCo's own
+  ``frictionloss`` is a dry-friction constraint, not this smooth law);
+* a force limit is the motors' ``ctrlrange`` (MuJoCo clamps the control),
+  and :func:`run` records the clipped forces, as ``simulate`` does;
+* a wrench applied to the platform (:func:`run`'s ``wrench``) is
+  ``xfrc_applied`` on the body ``platform`` (at its centre G), evaluated at
+  the middle of each time step.
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import numpy as np
@@ -41,7 +59,7 @@ from .trajectory import PoseTrajectory
 from .velocities import TOL_TYPE_II
 
 __all__ = ["model_xml", "load", "joint_state", "set_pose", "platform_pose", "pin_forces",
-           "rigid_forces", "Tracking", "track", "run"]
+           "rigid_forces", "Tracking", "track", "run", "coulomb_friction"]
 
 #: Joints in the order of the model's degrees of freedom (the tree's order).
 JOINTS = ("lam10_A", "phi21_A", "lam32_A", "lam32_B", "lam32_C", "lam10_B", "lam10_C")
@@ -119,12 +137,23 @@ def model_xml(robot: Robot, *, timestep=2e-5, integrator="RK4", timeconst=None, 
 
     def slider(i, inner=""):
         return (f'<body name="slider_{LEGS[i]}" pos="{_v(*A1[i], 0)}">'
-                f'<joint name="lam10_{LEGS[i]}" type="slide" axis="{_v(*e[i], 0)}"/>'
+                f'<joint name="lam10_{LEGS[i]}" type="slide" axis="{_v(*e[i], 0)}"'
+                f' damping="{_v(robot.viscous[i])}"/>'
                 f'{_plate(robot.m1, J1)}{inner}</body>')
 
+    payload = (f'<body name="payload" pos="{_v(*robot.payload_offset, 0)}">'
+               f'{_plate(robot.payload_mass, robot.payload_inertia)}<site name="P"/></body>'
+               if robot.has_payload else "")
     platform = (f'<body name="platform" pos="{_v(*(-A1[0]), 0)}">'
                 f'<joint name="lam32_A" type="slide" axis="{_v(*d0[0], 0)}"/>'
-                f'{_plate(robot.m3, robot.J3)}<site name="G"/>{collar(1)}{collar(2)}</body>')
+                f'{_plate(robot.m3, robot.J3)}<site name="G"/>{collar(1)}{collar(2)}'
+                f'{payload}</body>')
+
+    def motor(i):
+        lim = robot.force_limit[i]
+        rng = (f' ctrllimited="true" ctrlrange="{_v(-lim, lim)}"' if math.isfinite(lim) else "")
+        return f'<motor name="slider_{LEGS[i]}" joint="lam10_{LEGS[i]}"{rng}/>'
+
     collar_a = (f'<body name="collar_A"><joint name="phi21_A" type="hinge" axis="0 0 1"/>'
                 f'{_plate(robot.m2, robot.J2)}<site name="A2_A"/>{platform}</body>')
     return f"""<mujoco model="prp3">
@@ -143,12 +172,55 @@ def model_xml(robot: Robot, *, timestep=2e-5, integrator="RK4", timeconst=None, 
     <connect name="pin_C" body1="collar_C" body2="slider_C" anchor="0 0 0" solref="{solref}" solimp="{solimp}"/>
   </equality>
   <actuator>
-    <motor name="slider_A" joint="lam10_A"/>
-    <motor name="slider_B" joint="lam10_B"/>
-    <motor name="slider_C" joint="lam10_C"/>
+    {motor(0)}
+    {motor(1)}
+    {motor(2)}
   </actuator>
 </mujoco>
 """
+
+
+@contextlib.contextmanager
+def coulomb_friction(robot: Robot, m):
+    r"""While in the block, MuJoCo adds the rails' smoothed Coulomb force to the passive forces.
+
+    :math:`-F_{c,i}\tanh(\dot\lambda_{10,i}/v_\epsilon)` on the joint
+    ``lam10_i`` at every evaluation of the model (every stage of its
+    integrator), through ``mujoco.set_mjcb_passive``; the callback in place
+    before is restored at the end. Nothing is installed for a robot without
+    Coulomb friction.
+
+    Notes
+    -----
+    Past the paper: the friction law of :meth:`Robot.friction
+    <prp3lib.robot.Robot.friction>` (its viscous part is the joints' ``damping``).
+
+    Examples
+    --------
+    >>> r = Robot(coulomb=2.0)
+    >>> m, d = load(r)
+    >>> d.qvel[_dofs(m)[0]] = 0.1
+    >>> with coulomb_friction(r, m):
+    ...     _mujoco().mj_forward(m, d)
+    >>> round(float(d.qfrc_passive[_dofs(m)[0]]), 6)
+    -2.0
+    """
+    mujoco = _mujoco()
+    if not any(robot.coulomb):
+        yield
+        return
+    dof = _dofs(m)[[0, 5, 6]]
+    Fc, ive = np.asarray(robot.coulomb), 1.0 / robot.friction_speed
+
+    def passive(model, data):
+        data.qfrc_passive[dof] -= Fc * np.tanh(data.qvel[dof] * ive)
+
+    before = mujoco.get_mjcb_passive()
+    mujoco.set_mjcb_passive(passive)
+    try:
+        yield
+    finally:
+        mujoco.set_mjcb_passive(before)
 
 
 def load(robot: Robot, **options):
@@ -468,8 +540,16 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
     out.t = ts[rec]
     out.q, out.f10, out.pd = np.zeros((3, len(rec), 3))
     out.pins = np.zeros((len(rec), 2, 2))
-    r = 0
     watch = _Watch(robot, dof)
+    with coulomb_friction(robot, m):
+        return _track_steps(robot, m, d, nsteps, ts, every, hold, kp, kd, lam_d, v_d, ff, sl, out,
+                            watch)
+
+
+def _track_steps(robot, m, d, nsteps, ts, every, hold, kp, kd, lam_d, v_d, ff, sl, out, watch):
+    """The stepping loop of :func:`track`."""
+    mujoco = _mujoco()
+    r = 0
     for k in range(nsteps + 1):
         err = watch(d, ts[k], k)
         if err is not None:
@@ -479,7 +559,7 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
             raise err
         if hold == 1 or k == 0 or (k % hold == 0 and k < nsteps):     # a control instant
             pd = kp * (lam_d[k] - d.qpos[sl]) + kd * (v_d[k] - d.qvel[sl])
-            f = pd + ff[min(k, nsteps - 1)]
+            f = robot.saturate(pd + ff[min(k, nsteps - 1)])
             d.ctrl[:] = f
         if k % every == 0:
             mujoco.mj_forward(m, d)
@@ -505,7 +585,7 @@ def _steps(value, h, what, fn="run"):
     return k
 
 
-def run(robot: Robot, law, t, q0, qd0, *, control_period=None, **options):
+def run(robot: Robot, law, t, q0, qd0, *, control_period=None, wrench=None, **options):
     r"""Drive the MuJoCo model with any force law that :func:`prp3lib.dynamics.simulate` takes.
 
     Parameters
@@ -523,13 +603,18 @@ def run(robot: Robot, law, t, q0, qd0, *, control_period=None, **options):
         :math:`t_k = t_0 + kT` (:func:`prp3lib.dynamics.sample_times`) and its output
         held until :math:`t_{k+1}`, as ``simulate(..., control_period=T)`` does.
         ``None``: the law is called at the start of every time step.
+    wrench : callable, optional
+        ``wrench(t) -> (Fex, Fey, Me)`` applied to the platform at G, as
+        ``simulate`` takes it (evaluated at the middle of each time step).
     **options
         Passed to :func:`model_xml` (``timestep``, ``integrator``, ...).
 
     Returns
     -------
     prp3lib.dynamics.Simulation
-        ``t``, ``q``, ``qd``, ``f10`` (the forces held at ``t``), and ``stats`` with
+        ``t``, ``q``, ``qd``, ``f10`` (the forces held at ``t``, clipped at the
+        robot's force limit), ``saturated_time`` (s per actuator, the held
+        steps whose force the limit clipped), and ``stats`` with
         ``law_calls``, ``steps`` and ``control_period``.
 
     Raises
@@ -552,8 +637,10 @@ def run(robot: Robot, law, t, q0, qd0, *, control_period=None, **options):
     >>> res.stats["law_calls"], bool(abs(res.q).max() < 1e-9)
     (5, True)
     """
+    from .checks import wrench_arg
     from .dynamics import Simulation, sample_times
     from .trajectory import as_time
+    wrench = wrench_arg(wrench, "run")
     if not isinstance(robot, Robot):
         raise TypeError(f"run: robot must be a prp3lib.Robot, got {type(robot).__name__}")
     if not callable(law):
@@ -576,6 +663,20 @@ def run(robot: Robot, law, t, q0, qd0, *, control_period=None, **options):
     out = Simulation()
     out.t = t.copy()
     out.q, out.qd, out.f10 = np.zeros((3, t.shape[0], 3))
+    out.saturated_time = np.zeros(3)
+    over = np.zeros(3)
+    lim = np.asarray(robot.force_limit)
+    platform = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "platform")
+    with coulomb_friction(robot, m):
+        _run_steps(robot, law, t, m, d, h, rec, total, hold, instants, watch, out, wrench, lim,
+                   over, platform, control_period)
+    return out
+
+
+def _run_steps(robot, law, t, m, d, h, rec, total, hold, instants, watch, out, wrench, lim, over,
+               platform, control_period):
+    """The stepping loop of :func:`run` (the forces held, the wrench at mid-step)."""
+    mujoco = _mujoco()
     calls, r = 0, 0
     for n in range(total + 1):
         err = watch(d, float(t[0] + n * h), n)
@@ -590,17 +691,21 @@ def run(robot: Robot, law, t, q0, qd0, *, control_period=None, **options):
             if f.shape != (3,) or not np.isfinite(f).all():
                 raise ValueError(f"run: the law must return 3 finite forces, got {f!r} at "
                                  f"t = {instants[n // hold]:.6g} s")
-            d.ctrl[:] = f
+            over = np.abs(f) > lim
+            d.ctrl[:] = robot.saturate(f)
             calls += 1
         while r < len(rec) and rec[r] == n:
             out.q[r], out.qd[r] = platform_pose(m, d)
             out.f10[r] = d.ctrl
             r += 1
         if n < total:
+            out.saturated_time += h * over
+            if wrench is not None:
+                Fx, Fy, Mz = wrench(float(t[0] + (n + 0.5) * h))
+                d.xfrc_applied[platform] = (Fx, Fy, 0.0, 0.0, 0.0, Mz)
             mujoco.mj_step(m, d)
     out.stats = dict(law_calls=calls, steps=total, timestep=h,
                      control_period=None if control_period is None else float(control_period))
-    return out
 
 
 class _Watch:
