@@ -283,13 +283,13 @@ def test_mujoco_and_simulate_agree_with_a_payload_friction_or_a_limit(case):
 
 def test_the_mujoco_model_carries_the_payload_damping_and_limits():
     r = Robot(payload_mass=0.8, payload_inertia=0.003, payload_offset=(0.04, -0.02),
-              viscous=(3.0, 2.0, 1.0), force_limit=(33.0, 20.0, 30.0))
+              viscous=(3.0, 2.0, 1.0), force_limit=(60.0, 50.0, 40.0))
     m, d = pm.load(r)
     bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "payload")
     assert m.body_mass[bid] == 0.8 and m.body_inertia[bid][2] == pytest.approx(0.003)
     assert m.body_pos[bid][:2].tolist() == [0.04, -0.02]
     assert sorted(m.dof_damping.tolist())[-3:] == [1.0, 2.0, 3.0]
-    assert m.actuator_ctrlrange[:, 1].tolist() == [33.0, 20.0, 30.0]
+    assert m.actuator_ctrlrange[:, 1].tolist() == [60.0, 50.0, 40.0]
     # the static forces of the loaded robot hold MuJoCo's platform still (the payload's weight)
     f = bias_forces(r, [0, 0, 0], [0, 0, 0])
     res = pm.run(r, lambda t, q, qd: f, [0.0, 0.01], [0, 0, 0], [0, 0, 0], timestep=1e-4)
