@@ -273,3 +273,82 @@ def test_sizes_are_bounded_with_a_clear_error():
             pm.track(R, LIFT, 1e4, timestep=1e-4)
         with pytest.raises(ValueError, match="more than 10000000 steps"):
             simulate(R, held_statics, [0.0, 1.0], [0, 0, 0], [0, 0, 0], max_step=1e-12)
+
+
+# ---------------------------------------------------------------------------
+# a real robot's forces: the new parameters and the applied wrench
+# ---------------------------------------------------------------------------
+@pytest.mark.parametrize("kwargs, exc, words", [
+    (dict(coulomb=-1.0), ValueError, "coulomb of leg A must be >= 0, got -1.0"),
+    (dict(viscous=(1.0, 2.0, -0.5)), ValueError, "viscous of leg C must be >= 0, got -0.5"),
+    (dict(viscous=(1.0, 2.0)), ValueError, "viscous must be a number or 3 numbers"),
+    (dict(coulomb="2"), TypeError, "coulomb must be a number or 3 numbers"),
+    (dict(force_limit=float("nan")), ValueError, "force_limit of leg A must be finite, got nan"),
+    (dict(force_limit=(10.0, 0.0, 10.0)), ValueError, "force_limit of leg B must be > 0, got 0.0"),
+    (dict(force_limit=-5.0), ValueError, "force_limit of leg A must be > 0, got -5.0"),
+    (dict(friction_speed=0.0), ValueError, "friction_speed must be > 0, got 0.0"),
+    (dict(payload_mass=-0.5), ValueError, "payload_mass must be >= 0, got -0.5"),
+    (dict(payload_inertia=0.01), ValueError, "needs a payload_mass > 0"),
+    (dict(payload_offset=(0.1, 0.0)), ValueError, "needs a payload_mass > 0"),
+    (dict(payload_mass=1.0, payload_inertia=-0.01), ValueError, "payload_inertia must be >= 0"),
+    (dict(payload_mass=1.0, payload_offset=(0.1,)), ValueError, "payload_offset must be 2 numbers"),
+    (dict(payload_mass=1.0, payload_offset=(0.1, math.inf)), ValueError,
+     "payload_offset y must be finite, got inf"),
+    (dict(payload_mass=1.0, payload_offset=0.1), TypeError, "payload_offset must be 2 numbers"),
+])
+def test_bad_real_force_parameters_are_refused_with_their_name_and_value(kwargs, exc, words):
+    with pytest.raises(exc, match="^Robot: ") as info:
+        Robot(**kwargs)
+    assert words in str(info.value)
+
+
+def test_an_infinite_limit_is_no_limit_and_replace_keeps_the_new_parameters():
+    r = Robot(force_limit=(math.inf, 40.0, math.inf), coulomb=(1.0, 0.0, 2.0), payload_mass=0.5,
+              payload_offset=(0.02, 0.01))
+    assert r.force_limit == (math.inf, 40.0, math.inf) and r.has_limit
+    s = r.replace(m3=4.0)
+    assert (s.force_limit, s.coulomb, s.payload_mass, s.payload_offset) == (
+        r.force_limit, r.coulomb, r.payload_mass, r.payload_offset)
+    assert "payload_mass=0.5" in repr(r) and "coulomb" not in repr(Robot())
+
+
+@pytest.mark.parametrize("call", ["simulate", "inverse_dynamics", "newton_euler", "run"])
+def test_a_wrench_that_is_not_a_function_of_time_is_refused(call):
+    fn = {"simulate": lambda w: simulate(R, lambda t, q, qd: np.zeros(3), [0.0, 0.01], [0, 0, 0],
+                                         [0, 0, 0], wrench=w),
+          "inverse_dynamics": lambda w: inverse_dynamics(R, LIFT, T, wrench=w),
+          "newton_euler": lambda w: newton_euler(R, LIFT, T, wrench=w),
+          "run": lambda w: pm.run(R, lambda t, q, qd: np.zeros(3), [0.0, 0.001], [0, 0, 0],
+                                  [0, 0, 0], timestep=1e-4, wrench=w)}[call]
+    with pytest.raises(TypeError, match=f"{call}: wrench must be a function of time"):
+        fn((0.0, 1.0, 0.0))
+
+
+@pytest.mark.parametrize("value, exc, words", [
+    ((0.0, math.nan, 0.0), ValueError, "(0.0, nan, 0.0); it must be 3 finite numbers"),
+    ((0.0, 1.0), ValueError, "it must be 3 finite numbers"),
+    (5.0, TypeError, "is 5.0; it must be 3 finite numbers"),
+    (("a", 0.0, 0.0), TypeError, "3 finite real numbers"),
+])
+def test_a_wrench_returning_a_bad_value_names_the_time_and_the_value(value, exc, words):
+    # good until t = 0.05 s, then the bad value: the error names the first time it is seen
+    def w(t):
+        return (0.0, 0.0, 0.0) if t < 0.05 else value
+    with pytest.raises(exc, match="simulate: the wrench at t = 0.0[5-9]") as info:
+        simulate(R.replace(m1=1.0), lambda t, q, qd: bias_forces(R, [0, 0, 0], [0, 0, 0]),
+                 np.linspace(0.0, 0.1, 3), [0, 0, 0], [0, 0, 0], wrench=w)
+    assert words in str(info.value)
+    with pytest.raises(exc, match=r"inverse_dynamics: the wrench at t = 0.1 s"):
+        inverse_dynamics(R, LIFT, [0.0, 0.1], wrench=w)
+
+
+def test_wrench_values_at_states_are_checked():
+    with pytest.raises(ValueError, match="bias_forces: wrench must be finite, got nan"):
+        bias_forces(R, [0, 0, 0], [0, 0, 0], wrench=[0.0, math.nan, 0.0])
+    with pytest.raises(ValueError, match=r"wrench must have shape \(3,\) or \(2, 3\)"):
+        bias_forces(R, np.zeros((2, 3)), np.zeros((2, 3)), wrench=np.zeros((3, 3)))
+
+
+def test_the_matrix_route_refuses_what_it_does_not_model():
+    with pytest.raises(ValueError, match="method='matrix' is the paper's robot"):
+        inverse_dynamics(Robot(coulomb=1.0), LIFT, T, method="matrix")

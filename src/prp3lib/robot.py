@@ -86,6 +86,9 @@ def _per_slider(name, value, *, allow_inf=False):
         return (math.inf,) * 3
     if isinstance(value, (bool, np.bool_, int, float, np.integer, np.floating)):
         values = [value] * 3
+    elif isinstance(value, (str, bytes)):
+        raise TypeError(f"Robot: {name} must be a number or 3 numbers (legs A, B, C), "
+                        f"got the string {value!r}")
     else:
         try:
             values = list(value)
