@@ -47,7 +47,7 @@ from .velocities import TOL_TYPE_II
 
 __all__ = ["gains", "ComputedForce", "JointPD", "Disturbed", "tracking_error", "compare_controllers",
            "SliderFeedback", "sampled_pd_matrix", "largest_stable_period", "SamplingStudy",
-           "sampling_study"]
+           "sampling_study", "model_study", "PayloadStudy", "payload_study"]
 
 
 def gains(wn, zeta=1.0, mass=1.0):
@@ -647,4 +647,137 @@ def sampling_study(robot: Robot, traj, periods, wn=20.0, zeta=1.0, *, n=61):
             out.error_G[k] = out.error_phi[k] = math.inf
             out.failure.append(str(exc))
     out.t_max = largest_stable_period(*gains(wn, zeta))
+    return out
+
+
+# ---------------------------------------------------------------- a real robot's forces
+def model_study(robot: Robot, traj, models, wn=20.0, *, n=61, control_period=None, wrench=None):
+    r"""Track a motion on a real robot under computed force with several models of it.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot simulated, with its force limit, rail friction and payload.
+    traj : trajectory
+        The planned motion, from its planned initial state, over its duration.
+    models : dict
+        label -> Robot, the model each :class:`ComputedForce` believes in (the
+        nominal :class:`~prp3lib.robot.Robot` () ignores the friction and the
+        payload; ``robot`` itself compensates them).
+    wn : float
+        Bandwidth (rad/s) of :func:`gains`, critically damped.
+    n : int
+        Output samples.
+    control_period, wrench
+        As :func:`~prp3lib.dynamics.simulate` takes them.
+
+    Returns
+    -------
+    dict
+        label -> :class:`~prp3lib.dynamics.Simulation` (its ``saturated_time``
+        the time each actuator spent at the robot's limit).
+
+    Notes
+    -----
+    Beyond the paper: eq. (23) of the model in the loop, a real robot's forces
+    in the simulated plant.
+
+    Examples
+    --------
+    >>> from prp3lib import CosineTrajectory
+    >>> real = Robot(coulomb=3.0)
+    >>> sims = model_study(real, CosineTrajectory(y_amp=0.025, duration=0.3),
+    ...                    {"nominal": Robot(), "compensated": real}, n=4)
+    >>> e = {k: np.abs(tracking_error(s, CosineTrajectory(y_amp=0.025, duration=0.3))).max()
+    ...      for k, s in sims.items()}
+    >>> bool(e["compensated"] < 1e-8 < e["nominal"])
+    True
+    """
+    from .dynamics import simulate
+    if not isinstance(robot, Robot):
+        raise TypeError(f"model_study: robot must be a prp3lib.Robot, got {type(robot).__name__}")
+    if not isinstance(models, dict) or not all(isinstance(m, Robot) for m in models.values()):
+        raise TypeError("model_study: models must be a dict of label -> prp3lib.Robot")
+    n = count(n, "n", "model_study", minimum=2)
+    duration = positive(getattr(traj, "duration", None), "traj.duration", "model_study")
+    t = np.linspace(0.0, duration, n)
+    _, q, qd, _ = evaluate_motion(traj, t[:1])
+    return {label: simulate(robot, ComputedForce(model, traj, wn), t, q[:, 0], qd[:, 0],
+                            control_period=control_period, wrench=wrench)
+            for label, model in models.items()}
+
+
+class PayloadStudy:
+    """Result of :func:`payload_study`.
+
+    Attributes
+    ----------
+    masses : ndarray (K,)
+        Payload masses (kg).
+    error_G, error_phi : ndarray (K,)
+        Largest tracking error of G (m) and of phi (rad) over the motion.
+    estimate_G : ndarray (K,)
+        The steady error of G at rest at the central configuration that the
+        linear estimate gives, :math:`|M_q^{-1}\Delta Q|/\omega_n^2` (m), with
+        :math:`\Delta Q` the payload's weight at G (its force and moment).
+    """
+
+    __slots__ = ("masses", "error_G", "error_phi", "estimate_G")
+
+
+def payload_study(robot: Robot, traj, masses, wn=20.0, *, offset=(0.0, 0.0), n=61):
+    r"""Tracking error of computed force whose model does not know a payload, against its mass.
+
+    The payload (a point mass at ``offset`` from G in the platform frame) is
+    on the simulated robot; the controller's model is ``robot`` without it.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot without payload (and the model).
+    traj : trajectory
+        The planned motion.
+    masses : sequence of float
+        Payload masses (kg), each > 0.
+    wn : float
+        Bandwidth (rad/s), critically damped.
+    offset : 2 floats
+        The payload's offset from G in the platform frame (m).
+    n : int
+        Output samples of each simulation.
+
+    Returns
+    -------
+    PayloadStudy
+
+    Notes
+    -----
+    Beyond the paper: the payload enters the true robot's eq. (23) through the
+    platform's load; the model misses :math:`m_p(\ddot r_P + g\hat y_0)`.
+
+    Examples
+    --------
+    >>> from prp3lib import CosineTrajectory
+    >>> st = payload_study(Robot(), CosineTrajectory(y_amp=0.025, duration=0.5), [0.5, 1.0], n=6)
+    >>> bool(st.error_G[1] > st.error_G[0] > 0)
+    True
+    """
+    from .dynamics import pose_mass_matrix
+    masses = np.asarray(masses, dtype=float).reshape(-1)
+    if not (np.isfinite(masses).all() and (masses > 0).all()):
+        raise ValueError(f"payload_study: masses must be finite and > 0 (kg), got {masses.tolist()}")
+    out = PayloadStudy()
+    out.masses = masses
+    out.error_G, out.error_phi, out.estimate_G = np.empty((3, masses.shape[0]))
+    ox = float(offset[0])
+    Mq = pose_mass_matrix(robot, [0.0, 0.0, 0.0])[0]
+    for k, mp in enumerate(masses.tolist()):
+        real = robot.replace(payload_mass=mp, payload_offset=tuple(offset))
+        sim = model_study(real, traj, {"nominal": robot}, wn, n=n)["nominal"]
+        e = np.abs(tracking_error(sim, traj))
+        out.error_G[k] = float(np.hypot(e[:, 0], e[:, 1]).max())
+        out.error_phi[k] = float(e[:, 2].max())
+        dQ = np.array([0.0, mp * robot.g, mp * robot.g * ox])
+        x = np.linalg.solve(Mq, dQ) / wn ** 2
+        out.estimate_G[k] = float(np.hypot(x[0], x[1]))
     return out

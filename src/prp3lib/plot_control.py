@@ -22,7 +22,7 @@ from .robot import Robot
 from .trajectory import CosineTrajectory
 
 __all__ = ["F_LIMIT", "plot_growth", "plot_errors", "plot_forces", "control_figure",
-           "control_interact", "plot_sampling_study"]
+           "control_interact", "plot_sampling_study", "plot_payload_study", "plot_saturation"]
 
 #: The actuator force limit assumed in the book (N), per slider.
 F_LIMIT = 40.0
@@ -306,4 +306,92 @@ def plot_sampling_study(study, ax=None):
     ax.set_xlabel("sampling period T (ms)")
     ax.set_ylabel("max error of G (m)")
     ax.legend(fontsize=8, loc="lower right")
+    return art
+
+
+def plot_payload_study(study, ax=None):
+    r"""Tracking error of G against the mass of a payload the model does not know.
+
+    From :func:`~prp3lib.control.payload_study`: the simulated largest error
+    (dots) and the linear estimate at rest :math:`|M_q^{-1}\Delta Q|/\omega_n^2`
+    (dashed), both in mm.
+
+    Returns
+    -------
+    list of Line2D
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from types import SimpleNamespace
+    >>> st = SimpleNamespace(masses=np.array([0.5, 1.0]), error_G=np.array([1e-3, 2e-3]),
+    ...                      estimate_G=np.array([1e-3, 2e-3]))
+    >>> [ln.get_label() for ln in plot_payload_study(st)]
+    ['simulated, largest error', 'linear estimate at rest']
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
+    ax = _axes(ax, (6.0, 3.4))
+    m = np.asarray(study.masses, dtype=float)
+    (a,) = ax.plot(m, 1e3 * np.asarray(study.error_G), "o-", color=_COLORS[0], lw=2,
+                   label="simulated, largest error")
+    (b,) = ax.plot(m, 1e3 * np.asarray(study.estimate_G), "--", color=_COLORS[4], lw=1.5,
+                   label="linear estimate at rest")
+    ax.set_xlabel("payload mass $m_p$ (kg)")
+    ax.set_ylabel("max error of G (mm)")
+    ax.set_xlim(0.0, None)
+    ax.set_ylim(0.0, None)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", fontsize=9)
+    return [a, b]
+
+
+def plot_saturation(sim, limit, ax=None, *, title=None):
+    r"""The forces the actuators delivered in a simulation, their limits, and the spans at a limit.
+
+    Parameters
+    ----------
+    sim : Simulation
+        From :func:`~prp3lib.dynamics.simulate` (its ``t``, ``f10``).
+    limit : float or 3 floats
+        The force limits (N) per slider (``Robot.force_limit``); infinite ones are not drawn.
+
+    Returns
+    -------
+    list of artists
+        The three legs' lines, the finite limit lines and one shaded span per
+        run of output samples at a limit.
+
+    Notes
+    -----
+    Beyond the paper.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from types import SimpleNamespace
+    >>> sim = SimpleNamespace(t=np.linspace(0, 1, 5), f10=np.array([[1.0, 0, 0], [2, 0, 0],
+    ...                       [2, 0, 0], [1, 0, 0], [0, 0, 0]]))
+    >>> len(plot_saturation(sim, (2.0, np.inf, np.inf)))
+    6
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
+    ax = _axes(ax)
+    t, f = np.asarray(sim.t), np.asarray(sim.f10)
+    lim = np.broadcast_to(np.asarray(limit, dtype=float), (3,))
+    art = plot_legs(t, f, ax, symbol="f_{10}", unit="N", title=title)
+    at = np.zeros(t.shape[0], dtype=bool)
+    for j in range(3):
+        if np.isfinite(lim[j]):
+            for s in (1.0, -1.0):
+                art.append(ax.axhline(s * lim[j], color=_COLORS[j], lw=1, ls=":"))
+            at |= np.abs(f[:, j]) >= lim[j] * (1 - 1e-12)
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], at.astype(int), [0]])))
+    for a, b in zip(edges[::2], edges[1::2]):
+        art.append(ax.axvspan(t[a], t[min(b, t.shape[0]) - 1], color="0.85", zorder=0))
     return art

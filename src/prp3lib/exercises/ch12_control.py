@@ -104,3 +104,54 @@ register(Exercise(
          "conditions on the characteristic polynomial of Phi."),
     ],
 ))
+
+
+# ---------------------------------------------------------------- a real robot's forces
+def _friction_power(vy, Fc, cv):
+    """Power (W) the three rails' friction dissipates as the platform rises at vy through the centre."""
+    from ..dynamics import slider_states
+    _, v = slider_states(Robot(), [0.0, 0.0, 0.0], [0.0, vy, 0.0])
+    return float(Robot(coulomb=Fc, viscous=cv).friction(v) @ v)
+
+
+register(Exercise(
+    label="control-7",
+    reference=_friction_power,
+    unit="W",
+    params={"vy": Param(0.05, 0.20, 0.10, 0.01, "the platform's rate up y0 (m/s)"),
+            "Fc": Param(0.5, 5.0, 3.0, 0.1, "the Coulomb force of each rail (N)"),
+            "cv": Param(8.0, 20.0, 10.0, 0.5, "the viscous coefficient of each rail (N s/m)")},
+    hint=("Find each slider's rate from the platform's by eq. (14) at the central configuration; "
+          "each rail dissipates its friction force times its slider's speed."),
+    mistakes=[
+        (lambda vy, Fc, cv: 3.0 * (Fc * vy + cv * vy * vy),
+         "You gave every slider the platform's rate; the sliders move along inclined or "
+         "horizontal rails, at other rates (eq. 14)."),
+        (lambda vy, Fc, cv: _friction_power(vy, Fc, 0.0),
+         "That is the Coulomb part alone; the viscous force adds c_v v10^2 on every rail."),
+    ],
+))
+
+
+def _payload_error(mp):
+    """Largest error of G (m) along the vertical lift under computed force blind to a payload mp at G."""
+    from ..control import payload_study
+    from ..trajectory import CosineTrajectory
+    return float(payload_study(Robot(), CosineTrajectory(y_amp=0.025), [mp], WN).error_G[0])
+
+
+register(Exercise(
+    label="control-8",
+    reference=_payload_error,
+    unit="m",
+    params={"mp": Param(0.2, 2.0, 0.6, 0.05, "the payload's mass m_p (kg)")},
+    hint=("Simulate the robot that carries the payload under computed force with the nominal "
+          "model; the error settles where the feedback makes up the payload's weight."),
+    mistakes=[
+        (lambda mp: mp * Robot().g / (Robot().m3 * WN ** 2),
+         "That divides by the platform's mass alone; sliders and collars also move with G "
+         "(the pose mass matrix)."),
+        (lambda mp: 1e3 * _payload_error(mp),
+         "That is in millimetres; the answer is asked in metres."),
+    ],
+))
