@@ -1,5 +1,7 @@
 """Checkers for the exercises of chapter 12 (forward dynamics and control)."""
 
+import functools
+
 import numpy as np
 
 from ..robot import Robot
@@ -133,6 +135,7 @@ register(Exercise(
 ))
 
 
+@functools.lru_cache(maxsize=512)
 def _payload_error(mp):
     """Largest error of G (m) along the vertical lift under computed force blind to a payload mp at G."""
     from ..control import payload_study
@@ -144,7 +147,7 @@ register(Exercise(
     label="control-8",
     reference=_payload_error,
     unit="m",
-    params={"mp": Param(0.2, 2.0, 0.6, 0.05, "the payload's mass m_p (kg)")},
+    params={"mp": Param(0.2, 2.0, 0.6, 0.005, "the payload's mass m_p (kg)")},
     hint=("Simulate the robot that carries the payload under computed force with the nominal "
           "model; the error settles where the feedback makes up the payload's weight."),
     mistakes=[
