@@ -163,3 +163,17 @@ def test_with_floor():
     for bad in (0.0, -1.0, float("inf")):
         with pytest.raises(ValueError, match="floor"):
             V.with_floor([1.0], bad)
+
+
+def test_the_energy_routes_refuse_a_payload_or_friction_they_do_not_model():
+    import pytest
+    from prp3lib import CosineTrajectory, Robot, inverse_dynamics, inverse_kinematics
+    from prp3lib import crosschecks as cc
+    traj = CosineTrajectory(y_amp=0.025)
+    for robot in (Robot(payload_mass=0.5), Robot(coulomb=1.0)):
+        kin = inverse_kinematics(robot, traj, [0.0, 1.0])
+        for fn in (cc.kinetic_energy, cc.potential_energy, cc.energy, cc.energy_rate):
+            with pytest.raises(ValueError, match="payload or rail friction is not in them"):
+                fn(robot, kin)
+        with pytest.raises(ValueError, match="the energy routes are the paper's robot's"):
+            cc.power_balance_residual(robot, inverse_dynamics(robot, traj, [0.0, 1.0]))

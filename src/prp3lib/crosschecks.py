@@ -62,6 +62,13 @@ def _check_robot(robot, result=None):
                          f"not {robot}: a residual needs the robot of the result")
 
 
+def _paper_robot(robot):
+    """ValueError for a robot with a payload or rail friction: the energy routes are the paper's robot's."""
+    if robot.has_payload or robot.has_friction:
+        raise ValueError(f"the energy routes are the paper's robot's (seven bodies, frictionless "
+                         f"rails), not {robot}: a payload or rail friction is not in them")
+
+
 def _check_step(h):
     if isinstance(h, bool) or not isinstance(h, (int, float, np.integer, np.floating)):
         raise TypeError(f"h must be a real number, got {type(h).__name__}")
@@ -134,6 +141,7 @@ def kinetic_energy(robot: Robot, kin):
     0.0325
     """
     _check_robot(robot, kin)
+    _paper_robot(robot)
     mleg = robot.m1 + robot.m2
     w = kin.qd[2]
     return (0.5 * mleg * (np.asarray(kin.v10) ** 2).sum(axis=1)
@@ -161,6 +169,7 @@ def potential_energy(robot: Robot, kin):
     >>> abs(float(potential_energy(Robot(), kin)[0])) < 1e-12
     True
     """
+    _paper_robot(robot)
     h = heights(robot, kin)
     return robot.g * ((robot.m1 + robot.m2) * h[:, :3].sum(axis=1) + robot.m3 * h[:, 3])
 
@@ -204,6 +213,7 @@ def energy_rate(robot: Robot, kin):
     5.51813
     """
     _check_robot(robot, kin)
+    _paper_robot(robot)
     mleg = robot.m1 + robot.m2
     v, gam = np.asarray(kin.v10), np.asarray(kin.gamma10)
     w, eps = kin.qd[2], kin.qdd[2]
@@ -240,6 +250,7 @@ def power_balance_residual(robot: Robot, dyn):
     True
     """
     _check_robot(robot, dyn)
+    _paper_robot(robot)
     if not hasattr(dyn, "kin"):
         raise TypeError("power_balance_residual: dyn must be a Dynamics (a result of "
                         f"prp3lib.inverse_dynamics), got {type(dyn).__name__}")
