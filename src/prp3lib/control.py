@@ -708,7 +708,7 @@ def model_study(robot: Robot, traj, models, wn=20.0, *, n=61, control_period=Non
 
 
 class PayloadStudy:
-    """Result of :func:`payload_study`.
+    r"""Result of :func:`payload_study`.
 
     Attributes
     ----------
