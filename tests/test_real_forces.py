@@ -296,3 +296,22 @@ def test_the_mujoco_model_carries_the_payload_damping_and_limits():
     assert np.abs(res.q).max() < 1e-9
     res = pm.run(Robot(), lambda t, q, qd: f, [0.0, 0.01], [0, 0, 0], [0, 0, 0], timestep=1e-4)
     assert np.abs(res.q).max() > 1e-6
+
+
+def test_the_exact_linearisation_has_the_payload_and_the_friction():
+    # the state matrix of the tangent pass against central differences of forward_dynamics
+    # with the forces held (an independent route through the checked public function)
+    from prp3lib.dynamics import state_matrix
+    r = LOADED.replace(friction_speed=0.05)
+    q, qd = np.array([0.01, 0.02, 0.1]), np.array([0.05, -0.03, 0.2])
+    A = state_matrix(r, q, qd)[0]
+    f, h, x = bias_forces(r, q, qd), 1e-6, np.concatenate([q, qd])
+    N = np.zeros((6, 6))
+    N[:3, 3:] = np.eye(3)
+    for k in range(6):
+        up, dn = x.copy(), x.copy()
+        up[k] += h
+        dn[k] -= h
+        N[3:, k] = (forward_dynamics(r, up[:3], up[3:], f) - forward_dynamics(r, dn[:3], dn[3:], f)) / (2 * h)
+    assert np.abs(A - N).max() < 1e-7 * np.abs(N).max()
+    assert np.abs(A - state_matrix(Robot(), q, qd)[0]).max() > 1.0      # the terms are in it

@@ -297,6 +297,11 @@ def _forces(robot):
     return [F.m1, F.m2, F.m3, F.g, F.Jsum, F.ge1, F.m2ge0, F.e00, F.e01]
 
 
+def force_values(robot, with_load=False):
+    """The constants of a robot that the force drivers take: those of ``_FORCE`` and, ``with_load``, ``_LOAD``."""
+    return [*_forces(robot), *(_loads(robot) if with_load else [])]
+
+
 def _loads(robot):
     """The constants of :data:`_LOAD`: the payload's as floats, the friction's as (3, 1) columns."""
     F = ForceConstants(robot, RAILS.e0, RAILS.e1)
