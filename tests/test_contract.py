@@ -352,6 +352,8 @@ def test_wrench_values_at_states_are_checked():
 def test_the_matrix_route_refuses_what_it_does_not_model():
     with pytest.raises(ValueError, match="method='matrix' is the paper's robot"):
         inverse_dynamics(Robot(coulomb=1.0), LIFT, T, method="matrix")
+
+
 def test_the_sampled_loop_refuses_bad_periods_times_and_controllers():
     from prp3lib.control import sampling_study
     from prp3lib.linearisation import (closed_loop_matrix, sampled_loop_matrix, sampling_stability,

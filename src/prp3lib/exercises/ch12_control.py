@@ -156,6 +156,10 @@ register(Exercise(
          "(the pose mass matrix)."),
         (lambda mp: 1e3 * _payload_error(mp),
          "That is in millimetres; the answer is asked in metres."),
+    ],
+))
+
+
 def _pd_limit(wn, y):
     """Largest stable sampling period (s) of the chapter's joint PD loop holding (0, y, 0) at rest."""
     from ..control import JointPD, gains
