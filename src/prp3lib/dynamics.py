@@ -1,3 +1,4 @@
+# Kept whole (over 600 lines): the mass matrix, the bias forces and ``simulate`` are one model.
 r"""Forward dynamics from the virtual-work model (beyond the paper).
 
 The paper stops at inverse dynamics: given the platform's motion, eq. (23)

@@ -1,7 +1,6 @@
 """The engine reads one way: each stage once, in the paper's order, run by both forms."""
 
 import ast
-import math
 import pathlib
 
 import numpy as np
@@ -109,11 +108,10 @@ def test_the_engine_imports_only_the_layer_below():
 def test_no_module_imports_a_private_name_of_another():
     # (the one exception: checks takes the trajectory module's test of real arrays)
     for path in SRC.rglob("*.py"):
-        if path.name in ("checks.py", "plot_control.py"):
+        if path.name == "checks.py":
             continue
         tree = ast.parse(path.read_text())
         for n in ast.walk(tree):
             if isinstance(n, ast.ImportFrom) and n.level:
                 for a in n.names:
                     assert not (a.name.startswith("_") and a.name != "__version__"), (path, a.name)
-    assert math.isfinite(1.0)
