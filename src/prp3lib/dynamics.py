@@ -678,11 +678,6 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
         of the integrator (it is physical, never held); checked at each call
         (:class:`prp3lib.checks.Wrench`).
 
-    The robot's force limit clips the forces of ``f10`` (the law's, or the
-    samples') before they act (:meth:`Robot.saturate
-    <prp3lib.robot.Robot.saturate>`); its friction and payload are in the
-    model (the module's note).
-
     Returns
     -------
     Simulation
@@ -706,6 +701,10 @@ def simulate(robot: Robot, f10, t, q0, qd0, *, method="RK45", rtol=1e-8, atol=1e
 
     Notes
     -----
+    The robot's force limit clips the forces of ``f10`` (the law's, or the
+    samples') before they act (:meth:`Robot.saturate <prp3lib.robot.Robot.saturate>`);
+    its friction and payload are in the model (the module's note).
+
     Beyond the paper: :func:`forward_dynamics` integrated with ``solve_ivp``;
     the default right-hand side evaluates eq. (10), (14), (17) and (23) at one
     state with Python floats, from the same stages as the vectorised route. The
