@@ -473,7 +473,8 @@ def plot_saturation(sim, limit, ax=None, *, title=None):
     -------
     list of artists
         The three legs' lines, the finite limit lines and one shaded span per
-        run of output samples at a limit.
+        run of output samples at a limit (within 0.1 % of it: the output
+        forces are a spline through the integrator's steps).
 
     Notes
     -----
@@ -499,7 +500,7 @@ def plot_saturation(sim, limit, ax=None, *, title=None):
         if np.isfinite(lim[j]):
             for s in (1.0, -1.0):
                 art.append(ax.axhline(s * lim[j], color=_COLORS[j], lw=1, ls=":"))
-            at |= np.abs(f[:, j]) >= lim[j] * (1 - 1e-12)
+            at |= np.abs(f[:, j]) >= lim[j] * (1 - 1e-3)      # (the output spline's ripple)
     edges = np.flatnonzero(np.diff(np.concatenate([[0], at.astype(int), [0]])))
     for a, b in zip(edges[::2], edges[1::2]):
         art.append(ax.axvspan(t[a], t[min(b, t.shape[0]) - 1], color="0.85", zorder=0))
