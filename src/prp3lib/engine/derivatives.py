@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .block import DRIVERS, RAILS, ForceConstants, constants, evaluate, legs_of
+from .block import DRIVERS, constants, evaluate, force_values, legs_of, loaded
 
 __all__ = ["Dual", "Tangents", "tangents"]
 
@@ -182,12 +182,16 @@ def tangents(robot, q, qd, qdd):
     (0.0, [1.1547, -0.5774, -0.5774])
     """
     n = q.shape[0]
-    names, template, _ = DRIVERS["dynamics"]
+    # a payload or rail friction (past the paper): the loaded template, at zero applied wrench
+    # (a wrench given as a function of time does not depend on the state)
+    with_load = loaded(robot, None)
+    names, template, _ = DRIVERS["dynamics_loaded" if with_load else "dynamics"]
     eye = np.repeat(np.eye(6), n, axis=1)          # (6, 6n): direction k on the columns of block k
     x6 = np.tile(np.concatenate([q, qd], axis=1).T, (1, 6))      # (6, 6n)
     motion = [Dual(x6[k], eye[k]) for k in range(6)] + list(np.tile(qdd.T, (1, 6)))
-    F = ForceConstants(robot, RAILS.e0, RAILS.e1)
-    values = motion + list(legs_of(constants(robot.l0))) + [getattr(F, a) for a in F.__slots__]
+    if with_load:
+        motion += [np.zeros(6 * n)] * 3
+    values = motion + list(legs_of(constants(robot.l0))) + force_values(robot, with_load)
     ns = evaluate(template, **dict(zip(names, values)))
     out = Tangents()
 
