@@ -104,21 +104,21 @@ book: setup
 
 ## Write the .ipynb of every chapter, without outputs: _build/notebooks (reader) and _build/student.
 notebooks: setup
-	$(PY) tools/editions.py reader --clean --out $(NOTEBOOKS) --seed "$(SEED)"
-	$(PY) tools/editions.py student --clean --out $(STUDENT) --seed "$(SEED)"
+	$(PY) -m tools.editions reader --clean --out $(NOTEBOOKS) --seed "$(SEED)"
+	$(PY) -m tools.editions student --clean --out $(STUDENT) --seed "$(SEED)"
 
 ## Write only the student notebooks into _build/student (SEED=N: numbers of seed N).
 student-notebooks: setup
-	$(PY) tools/editions.py student --clean --out $(STUDENT) --seed "$(SEED)"
+	$(PY) -m tools.editions student --clean --out $(STUDENT) --seed "$(SEED)"
 
 # The student site is a second Jupyter Book, written from the same chapters into
 # _build/student-src (tools/student_site.py) and built there.
 ## Student edition (SEED=N: numbers of seed N): notebooks and HTML site in _build/student, and _build/student-kit.zip.
 student: student-notebooks
-	$(PY) tools/student_site.py --out $(STUDENT_SRC) --seed "$(SEED)"
+	$(PY) -m tools.student_site --out $(STUDENT_SRC) --seed "$(SEED)"
 	PRP3_SEED="$(SEED)" $(JB) build $(STUDENT_SRC) -W -n --keep-going --all
 	rm -rf $(STUDENT)/html && cp -R $(STUDENT_SRC)/_build/html $(STUDENT)/html
-	$(PY) tools/kit.py --out $(KIT) --seed "$(SEED)"
+	$(PY) -m tools.kit --out $(KIT) --seed "$(SEED)"
 	@echo "Student site: $(abspath $(STUDENT)/html/index.html)"
 	@echo "Student kit:  $(abspath $(KIT))"
 
@@ -126,12 +126,12 @@ student: student-notebooks
 KERNEL_USER ?= prp3-kernel
 ## nbgrader course directory in _build/course (SEED=N, ROSTER=csv, CHAPTERS=book/NN-x.md ...) with its grading kernel; see book/instructors.md.
 course: setup
-	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)" $(CHAPTERS)
+	$(PY) -m tools.course --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)" $(CHAPTERS)
 	$(MAKE) --no-print-directory course-setup
 
 ## The course's grading kernel (as root): user KERNEL_USER, kernel/env with the student kit, permissions, boundary check.
 course-setup: setup
-	$(PY) tools/course_setup.py --course $(COURSE) --user $(KERNEL_USER)
+	$(PY) -m tools.course_setup --course $(COURSE) --user $(KERNEL_USER)
 
 # The student notebooks' first cell installs RELEASE_WHEEL from the GitHub release v$(VERSION)
 # (tools/bookconfig.py release_source): attach it to that release.
@@ -148,7 +148,7 @@ release: student
 ## Answer sheets (HTML + JSON) in _build/answers, instructors only: STUDENT=id, or ROSTER=file.csv (header id),
 ## or the book's numbers; the course secret from COURSE=dir (default _build/course), SECRET= or SECRET_FILE=.
 answers: setup
-	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)" --student "$(if $(filter _build/student,$(STUDENT)),,$(STUDENT))" --roster "$(ROSTER)" \
+	$(PY) -m tools.answers --out $(ANSWERS) --seed "$(SEED)" --student "$(if $(filter _build/student,$(STUDENT)),,$(STUDENT))" --roster "$(ROSTER)" \
 	  --secret "$(SECRET)" --secret-file "$(SECRET_FILE)" --course "$(COURSE)"
 
 # The PDF editions print the single-page HTML build (tools/pdf.py) with Debian's Chromium.
@@ -157,15 +157,15 @@ answers: setup
 # again (without them, the chapters are executed once here).
 ## The reader's book as one PDF (A4, outline, solutions printed open): _build/pdf/prp3-book.pdf.
 pdf: setup
-	$(PY) tools/pdf.py --book . --out $(READER_PDF)
+	$(PY) -m tools.pdf --book . --out $(READER_PDF)
 
 ## The student edition as one PDF (no solutions): _build/pdf/prp3-book-student.pdf.
 student-pdf: setup $(STUDENT_SRC)/_config.yml
-	PRP3_SEED="$(SEED)" $(PY) tools/pdf.py --book $(STUDENT_SRC) --out $(STUDENT_PDF)
+	PRP3_SEED="$(SEED)" $(PY) -m tools.pdf --book $(STUDENT_SRC) --out $(STUDENT_PDF)
 
 # the student site's sources, rewritten only when a source of theirs is newer (`make student` writes them too)
 $(STUDENT_SRC)/_config.yml: $(wildcard book/*.md book/*.bib) _config.yml _toc.yml tools/student_site.py tools/editions.py
-	$(PY) tools/student_site.py --out $(STUDENT_SRC) --seed "$(SEED)"
+	$(PY) -m tools.student_site --out $(STUDENT_SRC) --seed "$(SEED)"
 
 ## Assemble the published site in _build/pages: the reader site, the student site under student/.
 pages:
@@ -200,7 +200,7 @@ unit: setup
 
 ## Execute every chapter of the reader edition under nbval.
 nbval: setup
-	$(PY) tools/editions.py reader --clean --out $(NOTEBOOKS)
+	$(PY) -m tools.editions reader --clean --out $(NOTEBOOKS)
 	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(NOTEBOOKS)/
 
 # nbval skips the answer/check cells (tag nbval-skip); a chapter whose later

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import sys
 import time
 from pathlib import Path
 
@@ -34,7 +35,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--repeats", type=int, default=10)
     args = ap.parse_args(argv)
-    kit = _load(ROOT / "tools" / "kit.py", "kit")
+    sys.path.insert(0, str(ROOT))        # the tools package, when run as benchmarks/bench_kit_hash.py
+    from tools import kit
     space = _load(ROOT / "tests" / "test_student_kit.py", "test_student_kit").search_space
     digest = kit._kit_digest().digest
     t0 = time.process_time()

@@ -25,11 +25,8 @@ NBGRADER = Path(sys.executable).with_name("nbgrader")
 
 
 def tool(name):
-    """A module of tools/ (they are scripts, not a package)."""
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """A module of the ``tools`` package."""
+    return importlib.import_module(f"tools.{name}")
 
 
 def make_course(seed):

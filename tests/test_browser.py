@@ -35,15 +35,14 @@ they fail instead.
 """
 from __future__ import annotations
 
-import functools
-import http.server
 import os
 import re
-import threading
 from pathlib import Path
 from urllib.parse import unquote, urljoin, urlsplit
 
 import pytest
+
+from tools.serve import serve
 
 pytestmark = pytest.mark.browser
 
@@ -93,25 +92,13 @@ PAGES = _html_pages()
 
 
 # ----------------------------------------------------------------- fixtures
-class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, format, *args):  # noqa: A002 - signature of the base class
-        pass
-
-
 @pytest.fixture(scope="session")
 def site():
     """Serve _build/html on 127.0.0.1 on a free port; yield the base URL."""
     if not (HTML / "index.html").is_file():
         _unavailable(f"no built book at {HTML}/index.html: run `make book` first")
-    handler = functools.partial(_QuietHandler, directory=str(HTML))
-    server = http.server.ThreadingHTTPServer((LOCAL_HOST, 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://{LOCAL_HOST}:{server.server_address[1]}/"
-    finally:
-        server.shutdown()
-        server.server_close()
+    with serve(HTML, LOCAL_HOST) as base:
+        yield base + "/"
 
 
 @pytest.fixture(scope="session")

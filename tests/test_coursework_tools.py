@@ -2,8 +2,6 @@
 the nbgrader source notebook and the answer key (fast; no Sphinx, no nbgrader run)."""
 from __future__ import annotations
 
-import importlib.util
-import sys
 from pathlib import Path
 
 import jupytext
@@ -17,16 +15,7 @@ from prp3lib.exercises import Exercise, Param
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _tool(name):
-    sys.path.insert(0, str(ROOT / "tools"))
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-editions, course, answers, myst2md, bookconfig = (_tool(n) for n in ("editions", "course", "answers", "myst2md",
-                                                                      "bookconfig"))
+from tools import answers, bookconfig, course, editions, myst2md  # noqa: E402
 BIB = "@article{staicu2012, author = {Staicu, Stefan and Chablat, Damien}, title = {T}, year = {2012}}\n"
 MODEL = "MODEL_ANSWER: the two legs are symmetric."
 

@@ -1,7 +1,6 @@
 """tools/editions.py on a small synthetic chapter (independent of the book's chapters)."""
 from __future__ import annotations
 
-import importlib.util
 import os
 import re
 import subprocess
@@ -14,9 +13,7 @@ import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
 ROOT = Path(__file__).resolve().parent.parent
-_spec = importlib.util.spec_from_file_location("editions", ROOT / "tools" / "editions.py")
-editions = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(editions)
+from tools import editions  # noqa: E402
 
 STATEMENT = "Compute the total mass. Give `answer` in kg and check it with `check(\"demo-total-mass\", answer)`."
 SECRET = "SECRET_WORKED_SOLUTION"

@@ -115,10 +115,7 @@ def test_every_hub_link_is_distinct_and_names_its_chapter():
 
     (A real hub follows them in tests/test_hub.py.)
     """
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("bookconfig", ROOT / "tools" / "bookconfig.py")
-    bookconfig = sys.modules["bookconfig"] = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bookconfig)
+    from tools import bookconfig
     cfg = bookconfig.BookConfig(repository_url=REPO)
     launch_url = _launch_module().launch_url
     chapters = sorted(p.stem for p in (ROOT / "book").glob("[0-9][0-9]-*.md"))

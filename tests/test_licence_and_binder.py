@@ -162,17 +162,13 @@ def test_binder_and_the_install_cell_in_a_fresh_venv(tmp_path):
        binder/postBuild (as repo2docker runs it), each in a copy of the repository: prp3lib from
        the repository; every module the chapters and prp3lib import then imports.
     """
-    import functools
-    import http.server
-    import importlib.util
-    import threading
+    import importlib
     import zipfile
 
+    from tools.serve import serve
+
     def tool(name):
-        spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-        module = sys.modules.setdefault(name, importlib.util.module_from_spec(spec))
-        spec.loader.exec_module(module)
-        return module
+        return importlib.import_module(f"tools.{name}")
 
     python = shutil.which("python3.11")
     assert python, "python3.11 is needed (binder/runtime.txt)"
@@ -199,17 +195,12 @@ def test_binder_and_the_install_cell_in_a_fresh_venv(tmp_path):
     with zipfile.ZipFile(tmp_path / "kit.zip") as zf:
         wheel = next(n for n in zf.namelist() if n.endswith(".whl"))
         (assets / wheel.rsplit("/", 1)[1]).write_bytes(zf.read(wheel))
-    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(tmp_path / "www"))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    try:
+    with serve(tmp_path / "www") as base:
         cfg = tool("bookconfig").BookConfig(repository_url="https://github.com/test-org/test-book")
         cell = tool("editions").install_cell(cfg, edition="student").source
         assert cell.count("https://github.com/") == 1
-        cell = cell.replace("https://github.com/", f"http://127.0.0.1:{server.server_address[1]}/")
+        cell = cell.replace("https://github.com/", base + "/")
         run(py, "-c", cell)
-    finally:
-        server.shutdown()
     chapter_modules = sorted(_imported_modules(library=False))
     out = run(py, "-c", "import importlib, prp3lib, prp3lib.exercises as e\n"
                         f"for m in {chapter_modules!r}: importlib.import_module(m)\n"

@@ -1,7 +1,6 @@
 """The pieces of the PDF editions that need no browser: book/_ext/prp3_print.py and the
 outline mending of tools/pdf.py (tests/test_pdf.py checks the printed PDFs themselves)."""
 
-import importlib.util
 import sys
 from pathlib import Path
 
@@ -12,9 +11,7 @@ sys.path.insert(0, str(ROOT / "book" / "_ext"))
 
 from prp3_print import merge_visitors, single_page_index  # noqa: E402
 
-_spec = importlib.util.spec_from_file_location("prp3_pdf_tool", ROOT / "tools" / "pdf.py")
-pdf_tool = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(pdf_tool)
+from tools import pdf as pdf_tool  # noqa: E402
 
 
 def test_single_page_visitors_keep_the_html_ones_and_their_own():

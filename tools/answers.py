@@ -3,10 +3,10 @@
 
 Usage::
 
-    python tools/answers.py [--out _build/answers] --student ID [--secret S | --secret-file F | --course DIR]
-    python tools/answers.py [--out _build/answers] --roster roster.csv [secret options]
-    python tools/answers.py [--out _build/answers]                 # the book's numbers ("book")
-    python tools/answers.py [--out _build/answers] --seed N        # the older per-seed key
+    python -m tools.answers [--out _build/answers] --student ID [--secret S | --secret-file F | --course DIR]
+    python -m tools.answers [--out _build/answers] --roster roster.csv [secret options]
+    python -m tools.answers [--out _build/answers]                 # the book's numbers ("book")
+    python -m tools.answers [--out _build/answers] --seed N        # the older per-seed key
 
 (``make answers STUDENT=id``, ``make answers ROSTER=file.csv``, ``make answers``; ``SECRET=``,
 ``SECRET_FILE=`` or ``COURSE=`` give the course secret, by default ``_build/course/prp3-secret.txt``.)

@@ -3,7 +3,7 @@
 
 Usage::
 
-    python tools/course.py [--out _build/course] [--seed N] [CHAPTER.md ...]
+    python -m tools.course [--out _build/course] [--seed N] [CHAPTER.md ...]
     cd _build/course && nbgrader generate_assignment 03-geometry     # then autograde, generate_feedback, export
 
 The course directory holds ``nbgrader_config.py`` (the grading preprocessors,
@@ -48,9 +48,7 @@ from pathlib import Path
 
 import nbformat
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import editions  # noqa: E402
-import prp3_grading  # noqa: E402
+from . import editions, prp3_grading
 
 ROOT = editions.ROOT
 POINTS = 1

@@ -3,7 +3,7 @@
 
 Usage::
 
-    python tools/course_setup.py [--course _build/course] [--user prp3-kernel] [--no-lock-instructor]
+    python -m tools.course_setup [--course _build/course] [--user prp3-kernel] [--no-lock-instructor]
 
 It makes the operating-system boundary between a submission and the grader:
 
@@ -52,11 +52,9 @@ class SetupError(RuntimeError):
 
 
 def _tool(name):
-    import importlib.util
-    spec = importlib.util.spec_from_file_location(name, TOOLS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """A module of this package, imported when first needed (``kit`` and the grader import much)."""
+    import importlib
+    return importlib.import_module(f".{name}", __package__)
 
 
 def as_user(user, argv, **kwargs):

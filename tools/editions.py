@@ -3,9 +3,9 @@
 
 Usage::
 
-    python tools/editions.py reader  [--book book] [--out _build/notebooks] [--seed N] [CHAPTER.md ...]
-    python tools/editions.py student [--book book] [--out _build/student]   [--seed N] [CHAPTER.md ...]
-    python tools/editions.py student --format myst --out _build/student-src/book   # the student site's sources
+    python -m tools.editions reader  [--book book] [--out _build/notebooks] [--seed N] [CHAPTER.md ...]
+    python -m tools.editions student [--book book] [--out _build/student]   [--seed N] [CHAPTER.md ...]
+    python -m tools.editions student --format myst --out _build/student-src/book   # the student site's sources
 
 The chapters ``book/NN-*.md`` (MyST Markdown notebooks, read with jupytext) are
 the only source of the book. This tool turns them into ``.ipynb`` files, without
@@ -64,9 +64,7 @@ from pathlib import Path
 import jupytext
 import nbformat
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import bookconfig  # noqa: E402
-import myst2md  # noqa: E402
+from . import bookconfig, myst2md
 
 ROOT = Path(__file__).resolve().parent.parent
 ANSWER_SOURCE = "answer = ...  # your answer"

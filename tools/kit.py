@@ -3,7 +3,7 @@
 
 Usage::
 
-    python tools/kit.py [--out _build/student-kit.zip] [--seed N] [--iterations 1000000]
+    python -m tools.kit [--out _build/student-kit.zip] [--seed N] [--iterations 1000000]
 
 The zip holds one folder, ``prp3-student-kit/``:
 
@@ -36,8 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import editions  # noqa: E402
+from . import editions
 
 ROOT = editions.ROOT
 TOOLS = Path(__file__).resolve().parent

@@ -4,7 +4,7 @@
 Usage::
 
     nbgrader export --to grades.csv                         # in the course directory
-    python tools/lms_grades.py grades.csv --out grades-lms.csv
+    python -m tools.lms_grades grades.csv --out grades-lms.csv
 
 ``nbgrader export`` writes one row per student and assignment (``assignment, duedate,
 timestamp, student_id, last_name, first_name, email, raw_score, late_submission_penalty,

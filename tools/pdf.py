@@ -3,9 +3,9 @@
 
 Usage::
 
-    python tools/pdf.py --book . --out _build/pdf/prp3-book.pdf                          # make pdf
-    python tools/pdf.py --book _build/student-src --out _build/pdf/prp3-book-student.pdf  # make student-pdf
-    python tools/pdf.py --out x.pdf --no-build --png _build/pdf/png --pages 1,2,40         # pages as PNG
+    python -m tools.pdf --book . --out _build/pdf/prp3-book.pdf                          # make pdf
+    python -m tools.pdf --book _build/student-src --out _build/pdf/prp3-book-student.pdf  # make student-pdf
+    python -m tools.pdf --out x.pdf --no-build --png _build/pdf/png --pages 1,2,40         # pages as PNG
 
 Two stages:
 
@@ -29,18 +29,16 @@ the local server, and every other request is refused.
 from __future__ import annotations
 
 import argparse
-import contextlib
-import functools
-import http.server
 import os
 import re
 import shutil
 import subprocess
 import sys
-import threading
 import time
 import unicodedata
 from pathlib import Path
+
+from .serve import serve
 
 ROOT = Path(__file__).resolve().parent.parent
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
@@ -83,24 +81,6 @@ def single_page(book: Path, jupyter_book: Path | None = None) -> Path:
     if not index.is_file():
         raise PdfError(f"the single-page build wrote no {index}")
     return index
-
-
-@contextlib.contextmanager
-def serve(folder: Path):
-    """Serve ``folder`` on 127.0.0.1 (a free port); yields the base URL."""
-    class Quiet(http.server.SimpleHTTPRequestHandler):
-        def log_message(self, *args):
-            pass
-
-    handler = functools.partial(Quiet, directory=str(folder))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{server.server_address[1]}"
-    finally:
-        server.shutdown()
-        server.server_close()
 
 
 # JavaScript run in the page before printing -------------------------------------------

@@ -3,7 +3,7 @@
 
 Usage::
 
-    python tools/student_site.py [--out _build/student-src] [--seed N]
+    python -m tools.student_site [--out _build/student-src] [--seed N]
     jupyter-book build _build/student-src -W -n --keep-going --all     # (make student)
 
 The folder gets
@@ -27,8 +27,7 @@ from pathlib import Path
 
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import editions  # noqa: E402
+from . import editions
 
 ROOT = editions.ROOT
 DEFAULT_OUT = ROOT / "_build" / "student-src"

@@ -22,6 +22,8 @@
 """
 from __future__ import annotations
 
+import importlib
+import importlib.util
 import os
 import re
 import sys
@@ -41,12 +43,13 @@ def _root(app):
 
 
 def _tools(app):
-    tools = str(_root(app) / "tools")
-    if tools not in sys.path:
-        sys.path.insert(0, tools)
-    import bookconfig
-    import editions
-    return bookconfig, editions
+    """The project's ``tools`` package (of the book's root, wherever the build runs from)."""
+    if "tools" not in sys.modules:
+        init = _root(app) / "tools" / "__init__.py"
+        spec = importlib.util.spec_from_file_location("tools", init, submodule_search_locations=[str(init.parent)])
+        sys.modules["tools"] = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(sys.modules["tools"])
+    return importlib.import_module("tools.bookconfig"), importlib.import_module("tools.editions")
 
 
 def _seed():

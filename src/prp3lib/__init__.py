@@ -17,7 +17,7 @@ from importlib.metadata import version as _version
 
 try:  # one source: the version of pyproject.toml, as installed (pip install -e . or the wheel)
     __version__ = _version("prp3lib")
-except _NotInstalled:  # pragma: no cover - a source tree on sys.path, never installed
+except _NotInstalled:  # pragma: no cover - a source checkout imported without installing
     __version__ = "0+unknown"
 
 from .errors import PRP3Error, SingularityError, WorkspaceError
@@ -27,11 +27,10 @@ from .trajectory import CosineTrajectory, PoseTrajectory, QuinticTrajectory
 __all__ = ["PRP3Error", "SingularityError", "WorkspaceError", "LEGS", "Robot",
            "CosineTrajectory", "QuinticTrajectory", "PoseTrajectory"]
 
-try:  # the kinematics and dynamics layers
-    from .kinematics import Kinematics, inverse_kinematics
-    from .virtual_work import Dynamics, inverse_dynamics
-    __all__ += ["Kinematics", "inverse_kinematics", "Dynamics", "inverse_dynamics"]
-    from .direct_kinematics import ForwardKinematics, forward_kinematics
-    __all__ += ["ForwardKinematics", "forward_kinematics"]
-except ImportError:  # pragma: no cover - during bootstrap only
-    pass
+# the kinematics and dynamics layers (they import the modules above, never this package)
+from .kinematics import Kinematics, inverse_kinematics
+from .virtual_work import Dynamics, inverse_dynamics
+from .direct_kinematics import ForwardKinematics, forward_kinematics
+
+__all__ += ["Kinematics", "inverse_kinematics", "Dynamics", "inverse_dynamics",
+            "ForwardKinematics", "forward_kinematics"]
