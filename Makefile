@@ -24,6 +24,11 @@ MJ_STAMP  := $(MATHJAX)/.vendored
 MJ_SRC    := node_modules/mathjax
 HTML      := _build/html
 NOTEBOOKS := _build/notebooks
+# each edition's chapters executed once (tools.execute), reused by the HTML and PDF builds
+EXECUTED  := _build/executed
+EXECUTE_READER  = $(PY) -m tools.editions reader --clean --out $(NOTEBOOKS) && \
+                  $(PY) -m tools.execute reader --notebooks $(NOTEBOOKS) --out $(EXECUTED)/reader
+EXECUTE_STUDENT = PRP3_SEED="$(SEED)" $(PY) -m tools.execute student --notebooks $(STUDENT) --out $(EXECUTED)/student
 STUDENT   ?= _build/student
 STUDENT_SRC := _build/student-src
 KIT       := _build/student-kit.zip
@@ -93,13 +98,17 @@ $(MJ_STAMP): node_modules/.package-lock.json
 	@touch $@
 
 # ---------------------------------------------------------------- book and editions
-# execute_notebooks: force (in _config.yml) plus --all (fresh Sphinx environment)
-# and an emptied _build/html: every page is re-read, every chapter re-executed,
-# every warning re-reported, and no stale page of a removed chapter survives.
-## Build the HTML book (reader edition) with -W -n; executes every chapter.
+# Each chapter is executed once, by tools.execute (the reader edition, in parallel kernels;
+# again only when the chapter, prp3lib or requirements.txt changed), and the build shows those
+# outputs (PRP3_EXECUTED: book/_ext/prp3_course.py). Without PRP3_EXECUTED, _config.yml's
+# execute_notebooks: force executes every chapter in the build. --all (fresh Sphinx environment)
+# and an emptied _build/html: every page is re-read, every warning re-reported, and no stale
+# page of a removed chapter survives.
+## Build the HTML book (reader edition) with -W -n; every chapter executed (once: make nbval's run).
 book: setup
+	$(EXECUTE_READER)
 	rm -rf $(HTML)
-	$(JB) build . -W -n --keep-going --all
+	PRP3_EXECUTED=$(abspath $(EXECUTED)/reader) $(JB) build . -W -n --keep-going --all
 	@echo "Start page: $(abspath $(HTML)/index.html)"
 
 ## Write the .ipynb of every chapter, without outputs: _build/notebooks (reader) and _build/student.
@@ -116,7 +125,8 @@ student-notebooks: setup
 ## Student edition (SEED=N: numbers of seed N): notebooks and HTML site in _build/student, and _build/student-kit.zip.
 student: student-notebooks
 	$(PY) -m tools.student_site --out $(STUDENT_SRC) --seed "$(SEED)"
-	PRP3_SEED="$(SEED)" $(JB) build $(STUDENT_SRC) -W -n --keep-going --all
+	$(EXECUTE_STUDENT)
+	PRP3_SEED="$(SEED)" PRP3_EXECUTED=$(abspath $(EXECUTED)/student) $(JB) build $(STUDENT_SRC) -W -n --keep-going --all
 	rm -rf $(STUDENT)/html && cp -R $(STUDENT_SRC)/_build/html $(STUDENT)/html
 	$(PY) -m tools.kit --out $(KIT) --seed "$(SEED)"
 	@echo "Student site: $(abspath $(STUDENT)/html/index.html)"
@@ -157,11 +167,14 @@ answers: setup
 # again (without them, the chapters are executed once here).
 ## The reader's book as one PDF (A4, outline, solutions printed open): _build/pdf/prp3-book.pdf.
 pdf: setup
-	$(PY) -m tools.pdf --book . --out $(READER_PDF)
+	$(EXECUTE_READER)
+	PRP3_EXECUTED=$(abspath $(EXECUTED)/reader) $(PY) -m tools.pdf --book . --out $(READER_PDF)
 
 ## The student edition as one PDF (no solutions): _build/pdf/prp3-book-student.pdf.
 student-pdf: setup $(STUDENT_SRC)/_config.yml
-	PRP3_SEED="$(SEED)" $(PY) -m tools.pdf --book $(STUDENT_SRC) --out $(STUDENT_PDF)
+	$(PY) -m tools.editions student --out $(STUDENT) --seed "$(SEED)"
+	$(EXECUTE_STUDENT)
+	PRP3_SEED="$(SEED)" PRP3_EXECUTED=$(abspath $(EXECUTED)/student) $(PY) -m tools.pdf --book $(STUDENT_SRC) --out $(STUDENT_PDF)
 
 # the student site's sources, rewritten only when a source of theirs is newer (`make student` writes them too)
 $(STUDENT_SRC)/_config.yml: $(wildcard book/*.md book/*.bib) _config.yml _toc.yml tools/student_site.py tools/editions.py
@@ -198,16 +211,18 @@ check: setup
 unit: setup
 	$(PYTEST) -n $(CHECK_JOBS) -m "not browser and not coursework and not pdf" --doctest-modules src/prp3lib tests
 
-## Execute every chapter of the reader edition under nbval.
+# tools.execute runs every notebook of the edition, in parallel kernels: a cell that raises
+# fails it (what nbval --nbval-lax checked, in one execution that the builds then show).
+## Execute every chapter of the reader edition (a failing cell fails it); the book shows these outputs.
 nbval: setup
-	$(PY) -m tools.editions reader --clean --out $(NOTEBOOKS)
-	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(NOTEBOOKS)/
+	$(EXECUTE_READER)
 
-# nbval skips the answer/check cells (tag nbval-skip); a chapter whose later
-# cells use a variable set only in a removed solution cell fails here.
-## Write the student edition and execute every chapter of it under nbval.
+# Every cell runs, the answer placeholders and their checks (tag nbval-skip) too, as the
+# student site shows them; a chapter whose later cells use a variable set only in a removed
+# solution cell fails here, and one that reads a name only the nbval-skip cells bind too.
+## Write the student edition and execute every chapter of it (once: the student site shows these outputs).
 test-student: student-notebooks
-	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(STUDENT)/*.ipynb
+	$(EXECUTE_STUDENT)
 
 # test_student_site.py searches _build/student and the kit for every reference answer;
 # test_student_kit.py installs the kit in a fresh python3.11 venv (minutes: pip's cache

@@ -83,6 +83,28 @@ def _config_inited(app: Sphinx, config) -> None:
     config.html_theme_options = options
 
 
+def _use_executed(app: Sphinx, config) -> None:
+    """With ``PRP3_EXECUTED`` (a folder of tools.execute), show its outputs instead of executing again.
+
+    The chapters' outputs go into a fresh jupyter-cache and myst-nb reads them from there
+    (``execute_notebooks: cache``, for this build only); a chapter without its executed
+    notebook, or whose code differs from it, is a warning (with -W, the build fails).
+    """
+    executed = os.environ.get("PRP3_EXECUTED", "").strip()
+    if not executed:
+        return
+    _tools(app)
+    execute = importlib.import_module("tools.execute")
+    src = Path(app.srcdir)
+    cache = src / "_build" / ".jupyter_cache_executed"
+    chapters = sorted((src / "book").glob("[0-9][0-9]-*.md"))
+    for problem in execute.prefill(cache, chapters, Path(executed).resolve(), config.myst_enable_extensions or ()):
+        logger.warning(f"prp3: {problem}")
+    config.nb_execution_mode = "cache"
+    config.nb_execution_cache_path = str(cache)
+    logger.info(f"prp3: {len(chapters)} chapters' outputs from {executed} (executed once by tools.execute)")
+
+
 def launch_url(cfg, edition, kind, service, pagename):
     """The launch URL of ``pagename`` (``book/NN-x``) on ``service`` ("binder", "jupyterhub", "colab")."""
     org, repo = cfg.github
@@ -166,6 +188,7 @@ def setup(app: Sphinx):
     app.add_config_value("prp3_root", "", "html")
     app.add_config_value("prp3_pages_branch", "gh-pages", "html")
     app.connect("config-inited", _config_inited)
+    app.connect("config-inited", _use_executed)
     app.connect("doctree-resolved", _download_link)
     app.connect("html-page-context", _page_context, priority=510)
     app.connect("build-finished", _write_notebooks)
