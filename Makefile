@@ -123,12 +123,16 @@ student-notebooks: setup
 # The student site is a second Jupyter Book, written from the same chapters into
 # _build/student-src (tools/student_site.py) and built there.
 ## Student edition (SEED=N: numbers of seed N): notebooks and HTML site in _build/student, and _build/student-kit.zip.
+# The kit (its answer hashes: a minute of one core) is written beside the execution and the site build.
 student: student-notebooks
 	$(PY) -m tools.student_site --out $(STUDENT_SRC) --seed "$(SEED)"
-	$(EXECUTE_STUDENT)
-	PRP3_SEED="$(SEED)" PRP3_EXECUTED=$(abspath $(EXECUTED)/student) $(JB) build $(STUDENT_SRC) -W -n --keep-going --all
+	$(PY) -m tools.kit --out $(KIT) --seed "$(SEED)" & kit=$$!; \
+	{ $(EXECUTE_STUDENT) && \
+	  PRP3_SEED="$(SEED)" PRP3_EXECUTED=$(abspath $(EXECUTED)/student) $(JB) build $(STUDENT_SRC) -W -n --keep-going --all; }; \
+	site=$$?; wait $$kit; kit=$$?; \
+	if [ $$kit != 0 ]; then echo "error: the student kit (tools.kit) failed, exit $$kit" >&2; fi; \
+	[ $$site = 0 ] && [ $$kit = 0 ]
 	rm -rf $(STUDENT)/html && cp -R $(STUDENT_SRC)/_build/html $(STUDENT)/html
-	$(PY) -m tools.kit --out $(KIT) --seed "$(SEED)"
 	@echo "Student site: $(abspath $(STUDENT)/html/index.html)"
 	@echo "Student kit:  $(abspath $(KIT))"
 
@@ -236,9 +240,10 @@ test-coursework: student
 test-pdf: pdf student-pdf
 	$(PYTEST) -v -p no:cacheprovider -m pdf tests/test_pdf.py
 
+# Each pytest-xdist worker (CHECK_JOBS: one per core) serves the book and drives a Chromium of its own.
 ## Browser test of the built book (needs `make book` first).
 browser: setup
-	$(PYTEST) -v -m browser tests/test_browser.py
+	$(PYTEST) -v -n $(CHECK_JOBS) -m browser tests/test_browser.py
 
 ## Every live widget of the book in JupyterLab (headless Chromium): sliders moved, figures checked, saves.
 browser-lab: setup

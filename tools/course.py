@@ -258,7 +258,7 @@ def main(argv=None):
     seed = int(args.seed) if args.seed.strip() else None
     roster = None
     if args.roster.strip():
-        import answers
+        from . import answers
         roster = answers.read_roster(args.roster.strip())
     written = write_course(args.out, args.chapters, seed, roster)
     print(f"nbgrader course: {len(written)} assignment(s) in {args.out}/source (seed {seed})")
