@@ -26,9 +26,8 @@ HTML      := _build/html
 NOTEBOOKS := _build/notebooks
 # each edition's chapters executed once (tools.execute), reused by the HTML and PDF builds
 EXECUTED  := _build/executed
-EXECUTE_READER  = $(PY) -m tools.editions reader --clean --out $(NOTEBOOKS) && \
-                  $(PY) -m tools.execute reader --notebooks $(NOTEBOOKS) --out $(EXECUTED)/reader
-EXECUTE_STUDENT = PRP3_SEED="$(SEED)" $(PY) -m tools.execute student --notebooks $(STUDENT) --out $(EXECUTED)/student
+EXECUTE_READER  = $(PY) -m tools.execute reader --out $(EXECUTED)/reader
+EXECUTE_STUDENT = PRP3_SEED="$(SEED)" $(PY) -m tools.execute student --seed "$(SEED)" --out $(EXECUTED)/student
 STUDENT   ?= _build/student
 STUDENT_SRC := _build/student-src
 KIT       := _build/student-kit.zip
@@ -176,7 +175,6 @@ pdf: setup
 
 ## The student edition as one PDF (no solutions): _build/pdf/prp3-book-student.pdf.
 student-pdf: setup $(STUDENT_SRC)/_config.yml
-	$(PY) -m tools.editions student --out $(STUDENT) --seed "$(SEED)"
 	$(EXECUTE_STUDENT)
 	PRP3_SEED="$(SEED)" PRP3_EXECUTED=$(abspath $(EXECUTED)/student) $(PY) -m tools.pdf --book $(STUDENT_SRC) --out $(STUDENT_PDF)
 
@@ -194,15 +192,20 @@ pages:
 
 # ---------------------------------------------------------------- tests
 ## Everything CI runs: unit tests, nbval of both editions, both sites, the kit, nbgrader, the browser tests, both PDFs.
+# On two cores: each edition executed once (nbval, test-student), the two sites built side by side,
+# then the coursework tests (one core: pip, nbgrader's kernels, a hub) beside the browser tests and
+# the PDFs (whose log follows theirs). Every stage runs; a failing one fails `make test`.
 test: setup
 	$(MAKE) --no-print-directory unit
 	$(MAKE) --no-print-directory nbval
-	$(MAKE) --no-print-directory book
-	$(MAKE) --no-print-directory browser
 	$(MAKE) --no-print-directory test-student
-	$(MAKE) --no-print-directory test-coursework
-	$(MAKE) --no-print-directory test-pdf
-	$(MAKE) --no-print-directory browser-lab
+	$(MAKE) --no-print-directory -j2 -O book student
+	@mkdir -p _build
+	{ $(MAKE) --no-print-directory browser && $(MAKE) --no-print-directory test-pdf && \
+	  $(MAKE) --no-print-directory browser-lab; } > _build/test-browsers.log 2>&1 & web=$$!; \
+	$(COURSEWORK_TESTS); coursework=$$?; wait $$web; web=$$?; \
+	echo "---- make browser test-pdf browser-lab (beside the coursework tests): exit $$web"; \
+	cat _build/test-browsers.log; [ $$coursework = 0 ] && [ $$web = 0 ]
 
 # The loop to run before every commit: what `make unit` runs minus the tests marked slow
 # (pytest.ini), on CHECK_JOBS workers (pytest-xdist; auto: one per core).
@@ -233,8 +236,10 @@ test-student: student-notebooks
 # helps); test_nbgrader.py is the round trip and test_grading.py the cheats (both as root: the
 # grading kernel runs as the user prp3-kernel-test); test_launch.py builds a small site.
 ## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader and its cheats, launch links.
+# on every core (CHECK_JOBS); the tests of the one nbgrader course keep to one worker (tests/conftest.py)
+COURSEWORK_TESTS = $(PYTEST) -v -p no:cacheprovider -n $(CHECK_JOBS) --dist loadgroup -m coursework tests/
 test-coursework: student
-	$(PYTEST) -v -p no:cacheprovider -m coursework tests/
+	$(COURSEWORK_TESTS)
 
 ## Build both PDFs, then check them (tests/test_pdf.py): pages, outline, math, chapters, links, solutions.
 test-pdf: pdf student-pdf

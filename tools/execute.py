@@ -2,12 +2,13 @@
 
 Usage::
 
-    python -m tools.execute reader  [--notebooks _build/notebooks] [--jobs N]   # make nbval
-    python -m tools.execute student [--notebooks _build/student] [--jobs N]     # make test-student
+    python -m tools.execute reader  [--jobs N]              # make nbval
+    python -m tools.execute student [--seed N] [--jobs N]   # make test-student
+    python -m tools.execute student --notebooks DIR         # the notebooks of DIR instead
 
-Every notebook of an edition (``tools.editions`` writes them without outputs) is executed
-in its own kernel, ``--jobs`` at a time (default: one per core), into
-``_build/executed/<edition>/``. **The execution is the check**: a cell that raises (one
+Every notebook of an edition (written by ``tools.editions``, without outputs, into
+``_build/executed/<edition>-notebooks/``, a copy of this tool's own) is executed in its own
+kernel, ``--jobs`` at a time (default: one per core), into ``_build/executed/<edition>/``. **The execution is the check**: a cell that raises (one
 not tagged ``raises-exception``) fails the command, which names the chapter, the cell and
 the error; nothing is written for a failed notebook. What nbval's ``--nbval-lax`` run proved
 before, that every notebook of the edition runs in the current environment, this proves
@@ -51,7 +52,7 @@ from . import editions
 
 ROOT = editions.ROOT
 EXECUTED = ROOT / "_build" / "executed"
-DEFAULT_NOTEBOOKS = {"reader": ROOT / "_build" / "notebooks", "student": ROOT / "_build" / "student"}
+EDITIONS = ("reader", "student")
 #: The id of the install cell that tools.editions puts first in every notebook edition.
 INSTALL_ID = "prp3-setup"
 INSTALL_FIRST_LINE = "# Set-up for Colab, a JupyterHub or Binder"
@@ -300,14 +301,25 @@ def prefill(cache_path, chapters, executed, md_extensions=()) -> list[str]:
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("edition", choices=sorted(DEFAULT_NOTEBOOKS))
-    ap.add_argument("--notebooks", type=Path, help="the edition's notebooks (default: _build/notebooks, _build/student)")
+    ap.add_argument("edition", choices=EDITIONS)
+    ap.add_argument("--notebooks", type=Path, help="execute these notebooks (default: write the edition "
+                                                   "into _build/executed/EDITION-notebooks)")
+    ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
     ap.add_argument("--out", type=Path, help="the executed notebooks (default: _build/executed/EDITION)")
     ap.add_argument("--jobs", type=int, default=int(os.environ.get("EXECUTE_JOBS") or 0) or None,
                     help="kernels at a time (default: one per core, or EXECUTE_JOBS)")
     args = ap.parse_args(argv)
-    notebooks = args.notebooks or DEFAULT_NOTEBOOKS[args.edition]
     out = args.out or EXECUTED / args.edition
+    notebooks = args.notebooks
+    if notebooks is None:
+        notebooks = EXECUTED / f"{args.edition}-notebooks"
+        shutil.rmtree(notebooks, ignore_errors=True)
+        seed = int(args.seed) if str(args.seed).strip() else None
+        _, problems = editions.write_edition(editions.book_chapters(ROOT / "book"), ROOT / "book", notebooks,
+                                             args.edition, seed=seed)
+        if problems:
+            print("error: " + "\n".join(problems), file=sys.stderr)
+            return 1
     problems = []
     if args.edition == "student":
         for path in sorted(Path(notebooks).glob("*.ipynb")):
