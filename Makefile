@@ -121,8 +121,8 @@ student-notebooks: setup
 
 # The student site is a second Jupyter Book, written from the same chapters into
 # _build/student-src (tools/student_site.py) and built there.
-## Student edition (SEED=N: numbers of seed N): notebooks and HTML site in _build/student, and _build/student-kit.zip.
 # The kit (its answer hashes: a minute of one core) is written beside the execution and the site build.
+## Student edition (SEED=N: numbers of seed N): notebooks and HTML site in _build/student, and _build/student-kit.zip.
 student: student-notebooks
 	$(PY) -m tools.student_site --out $(STUDENT_SRC) --seed "$(SEED)"
 	$(PY) -m tools.kit --out $(KIT) --seed "$(SEED)" & kit=$$!; \
@@ -191,10 +191,10 @@ pages:
 	@echo "Publish with: $(BIN)/ghp-import -n -p -f -b gh-pages $(PAGES)"
 
 # ---------------------------------------------------------------- tests
-## Everything CI runs: unit tests, nbval of both editions, both sites, the kit, nbgrader, the browser tests, both PDFs.
 # On two cores: each edition executed once (nbval, test-student), the two sites built side by side,
-# then the coursework tests (one core: pip, nbgrader's kernels, a hub) beside the browser tests and
-# the PDFs (whose log follows theirs). Every stage runs; a failing one fails `make test`.
+# then the coursework tests (pip, nbgrader's kernels, a hub) beside the browser tests and the PDFs
+# (whose log follows theirs). Every stage runs; a failing one fails `make test`.
+## Everything CI runs: unit tests, each edition executed once, both sites, the kit, nbgrader, the browser tests, both PDFs.
 test: setup
 	$(MAKE) --no-print-directory unit
 	$(MAKE) --no-print-directory nbval
@@ -235,9 +235,9 @@ test-student: student-notebooks
 # test_student_kit.py installs the kit in a fresh python3.11 venv (minutes: pip's cache
 # helps); test_nbgrader.py is the round trip and test_grading.py the cheats (both as root: the
 # grading kernel runs as the user prp3-kernel-test); test_launch.py builds a small site.
-## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader and its cheats, launch links.
-# on every core (CHECK_JOBS); the tests of the one nbgrader course keep to one worker (tests/conftest.py)
+# On every core (CHECK_JOBS); the tests of the one nbgrader course keep to one worker (tests/conftest.py).
 COURSEWORK_TESTS = $(PYTEST) -v -p no:cacheprovider -n $(CHECK_JOBS) --dist loadgroup -m coursework tests/
+## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader and its cheats, launch links.
 test-coursework: student
 	$(COURSEWORK_TESTS)
 
