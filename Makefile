@@ -24,6 +24,10 @@ MJ_STAMP  := $(MATHJAX)/.vendored
 MJ_SRC    := node_modules/mathjax
 HTML      := _build/html
 NOTEBOOKS := _build/notebooks
+# each edition's chapters executed once (tools.execute), reused by the HTML and PDF builds
+EXECUTED  := _build/executed
+EXECUTE_READER  = $(PY) -m tools.execute reader --out $(EXECUTED)/reader
+EXECUTE_STUDENT = PRP3_SEED="$(SEED)" $(PY) -m tools.execute student --seed "$(SEED)" --out $(EXECUTED)/student
 STUDENT   ?= _build/student
 STUDENT_SRC := _build/student-src
 KIT       := _build/student-kit.zip
@@ -93,32 +97,41 @@ $(MJ_STAMP): node_modules/.package-lock.json
 	@touch $@
 
 # ---------------------------------------------------------------- book and editions
-# execute_notebooks: force (in _config.yml) plus --all (fresh Sphinx environment)
-# and an emptied _build/html: every page is re-read, every chapter re-executed,
-# every warning re-reported, and no stale page of a removed chapter survives.
-## Build the HTML book (reader edition) with -W -n; executes every chapter.
+# Each chapter is executed once, by tools.execute (the reader edition, in parallel kernels;
+# again only when the chapter, prp3lib or requirements.txt changed), and the build shows those
+# outputs (PRP3_EXECUTED: book/_ext/prp3_course.py). Without PRP3_EXECUTED, _config.yml's
+# execute_notebooks: force executes every chapter in the build. --all (fresh Sphinx environment)
+# and an emptied _build/html: every page is re-read, every warning re-reported, and no stale
+# page of a removed chapter survives.
+## Build the HTML book (reader edition) with -W -n; every chapter executed (once: make nbval's run).
 book: setup
+	$(EXECUTE_READER)
 	rm -rf $(HTML)
-	$(JB) build . -W -n --keep-going --all
+	PRP3_EXECUTED=$(abspath $(EXECUTED)/reader) $(JB) build . -W -n --keep-going --all
 	@echo "Start page: $(abspath $(HTML)/index.html)"
 
 ## Write the .ipynb of every chapter, without outputs: _build/notebooks (reader) and _build/student.
 notebooks: setup
-	$(PY) tools/editions.py reader --clean --out $(NOTEBOOKS) --seed "$(SEED)"
-	$(PY) tools/editions.py student --clean --out $(STUDENT) --seed "$(SEED)"
+	$(PY) -m tools.editions reader --clean --out $(NOTEBOOKS) --seed "$(SEED)"
+	$(PY) -m tools.editions student --clean --out $(STUDENT) --seed "$(SEED)"
 
 ## Write only the student notebooks into _build/student (SEED=N: numbers of seed N).
 student-notebooks: setup
-	$(PY) tools/editions.py student --clean --out $(STUDENT) --seed "$(SEED)"
+	$(PY) -m tools.editions student --clean --out $(STUDENT) --seed "$(SEED)"
 
 # The student site is a second Jupyter Book, written from the same chapters into
 # _build/student-src (tools/student_site.py) and built there.
+# The kit (its answer hashes: a minute of one core) is written beside the execution and the site build.
 ## Student edition (SEED=N: numbers of seed N): notebooks and HTML site in _build/student, and _build/student-kit.zip.
 student: student-notebooks
-	$(PY) tools/student_site.py --out $(STUDENT_SRC) --seed "$(SEED)"
-	PRP3_SEED="$(SEED)" $(JB) build $(STUDENT_SRC) -W -n --keep-going --all
+	$(PY) -m tools.student_site --out $(STUDENT_SRC) --seed "$(SEED)"
+	$(PY) -m tools.kit --out $(KIT) --seed "$(SEED)" & kit=$$!; \
+	{ $(EXECUTE_STUDENT) && \
+	  PRP3_SEED="$(SEED)" PRP3_EXECUTED=$(abspath $(EXECUTED)/student) $(JB) build $(STUDENT_SRC) -W -n --keep-going --all; }; \
+	site=$$?; wait $$kit; kit=$$?; \
+	if [ $$kit != 0 ]; then echo "error: the student kit (tools.kit) failed, exit $$kit" >&2; fi; \
+	[ $$site = 0 ] && [ $$kit = 0 ]
 	rm -rf $(STUDENT)/html && cp -R $(STUDENT_SRC)/_build/html $(STUDENT)/html
-	$(PY) tools/kit.py --out $(KIT) --seed "$(SEED)"
 	@echo "Student site: $(abspath $(STUDENT)/html/index.html)"
 	@echo "Student kit:  $(abspath $(KIT))"
 
@@ -126,12 +139,12 @@ student: student-notebooks
 KERNEL_USER ?= prp3-kernel
 ## nbgrader course directory in _build/course (SEED=N, ROSTER=csv, CHAPTERS=book/NN-x.md ...) with its grading kernel; see book/instructors.md.
 course: setup
-	$(PY) tools/course.py --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)" $(CHAPTERS)
+	$(PY) -m tools.course --out $(COURSE) --seed "$(SEED)" --roster "$(ROSTER)" $(CHAPTERS)
 	$(MAKE) --no-print-directory course-setup
 
 ## The course's grading kernel (as root): user KERNEL_USER, kernel/env with the student kit, permissions, boundary check.
 course-setup: setup
-	$(PY) tools/course_setup.py --course $(COURSE) --user $(KERNEL_USER)
+	$(PY) -m tools.course_setup --course $(COURSE) --user $(KERNEL_USER)
 
 # The student notebooks' first cell installs RELEASE_WHEEL from the GitHub release v$(VERSION)
 # (tools/bookconfig.py release_source): attach it to that release.
@@ -148,7 +161,7 @@ release: student
 ## Answer sheets (HTML + JSON) in _build/answers, instructors only: STUDENT=id, or ROSTER=file.csv (header id),
 ## or the book's numbers; the course secret from COURSE=dir (default _build/course), SECRET= or SECRET_FILE=.
 answers: setup
-	$(PY) tools/answers.py --out $(ANSWERS) --seed "$(SEED)" --student "$(if $(filter _build/student,$(STUDENT)),,$(STUDENT))" --roster "$(ROSTER)" \
+	$(PY) -m tools.answers --out $(ANSWERS) --seed "$(SEED)" --student "$(if $(filter _build/student,$(STUDENT)),,$(STUDENT))" --roster "$(ROSTER)" \
 	  --secret "$(SECRET)" --secret-file "$(SECRET_FILE)" --course "$(COURSE)"
 
 # The PDF editions print the single-page HTML build (tools/pdf.py) with Debian's Chromium.
@@ -157,15 +170,17 @@ answers: setup
 # again (without them, the chapters are executed once here).
 ## The reader's book as one PDF (A4, outline, solutions printed open): _build/pdf/prp3-book.pdf.
 pdf: setup
-	$(PY) tools/pdf.py --book . --out $(READER_PDF)
+	$(EXECUTE_READER)
+	PRP3_EXECUTED=$(abspath $(EXECUTED)/reader) $(PY) -m tools.pdf --book . --out $(READER_PDF)
 
 ## The student edition as one PDF (no solutions): _build/pdf/prp3-book-student.pdf.
 student-pdf: setup $(STUDENT_SRC)/_config.yml
-	PRP3_SEED="$(SEED)" $(PY) tools/pdf.py --book $(STUDENT_SRC) --out $(STUDENT_PDF)
+	$(EXECUTE_STUDENT)
+	PRP3_SEED="$(SEED)" PRP3_EXECUTED=$(abspath $(EXECUTED)/student) $(PY) -m tools.pdf --book $(STUDENT_SRC) --out $(STUDENT_PDF)
 
 # the student site's sources, rewritten only when a source of theirs is newer (`make student` writes them too)
 $(STUDENT_SRC)/_config.yml: $(wildcard book/*.md book/*.bib) _config.yml _toc.yml tools/student_site.py tools/editions.py
-	$(PY) tools/student_site.py --out $(STUDENT_SRC) --seed "$(SEED)"
+	$(PY) -m tools.student_site --out $(STUDENT_SRC) --seed "$(SEED)"
 
 ## Assemble the published site in _build/pages: the reader site, the student site under student/.
 pages:
@@ -176,16 +191,21 @@ pages:
 	@echo "Publish with: $(BIN)/ghp-import -n -p -f -b gh-pages $(PAGES)"
 
 # ---------------------------------------------------------------- tests
-## Everything CI runs: unit tests, nbval of both editions, both sites, the kit, nbgrader, the browser tests, both PDFs.
+# On two cores: each edition executed once (nbval, test-student), the two sites built side by side,
+# then the coursework tests (pip, nbgrader's kernels, a hub) beside the browser tests and the PDFs
+# (whose log follows theirs). Every stage runs; a failing one fails `make test`.
+## Everything CI runs: unit tests, each edition executed once, both sites, the kit, nbgrader, the browser tests, both PDFs.
 test: setup
 	$(MAKE) --no-print-directory unit
 	$(MAKE) --no-print-directory nbval
-	$(MAKE) --no-print-directory book
-	$(MAKE) --no-print-directory browser
 	$(MAKE) --no-print-directory test-student
-	$(MAKE) --no-print-directory test-coursework
-	$(MAKE) --no-print-directory test-pdf
-	$(MAKE) --no-print-directory browser-lab
+	$(MAKE) --no-print-directory -j2 -O book student
+	@mkdir -p _build
+	{ $(MAKE) --no-print-directory browser && $(MAKE) --no-print-directory test-pdf && \
+	  $(MAKE) --no-print-directory browser-lab; } > _build/test-browsers.log 2>&1 & web=$$!; \
+	$(COURSEWORK_TESTS); coursework=$$?; wait $$web; web=$$?; \
+	echo "---- make browser test-pdf browser-lab (beside the coursework tests): exit $$web"; \
+	cat _build/test-browsers.log; [ $$coursework = 0 ] && [ $$web = 0 ]
 
 # The loop to run before every commit: what `make unit` runs minus the tests marked slow
 # (pytest.ini), on CHECK_JOBS workers (pytest-xdist; auto: one per core).
@@ -198,32 +218,37 @@ check: setup
 unit: setup
 	$(PYTEST) -n $(CHECK_JOBS) -m "not browser and not coursework and not pdf" --doctest-modules src/prp3lib tests
 
-## Execute every chapter of the reader edition under nbval.
+# tools.execute runs every notebook of the edition, in parallel kernels: a cell that raises
+# fails it (what nbval --nbval-lax checked, in one execution that the builds then show).
+## Execute every chapter of the reader edition (a failing cell fails it); the book shows these outputs.
 nbval: setup
-	$(PY) tools/editions.py reader --clean --out $(NOTEBOOKS)
-	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(NOTEBOOKS)/
+	$(EXECUTE_READER)
 
-# nbval skips the answer/check cells (tag nbval-skip); a chapter whose later
-# cells use a variable set only in a removed solution cell fails here.
-## Write the student edition and execute every chapter of it under nbval.
+# Every cell runs, the answer placeholders and their checks (tag nbval-skip) too, as the
+# student site shows them; a chapter whose later cells use a variable set only in a removed
+# solution cell fails here, and one that reads a name only the nbval-skip cells bind too.
+## Write the student edition and execute every chapter of it (once: the student site shows these outputs).
 test-student: student-notebooks
-	$(PYTEST) -p no:cacheprovider --nbval-lax --nbval-current-env $(STUDENT)/*.ipynb
+	$(EXECUTE_STUDENT)
 
 # test_student_site.py searches _build/student and the kit for every reference answer;
 # test_student_kit.py installs the kit in a fresh python3.11 venv (minutes: pip's cache
 # helps); test_nbgrader.py is the round trip and test_grading.py the cheats (both as root: the
 # grading kernel runs as the user prp3-kernel-test); test_launch.py builds a small site.
+# On every core (CHECK_JOBS); the tests of the one nbgrader course keep to one worker (tests/conftest.py).
+COURSEWORK_TESTS = $(PYTEST) -v -p no:cacheprovider -n $(CHECK_JOBS) --dist loadgroup -m coursework tests/
 ## Build the student edition, then its leak search, the kit in a fresh venv, nbgrader and its cheats, launch links.
 test-coursework: student
-	$(PYTEST) -v -p no:cacheprovider -m coursework tests/
+	$(COURSEWORK_TESTS)
 
 ## Build both PDFs, then check them (tests/test_pdf.py): pages, outline, math, chapters, links, solutions.
 test-pdf: pdf student-pdf
 	$(PYTEST) -v -p no:cacheprovider -m pdf tests/test_pdf.py
 
+# Each pytest-xdist worker (CHECK_JOBS: one per core) serves the book and drives a Chromium of its own.
 ## Browser test of the built book (needs `make book` first).
 browser: setup
-	$(PYTEST) -v -m browser tests/test_browser.py
+	$(PYTEST) -v -n $(CHECK_JOBS) -m browser tests/test_browser.py
 
 ## Every live widget of the book in JupyterLab (headless Chromium): sliders moved, figures checked, saves.
 browser-lab: setup

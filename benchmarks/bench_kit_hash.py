@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import math
+import sys
 import time
 from pathlib import Path
 
@@ -51,7 +52,8 @@ def main(argv=None):
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--iterations", type=int, default=None, help="PBKDF2 iterations (default: the kit's)")
     args = ap.parse_args(argv)
-    kit = _load(ROOT / "tools" / "kit.py", "kit")
+    sys.path.insert(0, str(ROOT))        # the tools package, when run as benchmarks/bench_kit_hash.py
+    from tools import kit
     iterations = args.iterations or kit.ITERATIONS
     scan = _load(ROOT / "tests" / "test_student_kit.py", "test_student_kit").search_space
     t0 = time.process_time()

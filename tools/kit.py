@@ -3,7 +3,7 @@
 
 Usage::
 
-    python tools/kit.py [--out _build/student-kit.zip] [--seed N] [--iterations 3000000]
+    python -m tools.kit [--out _build/student-kit.zip] [--seed N] [--iterations 3000000]
 
 The zip holds one folder, ``prp3-student-kit/``:
 
@@ -34,9 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import editions  # noqa: E402
-import kit_hash  # noqa: E402
+from . import editions, kit_hash
 
 ROOT = editions.ROOT
 TOOLS = Path(__file__).resolve().parent

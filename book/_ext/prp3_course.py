@@ -22,6 +22,8 @@
 """
 from __future__ import annotations
 
+import importlib
+import importlib.util
 import os
 import re
 import sys
@@ -41,12 +43,13 @@ def _root(app):
 
 
 def _tools(app):
-    tools = str(_root(app) / "tools")
-    if tools not in sys.path:
-        sys.path.insert(0, tools)
-    import bookconfig
-    import editions
-    return bookconfig, editions
+    """The project's ``tools`` package (of the book's root, wherever the build runs from)."""
+    if "tools" not in sys.modules:
+        init = _root(app) / "tools" / "__init__.py"
+        spec = importlib.util.spec_from_file_location("tools", init, submodule_search_locations=[str(init.parent)])
+        sys.modules["tools"] = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(sys.modules["tools"])
+    return importlib.import_module("tools.bookconfig"), importlib.import_module("tools.editions")
 
 
 def _seed():
@@ -78,6 +81,28 @@ def _config_inited(app: Sphinx, config) -> None:
             options["launch_buttons"] = {}
             logger.info(f"prp3: {cfg.repository_url} is not a GitHub repository: no launch button")
     config.html_theme_options = options
+
+
+def _use_executed(app: Sphinx, config) -> None:
+    """With ``PRP3_EXECUTED`` (a folder of tools.execute), show its outputs instead of executing again.
+
+    The chapters' outputs go into a fresh jupyter-cache and myst-nb reads them from there
+    (``execute_notebooks: cache``, for this build only); a chapter without its executed
+    notebook, or whose code differs from it, is a warning (with -W, the build fails).
+    """
+    executed = os.environ.get("PRP3_EXECUTED", "").strip()
+    if not executed:
+        return
+    _tools(app)
+    execute = importlib.import_module("tools.execute")
+    src = Path(app.srcdir)
+    cache = src / "_build" / ".jupyter_cache_executed"
+    chapters = sorted((src / "book").glob("[0-9][0-9]-*.md"))
+    for problem in execute.prefill(cache, chapters, Path(executed).resolve(), config.myst_enable_extensions or ()):
+        logger.warning(f"prp3: {problem}")
+    config.nb_execution_mode = "cache"
+    config.nb_execution_cache_path = str(cache)
+    logger.info(f"prp3: {len(chapters)} chapters' outputs from {executed} (executed once by tools.execute)")
 
 
 def launch_url(cfg, edition, kind, service, pagename):
@@ -163,6 +188,7 @@ def setup(app: Sphinx):
     app.add_config_value("prp3_root", "", "html")
     app.add_config_value("prp3_pages_branch", "gh-pages", "html")
     app.connect("config-inited", _config_inited)
+    app.connect("config-inited", _use_executed)
     app.connect("doctree-resolved", _download_link)
     app.connect("html-page-context", _page_context, priority=510)
     app.connect("build-finished", _write_notebooks)
