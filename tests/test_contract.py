@@ -391,3 +391,25 @@ def test_the_sampled_loop_refuses_bad_periods_times_and_controllers():
         zoh([[math.nan]], [[1.0]], 0.1)
     with pytest.raises(TypeError, match="sampling_study: law must be a callable"):
         sampling_study(R, LIFT, [0.01], law=3)
+
+
+@pytest.mark.parametrize("bad", ["no", 2, None, 0.0])
+def test_check_flag_is_a_bool(bad):
+    """``check=`` of the state calls is True or False; anything else is refused by name."""
+    from prp3lib.dynamics import actuator_forces, forward_dynamics, slider_states
+    from prp3lib.geometry import leg_geometry
+    from prp3lib.kinematics import inverse_kinematics
+    from prp3lib.newton_euler import leg_kinematics
+    from prp3lib.trajectory import PoseTrajectory
+    robot, q, z = Robot(), [0.0, 0.0, 0.2], [0.0, 0.0, 0.0]
+    calls = {
+        "actuator_forces": lambda: actuator_forces(robot, q, z, z, check=bad),
+        "forward_dynamics": lambda: forward_dynamics(robot, q, z, z, check=bad),
+        "slider_states": lambda: slider_states(robot, q, z, check=bad),
+        "leg_geometry": lambda: leg_geometry(robot, np.array([q]).T, check=bad),
+        "inverse_kinematics": lambda: inverse_kinematics(robot, PoseTrajectory(q), [0.0], check=bad),
+        "leg_kinematics": lambda: leg_kinematics(robot, np.array([q]).T, np.array([z]).T, np.array([z]).T, check=bad),
+    }
+    for name, call in calls.items():
+        with pytest.raises(TypeError, match=f"{name}: check must be True or False"):
+            call()

@@ -631,6 +631,25 @@ def _prefix(who):
     return f"{who}: " if who else ""
 
 
+def flag(v, name, who=None):
+    """``v`` if it is a bool (Python's or numpy's), else a TypeError naming ``name`` and the value.
+
+    Examples
+    --------
+    >>> flag(False, "check")
+    False
+    >>> flag("no", "check", "forward_dynamics")
+    Traceback (most recent call last):
+    ...
+    TypeError: forward_dynamics: check must be True or False, got 'no'
+    """
+    if v is True or v is False:
+        return v
+    if isinstance(v, np.bool_):
+        return bool(v)
+    raise TypeError(f"{_prefix(who)}{name} must be True or False, got {v!r}")
+
+
 def real_number(v, name, who=None, *, minimum=None, strict=False, allow_inf=False):
     """``v`` as a finite float, refusing what is not a real number.
 

@@ -65,7 +65,7 @@ import math
 import numpy as np
 
 from . import engine
-from .checks import (MAX_SAMPLES, TOL_TYPE_I, TOL_TYPE_II, margins_pass, positive, robot_arg,
+from .checks import (flag, MAX_SAMPLES, TOL_TYPE_I, TOL_TYPE_II, margins_pass, positive, robot_arg,
                      state_errors, states, triple, wrench_arg, wrench_values)
 from .errors import PRP3Error, SingularityError, WorkspaceError
 from .kinematics import from_engine
@@ -151,6 +151,7 @@ def actuator_forces(robot: Robot, q, qd, qdd, *, wrench=None, check=True):
     ...                 wrench=[0.0, 29.43, 0.0]).round(3).tolist()
     [14.868, 0.0, -14.868]
     """
+    check = flag(check, "check", "actuator_forces")
     robot_arg(robot)
     a, b, c = triple(q), triple(qd), triple(qdd)
     if a is not None and b is not None and c is not None:
@@ -189,6 +190,7 @@ def slider_states(robot: Robot, q, qd, *, check=True):
     >>> lam.round(5).tolist(), v.round(5).tolist()
     ([0.02887, -0.01443, -0.01443], [0.11547, -0.05774, -0.05774])
     """
+    check = flag(check, "check", "slider_states")
     robot_arg(robot)
     a, b = triple(q), triple(qd)
     if a is not None and b is not None:
@@ -365,6 +367,7 @@ def forward_dynamics(robot: Robot, q, qd, f10, *, wrench=None, check=True):
     >>> bool(abs(forward_dynamics(Robot(), [0, 0, 0], [0, 0, 0], f)).max() < 1e-12)
     True
     """
+    check = flag(check, "check", "forward_dynamics")
     robot_arg(robot)
     a, b, c = triple(q), triple(qd), triple(f10)
     if a is not None and b is not None and c is not None:

@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 from . import engine
-from .checks import (PHI_TYPE_I, TOL_TYPE_I, check_strokes, crossing_error,  # noqa: F401
+from .checks import (flag, PHI_TYPE_I, TOL_TYPE_I, check_strokes, crossing_error,  # noqa: F401
                      first_failure, geometry_errors, orientation_crossing_error, raise_non_finite,
                      step_bounds)
 from .checks import checked as _checked
@@ -145,6 +145,7 @@ def leg_geometry(robot: Robot, q, t=None, *, check=True):
     >>> bool(np.allclose(g.lam10, 0.0) and np.allclose(g.lam32, 0.0))
     True
     """
+    check = flag(check, "check", "leg_geometry")
     q = np.asarray(q, dtype=float)
     n = q.shape[1]
     if check and n and not math.isfinite(np.add.reduce(q, axis=None)):

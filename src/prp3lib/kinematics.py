@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from . import engine
-from .checks import (PHI_TYPE_I, finite_array, first_failure, first_mismatch, geometry_errors, non_finite_error,
+from .checks import (flag, PHI_TYPE_I, finite_array, first_failure, first_mismatch, geometry_errors, non_finite_error,
                      robot_arg, sorted_times, step_bounds, type_ii_errors)
 from .checks import checked as _checked
 from .engine.block import det_scale
@@ -150,6 +150,7 @@ def inverse_kinematics(robot: Robot, traj, t, *, check=True) -> Kinematics:
     >>> kin.lam10[:, 0].round(5).tolist()
     [0.0, 0.02887, 0.05774]
     """
+    check = flag(check, "check", "inverse_kinematics")
     robot_arg(robot)
     t, q, qd, qdd = motion_rows(traj, t)
     buf, _, total = engine.solve(robot, q, qd, qdd, False)       # q checked finite

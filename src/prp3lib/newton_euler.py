@@ -86,7 +86,7 @@ import numpy as np
 
 import types
 
-from .checks import checked as _checked, finite_array, sorted_times, wrench_arg
+from .checks import checked as _checked, flag, finite_array, sorted_times, wrench_arg
 from .checks import TOL_TYPE_I, type_i_error as _type_i_error
 from .kinematics import Kinematics, check_finite as _check_finite, check_reused, motion_error
 from .robot import LEGS, Robot
@@ -198,6 +198,7 @@ def leg_kinematics(robot, q, qd, qdd, t=None, *, check=True):
     >>> bool(np.abs(kin.lam10).max() < 1e-15), bool(np.abs(kin.lam32).max() < 1e-15)
     (True, True)
     """
+    check = flag(check, "check", "leg_kinematics")
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     qdd = np.asarray(qdd, dtype=float)
