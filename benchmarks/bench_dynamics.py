@@ -120,7 +120,7 @@ def main(argv=None):
 
     m, d = pm.load(ROBOT)
     qpos, qvel, qacc = pm.joint_state(dyn.kin)
-    dof = pm._dofs(m)
+    dof = pm.joint_dofs(m)
     m_inv, d_inv = pm.load(ROBOT)
     m_inv.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONSTRAINT
 

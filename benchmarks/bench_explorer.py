@@ -55,7 +55,7 @@ def _stats(ms):
 def run(n=100, samples=301, warmup=5):
     ex = Explorer(n=samples)
     ex.widget                                   # build the widget (not displayed)
-    controls = ex._controls
+    controls = ex.controls
     results = {}
 
     def timed(label, step, before=None):

@@ -59,7 +59,7 @@ from .robot import ALPHA, LEGS, SQRT3, Robot
 from .trajectory import PoseTrajectory
 from .velocities import TOL_TYPE_II
 
-__all__ = ["model_xml", "load", "joint_state", "set_pose", "platform_pose", "pin_forces",
+__all__ = ["model_xml", "load", "joint_dofs", "joint_state", "set_pose", "platform_pose", "pin_forces",
            "rigid_forces", "Tracking", "track", "run", "coulomb_friction"]
 
 #: Joints in the order of the model's degrees of freedom (the tree's order).
@@ -200,17 +200,17 @@ def coulomb_friction(robot: Robot, m):
     --------
     >>> r = Robot(coulomb=2.0)
     >>> m, d = load(r)
-    >>> d.qvel[_dofs(m)[0]] = 0.1
+    >>> d.qvel[joint_dofs(m)[0]] = 0.1
     >>> with coulomb_friction(r, m):
     ...     _mujoco().mj_forward(m, d)
-    >>> round(float(d.qfrc_passive[_dofs(m)[0]]), 6)
+    >>> round(float(d.qfrc_passive[joint_dofs(m)[0]]), 6)
     -2.0
     """
     mujoco = _mujoco()
     if not any(robot.coulomb):
         yield
         return
-    dof = _dofs(m)[[0, 5, 6]]
+    dof = joint_dofs(m)[[0, 5, 6]]
     Fc, ive = np.asarray(robot.coulomb), 1.0 / robot.friction_speed
 
     def passive(model, data):
@@ -242,8 +242,15 @@ def load(robot: Robot, **options):
     return m, mujoco.MjData(m)
 
 
-def _dofs(m):
-    """Velocity addresses of ``JOINTS`` in the model."""
+def joint_dofs(m):
+    """Velocity addresses of ``JOINTS`` (the three slider joints first) in the model ``m``.
+
+    Examples
+    --------
+    >>> m, d = load(Robot())
+    >>> len(joint_dofs(m)) == len(JOINTS)
+    True
+    """
     mujoco = _mujoco()
     return np.array([m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)]
                      for j in JOINTS])
@@ -291,7 +298,7 @@ def set_pose(robot: Robot, m, d, q, qd=(0.0, 0.0, 0.0)):
     from .kinematics import inverse_kinematics
     kin = inverse_kinematics(robot, PoseTrajectory(q, qd), [0.0])
     qpos, qvel, _ = joint_state(kin)
-    dof = _dofs(m)
+    dof = joint_dofs(m)
     d.qpos[dof], d.qvel[dof] = qpos[0], qvel[0]
     _mujoco().mj_forward(m, d)
 
@@ -315,7 +322,7 @@ def platform_pose(m, d):
     sid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "G")
     jac = np.zeros((3, m.nv))
     mujoco.mj_jacSite(m, d, jac, None, sid)
-    dof = _dofs(m)
+    dof = joint_dofs(m)
     q = np.array([d.site_xpos[sid, 0], d.site_xpos[sid, 1], d.qpos[dof[1]]])
     v = jac @ d.qvel
     return q, np.array([v[0], v[1], d.qvel[dof[1]]])
@@ -378,7 +385,7 @@ def rigid_forces(robot: Robot, kin):
     mujoco = _mujoco()
     m, d = load(robot)
     m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONSTRAINT
-    dof = _dofs(m)
+    dof = joint_dofs(m)
     qpos, qvel, qacc = joint_state(kin)
     body = {n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n)
             for n in ("collar_A", "collar_B", "collar_C", "slider_B", "slider_C")}
@@ -532,7 +539,7 @@ def track(robot: Robot, traj, duration, *, kp=0.0, kd=0.0, every=100, model=None
         ff[:] = 0.0
     plan = inverse_kinematics(robot, traj, ts)
     qpos, qvel, _ = joint_state(plan)
-    dof = _dofs(m)
+    dof = joint_dofs(m)
     sl = dof[[0, 5, 6]]
     d.qpos[dof], d.qvel[dof] = qpos[0], qvel[0]
     lam_d, v_d = np.asarray(plan.lam10), np.asarray(plan.v10)
@@ -660,7 +667,7 @@ def run(robot: Robot, law, t, q0, qd0, *, control_period=None, wrench=None, **op
         instants = sample_times(float(t[0]), float(t[-1]), control_period)
         hold = _steps(control_period, h, "control_period")
     set_pose(robot, m, d, q0, qd0)
-    watch = _Watch(robot, _dofs(m), "run")
+    watch = _Watch(robot, joint_dofs(m), "run")
     out = Simulation()
     out.t = t.copy()
     out.q, out.qd, out.f10 = np.zeros((3, t.shape[0], 3))

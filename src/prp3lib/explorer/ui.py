@@ -62,6 +62,11 @@ class ExplorerWidget:
             self._build_widget()
         return self._widget
 
+    @property
+    def controls(self):
+        """The widget's controls by name (the sliders of ``SLIDERS`` and ``"law"``), built on first use."""
+        return dict(self.widget and self._controls)
+
     def _build_widget(self):
         import ipywidgets as W
 
