@@ -224,7 +224,7 @@ _UFUNC = {ast.Add: "np_add", ast.Sub: "np_subtract", ast.Mult: "np_multiply", as
 #: The ufuncs the generated code calls, bound as plain names, each called with its output
 #: positional (cheaper than a lookup in ``np`` and an ``out=`` keyword, some 2000 calls a call
 #: of the block form at N = 1e5).
-_UFUNCS = ("add", "subtract", "multiply", "divide", "negative", "cos", "sin", "copyto")
+_UFUNCS = ("add", "subtract", "multiply", "divide", "negative", "cos", "sin", "tanh", "copyto")
 
 
 class _Leg(ast.NodeTransformer):
