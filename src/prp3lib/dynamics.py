@@ -85,7 +85,7 @@ _COORDS = ("xG", "yG", "phi")
 def _one(robot, q, check):
     """The single-state engine of a robot, with the checks of a pose (type I, type II, strokes)."""
     one = engine.one_state(robot)
-    if check and not margins_pass(*one.margins(q)):
+    if check and not one.passes(q, margins_pass):
         _kinematics(robot, np.array(q)[None, :], np.zeros((1, 3)), np.zeros((1, 3)), True)
     return one
 

@@ -45,7 +45,7 @@ Model and conventions (used by the whole library and by the book)
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -241,6 +241,15 @@ class Robot:
                                 J3_given=not J3_plate, **real).items():
             object.__setattr__(self, name, value)
         self._check_derived(J3_plate)
+
+    def __hash__(self):
+        # the hash of the compared fields, computed once: a Robot keys the engine's caches, and
+        # the single-state calls look it up every call
+        h = self.__dict__.get("_hash")
+        if h is None:
+            h = hash(tuple(getattr(self, f.name) for f in fields(self) if f.compare))
+            object.__setattr__(self, "_hash", h)
+        return h
 
     def __repr__(self):
         head = (f"Robot(l0={self.l0!r}, m1={self.m1!r}, m2={self.m2!r}, m3={self.m3!r}, "

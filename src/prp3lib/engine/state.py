@@ -147,17 +147,19 @@ class State:
     """
 
     __slots__ = ("robot", "_pose", "_dynamics", "_forces", "_mass", "_model", "_joints",
-                 "lo", "hi", "scale", "_key", "_value", "_loaded")
+                 "lo", "hi", "scale", "_key", "_value", "_loaded", "_own", "_rest", "_passed")
 
     def __init__(self, robot):
         self.robot = robot
         #: a payload or rail friction: the loaded drivers always (past the paper)
         self._loaded = loaded(robot, None)
+        self._own = _drivers(robot, self._loaded)
         (self._pose, self._dynamics, self._forces, self._mass, self._model,
-         self._joints) = _drivers(robot, self._loaded)
+         self._joints) = self._own
+        self._rest = (0.0, 0.0, 0.0) if self._loaded else ()
         self.lo, self.hi = robot.lam_min, robot.lam_max
         self.scale = det_scale(robot)
-        self._key = self._value = None
+        self._key = self._value = self._passed = None
 
     def pose(self, x, y, phi):
         """Eq. (7)-(10) and K's cofactors and determinant (eq. 15-16) at a pose; a tuple, names :data:`POSE`."""
@@ -182,7 +184,7 @@ class State:
     def _with(self, which, wrench):
         """The driver ``which`` (1 dynamics, 2 forces, 4 model) and the wrench arguments it takes."""
         if wrench is None:
-            return _drivers(self.robot, self._loaded)[which], ((0.0, 0.0, 0.0) if self._loaded else ())
+            return self._own[which], self._rest
         return _drivers(self.robot, True)[which], tuple(wrench)
 
     def dynamics(self, q, qd, qdd, wrench=None):
@@ -219,9 +221,25 @@ class State:
 
     def margins(self, q):
         """Stroke margin (m, negative outside), the type I measure D and the normalised det K at a pose."""
-        P = self.pose(*q)
+        return self._margins(self.pose(*q))
+
+    def _margins(self, P):
         lam = P[8], P[9], P[18], P[19], P[28], P[29]
         return min(min(lam) - self.lo, self.hi - max(lam)), P[2], P[34] / self.scale
+
+    def passes(self, q, test):
+        """``test(*margins)`` at the pose ``q``, remembered while the pose is the last one solved.
+
+        A controller asks for the mass matrix and the bias forces at one pose: the
+        second call finds the pose and its verdict.
+        """
+        P = self.pose(*q)
+        if self._passed is P:
+            return True
+        if not test(*self._margins(P)):
+            return False
+        self._passed = P
+        return True
 
 
 def solve3(A, r):
