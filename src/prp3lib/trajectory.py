@@ -20,7 +20,7 @@ however many there are (the laws of this module have it); without it, see
 An optional method ``evaluate_one(t)`` returns the same three quantities at
 one time ``t`` (a float, not checked) as three lists of 3 floats: the
 controllers of :mod:`prp3lib.control` use it, one state per call, when it is
-there (the laws of this module have it), and :meth:`evaluate` otherwise.
+there (the laws of this module have it), and ``evaluate`` otherwise.
 """
 
 from __future__ import annotations
@@ -74,10 +74,10 @@ class _RestToRest:
         return out[0], out[1], out[2]
 
     def evaluate_one(self, t):
-        """:meth:`evaluate` at one time ``t`` (a float), as three lists of 3 floats.
+        """``evaluate`` at one time ``t`` (a float), as three lists of 3 floats.
 
         The single-state path of the controllers of :mod:`prp3lib.control`,
-        with the same arithmetic as :meth:`evaluate`; ``t`` is not checked.
+        with the same arithmetic as ``evaluate``; ``t`` is not checked.
 
         Notes
         -----
@@ -249,7 +249,7 @@ class PoseTrajectory:
         return tuple(np.repeat(v, n, axis=1) for v in (self.q, self.qd, self.qdd))
 
     def evaluate_one(self, t):
-        """The fixed state as three lists of 3 floats (see :meth:`CosineTrajectory.evaluate_one`)."""
+        """The fixed state as three lists of 3 floats (see ``evaluate_one`` of the rest-to-rest laws)."""
         return [v[:, 0].tolist() for v in (self.q, self.qd, self.qdd)]
 
     def phi_bounds(self, t, phi):
