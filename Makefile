@@ -24,10 +24,17 @@ MJ_STAMP  := $(MATHJAX)/.vendored
 MJ_SRC    := node_modules/mathjax
 HTML      := _build/html
 NOTEBOOKS := _build/notebooks
-# each edition's chapters executed once (tools.execute), reused by the HTML and PDF builds
+# each edition's chapters executed once, by nbval (tools/nbval_capture.py keeps its outputs), reused by
+# the HTML and PDF builds: tools.execute writes the edition and checks it, then nbval runs every notebook
+# whose key changed, one per pytest-xdist worker (CHECK_JOBS), and the plugin writes it executed.
 EXECUTED  := _build/executed
-EXECUTE_READER  = $(PY) -m tools.execute reader --out $(EXECUTED)/reader
-EXECUTE_STUDENT = PRP3_SEED="$(SEED)" $(PY) -m tools.execute student --seed "$(SEED)" --out $(EXECUTED)/student
+NBVAL_RUN = $(PYTEST) -c pytest.ini -p tools.nbval_capture -p no:cacheprovider -q -n $(CHECK_JOBS) --dist loadfile \
+            --nbval-lax --nbval-current-env
+EXECUTE_READER  = $(PY) -m tools.execute reader --out $(EXECUTED)/reader && \
+                  $(NBVAL_RUN) --executed-out $(EXECUTED)/reader $(EXECUTED)/reader-notebooks
+EXECUTE_STUDENT = PRP3_SEED="$(SEED)" $(PY) -m tools.execute student --seed "$(SEED)" --out $(EXECUTED)/student && \
+                  PRP3_SEED="$(SEED)" $(NBVAL_RUN) --nbval-run-skipped --executed-out $(EXECUTED)/student \
+                  $(EXECUTED)/student-notebooks
 STUDENT   ?= _build/student
 STUDENT_SRC := _build/student-src
 KIT       := _build/student-kit.zip
@@ -97,7 +104,7 @@ $(MJ_STAMP): node_modules/.package-lock.json
 	@touch $@
 
 # ---------------------------------------------------------------- book and editions
-# Each chapter is executed once, by tools.execute (the reader edition, in parallel kernels;
+# Each chapter is executed once, by nbval (the reader edition, one notebook per worker;
 # again only when the chapter, prp3lib or requirements.txt changed), and the build shows those
 # outputs (PRP3_EXECUTED: book/_ext/prp3_course.py). Without PRP3_EXECUTED, _config.yml's
 # execute_notebooks: force executes every chapter in the build. --all (fresh Sphinx environment)
@@ -218,13 +225,13 @@ check: setup
 unit: setup
 	$(PYTEST) -n $(CHECK_JOBS) -m "not browser and not coursework and not pdf" --doctest-modules src/prp3lib tests
 
-# tools.execute runs every notebook of the edition, in parallel kernels: a cell that raises
-# fails it (what nbval --nbval-lax checked, in one execution that the builds then show).
-## Execute every chapter of the reader edition (a failing cell fails it); the book shows these outputs.
+# nbval --nbval-lax runs every notebook of the edition, one per worker: a cell that raises fails it;
+# the plugin tools/nbval_capture.py keeps the outputs of every notebook that passed, for the builds.
+## nbval: execute every chapter of the reader edition (a failing cell fails it); the book shows these outputs.
 nbval: setup
 	$(EXECUTE_READER)
 
-# Every cell runs, the answer placeholders and their checks (tag nbval-skip) too, as the
+# nbval runs every cell (--nbval-run-skipped), the answer placeholders and their checks (tag nbval-skip) too, as the
 # student site shows them; a chapter whose later cells use a variable set only in a removed
 # solution cell fails here, and one that reads a name only the nbval-skip cells bind too.
 ## Write the student edition and execute every chapter of it (once: the student site shows these outputs).

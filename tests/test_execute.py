@@ -1,5 +1,8 @@
-"""tools/execute.py: each chapter executed once, its outputs shown by the builds (synthetic notebooks)."""
+"""tools/execute.py and tools/nbval_capture.py: each chapter executed once by nbval, its outputs shown by the builds (synthetic notebooks)."""
 from __future__ import annotations
+
+import subprocess
+import sys
 
 import nbformat
 import pytest
@@ -158,28 +161,71 @@ def test_prefill_gives_myst_nb_a_hit_for_each_chapter(tmp_path):
         f"{book / '03-c.md'}: no executed notebook")
 
 
-# ----------------------------------------------------------------- the execution itself
+# ----------------------------------------------------------------- the execution itself: nbval
+def _nbval(notebooks, out, *extra):
+    """nbval's run with the plugin, in a fresh pytest (as the Makefile runs it); (exit code, output)."""
+    cmd = [sys.executable, "-m", "pytest", "-c", str(execute.ROOT / "pytest.ini"), "-p", "tools.nbval_capture",
+           "-p", "no:cacheprovider", "-q", "--nbval-lax", "--nbval-current-env", "--executed-out", str(out),
+           *extra, str(notebooks)]
+    run = subprocess.run(cmd, cwd=execute.ROOT, capture_output=True, text=True, timeout=600)
+    return run.returncode, run.stdout + run.stderr
+
+
 @pytest.mark.slow
-def test_execute_once_reuse_and_fail_with_the_cell_named(tmp_path):
+def test_nbval_executes_once_reuses_and_a_failing_cell_writes_nothing(tmp_path):
     notebooks, out = tmp_path / "nb", tmp_path / "out"
     notebooks.mkdir()
-    nbformat.write(_nb(new_code_cell("x = 6 * 7\nprint(x)")), notebooks / "01-ok.ipynb")
+    nbformat.write(_nb(new_code_cell("x = 6 * 7\nprint(x)"), new_code_cell("x + 1"),
+                       new_code_cell("import matplotlib.pyplot as plt\nplt.plot([1, 2]);"),
+                       new_code_cell("answer = ...", metadata=SKIP),
+                       new_code_cell("raise KeyError('expected')", metadata={"tags": ["raises-exception"]})),
+                   notebooks / "01-ok.ipynb")
     nbformat.write(_nb(new_code_cell("y = 1"), new_code_cell("raise ValueError('leg 2 out of stroke')")),
                    notebooks / "02-bad.ipynb")
-    with pytest.raises(execute.ExecutionError) as err:
-        execute.execute_edition(notebooks, out, jobs=2, log=lambda *a: None)
-    assert "02-bad.ipynb: cell 1: ValueError: leg 2 out of stroke" in str(err.value)
+    code, log = _nbval(notebooks, out)
+    assert code == 1 and "02-bad.ipynb::Cell 1" in log and "leg 2 out of stroke" in log
     assert not (out / "02-bad.ipynb").exists()
     ok = nbformat.read(out / "01-ok.ipynb", as_version=4)
-    assert ok.cells[0].outputs[0]["text"] == "42\n"
+    nbformat.validate(ok)
+    cells = ok.cells
+    assert cells[0].outputs[0]["output_type"] == "stream" and cells[0].outputs[0]["text"] == "42\n"
+    assert cells[1].outputs[0]["output_type"] == "execute_result"
+    assert cells[1].outputs[0]["data"]["text/plain"] == "43" and cells[1].outputs[0]["execution_count"] == 2
+    # the figure is display_data (PNG), and the trailing ";" shows no result, as in Jupyter
+    assert [o["output_type"] for o in cells[2].outputs] == ["display_data"]
+    assert "image/png" in cells[2].outputs[0]["data"] and "metadata" in cells[2].outputs[0]
+    assert cells[3].outputs == [] and cells[3].execution_count is None               # nbval-skip: not run
+    assert cells[4].outputs[0]["output_type"] == "error" and cells[4].outputs[0]["ename"] == "KeyError"
+    assert [c.execution_count for c in cells] == [1, 2, 3, None, 4]
+    assert ok.metadata[execute.META]["key"] == execute.notebook_key(
+        nbformat.read(notebooks / "01-ok.ipynb", as_version=4), execute.library_digest())
     (notebooks / "02-bad.ipynb").unlink()
-    assert execute.execute_edition(notebooks, out, log=lambda *a: None) == {"01-ok.ipynb": None}   # reused
-    nbformat.write(_nb(new_code_cell("print(6 * 8)")), notebooks / "01-ok.ipynb")
-    done = execute.execute_edition(notebooks, out, log=lambda *a: None)
-    assert done["01-ok.ipynb"] > 0
-    assert nbformat.read(out / "01-ok.ipynb", as_version=4).cells[0].outputs[0]["text"] == "48\n"
+    stamp = (out / "01-ok.ipynb").stat().st_mtime_ns
+    code, log = _nbval(notebooks, out)
+    assert code == 0 and "deselected" in log and (out / "01-ok.ipynb").stat().st_mtime_ns == stamp   # reused
+    nbformat.write(_nb(new_code_cell("print(6 * 8)"), new_code_cell("answer = 5\nprint(answer)", metadata=SKIP)),
+                   notebooks / "01-ok.ipynb")
+    code, log = _nbval(notebooks, out, "--nbval-run-skipped")
+    assert code == 0, log
+    again = nbformat.read(out / "01-ok.ipynb", as_version=4)
+    assert [c.outputs[0]["text"] for c in again.cells] == ["48\n", "5\n"]             # the skipped cell ran
 
 
-def test_an_empty_folder_is_refused(tmp_path):
-    with pytest.raises(execute.ExecutionError, match="no notebooks in"):
-        execute.execute_edition(tmp_path, tmp_path / "out")
+def test_stale_notebooks_are_removed_and_changed_ones_pending(tmp_path):
+    notebooks, out = tmp_path / "nb", tmp_path / "out"
+    notebooks.mkdir(), out.mkdir()
+    nb = _nb(new_code_cell("x = 1"))
+    nbformat.write(nb, notebooks / "01-a.ipynb")
+    nbformat.write(nb, notebooks / "02-b.ipynb")
+    done = _nb(new_code_cell("x = 1"))
+    done.metadata[execute.META] = {"key": execute.notebook_key(nb, execute.library_digest())}
+    nbformat.write(done, out / "01-a.ipynb")
+    nbformat.write(done, out / "03-gone.ipynb")
+    assert execute.remove_stale(notebooks, out) == ["03-gone.ipynb"]
+    assert sorted(p.name for p in out.iterdir()) == ["01-a.ipynb"]
+    assert execute.pending(notebooks, out) == ["02-b.ipynb"]
+
+
+def test_an_empty_folder_is_refused(tmp_path, capsys):
+    assert execute.main(["reader", "--notebooks", str(tmp_path), "--out", str(tmp_path / "out")]) == 1
+    assert "no notebooks in" in capsys.readouterr().err

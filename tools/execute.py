@@ -1,18 +1,23 @@
-"""Execute each chapter once: the notebook editions run in parallel kernels, their outputs reused.
+"""Execute each chapter once: nbval runs the notebook editions, its outputs kept and reused.
 
 Usage::
 
-    python -m tools.execute reader  [--jobs N]              # make nbval
-    python -m tools.execute student [--seed N] [--jobs N]   # make test-student
+    python -m tools.execute reader  [--out DIR]             # make nbval (then nbval runs)
+    python -m tools.execute student [--seed N] [--out DIR]  # make test-student (then nbval runs)
     python -m tools.execute student --notebooks DIR         # the notebooks of DIR instead
 
-Every notebook of an edition (written by ``tools.editions``, without outputs, into
-``_build/executed/<edition>-notebooks/``, a copy of this tool's own) is executed in its own
-kernel, ``--jobs`` at a time (default: one per core), into ``_build/executed/<edition>/``. **The execution is the check**: a cell that raises (one
-not tagged ``raises-exception``) fails the command, which names the chapter, the cell and
-the error; nothing is written for a failed notebook. What nbval's ``--nbval-lax`` run proved
-before, that every notebook of the edition runs in the current environment, this proves
-with one execution instead of two.
+This writes every notebook of an edition (``tools.editions``, without outputs) into
+``_build/executed/<edition>-notebooks/``, checks it (below), removes the executed notebooks
+of removed chapters and says how many are to execute. Then nbval executes them::
+
+    pytest -p tools.nbval_capture -n auto --dist loadfile --nbval-lax --nbval-current-env \\
+           --executed-out _build/executed/<edition> _build/executed/<edition>-notebooks
+
+one notebook per pytest-xdist worker, each in its own kernel. **nbval's run is the check**: a
+cell that raises (one not tagged ``raises-exception``) fails it, naming the notebook, the cell
+and the error. The plugin ``tools/nbval_capture.py`` keeps what nbval recorded: each notebook
+whose cells all passed is written to ``_build/executed/<edition>/`` with its outputs; nothing is
+written for a failed notebook.
 
 An executed notebook is reused, not executed again, while its key is unchanged: the
 digest of its code cells, of every file of ``src/prp3lib`` and ``requirements.txt``, and
@@ -26,24 +31,21 @@ outputs into a jupyter-cache of the site's chapters and turns myst-nb's executio
 ``cache``: every chapter is then a cache hit, and a chapter whose code differs from the
 executed notebook is a build warning (``-W``: an error), never a silent re-execution.
 
-The student edition runs every cell, the ``nbval-skip`` ones too (the answer placeholder and
-its check, whose output "No answer yet" the student site shows). What nbval, which skipped
-them, proved beyond this run, that no other cell uses a name only those cells bind, is
-checked on the code (:func:`skip_only_names`).
+In the student edition nbval runs every cell, the ``nbval-skip`` ones too
+(``--nbval-run-skipped``: the answer placeholder and its check, whose output "No answer yet"
+the student site shows). What skipping them proved, that no other cell uses a name only those
+cells bind, is checked on the code (:func:`skip_only_names`) before nbval runs.
 """
 from __future__ import annotations
 
 import argparse
 import ast
-import concurrent.futures
 import copy
 import hashlib
 import json
-import multiprocessing
 import os
 import shutil
 import sys
-import time
 from pathlib import Path
 
 import nbformat
@@ -144,87 +146,31 @@ def skip_only_names(nb, name="notebook") -> list[str]:
     return problems
 
 
-def _first_error(nb) -> str:
-    for k, cell in enumerate(nb.cells):
-        for out in cell.get("outputs", []):
-            if out.get("output_type") == "error":
-                return f"cell {k}: {out.get('ename')}: {out.get('evalue')}"
-    return ""
-
-
-def execute_notebook(path, out, key, cell_timeout) -> tuple[str, float, str]:
-    """Execute the notebook ``path`` into the folder ``out``; (name, seconds, error message or "")."""
-    from nbclient import NotebookClient
-    from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
-
-    path, out = Path(path), Path(out)
-    nb = nbformat.read(path, as_version=4)
-    start = time.perf_counter()
-    client = NotebookClient(nb, timeout=cell_timeout, kernel_name="python3", allow_errors=False,
-                            record_timing=False, resources={"metadata": {"path": str(path.parent)}})
-    try:
-        client.execute()
-    except CellExecutionError as exc:
-        return path.name, time.perf_counter() - start, f"{_first_error(nb) or 'a cell failed'}\n{exc}"
-    except (CellTimeoutError, DeadKernelError) as exc:
-        return path.name, time.perf_counter() - start, f"{type(exc).__name__}: {exc}"
-    seconds = time.perf_counter() - start
-    nb.metadata[META] = {"key": key, "seconds": round(seconds, 2)}
-    tmp = out / (path.name + ".tmp")
-    nbformat.write(nb, tmp)
-    tmp.replace(out / path.name)
-    return path.name, seconds, ""
-
-
-def _stored(target: Path):
+def stored_execution(target) -> dict:
+    """The ``metadata.prp3_execution`` (its key, its seconds) of an executed notebook; {} if none."""
     try:
         return nbformat.read(target, as_version=4).metadata.get(META, {})
     except (OSError, ValueError):
         return {}
 
 
-def execute_edition(notebooks, out, jobs=None, log=print) -> dict:
-    """Execute every ``*.ipynb`` of ``notebooks`` whose key changed, ``jobs`` kernels at a time.
-
-    Returns ``{name: seconds or None (reused)}``.
-
-    Raises
-    ------
-    ExecutionError
-        If a notebook fails (every other one is still executed), or the folder has none.
-    """
+def remove_stale(notebooks, out) -> list[str]:
+    """Remove the executed notebooks in ``out`` of a chapter no longer in ``notebooks``; their names."""
     notebooks, out = Path(notebooks), Path(out)
-    paths = sorted(notebooks.glob("*.ipynb"))
-    if not paths:
-        raise ExecutionError(f"no notebooks in {notebooks}: write the edition first (python -m tools.editions)")
-    out.mkdir(parents=True, exist_ok=True)
-    for old in out.glob("*.ipynb"):            # a removed chapter leaves no executed notebook behind
+    removed = []
+    for old in sorted(out.glob("*.ipynb")):
         if not (notebooks / old.name).is_file():
             old.unlink()
-    library, todo, done = library_digest(), [], {}
-    for path in paths:
-        key = notebook_key(nbformat.read(path, as_version=4), library)
-        stored = _stored(out / path.name)
-        if stored.get("key") == key:
-            done[path.name] = None
-        else:
-            todo.append((path, key, float(stored.get("seconds") or path.stat().st_size / 1e4)))
-    log(f"{notebooks}: {len(done)} of {len(paths)} notebooks unchanged since executed, {len(todo)} to execute")
-    todo.sort(key=lambda item: -item[2])       # the longest first: the kernels finish together
-    failures = []
-    jobs = max(1, min(jobs or os.cpu_count() or 1, len(todo) or 1))
-    with concurrent.futures.ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = [pool.submit(execute_notebook, path, out, key, timeout()) for path, key, _ in todo]
-        for future in concurrent.futures.as_completed(futures):
-            name, seconds, error = future.result()
-            done[name] = seconds
-            log(f"  {name}: {'FAILED' if error else 'ok'} in {seconds:.1f} s")
-            if error:
-                (out / name).unlink(missing_ok=True)
-                failures.append(f"{notebooks / name}: {error}")
-    if failures:
-        raise ExecutionError("these notebooks do not run:\n" + "\n\n".join(failures))
-    return done
+            removed.append(old.name)
+    return removed
+
+
+def pending(notebooks, out) -> list[str]:
+    """The notebooks of ``notebooks`` whose key differs from their executed notebook's in ``out``."""
+    library = library_digest()
+    return [p.name for p in sorted(Path(notebooks).glob("*.ipynb"))
+            if stored_execution(Path(out) / p.name).get("key") != notebook_key(nbformat.read(p, as_version=4),
+                                                                              library)]
 
 
 def _is_install(cell) -> bool:
@@ -302,12 +248,10 @@ def prefill(cache_path, chapters, executed, md_extensions=()) -> list[str]:
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("edition", choices=EDITIONS)
-    ap.add_argument("--notebooks", type=Path, help="execute these notebooks (default: write the edition "
+    ap.add_argument("--notebooks", type=Path, help="check these notebooks (default: write the edition "
                                                    "into _build/executed/EDITION-notebooks)")
     ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
     ap.add_argument("--out", type=Path, help="the executed notebooks (default: _build/executed/EDITION)")
-    ap.add_argument("--jobs", type=int, default=int(os.environ.get("EXECUTE_JOBS") or 0) or None,
-                    help="kernels at a time (default: one per core, or EXECUTE_JOBS)")
     args = ap.parse_args(argv)
     out = args.out or EXECUTED / args.edition
     notebooks = args.notebooks
@@ -320,22 +264,19 @@ def main(argv=None):
         if problems:
             print("error: " + "\n".join(problems), file=sys.stderr)
             return 1
-    problems = []
+    paths = sorted(Path(notebooks).glob("*.ipynb"))
+    problems = [] if paths else [f"no notebooks in {notebooks}: write the edition first (python -m tools.editions)"]
     if args.edition == "student":
-        for path in sorted(Path(notebooks).glob("*.ipynb")):
+        for path in paths:
             problems += skip_only_names(nbformat.read(path, as_version=4), str(path))
-    start = time.perf_counter()
-    try:
-        done = execute_edition(notebooks, out, args.jobs)
-    except ExecutionError as exc:
-        problems.append(str(exc))
-        done = {}
     if problems:
         print("error: " + "\n".join(problems), file=sys.stderr)
         return 1
-    ran = [s for s in done.values() if s is not None]
-    print(f"{len(done)} notebooks of the {args.edition} edition run ({len(ran)} executed now, "
-          f"{sum(ran):.0f} s of kernel time, {time.perf_counter() - start:.0f} s): {out}")
+    out.mkdir(parents=True, exist_ok=True)
+    remove_stale(notebooks, out)
+    todo = pending(notebooks, out)
+    print(f"{notebooks}: {len(paths) - len(todo)} of {len(paths)} notebooks unchanged since executed, "
+          f"{len(todo)} for nbval to execute into {out}")
     return 0
 
 
