@@ -30,11 +30,14 @@ NOTEBOOKS := _build/notebooks
 EXECUTED  := _build/executed
 NBVAL_RUN = $(PYTEST) -c pytest.ini -p tools.nbval_capture -p no:cacheprovider -q -n $(CHECK_JOBS) --dist loadfile \
             --nbval-lax --nbval-current-env
-EXECUTE_READER  = $(PY) -m tools.execute reader --out $(EXECUTED)/reader && \
-                  $(NBVAL_RUN) --executed-out $(EXECUTED)/reader $(EXECUTED)/reader-notebooks
-EXECUTE_STUDENT = PRP3_SEED="$(SEED)" $(PY) -m tools.execute student --seed "$(SEED)" --out $(EXECUTED)/student && \
+# nbval runs only when a notebook is to execute (its workers' start costs half a minute under load)
+EXECUTE_READER  = n=$$($(PY) -m tools.execute reader --count --out $(EXECUTED)/reader) && \
+                  if [ "$$n" = 0 ]; then echo "nbval: nothing to execute"; else \
+                  $(NBVAL_RUN) --executed-out $(EXECUTED)/reader $(EXECUTED)/reader-notebooks; fi
+EXECUTE_STUDENT = n=$$(PRP3_SEED="$(SEED)" $(PY) -m tools.execute student --count --seed "$(SEED)" --out $(EXECUTED)/student) && \
+                  if [ "$$n" = 0 ]; then echo "nbval: nothing to execute"; else \
                   PRP3_SEED="$(SEED)" $(NBVAL_RUN) --nbval-run-skipped --executed-out $(EXECUTED)/student \
-                  $(EXECUTED)/student-notebooks
+                  $(EXECUTED)/student-notebooks; fi
 STUDENT   ?= _build/student
 STUDENT_SRC := _build/student-src
 KIT       := _build/student-kit.zip

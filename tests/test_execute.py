@@ -1,4 +1,4 @@
-"""tools/execute.py and tools/nbval_capture.py: each chapter executed once by nbval, its outputs shown by the builds (synthetic notebooks)."""
+"""tools/execute.py, tools/nbval_capture.py: each chapter executed once by nbval, shown by the builds."""
 from __future__ import annotations
 
 import subprocess

@@ -252,6 +252,8 @@ def main(argv=None):
                                                    "into _build/executed/EDITION-notebooks)")
     ap.add_argument("--seed", default="", help="the seed of the exercises' own numbers (default: none)")
     ap.add_argument("--out", type=Path, help="the executed notebooks (default: _build/executed/EDITION)")
+    ap.add_argument("--count", action="store_true",
+                    help="print only the number of notebooks to execute on stdout (the rest on stderr)")
     args = ap.parse_args(argv)
     out = args.out or EXECUTED / args.edition
     notebooks = args.notebooks
@@ -276,7 +278,9 @@ def main(argv=None):
     remove_stale(notebooks, out)
     todo = pending(notebooks, out)
     print(f"{notebooks}: {len(paths) - len(todo)} of {len(paths)} notebooks unchanged since executed, "
-          f"{len(todo)} for nbval to execute into {out}")
+          f"{len(todo)} for nbval to execute into {out}", file=sys.stderr if args.count else sys.stdout)
+    if args.count:
+        print(len(todo))
     return 0
 
 

@@ -188,7 +188,12 @@ class Capture:
     @pytest.hookimpl(trylast=True)
     def pytest_sessionfinish(self, session, exitstatus):
         # every notebook unchanged since executed: nothing to run is a success, not "no tests"
-        if exitstatus == pytest.ExitCode.NO_TESTS_COLLECTED and self.deselected:
+        # (under pytest-xdist the controller collects nothing itself: it asks tools.execute)
+        if exitstatus != pytest.ExitCode.NO_TESTS_COLLECTED:
+            return
+        folders = {Path(a).parent if a.endswith(".ipynb") else Path(a) for a in session.config.args}
+        if self.deselected or (folders and all(f.is_dir() and list(f.glob("*.ipynb"))
+                                               and not execute.pending(f, self.out) for f in folders)):
             session.exitstatus = pytest.ExitCode.OK
 
     def pytest_report_header(self, config):

@@ -84,7 +84,7 @@ def _config_inited(app: Sphinx, config) -> None:
 
 
 def _use_executed(app: Sphinx, config) -> None:
-    """With ``PRP3_EXECUTED`` (a folder of tools.execute), show its outputs instead of executing again.
+    """With ``PRP3_EXECUTED`` (nbval's executed notebooks), show their outputs instead of executing again.
 
     The chapters' outputs go into a fresh jupyter-cache and myst-nb reads them from there
     (``execute_notebooks: cache``, for this build only); a chapter without its executed
@@ -102,7 +102,7 @@ def _use_executed(app: Sphinx, config) -> None:
         logger.warning(f"prp3: {problem}")
     config.nb_execution_mode = "cache"
     config.nb_execution_cache_path = str(cache)
-    logger.info(f"prp3: {len(chapters)} chapters' outputs from {executed} (executed once by tools.execute)")
+    logger.info(f"prp3: {len(chapters)} chapters' outputs from {executed} (executed once by nbval)")
 
 
 def launch_url(cfg, edition, kind, service, pagename):
