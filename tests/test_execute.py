@@ -201,8 +201,9 @@ def test_nbval_executes_once_reuses_and_a_failing_cell_writes_nothing(tmp_path):
         nbformat.read(notebooks / "01-ok.ipynb", as_version=4), execute.library_digest())
     (notebooks / "02-bad.ipynb").unlink()
     stamp = (out / "01-ok.ipynb").stat().st_mtime_ns
-    code, log = _nbval(notebooks, out)
-    assert code == 0 and "deselected" in log and (out / "01-ok.ipynb").stat().st_mtime_ns == stamp   # reused
+    code, log = _nbval(notebooks, out, "-n", "2", "--dist", "loadfile")     # as the Makefile runs it
+    assert code == 0, log                       # nothing to run (every notebook deselected) is a success
+    assert (out / "01-ok.ipynb").stat().st_mtime_ns == stamp                  # reused, not executed again
     nbformat.write(_nb(new_code_cell("print(6 * 8)"), new_code_cell("answer = 5\nprint(answer)", metadata=SKIP)),
                    notebooks / "01-ok.ipynb")
     code, log = _nbval(notebooks, out, "--nbval-run-skipped")
