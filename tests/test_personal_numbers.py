@@ -16,26 +16,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from prp3lib.exercises import answer_key, exercises, get, grade, student_values
+from prp3lib.exercises import answer_key, exercises, get, grade, params_table, student_values
 
 ROOT = Path(__file__).resolve().parent.parent
 SECRET = "a course secret for the tests"
 CLASS = [f"s{k:03d}" for k in range(1, 121)]
 #: The most students sharing an answer allowed over a class of 120.
 MOST = 3
-#: One-number answers whose personal numbers spread over too few acceptance windows of three
-#: significant figures for 120 students (a birthday bound: about a thousand windows are needed),
-#: with the largest share measured for this secret and these ids. The test fails if one of them
-#: gets worse, or reaches MOST (then it leaves this table), or another exercise exceeds MOST.
-OVER = {
-    "wrenches-4": 21, "virtual-work-3": 13, "geometry-2": 11, "explorer-3": 8, "control-1": 7,
-    "frames-3": 7, "robot-2": 7, "robot-3": 7, "validation-1": 7, "velocities-2": 7, "virtual-work-2": 7,
-    "accelerations-2": 6, "control-3": 6, "simulations-3": 6, "virtual-velocities-5": 6,
-    "virtual-work-1": 6, "control-2": 5, "explorer-2": 5, "geometry-3": 5, "velocities-1": 5,
-    "virtual-velocities-2": 5, "wrenches-2": 5, "wrenches-3": 5, "accelerations-1": 4,
-    "accelerations-3": 4, "frames-1": 4, "simulations-2": 4, "velocities-3": 4,
-    "virtual-velocities-1": 4, "virtual-velocities-3": 4, "wrenches-1": 4,
-}
+#: The one answer whose draws crowd into too few acceptance windows of three significant figures
+#: for 120 students at three a window (the weight dominates the largest rail force of the lift,
+#: 40 to 49 N over the whole grid, most draws near the low end): the class's draw takes its
+#: least shared draws, and a warning names each.
+NARROW = {"wrenches-4": 4}
 
 
 def most_sharing(label, answers):
@@ -54,8 +46,14 @@ def test_sharing_counts_what_the_checker_accepts():
 
 
 @pytest.fixture(scope="module")
-def sheets():
-    return {s: answer_key(s, SECRET) for s in CLASS}
+def table():
+    with pytest.warns(UserWarning, match="wrenches-4"):
+        return params_table(CLASS, SECRET)
+
+
+@pytest.fixture(scope="module")
+def sheets(table):
+    return {s: answer_key(s, SECRET, table) for s in CLASS}
 
 
 def test_every_numeric_exercise_has_parameters():
@@ -68,11 +66,48 @@ def test_every_numeric_exercise_has_parameters():
 def test_no_answer_is_shared_by_more_than_three_of_120(sheets):
     worst = {label: most_sharing(label, [sheets[s][label] for s in CLASS]) for label in answer_key("book", None)}
     print("\nmost students sharing an answer (of 120):", dict(sorted(worst.items(), key=lambda kv: -kv[1])))
-    over = {lb: n for lb, n in worst.items() if n > MOST}
-    assert set(over) == set(OVER), (set(over) ^ set(OVER), over)
-    assert {lb: n for lb, n in over.items() if n > OVER[lb]} == {}
-    # the two answers that took few values (a mobility count, a slider step) now spread
-    assert worst["robot-1"] <= MOST and worst["explorer-1"] <= MOST
+    assert {lb: n for lb, n in worst.items() if n > NARROW.get(lb, MOST)} == {}
+    # the independent draws of each student (no table) share far more: the class's draw is what helps
+    alone = [answer_key(s, SECRET, {})["virtual-work-3"] for s in CLASS]
+    assert most_sharing("virtual-work-3", alone) > MOST
+
+
+@pytest.mark.slow
+def test_a_student_added_later_changes_no_earlier_numbers(table):
+    more = params_table(CLASS + ["late1", "late2", "late3", "late4", "late5"], SECRET, existing=table)
+    assert {s: more["students"][s] for s in CLASS} == table["students"]
+    assert sorted(set(more["students"]) - set(CLASS)) == ["late1", "late2", "late3", "late4", "late5"]
+    for label, ex in ((lb, get(lb)) for lb in ("robot-2", "geometry-2")):
+        refs = [answer_key(s, SECRET, more)[label] for s in more["students"]]
+        assert most_sharing(label, refs) <= MOST
+
+
+@pytest.mark.slow
+def test_grade_judges_with_the_course_table(table, sheets):
+    """Each of 3 students' own answer passes; a classmate's not shared with them fails."""
+    for student, other in (("s001", "s002"), ("s050", "s051"), ("s120", "s007")):
+        for label in ("robot-2", "geometry-1", "virtual-work-3", "control-8"):
+            ex = get(label)
+            assert grade(label, sheets[student][label], student=student, secret=SECRET, table=table).ok
+            mine, theirs = np.array(sheets[student][label]), np.array(sheets[other][label])
+            if not (ex.accepts(mine, theirs) or ex.accepts(theirs, mine)):
+                assert not grade(label, theirs, student=student, secret=SECRET, table=table).ok, label
+    # a student not in the table: the independent draw, as before
+    assert grade("robot-2", answer_key("x999", SECRET, {})["robot-2"], student="x999", secret=SECRET,
+                 table=table).ok
+
+
+def test_the_table_extends_and_refuses_bad_rosters():
+    small = params_table(["s001", "s002"], SECRET)
+    assert params_table(["s002", "s001"], SECRET) == small                    # the roster's order is not
+    with pytest.raises(ValueError, match="twice"):
+        params_table(["s001", "s001"], SECRET)
+    with pytest.raises(ValueError, match="reserved"):
+        params_table(["book"], SECRET)
+    # an existing row is kept even when the secret now draws differently
+    edited = json.loads(json.dumps(small))
+    edited["students"]["s001"]["robot-2"] = {"m3": 5.5}
+    assert params_table(["s001", "s003"], SECRET, existing=edited)["students"]["s001"]["robot-2"] == {"m3": 5.5}
 
 
 @pytest.mark.slow

@@ -16,7 +16,8 @@ figures, unit, acceptance rule, recognised mistakes) and ``OUT/<id>.json``,
 ``{"student": id, "answers": {label: [numbers]}}`` for every numeric exercise. The roster
 is the CSV nbgrader's ``db student import`` takes: a header with an ``id`` column, one
 student per line. The numbers come from ``prp3lib.exercises.answer_key``, the function
-whose references ``grade`` (the autograder) judges against.
+whose references ``grade`` (the autograder) judges against, with the course's parameter
+table ``prp3-params.json`` when the secret is the course's.
 """
 from __future__ import annotations
 
@@ -44,19 +45,21 @@ def _chapter_of(ex):
     return str(getattr(ex.reference, "__module__", "") or "").rsplit(".", 1)[-1]
 
 
-def answer_key(seed=None, student=None, secret=None):
+def answer_key(seed=None, student=None, secret=None, table=None):
     """The rows of the key: dicts with label, chapter, params, answer, unit, rule, mistakes.
 
-    For ``student`` (an id, or "book") the numbers are ``prp3lib.exercises.answer_key``'s;
+    For ``student`` (an id, or "book") the numbers are ``prp3lib.exercises.answer_key``'s,
+    with the course's parameter table ``table`` (a path or dict; ``{}``: none);
     otherwise those of ``seed``.
     """
-    from prp3lib.exercises import answer_key as key_of, exercises, get, reference, student_values, values
-    key = key_of(student, secret) if student is not None else None
+    from prp3lib.exercises import answer_key as key_of, course_values, exercises, get, reference, values
+    table = {} if table is None else table
+    key = key_of(student, secret, table) if student is not None else None
     rows = []
     for label in exercises():
         ex = get(label)
         if key is not None:
-            vals = student_values(label, student, secret)
+            vals = course_values(label, student, secret, table)
             ref = np.array(key[label]) if label in key else reference(label)
         else:
             vals = values(label, seed)
@@ -119,11 +122,11 @@ def read_roster(path):
     return ids
 
 
-def write_sheet(out, student, secret=None):
+def write_sheet(out, student, secret=None, table=None):
     """Write ``OUT/<student>.html`` and ``OUT/<student>.json``; returns the JSON's path and its data."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    rows = answer_key(student=student, secret=secret)
+    rows = answer_key(student=student, secret=secret, table=table)
     (out / f"{student}.html").write_text(page(rows, None, student))
     data = {"student": student, "answers": {r["label"]: r["key"] for r in rows if r["kind"] == "numeric"}}
     target = out / f"{student}.json"
@@ -139,6 +142,20 @@ def course_secret(secret=None, secret_file=None, course=None):
     if secret_file:
         return Path(secret_file).read_text().strip()
     return read_secret(course or ROOT / "_build" / "course")
+
+
+def course_table(secret, course=None):
+    """The course's parameter table (``COURSE/prp3-params.json``) if it was drawn with ``secret``, else {}.
+
+    The table decides the class's numbers, as the grader's: a secret other than the
+    course's (``--secret`` for another course) draws without it.
+    """
+    from prp3lib.exercises import PARAMS_FILE, SECRET_FILE
+    course = Path(course or ROOT / "_build" / "course")
+    path, mine = course / PARAMS_FILE, course / SECRET_FILE
+    if secret and path.is_file() and mine.is_file() and mine.read_text().strip() == secret.strip():
+        return path
+    return {}
 
 
 def main(argv=None):
@@ -159,8 +176,9 @@ def main(argv=None):
     secret = None
     if students != ["book"]:
         secret = course_secret(args.secret.strip(), args.secret_file.strip(), args.course.strip() or None)
+    table = course_table(secret, args.course.strip() or None)
     for student in students:
-        target, data = write_sheet(args.out, student, secret)
+        target, data = write_sheet(args.out, student, secret, table)
     print(f"answer sheets: {len(students)} student(s), {len(data['answers'])} numeric exercises each, in {args.out}")
     return 0
 

@@ -30,11 +30,13 @@ Personal numbers (one course directory for the whole class): the course secret
 is ``prp3-secret.txt`` at the top of the course directory (random, written once,
 kept when the directory is written again; never under ``source/``, so never
 released). With ``--roster roster.csv`` (nbgrader's roster CSV, header ``id``)
-every assignment gets ``prp3-params.json``, the parameter values (not the
-answers) of every student, drawn from the secret: nbgrader releases it with the
-notebook, and the student's kernel reads its own row (``JUPYTERHUB_USER``) to
-show and check the student's numbers. The grader computes the references from
-the secret and the student id (``prp3lib.exercises.answer_key``).
+the course directory and every assignment get ``prp3-params.json``, the parameter
+values (not the answers) of every student, drawn for the class from the secret so
+that at most three students share an answer (``prp3lib.exercises.params_table``;
+writing the course again extends the table, every earlier row kept): nbgrader
+releases it with the notebook, and the student's kernel reads its own row
+(``JUPYTERHUB_USER``) to show and check the student's numbers. The grader computes
+the references from the course's table (``prp3lib.exercises.answer_key``).
 """
 from __future__ import annotations
 
@@ -193,12 +195,28 @@ def write_secret(out, secret):
     return path
 
 
-def write_params(assignment_dir, roster, secret):
-    """Write ``prp3-params.json`` (every roster student's parameter values) into an assignment."""
+def keep_table(out, secret):
+    """The parameter table of the course ``out`` if it has one drawn with ``secret``, else None.
+
+    A course written again with the same secret extends its table (every existing
+    row kept): a student added to the roster never changes another student's numbers.
+    """
+    from prp3lib.exercises import PARAMS_FILE, SECRET_FILE
+    path, mine = Path(out) / PARAMS_FILE, Path(out) / SECRET_FILE
+    if not (path.is_file() and mine.is_file() and mine.read_text().strip() == secret):
+        return None
+    return json.loads(path.read_text())
+
+
+def write_params(out, roster, secret, existing=None):
+    """Draw the class's table (:func:`prp3lib.exercises.params_table`) into ``OUT/prp3-params.json``.
+
+    ``existing``: the course's earlier table (its rows are kept). Returns the table.
+    """
     from prp3lib.exercises import PARAMS_FILE, params_table
-    path = Path(assignment_dir) / PARAMS_FILE
-    path.write_text(json.dumps(params_table(roster, secret), indent=0, sort_keys=True) + "\n")
-    return path
+    table = params_table(roster, secret, existing=existing)
+    (Path(out) / PARAMS_FILE).write_text(json.dumps(table, indent=0, sort_keys=True) + "\n")
+    return table
 
 
 # ------------------------------------------------------------------ the course
@@ -216,10 +234,14 @@ def _keep_kernel_env(out):
 def write_course(out, chapters=None, seed=None, roster=None, secret=None):
     """Write the course directory (emptied first, its secret kept); returns the source notebooks written.
 
-    ``roster``: student ids; each assignment then gets their parameter table.
+    ``roster``: student ids; the course's parameter table ``prp3-params.json`` is then
+    drawn for the class (an existing table of the same secret extended, its rows kept)
+    and each assignment gets a copy.
     """
+    from prp3lib.exercises import PARAMS_FILE
     out = Path(out)
     secret = keep_secret(out, secret)
+    existing = keep_table(out, secret) if roster else None
     kept = _keep_kernel_env(out)
     if out.exists():
         shutil.rmtree(out)
@@ -232,6 +254,8 @@ def write_course(out, chapters=None, seed=None, roster=None, secret=None):
     if kept:
         (out / "kernel").mkdir()
         kept.rename(out / "kernel" / "env")
+    if roster:
+        write_params(out, roster, secret, existing)
     book = ROOT / "book"
     chapters = chapters or editions.book_chapters(book)
     subs = editions.edition_substitutions(seed)
@@ -243,7 +267,7 @@ def write_course(out, chapters=None, seed=None, roster=None, secret=None):
         target.parent.mkdir(parents=True)
         nbformat.write(nb, target)
         if roster:
-            write_params(target.parent, roster, secret)
+            shutil.copyfile(out / PARAMS_FILE, target.parent / PARAMS_FILE)
         written.append(target)
     return written
 

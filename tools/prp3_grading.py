@@ -146,12 +146,15 @@ def judge(label, answer, student):
     The one place that knows where the reference comes from: the instructor's
     prp3lib, in the grader's process. A course with personal numbers (written with
     a roster: ``"personal": true`` in the settings) judges against the student's own
-    reference, from the course secret ``prp3-secret.txt`` of this directory
+    reference: the numbers the course's table ``prp3-params.json`` of this directory
+    gave the student, else those drawn from the course secret ``prp3-secret.txt``
     (``prp3lib.exercises.grade``); any other course against the course's seed.
     """
     from prp3lib import exercises
     if settings().get("personal"):
-        return exercises.grade(label, answer, student=student, secret=exercises.read_secret(HERE))
+        table = HERE / exercises.PARAMS_FILE
+        return exercises.grade(label, answer, student=student, secret=exercises.read_secret(HERE),
+                               table=table if table.is_file() else {})
     exercises.set_seed(settings().get("seed"))
     return exercises.check(label, answer)
 

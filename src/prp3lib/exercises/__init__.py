@@ -68,6 +68,7 @@ import math
 import numbers
 import os
 import pkgutil
+import warnings
 import zlib
 from dataclasses import dataclass, field
 from typing import Callable
@@ -75,7 +76,8 @@ from typing import Callable
 import numpy as np
 
 __all__ = ["Param", "Exercise", "Feedback", "register", "check", "exercises", "get", "reference",
-           "values", "substitutions", "set_seed", "get_seed", "student_values", "answer_key", "grade",
+           "values", "substitutions", "set_seed", "get_seed", "student_values", "course_values", "answer_key", "grade",
+           "MOST_SHARING",
            "read_secret", "params_table", "personal_values", "table_values", "current_student", "numbers_table",
            "STUDENT_ENV", "SECRET_FILE", "PARAMS_FILE", "BOOK"]
 
@@ -548,12 +550,7 @@ def student_values(label, student, secret) -> dict:
     if not ex.params:
         return {}
     for k in range(_MAX_DRAWS):
-        out = {}
-        for name, p in ex.params.items():
-            message = "\x1f".join((student, label, name, str(k))).encode()
-            digest = hmac.new(key, message, hashlib.sha256).digest()
-            grid = p.personal_grid()
-            out[name] = grid[int.from_bytes(digest[:8], "big") % len(grid)]
+        out = _draw(ex, student, key, k)
         if ex.kind != "numeric" or not _like_book(ex, out):
             return out
     raise RuntimeError(f"exercise {label!r}: {_MAX_DRAWS} draws for {student!r} all give the book's "
@@ -561,6 +558,21 @@ def student_values(label, student, secret) -> dict:
 
 
 _MAX_DRAWS = 64
+#: The draws a class's table tries per student and exercise before it takes the least shared one.
+_CLASS_DRAWS = 128
+#: The most students of one course whose reference answers of an exercise accept each other.
+MOST_SHARING = 3
+
+
+def _draw(ex, student, key, k):
+    """Draw ``k`` of ``student``'s values of ``ex``: each on its personal grid, from HMAC(key, ...)."""
+    out = {}
+    for name, p in ex.params.items():
+        message = "\x1f".join((student, ex.label, name, str(k))).encode()
+        digest = hmac.new(key, message, hashlib.sha256).digest()
+        grid = p.personal_grid()
+        out[name] = grid[int.from_bytes(digest[:8], "big") % len(grid)]
+    return out
 _BOOK_REFS: dict = {}
 _REF_MEMO: dict = {}
 
@@ -569,7 +581,7 @@ def _reference_at(ex, params):
     """The reference of ``ex`` at ``params`` as a float array, memoised (a draw and its key share it)."""
     key = (ex.label, tuple(sorted(params.items())))
     if key not in _REF_MEMO:
-        if len(_REF_MEMO) > 20000:
+        if len(_REF_MEMO) > 200000:
             _REF_MEMO.clear()
         _REF_MEMO[key] = np.asarray(ex.reference(**params), dtype=float)
     return _REF_MEMO[key]
@@ -591,10 +603,64 @@ def _as_key_list(value):
     return [float(x) for x in np.asarray(value, dtype=float).ravel()]
 
 
-def answer_key(student, secret) -> dict:
+def _table_rows(table):
+    """The ``{id: {label: {name: value}}}`` rows of ``table``.
+
+    ``table``: a parameter table (:func:`params_table`'s dict, or its ``"students"``
+    mapping), a path to a ``prp3-params.json``, or None for the course's own
+    (:func:`_find_table`: ``PRP3_PARAMS``, else here or a parent folder; None if none).
+    """
+    if table is None:
+        return _find_table()
+    if isinstance(table, (str, os.PathLike)):
+        path = os.fspath(table)
+        if not os.path.isfile(path):
+            raise FileNotFoundError(f"no parameter table {path!r}")
+        with open(path, encoding="utf-8") as fh:
+            table = json.load(fh)
+    if not isinstance(table, dict):
+        raise ValueError(f"table must be a prp3 parameter table, a path or None, got {type(table).__name__}")
+    rows = table.get("students", table) if "format" in table or "students" in table else table
+    if not isinstance(rows, dict):
+        raise ValueError("table: not a prp3 parameter table (no 'students' mapping)")
+    return rows
+
+
+def course_values(label, student, secret, table=None) -> dict:
+    """The values of ``label`` the course gave ``student``: its table's row, else :func:`student_values`.
+
+    The course's table (:func:`params_table`) decides the class's numbers; a
+    student not in it (or ``"book"``) gets the independent draw of
+    :func:`student_values`. ``table`` as for :func:`answer_key`.
+
+    Examples
+    --------
+    >>> t = params_table(["s001"], "course secret")
+    >>> course_values("robot-2", "s001", "course secret", t) == t["students"]["s001"]["robot-2"]
+    True
+    >>> course_values("robot-2", "book", None, t)
+    {'m3': 4.0}
+    """
+    ex = get(label)
+    student = _student_id(student)
+    if student != BOOK and ex.params:
+        rows = _table_rows(table)
+        if rows is not None and student in rows and label in rows[student]:
+            row = rows[student][label]
+            missing = set(ex.params) - set(row)
+            if missing:
+                raise ValueError(f"the parameter table has no {sorted(missing)} of {label!r} for {student!r}")
+            return {name: row[name] for name in ex.params}
+    return student_values(label, student, secret)
+
+
+def answer_key(student, secret, table=None) -> dict:
     """The reference answer of every numeric exercise for one student: ``{label: [numbers]}``.
 
     ``student="book"`` gives the answers of the book's numbers (the secret is ignored).
+    The student's values are the course table's (``table``: :func:`params_table`'s
+    dict or a path to it; None looks for the course's ``prp3-params.json`` here or in a
+    parent folder), else :func:`student_values`'s (:func:`course_values`).
     The same numbers as :func:`grade` judges against and ``make answers`` prints.
 
     Examples
@@ -604,20 +670,22 @@ def answer_key(student, secret) -> dict:
     True
     """
     _load_all()
+    rows = _table_rows(table)
     out = {}
     for label in sorted(_REGISTRY):
         ex = _REGISTRY[label]
         if ex.kind == "numeric":
-            out[label] = _as_key_list(_reference_at(ex, student_values(label, student, secret)))
+            out[label] = _as_key_list(_reference_at(ex, course_values(label, student, secret, rows or {})))
     return out
 
 
-def grade(label, answer, *, student, secret) -> Feedback:
+def grade(label, answer, *, student, secret, table=None) -> Feedback:
     """Judge ``answer`` to exercise ``label`` against the reference of ``student``'s own numbers.
 
     The acceptance rule and the hints of :func:`check`; never raises for a bad
     answer (it says what is wrong), but an unknown student id or a bad secret is
-    a ValueError: that is the grader's mistake, not the student's.
+    a ValueError: that is the grader's mistake, not the student's. The student's
+    numbers are the course table's, as for :func:`answer_key`.
 
     Examples
     --------
@@ -630,24 +698,131 @@ def grade(label, answer, *, student, secret) -> Feedback:
     _load_all()
     if not isinstance(label, str) or label not in _REGISTRY:
         return Feedback(False, _unknown(label))
-    return _judge(_REGISTRY[label], answer, student_values(label, student, secret))
+    return _judge(_REGISTRY[label], answer, course_values(label, student, secret, _table_rows(table) or {}))
 
 
-def params_table(students, secret) -> dict:
+def _order(students, key):
+    """``students`` in the course's canonical order: by HMAC(secret, id), fixed and not guessable."""
+    return sorted(students, key=lambda s: hmac.new(key, b"order\x1f" + s.encode(), hashlib.sha256).digest())
+
+
+class _Pool:
+    """The reference answers of one exercise over a class so far, with how many others share each.
+
+    Sharing is the checker's rule either way round (:meth:`Exercise.accepts`),
+    computed for the whole class at once.
+    """
+
+    def __init__(self, ex):
+        self.ex, self.refs, self.tols, self.near = ex, [], [], []
+        self._stack = None
+
+    def shares(self, ref):
+        """The indices of the class's answers that and ``ref`` accept each other, either way."""
+        same = [j for j, r in enumerate(self.refs) if r.shape == ref.shape]
+        if not same or not np.all(np.isfinite(ref)):
+            return []
+        if self._stack is None or len(self._stack[0]) != len(same):
+            self._stack = (same, np.array([self.refs[j].ravel() for j in same]),
+                           np.array([self.tols[j].ravel() for j in same]))
+        idx, R, T = self._stack
+        gap = np.abs(R - ref.ravel())
+        hit = np.all(gap <= T, axis=1) | np.all(gap <= self.ex.tolerance(ref).ravel(), axis=1)
+        return [idx[i] for i in np.flatnonzero(hit)]
+
+    def add(self, ref, hits):
+        for j in hits:
+            self.near[j] += 1
+        self.refs.append(ref)
+        self.tols.append(self.ex.tolerance(ref))
+        self.near.append(len(hits))
+        self._stack = None
+
+
+def _class_draw(ex, student, key, pool):
+    """``student``'s values of numeric ``ex`` given the class so far: ``(values, ref, neighbours, share)``.
+
+    The first draw ``k`` (as :func:`student_values`) whose reference is not like the
+    book's and whose sharing keeps every answer of the class within
+    :data:`MOST_SHARING` students; else the least shared of :data:`_CLASS_DRAWS` draws.
+    ``pool``: the class's references so far (:class:`_Pool`).
+    """
+    best = None
+    for k in range(_CLASS_DRAWS):
+        vals = _draw(ex, student, key, k)
+        if _like_book(ex, vals):
+            continue
+        ref = _reference_at(ex, vals)
+        hits = pool.shares(ref)
+        share = max([len(hits) + 1] + [pool.near[j] + 2 for j in hits])
+        if best is None or share < best[3]:
+            best = (vals, ref, hits, share)
+        if share <= MOST_SHARING:
+            break
+    if best is None:
+        raise RuntimeError(f"exercise {ex.label!r}: {_CLASS_DRAWS} draws for {student!r} all give the "
+                           "book's answer; its parameters do not change the answer enough")
+    return best
+
+
+def params_table(students, secret, existing=None) -> dict:
     """The parameter table of a course: ``{"students": {id: {label: {name: value}}}}``.
 
-    Written to ``prp3-params.json`` next to every released assignment: the
-    student's kernel reads its own numbers there (no secret, no answers).
+    Written to ``prp3-params.json`` in the course directory and next to every
+    released assignment: the student's kernel reads its own numbers there (no
+    secret, no answers), and the grader and the answer sheets judge with them.
+
+    The class is drawn together: students are taken in an order fixed by the
+    secret (HMAC of the id), and each exercise of each student takes the first of
+    the draws of :func:`student_values` whose reference answer is not the book's
+    and is shared (accepted either way round) by at most :data:`MOST_SHARING`
+    students of the class, counting those already drawn; if none of
+    :data:`_CLASS_DRAWS` draws is, the least shared one, with a warning. The rows of
+    ``existing`` (an earlier table of the same secret) are kept unchanged, so a
+    student added later never changes an earlier student's numbers.
+
+    Examples
+    --------
+    >>> t = params_table(["s001", "s002"], "course secret")
+    >>> params_table(["s001", "s002", "s003"], "course secret", existing=t)["students"]["s002"] == t["students"]["s002"]
+    True
     """
     _load_all()
-    table = {}
+    key = _secret_bytes(secret)
+    students = list(students)
     for student in students:
         _student_id(student, "a roster id")
         if student == BOOK:
             raise ValueError(f"the student id {BOOK!r} is reserved for the book's numbers")
-        table[student] = {label: student_values(label, student, secret)
-                          for label in sorted(_REGISTRY) if _REGISTRY[label].params}
-    return {"format": "prp3-params 1", "students": table}
+    dup = sorted({s for s in students if students.count(s) > 1})
+    if dup:
+        raise ValueError(f"student ids listed twice: {dup}")
+    old = {} if existing is None else _table_rows(existing)
+    table = {s: {label: dict(row) for label, row in rows.items()} for s, rows in old.items()}
+    new = _order([s for s in students if s not in table], key)
+    for s in new:
+        table[s] = {}
+    for label in sorted(_REGISTRY):
+        ex = _REGISTRY[label]
+        if not ex.params:
+            continue
+        if ex.kind != "numeric":
+            for s in new:
+                table[s][label] = student_values(label, s, key)
+            continue
+        pool = _Pool(ex)
+        for s in old:
+            if label in table[s]:
+                ref = _reference_at(ex, course_values(label, s, key, table))
+                pool.add(ref, pool.shares(ref))
+        for s in new:
+            vals, ref, hits, share = _class_draw(ex, s, key, pool)
+            if share > MOST_SHARING:
+                warnings.warn(f"exercise {label!r}: {s!r} shares an answer with {share - 1} other "
+                              f"student(s) (no draw of {_CLASS_DRAWS} shares less)", stacklevel=2)
+            pool.add(ref, hits)
+            table[s][label] = vals
+    return {"format": "prp3-params 1", "students": {s: table[s] for s in sorted(table)}}
 
 
 def current_student():
@@ -690,8 +865,8 @@ def personal_values(label, student=None):
     """This kernel's values of ``label``: the student's row of the course table, else None.
 
     ``student`` defaults to :func:`current_student`. With a course secret in
-    ``PRP3_SECRET`` (the instructor's kernel at autograde) the values are drawn
-    directly (:func:`student_values`).
+    ``PRP3_SECRET`` (the instructor's kernel at autograde) the values are
+    computed as the grader's are (:func:`course_values`: the table's row, else drawn).
     """
     ex = get(label)
     student = student or current_student()
@@ -699,7 +874,7 @@ def personal_values(label, student=None):
         return None
     secret = os.environ.get("PRP3_SECRET", "").strip()
     if secret:
-        return student_values(label, student, secret)
+        return course_values(label, student, secret)
     return table_values(label, ex.params, student)
 
 
