@@ -73,6 +73,7 @@ def test_no_answer_is_shared_by_more_than_three_of_120(sheets):
 
 
 @pytest.mark.slow
+@pytest.mark.filterwarnings("ignore:exercise 'wrenches-4'")
 def test_a_student_added_later_changes_no_earlier_numbers(table):
     more = params_table(CLASS + ["late1", "late2", "late3", "late4", "late5"], SECRET, existing=table)
     assert {s: more["students"][s] for s in CLASS} == table["students"]
