@@ -98,10 +98,10 @@ def _statics_fd(q0, h=1e-6):
     return np.linalg.solve(Jinv.T, gradV)
 
 
-def _F1_lift_peak(duration, y_amp=0.025):
+def _F1_lift_peak(duration, y_amp=0.025, m3=M3):
     """F1 . e_A of leg A at t = 0 of the lift, where the upward acceleration is largest."""
     ydd = y_amp * (math.pi / duration) ** 2
-    return ((M1 + M2) * (2 / S3 * ydd + G * S3 / 2) + M3 * (ydd + G) * S3 / 2)
+    return ((M1 + M2) * (2 / S3 * ydd + G * S3 / 2) + m3 * (ydd + G) * S3 / 2)
 
 
 def _inertial_part_newton_euler(y_amp=0.025):

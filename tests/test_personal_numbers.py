@@ -11,9 +11,11 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
+
 import pytest
 
 from prp3lib.exercises import answer_key, exercises, get, grade, params_table, student_values
@@ -23,11 +25,6 @@ SECRET = "a course secret for the tests"
 CLASS = [f"s{k:03d}" for k in range(1, 121)]
 #: The most students sharing an answer allowed over a class of 120.
 MOST = 3
-#: The one answer whose draws crowd into too few acceptance windows of three significant figures
-#: for 120 students at three a window (the weight dominates the largest rail force of the lift,
-#: 40 to 49 N over the whole grid, most draws near the low end): the class's draw takes its
-#: least shared draws, and a warning names each.
-NARROW = {"wrenches-4": 4}
 
 
 def most_sharing(label, answers):
@@ -47,7 +44,8 @@ def test_sharing_counts_what_the_checker_accepts():
 
 @pytest.fixture(scope="module")
 def table():
-    with pytest.warns(UserWarning, match="wrenches-4"):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")          # no exercise falls back to a draw shared by more than 3
         return params_table(CLASS, SECRET)
 
 
@@ -66,14 +64,13 @@ def test_every_numeric_exercise_has_parameters():
 def test_no_answer_is_shared_by_more_than_three_of_120(sheets):
     worst = {label: most_sharing(label, [sheets[s][label] for s in CLASS]) for label in answer_key("book", None)}
     print("\nmost students sharing an answer (of 120):", dict(sorted(worst.items(), key=lambda kv: -kv[1])))
-    assert {lb: n for lb, n in worst.items() if n > NARROW.get(lb, MOST)} == {}
+    assert {lb: n for lb, n in worst.items() if n > MOST} == {}
     # the independent draws of each student (no table) share far more: the class's draw is what helps
     alone = [answer_key(s, SECRET, {})["virtual-work-3"] for s in CLASS]
     assert most_sharing("virtual-work-3", alone) > MOST
 
 
 @pytest.mark.slow
-@pytest.mark.filterwarnings("ignore:exercise 'wrenches-4'")
 def test_a_student_added_later_changes_no_earlier_numbers(table):
     more = params_table(CLASS + ["late1", "late2", "late3", "late4", "late5"], SECRET, existing=table)
     assert {s: more["students"][s] for s in CLASS} == table["students"]

@@ -23,11 +23,13 @@ def _F1z_A(m3=None):
     return float(wrench_tree(robot, _rest(robot), "A")[0][0][0, 2])
 
 
-def _F1z_A_motion(duration, y_amp=0.025):
-    """F1 . z1 of leg A along the vertical motion of amplitude ``y_amp`` and ``duration`` (N), (N,)."""
+def _F1z_A_motion(duration, y_amp=0.025, m3=3.0):
+    """F1 . z1 of leg A along the vertical motion of amplitude ``y_amp`` and ``duration`` (N), (N,),
+    the platform of mass ``m3``."""
     from ..wrenches import wrench_tree
-    k = kin(vertical(y_amp, duration), samples(duration))
-    return wrench_tree(Robot(), k, "A")[0][0][:, 2]
+    robot = Robot(m3=m3)
+    k = kin(vertical(y_amp, duration), samples(duration), robot)
+    return wrench_tree(robot, k, "A")[0][0][:, 2]
 
 
 def _eps0(phi_amp_deg=15.0):
@@ -110,19 +112,20 @@ register(Exercise(
 
 register(Exercise(
     label="wrenches-4",
-    reference=lambda duration, y_amp: float(_F1z_A_motion(duration, y_amp).max()),
+    reference=lambda duration, y_amp, m3: float(_F1z_A_motion(duration, y_amp, m3).max()),
     unit="N",
-    params={"duration": Param(0.5, 2.0, 1.5, 0.001, "the duration of the lift (s)"),
-            "y_amp": Param(0.010, 0.050, 0.025, 0.0001, "the amplitude y* of the lift (m)")},
+    params={"duration": Param(0.5, 1.5, 1.5, 0.001, "the duration of the lift (s)"),
+            "y_amp": Param(0.010, 0.050, 0.025, 0.0001, "the amplitude y* of the lift (m)"),
+            "m3": Param(2.0, 6.0, 3.0, 0.01, "the platform's mass m3 (kg)")},
     hint=("Accumulate the required wrenches of leg A's tree at every sample of the faster lift and "
           "plot the component of F1 along the rail; compare it with its value at rest."),
     mistakes=[
-        (lambda duration, y_amp: _F1z_A(),
+        (lambda duration, y_amp, m3: _F1z_A(m3),
          "That is the value at rest (the weights alone); the lift adds the inertia forces, "
          "largest when the acceleration is."),
-        (lambda duration, y_amp: float(_F1z_A_motion(duration, y_amp).min()),
+        (lambda duration, y_amp, m3: float(_F1z_A_motion(duration, y_amp, m3).min()),
          "That is the smallest value, at the end of the motion (the deceleration)."),
-        (lambda duration, y_amp: float(_F1z_A_motion(duration, y_amp).max()) - _F1z_A(),
+        (lambda duration, y_amp, m3: float(_F1z_A_motion(duration, y_amp, m3).max()) - _F1z_A(m3),
          "That is the inertial part only; the question asks for the whole component."),
     ],
 ))
