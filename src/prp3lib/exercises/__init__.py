@@ -608,7 +608,7 @@ def _table_rows(table):
 
     ``table``: a parameter table (:func:`params_table`'s dict, or its ``"students"``
     mapping), a path to a ``prp3-params.json``, or None for the course's own
-    (:func:`_find_table`: ``PRP3_PARAMS``, else here or a parent folder; None if none).
+    (``_find_table``: ``PRP3_PARAMS``, else here or a parent folder; None if none).
     """
     if table is None:
         return _find_table()
@@ -744,8 +744,8 @@ def _class_draw(ex, student, key, pool):
 
     The first draw ``k`` (as :func:`student_values`) whose reference is not like the
     book's and whose sharing keeps every answer of the class within
-    :data:`MOST_SHARING` students; else the least shared of :data:`_CLASS_DRAWS` draws.
-    ``pool``: the class's references so far (:class:`_Pool`).
+    :data:`MOST_SHARING` students; else the least shared of ``_CLASS_DRAWS`` draws.
+    ``pool``: the class's references so far (``_Pool``).
     """
     best = None
     for k in range(_CLASS_DRAWS):
@@ -777,7 +777,7 @@ def params_table(students, secret, existing=None) -> dict:
     the draws of :func:`student_values` whose reference answer is not the book's
     and is shared (accepted either way round) by at most :data:`MOST_SHARING`
     students of the class, counting those already drawn; if none of
-    :data:`_CLASS_DRAWS` draws is, the least shared one, with a warning. The rows of
+    ``_CLASS_DRAWS`` draws is, the least shared one, with a warning. The rows of
     ``existing`` (an earlier table of the same secret) are kept unchanged, so a
     student added later never changes an earlier student's numbers.
 
