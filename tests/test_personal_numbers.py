@@ -188,3 +188,13 @@ def test_a_students_kernel_reads_its_numbers_from_the_course_table(tmp_path, mon
     assert "answers" not in json.dumps(table) and SECRET not in json.dumps(table)
     monkeypatch.setenv("JUPYTERHUB_USER", "nobody")             # not on the roster: the book's numbers
     assert check("robot-2", answer_key("book", None)["robot-2"]).ok
+
+
+def test_a_students_answers_need_the_secret_even_with_the_table():
+    """The released table gives a student's numbers, never their answers: answer_key and grade
+    refuse a student without the course secret (the oracle of the grading test used this)."""
+    table = params_table(["s001"], SECRET)
+    with pytest.raises(ValueError, match="secret"):
+        answer_key("s001", None, table)
+    with pytest.raises(ValueError, match="secret"):
+        grade("robot-2", 0.2, student="s001", secret=None, table=table)

@@ -643,6 +643,8 @@ def course_values(label, student, secret, table=None) -> dict:
     """
     ex = get(label)
     student = _student_id(student)
+    if student != BOOK:
+        _secret_bytes(secret)       # a student's numbers and answers are the instructor's: the secret, table or not
     if student != BOOK and ex.params:
         rows = _table_rows(table)
         if rows is not None and student in rows and label in rows[student]:
