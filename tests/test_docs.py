@@ -28,20 +28,22 @@ def library_modules() -> set[str]:
     return found
 
 
-def readme_module_table(text: str) -> set[str]:
-    """The names in backticks in the first column of README's table whose header is ``| module |``."""
-    names, in_table = set(), False
+def module_table_rows(text: str):
+    """The cells of each body row of README's table whose header is ``| module |``."""
+    in_table = False
     for line in text.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")] if line.startswith("|") else []
         if not cells:
             in_table = False
-            continue
-        if cells[0] == "module":
+        elif cells[0] == "module":
             in_table = True
-            continue
-        if in_table and not set(cells[0]) <= set("-: "):
-            names |= set(re.findall(r"`([^`]+)`", cells[0]))
-    return names
+        elif in_table and not set(cells[0]) <= set("-: "):
+            yield cells
+
+
+def readme_module_table(text: str) -> set[str]:
+    """The names in backticks in the first column of README's table whose header is ``| module |``."""
+    return {name for cells in module_table_rows(text) for name in re.findall(r"`([^`]+)`", cells[0])}
 
 
 def subpackage_modules() -> dict[str, set[str]]:
@@ -52,18 +54,10 @@ def subpackage_modules() -> dict[str, set[str]]:
 
 def readme_subpackage_rows(text: str) -> dict[str, set[str]]:
     """``{"engine/": {"stages.py", ...}}``: the ``name.py`` in backticks in the row of each ``pkg/`` of the table."""
-    rows, in_table = {}, False
-    for line in text.splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")] if line.startswith("|") else []
-        if not cells:
-            in_table = False
-            continue
-        if cells[0] == "module":
-            in_table = True
-            continue
-        if in_table:
-            for name in re.findall(r"`([^`]+/)`", cells[0]):
-                rows[name] = set(re.findall(r"`([A-Za-z0-9_]+\.py)`", " ".join(cells[1:])))
+    rows = {}
+    for cells in module_table_rows(text):
+        for name in re.findall(r"`([^`]+/)`", cells[0]):
+            rows[name] = set(re.findall(r"`([A-Za-z0-9_]+\.py)`", " ".join(cells[1:])))
     return rows
 
 
