@@ -201,21 +201,52 @@ pages:
 	@echo "Publish with: $(BIN)/ghp-import -n -p -f -b gh-pages $(PAGES)"
 
 # ---------------------------------------------------------------- tests
-# On two cores: each edition executed once (nbval, test-student), the two sites built side by side,
-# then the coursework tests (pip, nbgrader's kernels, a hub) beside the browser tests and the PDFs
-# (whose log follows theirs). Every stage runs; a failing one fails `make test`.
-## Everything CI runs: unit tests, each edition executed once, both sites, the kit, nbgrader, the browser tests, both PDFs.
+# `make test` is a graph of stages run side by side (make -j TEST_JOBS -k -O), each as soon as what it
+# reads exists: the unit tests, each edition executed once by nbval, then each edition's site (the
+# student one with its kit), then the coursework tests, the browser tests and the PDFs. Each stage's
+# output is printed whole when it ends (-O); every stage runs even when another failed (-k), and a
+# failed stage fails `make test`. The two stages off the longest paths (the unit tests and the JupyterLab
+# test) run at a lower priority (nice), so that they fill the cores' idle time first.
+# _build/test-stages/NAME keeps each stage's start, end and exit status; the table is printed last.
+TEST_JOBS ?= 4
+STAGES    := _build/test-stages
+TEST_STAGES := stage-nbval-student stage-nbval stage-unit stage-lab stage-book stage-student \
+               stage-coursework stage-browser stage-pdf stage-student-pdf stage-test-pdf
+# $(call stage,NAME,COMMAND): run COMMAND as the stage NAME, keeping its times and exit status
+stage = @mkdir -p $(STAGES); s=$$(date +%s.%N); $(2); rc=$$?; \
+        echo "$$s $$(date +%s.%N) $$rc" > $(STAGES)/$(1); exit $$rc
+SUBMAKE = $(MAKE) --no-print-directory
+FILLER  = nice -n 10
+## Everything CI runs, side by side: unit tests, each edition executed once, both sites, the kit, nbgrader, the browser tests, both PDFs.
 test: setup
-	$(MAKE) --no-print-directory unit
-	$(MAKE) --no-print-directory nbval
-	$(MAKE) --no-print-directory test-student
-	$(MAKE) --no-print-directory -j2 -O book student
-	@mkdir -p _build
-	{ $(MAKE) --no-print-directory browser && $(MAKE) --no-print-directory test-pdf && \
-	  $(MAKE) --no-print-directory browser-lab; } > _build/test-browsers.log 2>&1 & web=$$!; \
-	$(COURSEWORK_TESTS); coursework=$$?; wait $$web; web=$$?; \
-	echo "---- make browser test-pdf browser-lab (beside the coursework tests): exit $$web"; \
-	cat _build/test-browsers.log; [ $$coursework = 0 ] && [ $$web = 0 ]
+	@rm -rf $(STAGES); mkdir -p $(STAGES); date +%s.%N > $(STAGES)/.start
+	@$(SUBMAKE) -k -O -j$(TEST_JOBS) $(TEST_STAGES); rc=$$?; \
+	$(PY) -m tools.stages $(STAGES) $(TEST_STAGES); exit $$rc
+
+.PHONY: $(TEST_STAGES)
+# The stages (each also runs alone, after the stages it needs: `make stage-browser` builds the book first).
+## Stage of make test: the unit tests and doctests (make unit), at a lower priority.
+stage-unit:                                ; $(call stage,unit,$(FILLER) $(SUBMAKE) unit)
+## Stage of make test: the reader edition executed by nbval (make nbval).
+stage-nbval:                               ; $(call stage,nbval,$(SUBMAKE) nbval)
+## Stage of make test: the student edition executed by nbval (make test-student).
+stage-nbval-student:                       ; $(call stage,nbval-student,$(SUBMAKE) test-student)
+## Stage of make test: the live widgets in JupyterLab (make browser-lab), at a lower priority.
+stage-lab:                                 ; $(call stage,lab,$(FILLER) $(SUBMAKE) browser-lab)
+## Stage of make test: the HTML book from nbval's outputs (make book), after stage-nbval.
+stage-book: stage-nbval                    ; $(call stage,book,$(SUBMAKE) book)
+## Stage of make test: the student site and kit (make student), after stage-nbval-student.
+stage-student: stage-nbval-student         ; $(call stage,student,$(SUBMAKE) student)
+## Stage of make test: the coursework tests (as make test-coursework), after stage-student.
+stage-coursework: stage-student            ; $(call stage,coursework,$(COURSEWORK_TESTS))
+## Stage of make test: the browser tests of the built book (make browser), after stage-book.
+stage-browser: stage-book                  ; $(call stage,browser,$(SUBMAKE) browser)
+## Stage of make test: the reader's PDF (make pdf), after stage-book.
+stage-pdf: stage-book                      ; $(call stage,pdf,$(SUBMAKE) pdf)
+## Stage of make test: the student edition's PDF (make student-pdf), after stage-student.
+stage-student-pdf: stage-student           ; $(call stage,student-pdf,$(SUBMAKE) student-pdf)
+## Stage of make test: the checks of both PDFs (as make test-pdf), after stage-pdf and stage-student-pdf.
+stage-test-pdf: stage-pdf stage-student-pdf; $(call stage,test-pdf,$(PDF_TESTS))
 
 # The loop to run before every commit: what `make unit` runs minus the tests marked slow
 # (pytest.ini), on CHECK_JOBS workers (pytest-xdist; auto: one per core).
@@ -251,9 +282,10 @@ COURSEWORK_TESTS = $(PYTEST) -v -p no:cacheprovider -n $(CHECK_JOBS) --dist load
 test-coursework: student
 	$(COURSEWORK_TESTS)
 
+PDF_TESTS = $(PYTEST) -v -p no:cacheprovider -m pdf tests/test_pdf.py
 ## Build both PDFs, then check them (tests/test_pdf.py): pages, outline, math, chapters, links, solutions.
 test-pdf: pdf student-pdf
-	$(PYTEST) -v -p no:cacheprovider -m pdf tests/test_pdf.py
+	$(PDF_TESTS)
 
 # Each pytest-xdist worker (CHECK_JOBS: one per core) serves the book and drives a Chromium of its own.
 ## Browser test of the built book (needs `make book` first).
