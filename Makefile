@@ -255,10 +255,11 @@ test-coursework: student
 test-pdf: pdf student-pdf
 	$(PYTEST) -v -p no:cacheprovider -m pdf tests/test_pdf.py
 
-# Each pytest-xdist worker (CHECK_JOBS: one per core) serves the book and drives a Chromium of its own.
+# Each pytest-xdist worker (CHECK_JOBS: one per core) serves the book and drives a Chromium of its own;
+# the tests of one page (one class) keep to one worker (loadscope), which opens the page once for them.
 ## Browser test of the built book (needs `make book` first).
 browser: setup
-	$(PYTEST) -v -n $(CHECK_JOBS) -m browser tests/test_browser.py
+	$(PYTEST) -v -n $(CHECK_JOBS) --dist loadscope -m browser tests/test_browser.py
 
 ## Every live widget of the book in JupyterLab (headless Chromium): sliders moved, figures checked, saves.
 browser-lab: setup

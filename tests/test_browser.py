@@ -25,6 +25,14 @@ impact "serious" or "critical" (WCAG 2.1 AA rules and axe's best practices).
 A page whose name contains "simulation" must carry a matplotlib ``to_jshtml``
 animation (``div.animation`` with an ``img#_anim_img...``) that displays.
 
+Each page is opened once: :func:`_inspect` gathers what every test of the page
+checks (network log, JS errors, math, images, the animation, then axe-core on
+the typeset page), and the tests of one page are the methods of one class
+(``TestPage_book_01_robot_html``, ...), which ``--dist loadscope`` (as
+``make browser`` runs them) keeps on one pytest-xdist worker; with another
+distribution a page is opened once on each worker that runs one of its tests.
+The largest pages come first, so that the workers finish together.
+
 Every wait is for the state the check needs (the page's load event, MathJax's
 ``MathJax.startup.promise``, every image loaded or failed), with a generous
 ceiling (``WAIT_MS``, 180 s) so that a loaded machine slows the tests down
@@ -35,6 +43,7 @@ they fail instead.
 """
 from __future__ import annotations
 
+import functools
 import os
 import re
 from pathlib import Path
@@ -129,7 +138,9 @@ def browser():
 
 
 # ----------------------------------------------------------------- helpers
+@functools.lru_cache(maxsize=None)
 def _soup(rel: str):
+    """The page's HTML parsed once per worker (read only: every check below only reads it)."""
     from bs4 import BeautifulSoup
 
     return BeautifulSoup((HTML / rel).read_text(encoding="utf-8"), "html.parser")
@@ -147,6 +158,19 @@ def _static_text(soup) -> str:
 
 def _has_math(soup) -> bool:
     return bool(soup.select(".math")) or bool(RAW_TEX_RE.search(_static_text(soup)))
+
+
+@functools.lru_cache(maxsize=None)
+def _page_has_math(rel: str) -> bool:
+    return _has_math(_soup(rel))
+
+
+def _is_redirect(rel: str) -> bool:
+    """Whether the page is a meta-refresh redirect; a page whose text never says
+    ``http-equiv`` cannot be one, and is not parsed for the question."""
+    if not re.search("http-equiv", (HTML / rel).read_text(encoding="utf-8"), re.I):
+        return False
+    return _redirect_target(_soup(rel)) is not None
 
 
 def _redirect_target(soup) -> str | None:
@@ -306,80 +330,16 @@ class _Visit:
         self.context.close()
 
 
-# ----------------------------------------------------------------- tests
-@pytest.mark.parametrize("rel", PAGES or [NO_BOOK])
-def test_page(rel, site, browser):
-    if rel == NO_BOOK:
-        _unavailable(f"no pages found under {HTML}: run `make book` first")
-    soup = _soup(rel)
-    problems: list[str] = []
+#: The pages with content: a meta-refresh redirect page (index.html) is checked at its target.
+CONTENT_PAGES = [p for p in PAGES if not _is_redirect(p)]
+#: The pages that must carry an animation.
+SIMULATION_PAGES = [p for p in PAGES if "simulation" in Path(p).name]
 
-    problems += [f"external asset tag: {t}" for t in _external_asset_tags(soup)]
-    problems += [f"broken internal link: {h}" for h in _broken_internal_links(rel, soup)]
-    problems += [f"error in cell output: {e}" for e in _cell_errors(soup)]
+_JS_ANIMATION_LOADED = """() => { const imgs = document.querySelectorAll('img[id^="_anim_img"]');
+  return imgs.length > 0 && Array.from(imgs).every(img => img.getAttribute('src') && img.complete); }"""
 
-    url = urljoin(site, rel)
-    target = _redirect_target(soup)
-    visit = _Visit(browser, url)
-    try:
-        page = visit.page
-        if target:
-            # jupyter-book's index.html is a meta-refresh redirect to the root page
-            expected = urljoin(url, target)
-            page.wait_for_url(expected)
-            page.wait_for_load_state("load")
-            rel_final = urlsplit(expected).path.lstrip("/")
-            soup = _soup(rel_final)
-        if _has_math(soup):
-            try:
-                _wait_for_mathjax(page)
-            except Exception as exc:  # playwright TimeoutError / JS error
-                problems.append(f"page has math but MathJax did not start: {exc}".split("\n")[0])
-            math = page.evaluate(_JS_RAW_TEX)
-            if math["containers"] == 0:
-                problems.append("page has math but MathJax rendered no mjx-container")
-            problems += [f"math not typeset: {t!r}" for t in math["untypeset"]]
-            problems += [f"raw TeX left in visible text: {t!r}" for t in math["raw"]]
-        problems += [f"image not displayed: {i}" for i in _broken_images(page)]
-    finally:
-        visit.close()
-
-    problems += [f"request outside {LOCAL_HOST} (blocked): {r}" for r in visit.external]
-    problems += [f"local resource failed: {r}" for r in visit.failed_local]
-    problems += [f"JavaScript error: {e}" for e in visit.js_errors]
-    assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
-
-
-def test_simulation_page_has_animation(site, browser):
-    pages = [p for p in PAGES if "simulation" in Path(p).name]
-    assert pages, "the book has no simulations page (book/09-simulations)"
-    problems = []
-    for rel in pages:
-        soup = _soup(rel)
-        if not soup.select("div.animation") or not soup.select('img[id^="_anim_img"]'):
-            problems.append(f"{rel}: no matplotlib to_jshtml animation (div.animation + img#_anim_img...)")
-            continue
-        visit = _Visit(browser, urljoin(site, rel))
-        try:
-            # the animation's script sets the frame's src: wait until each frame has loaded or failed
-            try:
-                visit.page.wait_for_function(
-                    """() => { const imgs = document.querySelectorAll('img[id^="_anim_img"]');
-                               return imgs.length > 0 && Array.from(imgs).every(
-                                 img => img.getAttribute('src') && img.complete); }""",
-                    timeout=WAIT_MS, polling=100)
-            except Exception as exc:  # playwright TimeoutError
-                problems.append(f"{rel}: no animation frame loaded: {exc}".split("\n")[0])
-            shown = visit.page.evaluate(
-                """() => Array.from(document.querySelectorAll('img[id^="_anim_img"]'))
-                          .map(img => img.naturalWidth)"""
-            )
-        finally:
-            visit.close()
-        if not shown or not all(w > 0 for w in shown):
-            problems.append(f"{rel}: animation frame not displayed (naturalWidth {shown})")
-    assert not problems, "\n".join(problems)
-
+_JS_ANIMATION_WIDTHS = """() => Array.from(document.querySelectorAll('img[id^="_anim_img"]'))
+  .map(img => img.naturalWidth)"""
 
 _JS_AXE = r"""
 async () => {
@@ -396,26 +356,158 @@ async () => {
 """
 
 
-#: The pages with content: a meta-refresh redirect page (index.html) is checked at its target.
-CONTENT_PAGES = [p for p in PAGES if not _redirect_target(_soup(p))]
+def _has_animation_markup(soup) -> bool:
+    return bool(soup.select("div.animation")) and bool(soup.select('img[id^="_anim_img"]'))
 
 
-@pytest.mark.parametrize("rel", CONTENT_PAGES or [NO_BOOK])
-def test_page_accessibility(rel, site, browser):
-    """axe-core finds no serious or critical violation (WCAG 2.1 AA) on the page."""
-    if rel == NO_BOOK:
-        _unavailable(f"no pages found under {HTML}: run `make book` first")
-    if not AXE.is_file():
-        _unavailable(f"axe-core not installed at {AXE}: run `npm ci`")
-    visit = _Visit(browser, urljoin(site, rel))
+def _inspect(browser, site: str, rel: str) -> dict:
+    """Open the page once and gather what every test of the page checks.
+
+    In this order, each wait for the state the next step needs: the load event (and, for a
+    redirect, the target's), MathJax's startup promise (a page with math), every image loaded
+    or failed, the animation's frames (a simulations page); the network log and the JS errors
+    are taken then, and axe-core runs last, on the typeset page (a content page).
+    """
+    url = urljoin(site, rel)
+    target = _redirect_target(_soup(rel)) if _is_redirect(rel) else None
+    found = {"problems": [], "mathjax_error": None, "animation": None, "violations": None}
+    problems = found["problems"]
+    visit = _Visit(browser, url)
     try:
         page = visit.page
-        if _has_math(_soup(rel)):
-            _wait_for_mathjax(page)
-        page.add_script_tag(path=str(AXE))
-        violations = page.evaluate(_JS_AXE)
+        rel_final = rel
+        if target:
+            # jupyter-book's index.html is a meta-refresh redirect to the root page
+            expected = urljoin(url, target)
+            page.wait_for_url(expected)
+            page.wait_for_load_state("load")
+            rel_final = urlsplit(expected).path.lstrip("/")
+        if _page_has_math(rel_final):
+            try:
+                _wait_for_mathjax(page)
+            except Exception as exc:  # playwright TimeoutError / JS error
+                found["mathjax_error"] = str(exc).split("\n")[0]
+                problems.append(f"page has math but MathJax did not start: {exc}".split("\n")[0])
+            math = page.evaluate(_JS_RAW_TEX)
+            if math["containers"] == 0:
+                problems.append("page has math but MathJax rendered no mjx-container")
+            problems += [f"math not typeset: {t!r}" for t in math["untypeset"]]
+            problems += [f"raw TeX left in visible text: {t!r}" for t in math["raw"]]
+        problems += [f"image not displayed: {i}" for i in _broken_images(page)]
+        if rel in SIMULATION_PAGES and _has_animation_markup(_soup(rel)):
+            # the animation's script sets the frame's src: wait until each frame has loaded or failed
+            error = None
+            try:
+                page.wait_for_function(_JS_ANIMATION_LOADED, timeout=WAIT_MS, polling=100)
+            except Exception as exc:  # playwright TimeoutError
+                error = f"no animation frame loaded: {exc}".split("\n")[0]
+            found["animation"] = (error, page.evaluate(_JS_ANIMATION_WIDTHS))
+        found["external"] = list(visit.external)
+        found["failed_local"] = list(visit.failed_local)
+        found["js_errors"] = list(visit.js_errors)
+        if rel in CONTENT_PAGES and AXE.is_file() and found["mathjax_error"] is None:
+            page.add_script_tag(path=str(AXE))
+            found["violations"] = page.evaluate(_JS_AXE)
     finally:
         visit.close()
-    blocking = [v for v in violations if v["impact"] in AXE_BLOCKING]
-    assert not blocking, f"{rel}:\n  " + "\n  ".join(
-        f"{v['impact']} {v['id']} ({v['count']}x): {v['help']}; e.g. {v['nodes']}" for v in blocking)
+    return found
+
+
+@pytest.fixture(scope="session")
+def inspected(site, browser):
+    """``inspected(rel)``: the findings of :func:`_inspect`, one page load per page and worker
+    shared by the tests of that page (one class, on one worker with ``--dist loadscope``)."""
+    cache: dict[str, dict] = {}
+
+    def get(rel: str) -> dict:
+        if rel not in cache:
+            cache[rel] = _inspect(browser, site, rel)
+        return cache[rel]
+
+    return get
+
+
+def _class_name(rel: str) -> str:
+    """``book/01-robot.html`` -> ``TestPage_book_01_robot_html``."""
+    return "TestPage_" + re.sub(r"\W", "_", rel)
+
+
+# ----------------------------------------------------------------- tests
+class _PageTest:
+    """The page's own checks: its HTML, its network log, its JS errors, its math, its images."""
+
+    rel = NO_BOOK
+
+    def test_page(self, inspected):
+        rel = self.rel
+        if rel == NO_BOOK:
+            _unavailable(f"no pages found under {HTML}: run `make book` first")
+        soup = _soup(rel)
+        problems: list[str] = []
+
+        problems += [f"external asset tag: {t}" for t in _external_asset_tags(soup)]
+        problems += [f"broken internal link: {h}" for h in _broken_internal_links(rel, soup)]
+        problems += [f"error in cell output: {e}" for e in _cell_errors(soup)]
+
+        found = inspected(rel)
+        problems += found["problems"]
+        problems += [f"request outside {LOCAL_HOST} (blocked): {r}" for r in found["external"]]
+        problems += [f"local resource failed: {r}" for r in found["failed_local"]]
+        problems += [f"JavaScript error: {e}" for e in found["js_errors"]]
+        assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
+
+
+class _AccessibilityTest:
+    def test_page_accessibility(self, inspected):
+        """axe-core finds no serious or critical violation (WCAG 2.1 AA) on the page."""
+        rel = self.rel
+        if not AXE.is_file():
+            _unavailable(f"axe-core not installed at {AXE}: run `npm ci`")
+        found = inspected(rel)
+        assert found["mathjax_error"] is None, (
+            f"{rel}: MathJax did not start, so axe-core did not run: {found['mathjax_error']}")
+        violations = found["violations"]
+        blocking = [v for v in violations if v["impact"] in AXE_BLOCKING]
+        assert not blocking, f"{rel}:\n  " + "\n  ".join(
+            f"{v['impact']} {v['id']} ({v['count']}x): {v['help']}; e.g. {v['nodes']}" for v in blocking)
+
+
+class _AnimationTest:
+    def test_simulation_page_has_animation(self, inspected):
+        """The page's matplotlib ``to_jshtml`` animation shows its frames."""
+        rel = self.rel
+        if not _has_animation_markup(_soup(rel)):
+            pytest.fail(f"{rel}: no matplotlib to_jshtml animation (div.animation + img#_anim_img...)")
+        error, shown = inspected(rel)["animation"]
+        problems = [f"{rel}: {error}"] if error else []
+        if not shown or not all(w > 0 for w in shown):
+            problems.append(f"{rel}: animation frame not displayed (naturalWidth {shown})")
+        assert not problems, "\n".join(problems)
+
+
+def test_the_book_has_a_simulations_page():
+    """Not in the browser: the book has a simulations page, and each carries an animation."""
+    if not PAGES:
+        _unavailable(f"no pages found under {HTML}: run `make book` first")
+    assert SIMULATION_PAGES, "the book has no simulations page (book/09-simulations)"
+    missing = [rel for rel in SIMULATION_PAGES if not _has_animation_markup(_soup(rel))]
+    assert not missing, f"no matplotlib to_jshtml animation (div.animation + img#_anim_img...) in {missing}"
+
+
+def _page_classes() -> dict[str, type]:
+    """One test class per page, holding every test of that page, so that ``--dist loadscope``
+    (one class, one worker) opens the page once for all of them; the largest pages first, so
+    that the longest to check start first and the workers finish together."""
+    classes = {}
+    for rel in sorted(PAGES, key=lambda p: -(HTML / p).stat().st_size) or [NO_BOOK]:
+        bases = [_PageTest]
+        if rel in CONTENT_PAGES:
+            bases.append(_AccessibilityTest)
+        if rel in SIMULATION_PAGES:
+            bases.append(_AnimationTest)
+        name = _class_name(rel)
+        classes[name] = type(name, tuple(bases), {"rel": rel, "__doc__": f"The checks of {rel}."})
+    return classes
+
+
+globals().update(_page_classes())

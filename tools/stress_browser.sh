@@ -7,6 +7,9 @@
 #   tools/stress_browser.sh                      # or: make browser-stress
 #   RUNS=3 LOAD_JOBS=4 BROWSER_TESTS="tests/test_browser.py tests/test_lab_browser.py" tools/stress_browser.sh
 #
+# The browser tests run as `make browser` runs them (BROWSER_ARGS: on every core, the tests of a
+# page (one class) on one worker).
+#
 # Logs in _build/stress/; prints one line per run (passed/failed, wall time) and exits non-zero
 # if any run failed.
 set -uo pipefail
@@ -15,6 +18,7 @@ RUNS=${RUNS:-3}
 LOAD_JOBS=${LOAD_JOBS:-4}
 BROWSER_TESTS=${BROWSER_TESTS:-tests/test_browser.py}
 PYTEST=${PYTEST:-.venv/bin/pytest}
+BROWSER_ARGS=${BROWSER_ARGS:--n auto --dist loadscope}
 LOGS=_build/stress
 
 if [ ! -f _build/html/index.html ]; then
@@ -34,7 +38,7 @@ sleep 5   # let the load start before the first browser run
 failed=0
 for i in $(seq 1 "$RUNS"); do
   start=$(date +%s)
-  $PYTEST -v -p no:cacheprovider -m browser $BROWSER_TESTS >"$LOGS/browser-$i.log" 2>&1
+  $PYTEST -v -p no:cacheprovider $BROWSER_ARGS -m browser $BROWSER_TESTS >"$LOGS/browser-$i.log" 2>&1
   rc=$?
   end=$(date +%s)
   [ "$rc" -eq 0 ] || failed=1
