@@ -18,7 +18,10 @@ with sliders is covered without touching this file. For each chapter:
    recorded) opens the ``.md``, which must open as a notebook (jupytext, the
    default viewer set by ``tools/jupyterlab/overrides.json``, which
    ``make venv`` copies into the environment), not in a text editor;
-3. all cells run (``notebook:run-all-cells``); no cell may fail;
+3. all cells run (``notebook:run-all-cells``); no cell may fail. Every chapter is
+   opened (a browser context and a JupyterLab workspace of its own) and started
+   before the first chapter is checked, so that their kernels run side by side
+   on one server; each chapter's checks then wait for its own run to end;
 4. in each live widget cell, each group of sliders (the sliders of one box)
    is moved with the keyboard (its first slider, ten steps); the figure (the
    widget's image) must change (pixels compared), the output area must still
@@ -273,6 +276,67 @@ def summary():
         (SHOTS / "lab-browser-summary.json").write_text(json.dumps(data, indent=2) + "\n")
 
 
+class _Opened:
+    """One chapter opened in JupyterLab in a browser context of its own, with its logs."""
+
+    def __init__(self, browser, base, token, chapter):
+        self.chapter = chapter
+        self.external, self.js_errors = [], []
+        self.opened = None
+        self.error = None
+        self.context = browser.new_context(viewport={"width": 1500, "height": 1100},
+                                           service_workers="block")
+        self.context.set_default_timeout(1000 * WAIT_S)
+        self.context.route("**/*", self._route)
+        self.page = self.context.new_page()
+        self.page.on("pageerror", lambda exc: self.js_errors.append(str(exc)))
+        # a workspace of its own: the chapters are open at the same time, in windows of their own
+        self.url = (f"{base}/lab/workspaces/{chapter.removesuffix('.md')}/tree/{chapter}"
+                    f"?token={token}&reset")
+
+    def _route(self, r):
+        url = r.request.url
+        if url.startswith(("data:", "blob:")) or urlsplit(url).hostname == LOCAL_HOST:
+            r.continue_()
+        else:
+            self.external.append(f"{r.request.resource_type}: {url}")
+            r.abort()
+
+
+@pytest.fixture(scope="module")
+def opened(browser, lab):
+    """Every chapter opened and all its cells started (``notebook:run-all-cells``) before the
+    first test, so that the kernels run side by side; ``{chapter: _Opened}``.
+
+    Each chapter's steps wait for the state the next needs (the page, its kernel idle); a
+    failure is kept in ``.error`` for the chapter's test to report.
+    """
+    base, token, _ = lab
+    chapters = {c: _Opened(browser, base, token, c) for c in CHAPTERS}
+    for o in chapters.values():
+        try:
+            o.page.goto(o.url, wait_until="domcontentloaded", timeout=1000 * WAIT_S)
+        except Exception as exc:  # playwright TimeoutError
+            o.error = exc
+    for o in chapters.values():
+        if o.error is not None:
+            continue
+        try:
+            o.page.wait_for_function(_JS_KERNEL_IDLE, timeout=1000 * WAIT_S, polling=250)
+            o.opened = o.page.evaluate(_JS_NOTEBOOK)
+            if o.opened and o.opened["notebook"] and not o.opened["editor"]:
+                # started, not awaited (the command's promise ends with the run): the chapters run
+                # side by side, and each test waits for its own run to end
+                o.page.evaluate("() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
+        except Exception as exc:  # playwright TimeoutError / JS error
+            o.error = exc
+    try:
+        yield chapters
+    finally:
+        for o in chapters.values():
+            o.context.close()
+
+
 # ----------------------------------------------------------------- helpers
 _JS_NOTEBOOK = """() => {
   const app = window.jupyterapp;
@@ -373,7 +437,7 @@ def _changed_pixels(a, b):
 
 @pytest.mark.browser
 @pytest.mark.parametrize("chapter", list(CHAPTERS))
-def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, chapter):  # browser first
+def test_live_widgets_follow_their_sliders_in_jupyterlab(lab, opened, summary, chapter):
     from playwright.sync_api import TimeoutError as PWTimeout
     from playwright.sync_api import expect
 
@@ -387,23 +451,10 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
             raise AssertionError(f"{chapter}: the browser test ran over its budget of {BUDGET_S} s")
         return max(1.0, min(float(ms), rest))
 
-    base, token, root = lab
+    _, _, root = lab
     source = (BOOK / chapter).read_bytes()
-    external, js_errors = [], []
-
-    def route(r):
-        url = r.request.url
-        if url.startswith(("data:", "blob:")) or urlsplit(url).hostname == LOCAL_HOST:
-            r.continue_()
-        else:
-            external.append(f"{r.request.resource_type}: {url}")
-            r.abort()
-
-    context = browser.new_context(viewport={"width": 1500, "height": 1100}, service_workers="block")
-    context.set_default_timeout(1000 * WAIT_S)
-    context.route("**/*", route)
-    page = context.new_page()
-    page.on("pageerror", lambda exc: js_errors.append(str(exc)))
+    this = opened[chapter]
+    page, external, js_errors = this.page, this.external, this.js_errors
     SHOTS.mkdir(parents=True, exist_ok=True)
     report = summary.setdefault(chapter, {"cells": CHAPTERS[chapter], "groups": []})
 
@@ -424,18 +475,17 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
         page.wait_for_function(_JS_SETTLED, arg=[cell, 1000 * QUIET_S], timeout=left(), polling=100)
 
     try:
-        page.goto(f"{base}/lab/tree/{chapter}?token={token}&reset", wait_until="domcontentloaded",
-                  timeout=left())
-        page.wait_for_function(_JS_KERNEL_IDLE, timeout=left(), polling=250)
-        opened = page.evaluate(_JS_NOTEBOOK)
+        if this.error is not None:
+            fail(f"did not open with its kernel idle: {str(this.error).splitlines()[0]}")
+        shown = this.opened
         import jupytext
         n_cells = len(jupytext.read(BOOK / chapter).cells)
-        assert opened and opened["notebook"] and not opened["editor"], (
-            f"{chapter} did not open as a notebook: {opened} (is .venv/share/jupyter/lab/settings/"
+        assert shown and shown["notebook"] and not shown["editor"], (
+            f"{chapter} did not open as a notebook: {shown} (is .venv/share/jupyter/lab/settings/"
             "overrides.json there? `make venv` copies it from tools/jupyterlab/)")
-        assert opened["path"] == chapter and opened["cells"] == n_cells, (opened, n_cells)
+        assert shown["path"] == chapter and shown["cells"] == n_cells, (shown, n_cells)
 
-        page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+        # the opened fixture started every cell (notebook:run-all-cells)
         try:
             page.wait_for_function(_JS_ALL_RUN, timeout=left(), polling=500)
         except PWTimeout:
@@ -509,7 +559,7 @@ def test_live_widgets_follow_their_sliders_in_jupyterlab(browser, lab, summary, 
                                  f"saved copy: {md})")
         late_errors = page.evaluate(_JS_CELL_ERRORS)
     finally:
-        context.close()
+        this.context.close()
 
     assert not late_errors, f"{chapter}: errors after moving the sliders: {late_errors}"
     assert not js_errors, f"{chapter}: JavaScript errors: {js_errors}"
