@@ -6,12 +6,15 @@ the HTML that was printed: the chapters of each edition from its ``_toc.yml``
 (the book's; the student site's in ``_build/student-src``), their titles and
 sections from the MyST sources parsed with markdown-it, the solutions from the
 ``{solution-start}`` ... ``{solution-end}`` blocks of the chapters. The PDFs are
-read with pypdf: page size and count, outline, text, link annotations and named
-destinations.
+read with pypdf (page size and count, outline, link annotations and named
+destinations) and their text with poppler's pdftotext, once per PDF for every test
+(``-raw``: in the order the page draws it, as pypdf's extraction, in a tenth of its time).
 """
 from __future__ import annotations
 
 import re
+import shutil
+import subprocess
 import unicodedata
 from functools import lru_cache
 from pathlib import Path
@@ -128,6 +131,17 @@ def code_text():
 
 
 # ---------------------------------------------------------------- the PDFs
+def page_texts(path):
+    """The text of every page of the PDF ``path``, in order (poppler's pdftotext)."""
+    if shutil.which("pdftotext") is None:
+        pytest.fail("pdftotext not found: install poppler-utils (apt-get install poppler-utils)")
+    done = subprocess.run(["pdftotext", "-raw", "-enc", "UTF-8", str(path), "-"],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.fail(f"pdftotext could not read {path} (exit {done.returncode}): {done.stderr.strip()}")
+    return done.stdout.split("\f")[:-1]     # each page ends with a form feed
+
+
 class Pdf:
     def __init__(self, path):
         from pypdf import PdfReader
@@ -136,7 +150,9 @@ class Pdf:
         self.path = path
         self.reader = PdfReader(path)
         self.pages = self.reader.pages
-        self.text = [page.extract_text() or "" for page in self.pages]
+        self.text = page_texts(path)
+        if len(self.text) != len(self.pages):
+            pytest.fail(f"{path}: pdftotext read {len(self.text)} pages, pypdf {len(self.pages)}")
         self.page_of = {page.indirect_reference.idnum: i for i, page in enumerate(self.pages)}
         self.outline = []          # [(depth, title, page index)]
         self._walk(self.reader.outline, 0)

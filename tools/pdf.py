@@ -293,6 +293,14 @@ def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     index = Path(index).resolve()
+    steps = {}                           # seconds of each step, in order
+    clock = [time.perf_counter()]
+
+    def step(name):
+        now = time.perf_counter()
+        steps[name] = now - clock[0]
+        clock[0] = now
+
     with serve(index.parent) as base, sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=chromium, headless=True, args=CHROMIUM_ARGS)
         try:
@@ -301,8 +309,11 @@ def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "
             # offline: only the local server answers
             page.route("**/*", lambda route: route.continue_() if route.request.url.startswith(base)
                        else route.abort())
+            step("start")
             page.goto(f"{base}/{index.name}", wait_until="load")
+            step("load")
             math = page.evaluate(_WAIT_MATHJAX)
+            step("typeset")
             if math["errors"]:
                 raise PdfError(f"{math['errors']} formulas have a MathJax error")
             raw = page.evaluate(_RAW_TEX)
@@ -315,14 +326,17 @@ def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "
                 raise PdfError(f"{len(images['broken'])} images do not load: {images['broken'][:5]}")
             page.emulate_media(media="print")
             headings = page.evaluate(_HEADINGS)
+            step("prepare")
             page.pdf(path=str(out), format="A4", outline=True, tagged=True, print_background=True,
                      display_header_footer=True, header_template=HEADER, footer_template=FOOTER,
                      margin=MARGIN)
+            step("pdf")
         finally:
             browser.close()
     titles = fix_outline(out, headings)
+    step("outline")
     return {"formulas": math["typeset"], "images": images["count"], "unfolded": unfolded,
-            "titles": titles, **layout}
+            "titles": titles, "steps": steps, **layout}
 
 
 def render_png(pdf: Path, folder: Path, pages: list[int], dpi: int = 80) -> list[Path]:
@@ -380,7 +394,8 @@ def main(argv=None) -> int:
     size = args.out.stat().st_size / 1e6
     print(f"{args.out}: {pages} pages, {size:.1f} MB; {found['chapters']} chapters, "
           f"{found['formulas']} formulas, {found['images']} images, {found['unfolded']} folded blocks "
-          f"opened, {found['titles']} outline titles mended; single page {t1 - t0:.0f} s, print {t2 - t1:.0f} s")
+          f"opened, {found['titles']} outline titles mended; single page {t1 - t0:.0f} s, print {t2 - t1:.0f} s "
+          f"({', '.join(f'{k} {v:.0f} s' for k, v in found['steps'].items())})")
     if args.png:
         for png in render_png(args.out, args.png, [int(p) for p in args.pages.split(",") if p.strip()]):
             print(png)
