@@ -233,31 +233,36 @@ def fix_outline(path: Path, headings: list[str]) -> int:
     ``headings`` run in document order; an item takes the first heading, from
     the last one matched on, whose text (without white space) it contains, or
     else the next heading if that one's characters all appear in it in order.
-    The file is updated incrementally.
+    The file is updated incrementally: only the outline's objects are read and
+    the changed items appended (the pages are neither parsed nor written again).
     """
-    from pypdf import PdfWriter
-    from pypdf.generic import NameObject, TextStringObject
+    from pypdf import PdfReader
+    from pypdf.generic import IndirectObject, NameObject, TextStringObject
 
     path = Path(path)
-    writer = PdfWriter(path, incremental=True)
-    outlines = writer.root_object.get("/Outlines")
-    items = []
+    reader = PdfReader(path)         # reads objects when asked: the outline's, not the pages'
+    outlines = reader.trailer["/Root"].get("/Outlines")
+    items = []                       # [(reference, outline item)]
 
-    def walk(node):
-        while node is not None:
-            node = node.get_object()
-            items.append(node)
-            walk(node.get("/First"))
-            node = node.get("/Next")
+    def walk(ref):
+        while ref is not None:
+            if not isinstance(ref, IndirectObject):
+                raise PdfError(f"{path}: an outline item is not an indirect object ({ref!r})")
+            node = ref.get_object()
+            items.append((ref, node))
+            walk(node.raw_get("/First") if "/First" in node else None)
+            ref = node.raw_get("/Next") if "/Next" in node else None
 
     if outlines is not None:
-        walk(outlines.get_object().get("/First"))
+        top = outlines.get_object()
+        walk(top.raw_get("/First") if "/First" in top else None)
     def within(want, got):            # want's characters appear in got, in order
         rest = iter(got)
         return all(c in rest for c in want)
 
-    j = changed = 0
-    for item in items:
+    j = 0
+    changed = []
+    for ref, item in items:
         got = _squash(str(item.get("/Title", "")))
         k = next((k for k in range(j, len(headings)) if _squash(headings[k]) and _squash(headings[k]) in got),
                  None)
@@ -267,13 +272,48 @@ def fix_outline(path: Path, headings: list[str]) -> int:
             continue
         if str(item.get("/Title")) != headings[k]:
             item[NameObject("/Title")] = TextStringObject(headings[k])
-            changed += 1
+            changed.append((ref, item))
         j = k + 1
     if changed:
-        tmp = path.with_suffix(".tmp.pdf")
-        writer.write(tmp)
-        os.replace(tmp, path)
-    return changed
+        _append_update(path, reader, changed)
+    return len(changed)
+
+
+def _append_update(path: Path, reader, objects) -> None:
+    """Append an incremental update to the PDF ``path``: the new version of ``objects``
+    (``[(reference, object)]``), a cross-reference section for them and a trailer
+    whose ``/Prev`` is the file's last cross-reference table (PDF 32000-1, 7.5.6).
+    The file's bytes before the update stay as they are.
+    """
+    import io
+
+    from pypdf.generic import DictionaryObject, NameObject, NumberObject
+
+    data = path.read_bytes()
+    last = re.search(rb"startxref\s+(\d+)\s+%%EOF\s*\Z", data[-1024:])
+    if last is None or not data[int(last.group(1)):].startswith(b"xref"):
+        raise PdfError(f"{path}: no cross-reference table at its end to update")
+    out = io.BytesIO()
+    out.write(b"\n")
+    offsets = []
+    for ref, obj in objects:
+        offsets.append((ref.idnum, ref.generation, len(data) + out.tell()))
+        out.write(f"{ref.idnum} {ref.generation} obj\n".encode())
+        obj.write_to_stream(out)
+        out.write(b"\nendobj\n")
+    xref = len(data) + out.tell()
+    out.write(b"xref\n")
+    for idnum, gen, offset in sorted(offsets):
+        out.write(f"{idnum} 1\n{offset:010d} {gen:05d} n \n".encode())
+    trailer = DictionaryObject({NameObject(k): reader.trailer.raw_get(k)
+                                for k in ("/Size", "/Root", "/Info", "/ID") if k in reader.trailer})
+    trailer[NameObject("/Prev")] = NumberObject(int(last.group(1)))
+    out.write(b"trailer\n")
+    trailer.write_to_stream(out)
+    out.write(f"\nstartxref\n{xref}\n%%EOF\n".encode())
+    tmp = path.with_suffix(".tmp.pdf")
+    tmp.write_bytes(data + out.getvalue())
+    os.replace(tmp, path)
 
 
 def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "",
