@@ -251,8 +251,10 @@ COURSEWORK_TESTS = $(PYTEST) -v -p no:cacheprovider -n $(CHECK_JOBS) --dist load
 test-coursework: student
 	$(COURSEWORK_TESTS)
 
+# The two editions side by side (each print keeps about one core busy, with pauses on its server).
 ## Build both PDFs, then check them (tests/test_pdf.py): pages, outline, math, chapters, links, solutions.
-test-pdf: pdf student-pdf
+test-pdf: setup
+	$(MAKE) --no-print-directory -j2 -O pdf student-pdf
 	$(PYTEST) -v -p no:cacheprovider -m pdf tests/test_pdf.py
 
 # Each pytest-xdist worker (CHECK_JOBS: one per core) serves the book and drives a Chromium of its own.
