@@ -283,8 +283,10 @@ test-coursework: student
 	$(COURSEWORK_TESTS)
 
 PDF_TESTS = $(PYTEST) -v -p no:cacheprovider -m pdf tests/test_pdf.py
+# The two editions side by side (each print keeps about one core busy, with pauses on its server).
 ## Build both PDFs, then check them (tests/test_pdf.py): pages, outline, math, chapters, links, solutions.
-test-pdf: pdf student-pdf
+test-pdf: setup
+	$(MAKE) --no-print-directory -j2 -O pdf student-pdf
 	$(PDF_TESTS)
 
 # Each pytest-xdist worker (CHECK_JOBS: one per core) serves the book and drives a Chromium of its own;

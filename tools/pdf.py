@@ -233,31 +233,36 @@ def fix_outline(path: Path, headings: list[str]) -> int:
     ``headings`` run in document order; an item takes the first heading, from
     the last one matched on, whose text (without white space) it contains, or
     else the next heading if that one's characters all appear in it in order.
-    The file is updated incrementally.
+    The file is updated incrementally: only the outline's objects are read and
+    the changed items appended (the pages are neither parsed nor written again).
     """
-    from pypdf import PdfWriter
-    from pypdf.generic import NameObject, TextStringObject
+    from pypdf import PdfReader
+    from pypdf.generic import IndirectObject, NameObject, TextStringObject
 
     path = Path(path)
-    writer = PdfWriter(path, incremental=True)
-    outlines = writer.root_object.get("/Outlines")
-    items = []
+    reader = PdfReader(path)         # reads objects when asked: the outline's, not the pages'
+    outlines = reader.trailer["/Root"].get("/Outlines")
+    items = []                       # [(reference, outline item)]
 
-    def walk(node):
-        while node is not None:
-            node = node.get_object()
-            items.append(node)
-            walk(node.get("/First"))
-            node = node.get("/Next")
+    def walk(ref):
+        while ref is not None:
+            if not isinstance(ref, IndirectObject):
+                raise PdfError(f"{path}: an outline item is not an indirect object ({ref!r})")
+            node = ref.get_object()
+            items.append((ref, node))
+            walk(node.raw_get("/First") if "/First" in node else None)
+            ref = node.raw_get("/Next") if "/Next" in node else None
 
     if outlines is not None:
-        walk(outlines.get_object().get("/First"))
+        top = outlines.get_object()
+        walk(top.raw_get("/First") if "/First" in top else None)
     def within(want, got):            # want's characters appear in got, in order
         rest = iter(got)
         return all(c in rest for c in want)
 
-    j = changed = 0
-    for item in items:
+    j = 0
+    changed = []
+    for ref, item in items:
         got = _squash(str(item.get("/Title", "")))
         k = next((k for k in range(j, len(headings)) if _squash(headings[k]) and _squash(headings[k]) in got),
                  None)
@@ -267,13 +272,48 @@ def fix_outline(path: Path, headings: list[str]) -> int:
             continue
         if str(item.get("/Title")) != headings[k]:
             item[NameObject("/Title")] = TextStringObject(headings[k])
-            changed += 1
+            changed.append((ref, item))
         j = k + 1
     if changed:
-        tmp = path.with_suffix(".tmp.pdf")
-        writer.write(tmp)
-        os.replace(tmp, path)
-    return changed
+        _append_update(path, reader, changed)
+    return len(changed)
+
+
+def _append_update(path: Path, reader, objects) -> None:
+    """Append an incremental update to the PDF ``path``: the new version of ``objects``
+    (``[(reference, object)]``), a cross-reference section for them and a trailer
+    whose ``/Prev`` is the file's last cross-reference table (PDF 32000-1, 7.5.6).
+    The file's bytes before the update stay as they are.
+    """
+    import io
+
+    from pypdf.generic import DictionaryObject, NameObject, NumberObject
+
+    data = path.read_bytes()
+    last = re.search(rb"startxref\s+(\d+)\s+%%EOF\s*\Z", data[-1024:])
+    if last is None or not data[int(last.group(1)):].startswith(b"xref"):
+        raise PdfError(f"{path}: no cross-reference table at its end to update")
+    out = io.BytesIO()
+    out.write(b"\n")
+    offsets = []
+    for ref, obj in objects:
+        offsets.append((ref.idnum, ref.generation, len(data) + out.tell()))
+        out.write(f"{ref.idnum} {ref.generation} obj\n".encode())
+        obj.write_to_stream(out)
+        out.write(b"\nendobj\n")
+    xref = len(data) + out.tell()
+    out.write(b"xref\n")
+    for idnum, gen, offset in sorted(offsets):
+        out.write(f"{idnum} 1\n{offset:010d} {gen:05d} n \n".encode())
+    trailer = DictionaryObject({NameObject(k): reader.trailer.raw_get(k)
+                                for k in ("/Size", "/Root", "/Info", "/ID") if k in reader.trailer})
+    trailer[NameObject("/Prev")] = NumberObject(int(last.group(1)))
+    out.write(b"trailer\n")
+    trailer.write_to_stream(out)
+    out.write(f"\nstartxref\n{xref}\n%%EOF\n".encode())
+    tmp = path.with_suffix(".tmp.pdf")
+    tmp.write_bytes(data + out.getvalue())
+    os.replace(tmp, path)
 
 
 def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "",
@@ -293,6 +333,14 @@ def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     index = Path(index).resolve()
+    steps = {}                           # seconds of each step, in order
+    clock = [time.perf_counter()]
+
+    def step(name):
+        now = time.perf_counter()
+        steps[name] = now - clock[0]
+        clock[0] = now
+
     with serve(index.parent) as base, sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=chromium, headless=True, args=CHROMIUM_ARGS)
         try:
@@ -301,8 +349,11 @@ def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "
             # offline: only the local server answers
             page.route("**/*", lambda route: route.continue_() if route.request.url.startswith(base)
                        else route.abort())
+            step("start")
             page.goto(f"{base}/{index.name}", wait_until="load")
+            step("load")
             math = page.evaluate(_WAIT_MATHJAX)
+            step("typeset")
             if math["errors"]:
                 raise PdfError(f"{math['errors']} formulas have a MathJax error")
             raw = page.evaluate(_RAW_TEX)
@@ -315,14 +366,17 @@ def print_pdf(index: Path, out: Path, *, title: str, edition: str, meta: str = "
                 raise PdfError(f"{len(images['broken'])} images do not load: {images['broken'][:5]}")
             page.emulate_media(media="print")
             headings = page.evaluate(_HEADINGS)
+            step("prepare")
             page.pdf(path=str(out), format="A4", outline=True, tagged=True, print_background=True,
                      display_header_footer=True, header_template=HEADER, footer_template=FOOTER,
                      margin=MARGIN)
+            step("pdf")
         finally:
             browser.close()
     titles = fix_outline(out, headings)
+    step("outline")
     return {"formulas": math["typeset"], "images": images["count"], "unfolded": unfolded,
-            "titles": titles, **layout}
+            "titles": titles, "steps": steps, **layout}
 
 
 def render_png(pdf: Path, folder: Path, pages: list[int], dpi: int = 80) -> list[Path]:
@@ -380,7 +434,8 @@ def main(argv=None) -> int:
     size = args.out.stat().st_size / 1e6
     print(f"{args.out}: {pages} pages, {size:.1f} MB; {found['chapters']} chapters, "
           f"{found['formulas']} formulas, {found['images']} images, {found['unfolded']} folded blocks "
-          f"opened, {found['titles']} outline titles mended; single page {t1 - t0:.0f} s, print {t2 - t1:.0f} s")
+          f"opened, {found['titles']} outline titles mended; single page {t1 - t0:.0f} s, print {t2 - t1:.0f} s "
+          f"({', '.join(f'{k} {v:.0f} s' for k, v in found['steps'].items())})")
     if args.png:
         for png in render_png(args.out, args.png, [int(p) for p in args.pages.split(",") if p.strip()]):
             print(png)
