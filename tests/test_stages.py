@@ -35,3 +35,38 @@ def test_main_prints_the_table_from_the_start_file(tmp_path, capsys):
     assert stages.main([str(tmp_path), "stage-unit"]) == 0
     out = capsys.readouterr().out
     assert "unit" in out and "60s" in out and "wall time: 65 s" in out
+
+
+GROUPED = '''
+import os, pytest
+
+@pytest.mark.xdist_group("one-course")
+@pytest.mark.parametrize("i", range(6))
+def test_in_the_group(i):
+    with open(os.path.join(os.environ["WORKERS_OUT"], str(i)), "w") as out:
+        out.write(os.environ["PYTEST_XDIST_WORKER"])
+'''
+
+
+@pytest.mark.slow
+def test_loadgroup_keeps_a_group_on_one_worker(tmp_path):
+    """The coursework stage's ``--dist loadgroup`` keeps the one nbgrader course's tests together.
+
+    pytest-xdist 3.8.0 under pytest 9.2 spread a group over the workers as if unmarked.
+    """
+    import subprocess
+    import sys
+
+    import os
+
+    (tmp_path / "test_grouped.py").write_text(GROUPED)
+    (tmp_path / "pytest.ini").write_text("[pytest]\n")
+    (tmp_path / "workers").mkdir()
+    env = {**os.environ, "WORKERS_OUT": str(tmp_path / "workers")}
+    run = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-n", "2",
+                          "--dist", "loadgroup", "test_grouped.py"],
+                         cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout + run.stderr
+    workers = {p.read_text() for p in (tmp_path / "workers").iterdir()}
+    assert len(list((tmp_path / "workers").iterdir())) == 6
+    assert len(workers) == 1, f"the group ran on {sorted(workers)}"
