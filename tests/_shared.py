@@ -11,7 +11,8 @@ import numpy as np
 
 from prp3lib.exercises import check, exercises, reference
 from prp3lib.robot import Robot
-from prp3lib.trajectory import CosineTrajectory, PoseTrajectory
+from prp3lib.kinematics import inverse_kinematics
+from prp3lib.trajectory import CosineTrajectory, PoseTrajectory, QuinticTrajectory
 
 # ---------------------------------------------------------------------------
 # Hand-written robot data for the Newton-Euler and energy tests
@@ -32,6 +33,63 @@ def random_case(rng):
     qd = [*rng.uniform(-0.5, 0.5, 2), rng.uniform(-2, 2)]
     qdd = [*rng.uniform(-5, 5, 2), rng.uniform(-20, 20)]
     return robot, PoseTrajectory(q, qd, qdd)
+
+
+# ---------------------------------------------------------------------------
+# Finite differences of chapters 4-5 (velocities, accelerations, inverse kinematics)
+# ---------------------------------------------------------------------------
+#: The step of the central differences and the tolerance, of each signal's peak, they are held to:
+#: the error of a central difference is O(h^2) ~ 1e-10 of the signal, far below FD_RTOL.
+FD_H = 1e-5
+FD_RTOL = 1e-7
+#: Four motions of chapters 4-5: the paper's two, a mixed cosine and a quintic, with their times.
+FD_CASES = {
+    "paper_y": (Robot(), CosineTrajectory(y_amp=0.025), np.linspace(0.0, 3.0, 61)),
+    "paper_phi": (Robot(), CosineTrajectory(phi_amp=np.pi / 12), np.linspace(0.0, 3.0, 61)),
+    "mixed": (Robot(l0=0.4), CosineTrajectory(x_amp=0.015, y_amp=-0.02, phi_amp=0.3, duration=1.3),
+              np.linspace(0.0, 1.3, 53)),
+    "quintic": (Robot(l0=0.25), QuinticTrajectory(x_amp=-0.02, y_amp=0.015, phi_amp=-0.25, duration=2.0),
+                np.linspace(0.05, 1.95, 48)),
+}
+
+
+def fd_close(actual, expected, what):
+    """``actual`` equals ``expected`` to FD_RTOL of the peak of ``expected``."""
+    scale = max(np.abs(expected).max(), 1e-12)
+    np.testing.assert_allclose(actual, expected, rtol=FD_RTOL, atol=FD_RTOL * scale, err_msg=what)
+
+
+def central_difference(f, t):
+    """The central difference of ``f`` at times ``t``, step FD_H."""
+    return (f(t + FD_H) - f(t - FD_H)) / (2.0 * FD_H)
+
+
+def kin_at(robot, traj):
+    """``inverse_kinematics`` of ``robot`` on ``traj`` as a function of the times."""
+    return lambda t: inverse_kinematics(robot, traj, t)
+
+
+def rail_base(l0):
+    """The base vertices A0 and the rail directions (cos alpha_i, sin alpha_i)."""
+    A0 = np.array([[0.0, -l0], [S3 / 2 * l0, l0 / 2], [-S3 / 2 * l0, l0 / 2]])
+    e = np.stack([np.cos(ALPHA), np.sin(ALPHA)], axis=1)
+    return A0, e
+
+
+def point_A1(robot, kin, j):
+    """A1 = A0 + (l0/sqrt3 + lam10) e_i, (N, 3) with z = 0."""
+    A0, e = rail_base(robot.l0)
+    p = A0[j] + (robot.l0 / S3 + kin.lam10[:, j])[:, None] * e[j]
+    return np.column_stack([p, np.zeros(len(p))])
+
+
+def point_A3(robot, traj, t, j):
+    """A3 = G + R p_i from the trajectory alone: p_i = A0 + l0/sqrt3 e_i (central configuration)."""
+    A0, e = rail_base(robot.l0)
+    p = A0[j] + robot.l0 / S3 * e[j]
+    q = traj.evaluate(t)[0]
+    c, s = np.cos(q[2]), np.sin(q[2])
+    return np.column_stack([q[0] + c * p[0] - s * p[1], q[1] + s * p[0] + c * p[1], np.zeros(len(t))])
 
 
 # ---------------------------------------------------------------------------
