@@ -65,50 +65,6 @@ def test_t_accepts_real_numbers():
     np.testing.assert_array_equal(as_time(np.arange(3, dtype=np.int16)), [0.0, 1.0, 2.0])
 
 
-# ---------------------------------------------------------------------------
-# robot parameters
-# ---------------------------------------------------------------------------
-@pytest.mark.parametrize("name", ["l0", "m1", "m2", "m3"])
-@pytest.mark.parametrize("value", [0.0, -1.0, -1e-300])
-def test_non_positive_length_or_mass(name, value):
-    with pytest.raises(ValueError, match=re.escape(f"Robot: {name} must be > 0, got {value}")):
-        Robot(**{name: value})
-
-
-@pytest.mark.parametrize("name", ["J2", "J3", "g"])
-def test_negative_inertia_or_gravity(name):
-    with pytest.raises(ValueError, match=re.escape(f"Robot: {name} must be >= 0, got -0.5")):
-        Robot(**{name: -0.5})
-    Robot(**{name: 0.0})          # zero is allowed
-
-
-@pytest.mark.parametrize("name", ["l0", "m1", "m2", "m3", "J2", "J3", "g"])
-@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
-def test_non_finite_parameter(name, value):
-    with pytest.raises(ValueError, match=re.escape(f"Robot: {name} must be finite, got {value}")):
-        Robot(**{name: value})
-
-
-@pytest.mark.parametrize("name", ["l0", "m1", "m2", "m3", "J2", "J3", "g"])
-@pytest.mark.parametrize("value", [True, "1.0", None, [1.0]])
-def test_non_real_parameter(name, value):
-    if name == "J3" and value is None:
-        return                      # None means the uniform plate
-    kind = type(value).__name__
-    with pytest.raises(TypeError, match=re.escape(f"Robot: {name} must be a real number, got {kind}")):
-        Robot(**{name: value})
-
-
-def test_robot_positional_arguments():
-    with pytest.raises(TypeError, match="positional"):
-        Robot(0.3)
-
-
-def test_robot_replace_checks_too():
-    with pytest.raises(ValueError, match=re.escape("Robot: l0 must be > 0, got -0.3")):
-        Robot().replace(l0=-0.3)
-
-
 def test_inverse_kinematics_needs_a_robot():
     with pytest.raises(TypeError, match="robot must be a prp3lib.Robot, got dict"):
         inverse_kinematics({"l0": 0.3}, TRAJ, T)

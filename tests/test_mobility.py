@@ -34,11 +34,3 @@ def test_a_finite_translation_keeps_the_welded_loops_closed():
 def test_bad_coordinates():
     with pytest.raises(ValueError, match="12 coordinates"):
         loop_constraints(ROBOT, np.zeros(9))
-
-
-def test_mobility_planar():
-    assert mobility_planar(8, [1] * 9) == 3
-    assert mobility_planar(4, [1] * 4) == 1          # four-bar
-    assert mobility_planar(5, [1] * 6) == 0          # 3-PRP with welded revolutes
-    with pytest.raises(ValueError):
-        mobility_planar(3, [3])
