@@ -90,6 +90,15 @@ def test_readme_module_table_lists_exactly_the_modules_of_prp3lib():
         f"listed but not in src/prp3lib/ {gone}")
 
 
+def test_every_library_module_has_its_test_module():
+    """``src/prp3lib/<name>.py`` and the subpackage ``<name>/`` are tested in ``tests/test_<name>.py`` (no exception)."""
+    modules = library_modules()
+    assert "robot" in modules and "engine/" in modules, sorted(modules)      # the reader of the tree works
+    missing = sorted(f"tests/test_{name.rstrip('/')}.py" for name in modules
+                     if not (ROOT / "tests" / f"test_{name.rstrip('/')}.py").is_file())
+    assert missing == [], f"library modules without their test module: {missing}"
+
+
 def test_readme_names_every_module_of_each_subpackage():
     rows = readme_subpackage_rows(README.read_text(encoding="utf-8"))
     tree = subpackage_modules()
