@@ -69,6 +69,16 @@ def kin_at(robot, traj):
     return lambda t: inverse_kinematics(robot, traj, t)
 
 
+def assert_rates_are_derivatives(name, pairs):
+    """On the motion ``FD_CASES[name]``, each ``(rate, level)`` attribute pair of ``inverse_kinematics``:
+    the rate equals the central difference of the level (``fd_close``)."""
+    robot, traj, t = FD_CASES[name]
+    kin = inverse_kinematics(robot, traj, t)
+    K = kin_at(robot, traj)
+    for rate, level in pairs:
+        fd_close(getattr(kin, rate), central_difference(lambda s: getattr(K(s), level), t), rate)
+
+
 def rail_base(l0):
     """The base vertices A0 and the rail directions (cos alpha_i, sin alpha_i)."""
     A0 = np.array([[0.0, -l0], [S3 / 2 * l0, l0 / 2], [-S3 / 2 * l0, l0 / 2]])

@@ -13,17 +13,12 @@ from prp3lib import inverse_kinematics
 from prp3lib.accelerations import angular_accelerations, joint_accelerations
 from prp3lib.frames import a10, a20, a30
 from prp3lib.velocities import angular_velocities, joint_velocities
-from _shared import ALPHA, FD_CASES, central_difference, fd_close, kin_at, point_A3
+from _shared import ALPHA, FD_CASES, assert_rates_are_derivatives, central_difference, fd_close, point_A3
 
 
 @pytest.mark.parametrize("name", list(FD_CASES))
 def test_joint_accelerations_are_derivatives_of_velocities(name):
-    robot, traj, t = FD_CASES[name]
-    kin = inverse_kinematics(robot, traj, t)
-    K = kin_at(robot, traj)
-    fd_close(kin.gamma10, central_difference(lambda s: K(s).v10, t), "gamma10")
-    fd_close(kin.gamma32, central_difference(lambda s: K(s).v32, t), "gamma32")
-    fd_close(kin.eps21, central_difference(lambda s: K(s).omega21, t), "eps21")
+    assert_rates_are_derivatives(name, (("gamma10", "v10"), ("gamma32", "v32"), ("eps21", "omega21")))
 
 
 @pytest.mark.parametrize("name", list(FD_CASES))

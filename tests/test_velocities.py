@@ -16,18 +16,13 @@ import pytest
 from prp3lib import CosineTrajectory, PoseTrajectory, Robot, inverse_kinematics
 from prp3lib.frames import a10, a20, a30
 from prp3lib.velocities import connectivity_residual, inverse_jacobian, joint_velocities, v10
-from _shared import (ALPHA, FD_CASES, FD_H, central_difference, fd_close, hand_velocities_1, kin_at,
-                     point_A1, point_A3)
+from _shared import (ALPHA, FD_CASES, FD_H, assert_rates_are_derivatives, central_difference, fd_close,
+                     hand_velocities_1, point_A1, point_A3)
 
 
 @pytest.mark.parametrize("name", list(FD_CASES))
 def test_joint_velocities_are_derivatives_of_positions(name):
-    robot, traj, t = FD_CASES[name]
-    kin = inverse_kinematics(robot, traj, t)
-    K = kin_at(robot, traj)
-    fd_close(kin.v10, central_difference(lambda s: K(s).lam10, t), "v10")
-    fd_close(kin.v32, central_difference(lambda s: K(s).lam32, t), "v32")
-    fd_close(kin.omega21, central_difference(lambda s: K(s).phi21, t), "omega21")
+    assert_rates_are_derivatives(name, (("v10", "lam10"), ("v32", "lam32"), ("omega21", "phi21")))
 
 
 @pytest.mark.parametrize("name", list(FD_CASES))
