@@ -32,7 +32,15 @@ def most_sharing(label, answers):
     for one student's, either way round."""
     ex = get(label)
     arrays = [np.asarray(a, dtype=float) for a in answers]
-    return max(sum(ex.accepts(b, a) or ex.accepts(a, b) for b in arrays) for a in arrays)
+    most = 0
+    for shape in {a.shape for a in arrays}:          # answers of another shape are never accepted
+        refs = np.array([a.ravel() for a in arrays if a.shape == shape])
+        tols = np.array([ex.tolerance(r).ravel() for r in refs])
+        # took[i, j]: the checker accepts answer j for reference i, all pairs at once
+        took = np.isfinite(refs).all(axis=1)[None, :] & np.all(
+            np.abs(refs[None, :, :] - refs[:, None, :]) <= tols[:, None, :], axis=2)
+        most = max(most, int((took | took.T).sum(axis=1).max()))
+    return most
 
 
 def test_sharing_counts_what_the_checker_accepts():
@@ -42,16 +50,20 @@ def test_sharing_counts_what_the_checker_accepts():
     assert most_sharing("robot-1", [[0.1, -0.1, 0.1, 0.15]] * 4) == 4
 
 
-@pytest.fixture(scope="module")
-def table():
+def _class_table():
     with warnings.catch_warnings():
         warnings.simplefilter("error")          # no exercise falls back to a draw shared by more than 3
         return params_table(CLASS, SECRET)
 
 
 @pytest.fixture(scope="module")
-def sheets(table):
-    return {s: answer_key(s, SECRET, table) for s in CLASS}
+def table(computed_once):
+    return computed_once("personal-numbers-table", _class_table)
+
+
+@pytest.fixture(scope="module")
+def sheets(table, computed_once):
+    return computed_once("personal-numbers-sheets", lambda: {s: answer_key(s, SECRET, table) for s in CLASS})
 
 
 def test_every_numeric_exercise_has_parameters():
@@ -60,11 +72,22 @@ def test_every_numeric_exercise_has_parameters():
     assert [lb for lb in numeric if not get(lb).params] == []
 
 
+#: The chapters of the numeric exercises (a label is ``chapter-number``): the check of 120 sheets by parts.
+CHAPTERS = sorted({lb.rsplit("-", 1)[0] for lb in exercises() if get(lb).kind == "numeric"})
+
+
 @pytest.mark.slow
-def test_no_answer_is_shared_by_more_than_three_of_120(sheets):
-    worst = {label: most_sharing(label, [sheets[s][label] for s in CLASS]) for label in answer_key("book", None)}
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_no_answer_is_shared_by_more_than_three_of_120(sheets, chapter):
+    labels = [lb for lb in answer_key("book", None) if lb.rsplit("-", 1)[0] == chapter]
+    assert labels, chapter
+    worst = {label: most_sharing(label, [sheets[s][label] for s in CLASS]) for label in labels}
     print("\nmost students sharing an answer (of 120):", dict(sorted(worst.items(), key=lambda kv: -kv[1])))
     assert {lb: n for lb, n in worst.items() if n > MOST} == {}
+
+
+@pytest.mark.slow
+def test_the_independent_draws_share_more_than_the_class_table():
     # the independent draws of each student (no table) share far more: the class's draw is what helps
     alone = [answer_key(s, SECRET, {})["virtual-work-3"] for s in CLASS]
     assert most_sharing("virtual-work-3", alone) > MOST

@@ -19,6 +19,7 @@ import copy
 import inspect
 import itertools
 import math
+import pickle
 import textwrap
 
 from . import stages as S
@@ -68,6 +69,12 @@ def _clone(node):
     return ast.parse(ast.unparse(node), mode="eval").body
 
 
+def _copy_tree(nodes):
+    """A deep copy of a list of AST nodes (a pickle round trip: the same nodes, twice as fast as
+    ``copy.deepcopy``; a robot's drivers copy the stages' bodies thousands of times)."""
+    return pickle.loads(pickle.dumps(nodes, pickle.HIGHEST_PROTOCOL))
+
+
 def _names(target):
     if isinstance(target, ast.Name):
         return [target.id]
@@ -97,7 +104,7 @@ def _inline(stmts):
                 mapping[p] = tmp
         local = {}
         new = []
-        for bst in copy.deepcopy(body):
+        for bst in _copy_tree(body):
             if isinstance(bst, ast.Assign):
                 for n in _names(bst.targets[0]):
                     local[n] = f"{n}_{uid}"

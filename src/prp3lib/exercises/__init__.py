@@ -59,6 +59,7 @@ False
 from __future__ import annotations
 
 import difflib
+import functools
 import hashlib
 import hmac
 import html
@@ -177,16 +178,27 @@ class Param:
                 raise ValueError(f"Param.{name} {getattr(self, name)!r} is not on the grid "
                                  f"{self.low!r} + k * {self.step!r}")
 
-    @property
+    # the grids are computed once per parameter (a class's table draws from them thousands of
+    # times); the dataclass is frozen, so they never go stale
+    @functools.cached_property
     def decimals(self) -> int:
         """Decimals of ``step`` (0 for an integer step)."""
         text = f"{self.step:.12f}".rstrip("0")
         return len(text.split(".")[1])
 
+    @functools.cached_property
+    def _grid(self) -> tuple:
+        n = int(round((self.high - self.low) / self.step))
+        digits = self.decimals + 3
+        return tuple(round(self.low + k * self.step, digits) for k in range(n + 1))
+
+    @functools.cached_property
+    def _personal_grid(self) -> tuple:
+        return tuple(v for v in self._grid if abs(v - self.default) > 1e-9 * max(1.0, abs(self.step)))
+
     def grid(self) -> list:
         """Every value the parameter can take."""
-        n = int(round((self.high - self.low) / self.step))
-        return [round(self.low + k * self.step, self.decimals + 3) for k in range(n + 1)]
+        return list(self._grid)
 
     def format(self, value) -> str:
         """The value as a statement shows it (with the decimals of ``step``)."""
@@ -194,7 +206,7 @@ class Param:
 
     def personal_grid(self) -> list:
         """The values a student can draw: the grid without the default (the book's value)."""
-        return [v for v in self.grid() if abs(v - self.default) > 1e-9 * max(1.0, abs(self.step))]
+        return list(self._personal_grid)
 
 
 # ------------------------------------------------------------------ exercises
@@ -570,7 +582,7 @@ def _draw(ex, student, key, k):
     for name, p in ex.params.items():
         message = "\x1f".join((student, ex.label, name, str(k))).encode()
         digest = hmac.new(key, message, hashlib.sha256).digest()
-        grid = p.personal_grid()
+        grid = p._personal_grid
         out[name] = grid[int.from_bytes(digest[:8], "big") % len(grid)]
     return out
 _BOOK_REFS: dict = {}
