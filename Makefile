@@ -218,15 +218,18 @@ test: setup
 	cat _build/test-browsers.log; [ $$coursework = 0 ] && [ $$web = 0 ]
 
 # The loop to run before every commit: what `make unit` runs minus the tests marked slow
-# (pytest.ini), on CHECK_JOBS workers (pytest-xdist; auto: one per core).
+# (pytest.ini), on CHECK_JOBS workers (pytest-xdist; auto: one per core). `--dist worksteal`: a
+# worker that runs out of tests takes half of another's queue, so a long test started late does
+# not leave the other workers idle at the end.
 CHECK_JOBS ?= auto
+UNIT_RUN = $(PYTEST) -n $(CHECK_JOBS) --dist worksteal --doctest-modules src/prp3lib tests
 ## Before every commit (about 2 minutes): unit tests and doctests in parallel, without the slow, browser and coursework tests.
 check: setup
-	$(PYTEST) -q -n $(CHECK_JOBS) -m "not browser and not coursework and not pdf and not slow" --doctest-modules src/prp3lib tests
+	$(UNIT_RUN) -q -m "not browser and not coursework and not pdf and not slow"
 
 ## Unit tests and the doctests of prp3lib, the slow ones included.
 unit: setup
-	$(PYTEST) -n $(CHECK_JOBS) -m "not browser and not coursework and not pdf" --doctest-modules src/prp3lib tests
+	$(UNIT_RUN) -m "not browser and not coursework and not pdf"
 
 # nbval --nbval-lax runs every notebook of the edition, one per worker: a cell that raises fails it;
 # the plugin tools/nbval_capture.py keeps the outputs of every notebook that passed, for the builds.

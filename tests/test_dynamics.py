@@ -161,15 +161,19 @@ def test_simulate_rejects_bad_inputs():
 # one state (3,) against the block route on (1, 3), through the public calls
 # ---------------------------------------------------------------------------
 @pytest.mark.slow
-def test_one_state_equals_the_block_route_at_random_states():
+@pytest.mark.parametrize("part", range(4))
+def test_one_state_equals_the_block_route_at_random_states(part):
+    """200 random states, drawn in one sequence, checked by quarters (``part``)."""
     from prp3lib.dynamics import slider_states
     from prp3lib.geometry import lam10
     from prp3lib.velocities import v10
     rng = np.random.default_rng(12)
-    for _ in range(200):
+    for i in range(200):
         robot, state = random_case(rng)
-        q, qd, qdd = (a[:, 0] for a in state.evaluate([0.0]))
         f10 = rng.uniform(-50, 50, 3)
+        if i // 50 != part:
+            continue
+        q, qd, qdd = (a[:, 0] for a in state.evaluate([0.0]))
         M = mass_matrix(robot, q)
         assert M.shape == (3, 3) and rel(M, mass_matrix(robot, q[None])[0]) < 1e-12
         b = bias_forces(robot, q, qd)

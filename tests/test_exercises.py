@@ -263,15 +263,15 @@ def _every_parameter_set(ex):
 
 
 @pytest.mark.slow
-def test_every_shipped_exercise_is_sound():
+@pytest.mark.parametrize("label", exercises())
+def test_every_shipped_exercise_is_sound(label):
     """At the book's values, the corners of the parameters and 30 students' draws: the reference is finite and accepted, and no
     registered mistake is accepted as right (two quantities that coincide would both pass);
     every exercise has a hint."""
-    for label in exercises():
-        ex = get(label)
-        if ex.kind == "written":
-            assert check(label, "anything").ok is None
-            continue
+    ex = get(label)
+    if ex.kind == "written":
+        assert check(label, "anything").ok is None
+    else:
         assert ex.hint, label
         for p in _every_parameter_set(ex):
             ref = np.asarray(ex.reference(**p), dtype=float)
