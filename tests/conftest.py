@@ -20,13 +20,51 @@ import pytest
 pytest.register_assert_rewrite("_shared", "_exercise_checks", "_course")
 
 
-def pytest_collection_modifyitems(config, items):
-    """The tests of the one nbgrader course (``_course.COURSE``) run on one xdist worker, one after the other.
+#: The wall time of each coursework test (s, the ``--durations`` of one run of ``make test-coursework``
+#: on a loaded 2-core machine), by which the tests are dealt to the xdist workers; a test not named
+#: here counts one second.
+COURSEWORK_SECONDS = {
+    "test_grading.py::test_cheats_earn_nothing": 500, "test_nbgrader.py::test_round_trip": 300,
+    "test_hub.py::test_a_class_on_a_hub": 700, "test_hub.py::test_an_exam_has_numbers_of_its_own": 590,
+    "test_licence_and_binder.py::test_binder_and_the_install_cell_in_a_fresh_venv": 600,
+    "test_student_kit.py::test_the_kit_works_alone_in_a_fresh_venv": 450,
+    "test_student_site.py::test_no_accepted_answer_in_the_student_pages": 110,
+    "test_student_site.py::test_no_reference_answer_in_the_student_edition": 90,
+    "test_launch.py::test_unset_url_no_button_one_notice": 95, "test_launch.py::test_reader_site_links": 90,
+    "test_launch.py::test_student_site_links": 70,
+}
 
-    ``make test-coursework`` runs on every core (``--dist loadgroup``): the course's tests
-    share its directory and its kernel's user, so they keep to one group.
+
+def pytest_collection_modifyitems(config, items):
+    """The coursework tests dealt to the xdist workers in groups of about equal time.
+
+    ``make test-coursework`` runs on every core (``--dist loadgroup``). The tests of the one
+    nbgrader course (``_course.COURSE``) share its directory and its kernel's user: they keep to
+    one group, one after the other. The others (and that pair) go, longest first, each to the
+    group of least time so far (``COURSEWORK_SECONDS``), one group per worker: xdist's own
+    scheduler queues two or three tests ahead on each worker, and so could put the longest tests
+    on one of them.
     """
+    import os
+
     import _course
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "0") or 0)
+    units = {}
     for item in items:
-        if isinstance(item, pytest.Function) and getattr(item.module, "COURSE", None) == _course.COURSE:
+        if not isinstance(item, pytest.Function):
+            continue
+        if getattr(item.module, "COURSE", None) == _course.COURSE:
+            units.setdefault("nbgrader-course", []).append(item)
+        elif workers > 1 and item.get_closest_marker("coursework"):
+            units.setdefault(item.nodeid, []).append(item)
+    if workers <= 1:
+        for item in units.get("nbgrader-course", []):
             item.add_marker(pytest.mark.xdist_group("nbgrader-course"))
+        return
+    cost = {unit: sum(COURSEWORK_SECONDS.get(i.nodeid.split("/")[-1], 1) for i in its) for unit, its in units.items()}
+    load = [0.0] * workers
+    for unit in sorted(units, key=lambda u: (-cost[u], u)):
+        k = load.index(min(load))
+        load[k] += cost[unit]
+        for item in units[unit]:
+            item.add_marker(pytest.mark.xdist_group(f"coursework-{k + 1}"))

@@ -183,16 +183,20 @@ def test_binder_and_the_install_cell_in_a_fresh_venv(tmp_path):
         return res.stdout
 
     run(python, "-m", "venv", venv)
-    run(venv / "bin" / "pip", "install", "--disable-pip-version-check", "-q", "-r", ROOT / "binder" / "requirements.txt")
+    run(venv / "bin" / "pip", "install", "--disable-pip-version-check", "--no-compile", "-q", "-r",
+        ROOT / "binder" / "requirements.txt")              # compiled on first import, as needed
     py = venv / "bin" / "python"
     assert run(py, "-c", "import importlib.util as u; print(u.find_spec('prp3lib'))").strip() == "None"
 
-    # 1. the install cell, against the release served locally
+    # 1. the install cell, against the release served locally: the wheel of the kit `make student`
+    #    built, the one `make release` attaches
     version = tool("bookconfig").version()
-    tool("kit").write_kit(tmp_path / "kit.zip", seed=None, iterations=50)
+    kit = ROOT / "_build" / "student-kit.zip"
+    if not kit.is_file():
+        pytest.fail("no _build/student-kit.zip: run `make student` first")
     assets = tmp_path / "www" / "test-org" / "test-book" / "releases" / "download" / f"v{version}"
     assets.mkdir(parents=True)
-    with zipfile.ZipFile(tmp_path / "kit.zip") as zf:
+    with zipfile.ZipFile(kit) as zf:
         wheel = next(n for n in zf.namelist() if n.endswith(".whl"))
         (assets / wheel.rsplit("/", 1)[1]).write_bytes(zf.read(wheel))
     with serve(tmp_path / "www") as base:

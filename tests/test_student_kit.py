@@ -213,7 +213,9 @@ def test_the_kit_works_alone_in_a_fresh_venv(tmp_path):
     run(python, "-m", "venv", str(tmp_path / "venv"))
     bin_ = tmp_path / "venv" / "bin"
     env["PATH"] = f"{bin_}{os.pathsep}{env.get('PATH', '')}"
-    run(str(bin_ / "pip"), "install", "--disable-pip-version-check", "-q", "-r", "requirements.txt")
+    # --no-compile: the modules a student imports are compiled when first imported (the rest of
+    # JupyterLab, SciPy, ... never is); the venv is as fresh as theirs
+    run(str(bin_ / "pip"), "install", "--disable-pip-version-check", "--no-compile", "-q", "-r", "requirements.txt")
     run(str(bin_ / "jupyter"), "nbconvert", "--to", "notebook", "--execute", "--output-dir", str(tmp_path / "out"),
         "notebooks/01-robot.ipynb")
     assert (tmp_path / "out" / "01-robot.ipynb").is_file()

@@ -29,6 +29,7 @@ It makes the operating-system boundary between a submission and the grader:
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import pwd
@@ -81,9 +82,12 @@ def ensure_user(user):
     if os.geteuid() != 0:
         raise SetupError(f"the kernel's user {user!r} does not exist and only root can create it "
                          "(run the course set-up as root)")
-    subprocess.run(["useradd", "--system", "--user-group", "--no-create-home", "--home-dir", "/nonexistent",
-                    "--shell", "/usr/sbin/nologin", user], check=True, capture_output=True, text=True)
-    return pwd.getpwnam(user)
+    res = subprocess.run(["useradd", "--system", "--user-group", "--no-create-home", "--home-dir", "/nonexistent",
+                          "--shell", "/usr/sbin/nologin", user], capture_output=True, text=True)
+    try:            # a course set up at the same time may have created it first (useradd then fails)
+        return pwd.getpwnam(user)
+    except KeyError:
+        raise SetupError(f"useradd {user} failed: {res.stderr.strip()[-500:]}") from None
 
 
 def kernel_python(user):
@@ -101,11 +105,19 @@ def kernel_python(user):
 def kernel_requirements(seed=None):
     """The kernel's pins (the kit's requirements without JupyterLab), and its wheel (name, bytes)."""
     kit = _tool("kit")
-    name, data = kit.wheel_bytes(grading_data(kit, seed))
+    name, data = _grading_wheel(seed)
     lines = [ln for ln in kit.requirements(name).splitlines()
              if ln and not ln.startswith("#") and not ln.startswith("./")
              and re.match(r"[A-Za-z0-9_.-]+", ln).group(0).lower() not in NOT_IN_KERNEL]
     return lines, name, data
+
+
+@functools.lru_cache(maxsize=4)
+def _grading_wheel(seed):
+    """The kernel's wheel (name, bytes) for ``seed``, built once per process (its data are the
+    references of every exercise: a course set up twice in one process, as the tests do, builds it once)."""
+    kit = _tool("kit")
+    return kit.wheel_bytes(grading_data(kit, seed))
 
 
 def _no_hashes(value):
