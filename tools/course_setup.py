@@ -264,7 +264,7 @@ def boundary_problems(course, user, instructor=()):
     env_python = course / "kernel" / "env" / "bin" / "python"
     res = as_user(user, [str(env_python), "-c", _PROBE, str(course), json.dumps(probes)])
     if res.returncode != 0:
-        return [f"the kernel's Python does not run as {user!r}: {res.stderr.strip()[-500:]}"]
+        return [f"the kernel's Python does not run as {user!r} (exit {res.returncode}): {res.stderr.strip()[-500:]}"]
     seen = json.loads(res.stdout)
     problems = [f"{user!r} can read {name} ({probes[name]})" for name in probes if seen[name] == "allowed"]
     if not str(seen["prp3lib"]).startswith(str(course / "kernel" / "env")):
