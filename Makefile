@@ -254,7 +254,7 @@ stage-test-pdf: stage-pdf stage-student-pdf; $(call stage,test-pdf,$(PDF_TESTS))
 # not leave the other workers idle at the end.
 CHECK_JOBS ?= auto
 UNIT_RUN = $(PYTEST) -n $(CHECK_JOBS) --dist worksteal --doctest-modules src/prp3lib tests
-## Before every commit (about 2 minutes): unit tests and doctests in parallel, without the slow, browser and coursework tests.
+## Before every commit (about a minute, on 2 cores): unit tests and doctests in parallel, without the slow, browser and coursework tests.
 check: setup
 	$(UNIT_RUN) -q -m "not browser and not coursework and not pdf and not slow"
 
