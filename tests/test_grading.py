@@ -375,3 +375,19 @@ def test_judge_uses_the_students_own_numbers(tmp_path):
         assert seeded.judge("geometry-1", book, "anyone").ok is False
     finally:
         set_seed(None)
+
+
+def test_the_kernel_hides_the_whole_tree_of_a_checkout_even_under_tmp_or_beside_its_interpreter():
+    """A checkout under /tmp (a system folder the kernel keeps) or in the home that holds the kernel's
+    interpreter is hidden by its own folder: another readable copy of the library there is hidden too."""
+    course_setup = tool("course_setup")
+    system = tool("kernel_launch").SYSTEM
+    usr, pyenv = "/usr/bin/python3.11", "/root/.pyenv/versions/3.11.7/bin/python3.11"
+    folder = course_setup.hiding_folder
+    assert folder("/tmp/book/_build/grading-test/course", usr, system) == Path("/tmp/book")
+    assert folder("/tmp/book/_build/grading-test/checkout/prp3lib", usr, system) == Path("/tmp/book")
+    assert folder("/work/book/src/prp3lib/__init__.py", usr, system) == Path("/work")
+    assert folder("/root/book/.venv", pyenv, system) == Path("/root/book")
+    assert folder("/root/book/.venv", usr, system) == Path("/root")
+    assert folder("/usr/lib/python3", usr, system) is None     # holds the interpreter: kept
+    assert folder("/tmp", usr, system) is None

@@ -169,14 +169,41 @@ def _run(argv):
 
 
 def hidden_tops(course, python):
-    """The top folders the kernel's mount namespace hides: those of the course, the grader, the instructor's prp3lib.
+    """The folders the kernel's mount namespace hides: those that hold the course, the grader, the instructor's prp3lib.
 
-    Not the one of the kernel's interpreter, nor a system folder (the launcher keeps those).
+    Each is :func:`hiding_folder` of one of them (the launcher keeps the system folders).
     """
     import prp3lib
-    tops = {Path(*Path(p).resolve().parts[:2]) for p in (course, sys.prefix, prp3lib.__file__, ROOT)}
-    keep = Path(*Path(python).resolve().parts[:2])
-    return sorted(str(t) for t in tops if t != keep and str(t) not in _tool("kernel_launch").SYSTEM)
+    system = _tool("kernel_launch").SYSTEM
+    paths = (course, sys.prefix, prp3lib.__file__, ROOT)
+    return sorted({str(top) for p in paths if (top := hiding_folder(p, python, system)) is not None})
+
+
+def hiding_folder(path, python, system):
+    """The folder to hide for ``path``: its shallowest holder that is neither a system folder nor the interpreter's.
+
+    So the whole tree around ``path`` is hidden, any other checkout of the book there too:
+    ``/work`` for ``/work/book/src``; ``/tmp/book`` for ``/tmp/book/src`` (``/tmp`` itself
+    stays: the kernel's scratch folder is there); ``/root/book`` for ``/root/book/src`` where
+    the kernel's interpreter ``python`` lives in ``/root/.pyenv/...``. None where ``path`` is in
+    the interpreter's own tree (its prefix, ``python``'s grandparent) or in a system folder.
+
+    Examples
+    --------
+    >>> hiding_folder("/tmp/book/src/prp3lib", "/usr/bin/python3.11", {"/", "/usr", "/tmp"})
+    PosixPath('/tmp/book')
+    >>> hiding_folder("/work/book/src", "/usr/bin/python3.11", {"/", "/usr", "/tmp"})
+    PosixPath('/work')
+    """
+    parts, prefix = Path(path).resolve().parts, Path(python).resolve().parent.parent
+    for n in range(2, len(parts) + 1):
+        top = Path(*parts[:n])
+        if top.is_relative_to(prefix):
+            return None                     # the interpreter's own tree
+        if prefix.is_relative_to(top) or str(top) == "/tmp":
+            continue                        # holds the interpreter, or the shared /tmp: a level deeper
+        return None if str(top) in system else top
+    return None
 
 
 def write_kernelspec(course, user, hide=()):
