@@ -1,4 +1,8 @@
 """tools.stages: the table of ``make test``'s stages."""
+import os
+import subprocess
+import sys
+
 import pytest
 
 from tools import stages
@@ -54,11 +58,6 @@ def test_loadgroup_keeps_a_group_on_one_worker(tmp_path):
 
     pytest-xdist 3.8.0 under pytest 9.2 spread a group over the workers as if unmarked.
     """
-    import subprocess
-    import sys
-
-    import os
-
     (tmp_path / "test_grouped.py").write_text(GROUPED)
     (tmp_path / "pytest.ini").write_text("[pytest]\n")
     (tmp_path / "workers").mkdir()
